@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(parkmap VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Car park maps from a 2D laser scanner: vehicle detection + FastSLAM")
+
+option(PARKMAP_BUILD_STUDIO "Build the Qt 6 / VTK studio and widgets" ON)
+option(PARKMAP_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
+option(PARKMAP_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings apply to our targets only (third-party headers are SYSTEM includes).
+add_library(parkmap_warnings INTERFACE)
+target_compile_options(parkmap_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict/-Wstringop-overflow in libstdc++'s std::string operator+ at -O3
+# (GCC bug 105329); they are not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(parkmap_warnings INTERFACE -Wno-restrict -Wno-stringop-overflow)
+endif()
+if(PARKMAP_WERROR)
+  target_compile_options(parkmap_warnings INTERFACE -Werror)
+endif()
+
+# Tests and benchmarks find the third-party logs at ../shared/data next to the project root.
+set(PARKMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared real-data logs")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+if(PARKMAP_BUILD_STUDIO)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets SerialPort Network Svg Test)
+  # VTK's CMake config needs MPI's C target to exist (PLATFORM.md).
+  find_package(MPI COMPONENTS C)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources
+               FiltersGeneral RenderingCore RenderingOpenGL2 RenderingFreeType
+               RenderingAnnotation InteractionStyle)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+add_subdirectory(resources)
+
+if(PARKMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(packaging/CMakeLists.txt OPTIONAL)

@@ -1,0 +1,15 @@
+# Executables. The CLI links only core; the studio and the device simulator need Qt.
+file(GLOB PARKMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER PARKMAP_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(parkmap_cli STATIC ${PARKMAP_CLI_SOURCES})
+target_include_directories(parkmap_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(parkmap_cli PUBLIC parkmap_core PRIVATE parkmap_warnings)
+
+add_executable(parkmap cli/main.cpp)
+target_link_libraries(parkmap PRIVATE parkmap_cli parkmap_warnings)
+install(TARGETS parkmap RUNTIME DESTINATION bin)
+
+if(PARKMAP_BUILD_STUDIO)
+  add_subdirectory(studio)
+  add_subdirectory(lms_sim)
+endif()

@@ -1,0 +1,84 @@
+#include <iostream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/io/diagnostic.h"
+
+namespace parkmap::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {
+      {"info", "info LOG                       summary of a log", cmd_info},
+      {"simulate", "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH",
+       cmd_simulate},
+      {"detect", "detect LOG --scan K [--json] | detect LOG --out DIR", cmd_detect},
+      {"eval-detect", "eval-detect LOG TRUTH          detection precision/recall per stage",
+       cmd_eval_detect},
+      {"run", "run LOG|--port P [--params F] [--particles N] [--seed S] --out DIR", cmd_run},
+      {"eval", "eval OUTDIR TRUTH              map and trajectory accuracy", cmd_eval},
+      {"eval-gps", "eval-gps OUTDIR GPS.txt        trajectory against GPS fixes", cmd_eval_gps},
+      {"export", "export MAP.json --out DIR [--formats json,csv,svg,png,geojson]", cmd_export},
+      {"record", "record --port P [--baud B] --out FILE [--duration S]", cmd_record},
+      {"params", "params --defaults               print the default parameters", cmd_params},
+  };
+  return all;
+}
+
+int not_implemented(const char* name, std::ostream& err) {
+  err << "parkmap " << name << ": not implemented yet\n";
+  return kExitUsage;
+}
+
+namespace {
+
+void print_help(std::ostream& out) {
+  out << "parkmap " << PARKMAP_VERSION
+      << " - car park maps from a 2D laser scanner\n\nUsage: parkmap COMMAND [options]\n\n"
+         "Commands:\n";
+  for (const auto& c : commands()) out << "  " << c.synopsis << "\n";
+  out << "\nEvery command takes --help. Exit codes: 0 ok, 1 usage error, 2 bad input, "
+         "3 I/O or device failure.\n";
+}
+
+}  // namespace
+
+int run_cli(const Argv& argv, std::ostream& out, std::ostream& err) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    print_help(argv.empty() ? err : out);
+    return argv.empty() ? kExitUsage : kExitOk;
+  }
+  if (argv[0] == "--version") {
+    out << "parkmap " << PARKMAP_VERSION << "\n";
+    return kExitOk;
+  }
+  for (const auto& c : commands()) {
+    if (argv[0] != c.name) continue;
+    const Argv rest(argv.begin() + 1, argv.end());
+    for (const auto& a : rest) {
+      if (a == "--help" || a == "-h") {
+        out << "Usage: parkmap " << c.synopsis << "\n";
+        return kExitOk;
+      }
+      if (a == "--version") {
+        out << "parkmap " << PARKMAP_VERSION << "\n";
+        return kExitOk;
+      }
+    }
+    try {
+      return c.run(rest, out, err);
+    } catch (const UsageError& e) {
+      err << "parkmap " << c.name << ": " << e.what() << "\nUsage: parkmap " << c.synopsis << "\n";
+      return kExitUsage;
+    } catch (const InputError& e) {
+      err << "parkmap " << c.name << ": " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const IoError& e) {
+      err << "parkmap " << c.name << ": " << e.what() << "\n";
+      return kExitIo;
+    }
+  }
+  err << "parkmap: unknown command '" << argv[0] << "' (see parkmap --help)\n";
+  return kExitUsage;
+}
+
+}  // namespace parkmap::cli

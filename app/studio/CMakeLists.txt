@@ -1,0 +1,14 @@
+# parkmap-studio: everything except main.cpp is the library parkmap_app_qt, so tests can use it.
+file(GLOB PARKMAP_APP_QT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(FILTER PARKMAP_APP_QT_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(parkmap_app_qt STATIC ${PARKMAP_APP_QT_SOURCES})
+set_target_properties(parkmap_app_qt PROPERTIES AUTOMOC ON)
+target_include_directories(parkmap_app_qt PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(parkmap_app_qt PUBLIC parkmap_widgets Qt6::SerialPort Qt6::Network Qt6::Svg
+                      PRIVATE parkmap_warnings)
+
+add_executable(parkmap-studio main.cpp)
+target_link_libraries(parkmap-studio PRIVATE parkmap_app_qt parkmap_warnings)
+vtk_module_autoinit(TARGETS parkmap-studio MODULES ${VTK_LIBRARIES})
+install(TARGETS parkmap-studio RUNTIME DESTINATION bin)

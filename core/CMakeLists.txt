@@ -1,0 +1,9 @@
+# libparkmap_core: the whole method. Standard library, Eigen and OpenCV only (no Qt, no VTK).
+file(GLOB_RECURSE PARKMAP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(parkmap_core STATIC ${PARKMAP_CORE_SOURCES})
+target_include_directories(parkmap_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(parkmap_core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+  PRIVATE parkmap_warnings ZLIB::ZLIB PkgConfig::LIBZIP)
+target_compile_definitions(parkmap_core PUBLIC PARKMAP_VERSION="${PROJECT_VERSION}")
+set_target_properties(parkmap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,33 @@
+#pragma once
+// All tunable parameters, one options struct per module. Loaded and saved only by
+// core/io/params_json.h; the studio panel and the README table walk the same visit().
+#include "core/detection/gating_options.h"
+#include "core/detection/histogram_options.h"
+#include "core/detection/vehicle_model_options.h"
+#include "core/mapping/mapping_options.h"
+#include "core/scan/segmentation_options.h"
+#include "core/slam/slam_options.h"
+
+namespace parkmap {
+
+struct Params {
+  VehicleModelOptions vehicle;
+  SegmentationOptions segmentation;
+  HistogramOptions histogram;
+  GatingOptions gating;
+  SlamOptions slam;
+  MappingOptions mapping;
+
+  // Calls v.group("name", options) for each module in a fixed order.
+  template <class V>
+  void visit_groups(V& v) {
+    v.group("vehicle", vehicle);
+    v.group("segmentation", segmentation);
+    v.group("histogram", histogram);
+    v.group("gating", gating);
+    v.group("slam", slam);
+    v.group("mapping", mapping);
+  }
+};
+
+}  // namespace parkmap

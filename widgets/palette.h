@@ -1,0 +1,24 @@
+#pragma once
+// The one colour table of the studio: every view and legend takes its colours from here so a
+// layer looks the same everywhere.
+#include <QColor>
+
+namespace parkmap::palette {
+
+inline QColor scan_points() { return QColor(40, 40, 40); }
+inline QColor segments() { return QColor(30, 110, 230); }
+inline QColor hypothesis_stage1() { return QColor(240, 170, 0); }
+inline QColor accepted_box() { return QColor(0, 190, 60); }
+inline QColor rejected_box() { return QColor(220, 40, 40); }
+inline QColor particles() { return QColor(150, 60, 200); }
+inline QColor mean_trajectory() { return QColor(0, 150, 200); }
+inline QColor best_trajectory() { return QColor(255, 100, 0); }
+inline QColor landmarks() { return QColor(200, 0, 150); }
+inline QColor map_vehicle() { return QColor(0, 120, 60); }
+inline QColor robot() { return QColor(0, 0, 0); }
+inline QColor background() { return QColor(250, 250, 247); }
+
+// Distinct colours for clusters, cycling.
+QColor cluster(int index);
+
+}  // namespace parkmap::palette
