@@ -1,0 +1,19 @@
+#include "core/detection/detection.h"
+
+namespace parkmap {
+
+const char* to_string(RejectReason r) {
+  switch (r) {
+    case RejectReason::kNone:
+      return "accepted";
+    case RejectReason::kNoSegmentsBetweenBoxes:
+      return "no segments between the boxes";
+    case RejectReason::kOneSideOnly:
+      return "one side only";
+    case RejectReason::kSupportBelowThreshold:
+      return "support below threshold";
+  }
+  return "?";
+}
+
+}  // namespace parkmap

@@ -1,0 +1,56 @@
+#pragma once
+// The result of vehicle detection on one scan (paper section 3): everything the studio draws.
+// All geometry is in the sensor frame of the scan (x forward, y left), metres and radians.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry/oriented_box.h"
+#include "core/geometry/segment.h"
+
+namespace parkmap {
+
+class PoseHistogram;  // core/detection/pose_histogram.h
+
+// A run of consecutive beams grouped by the distance criterion (stage 1.1).
+struct Cluster {
+  int first_beam = 0;  // inclusive
+  int last_beam = 0;   // inclusive
+};
+
+// Why stage 2 rejected a hypothesis (sections 3.2-3.3).
+enum class RejectReason {
+  kNone,                    // accepted
+  kNoSegmentsBetweenBoxes,  // edge filtering kept nothing between the inner and outer box
+  kOneSideOnly,             // the kept segments cover one side of the vehicle only
+  kSupportBelowThreshold,   // eq. 1 support too small
+};
+const char* to_string(RejectReason r);
+
+struct VehicleHypothesis {
+  OrientedBox box;                        // hypothesised vehicle (pose = centre + long axis)
+  double score = 0.0;                     // log value of the histogram peak (stage 1)
+  OrientedBox inner_box;                  // gating boxes (3.2), same pose as `box`
+  OrientedBox outer_box;
+  std::vector<int> filtered_segments;     // indices into Detection::segments kept by 3.2
+  double support = 0.0;                   // eq. 1 normalised by L * l
+  bool accepted = false;                  // passed stage 2
+  RejectReason reason = RejectReason::kNone;
+};
+
+struct Detection {
+  double t_s = 0.0;
+  std::vector<Cluster> clusters;
+  std::vector<int> beam_cluster;          // per beam: cluster index, -1 for invalid/unclustered
+  std::vector<Segment> segments;
+  std::vector<VehicleHypothesis> hypotheses;  // stage-1 peaks, best score first
+  std::shared_ptr<const PoseHistogram> histogram;  // for inspection (studio); may be null
+
+  int accepted_count() const {
+    int n = 0;
+    for (const auto& h : hypotheses) n += h.accepted ? 1 : 0;
+    return n;
+  }
+};
+
+}  // namespace parkmap

@@ -1,0 +1,102 @@
+#include "core/io/map_json.h"
+
+#include <fstream>
+
+#include "core/io/atomic_file.h"
+#include "core/io/diagnostic.h"
+#include "core/io/params_json.h"
+
+namespace parkmap {
+
+using nlohmann::json;
+
+json map_to_json(const VehicleMap& map) {
+  json vehicles = json::array();
+  for (const auto& v : map.vehicles) {
+    json cov = json::array();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) cov.push_back(v.cov(r, c));
+    }
+    vehicles.push_back({{"id", v.id},
+                        {"x_m", v.pose.x},
+                        {"y_m", v.pose.y},
+                        {"theta_rad", v.pose.theta},
+                        {"length_m", v.length_m},
+                        {"width_m", v.width_m},
+                        {"cov", cov},
+                        {"support", v.support},
+                        {"observations", v.observations},
+                        {"first_seen_s", v.first_seen_s},
+                        {"last_seen_s", v.last_seen_s}});
+  }
+  return {{"format", kMapFormat},
+          {"frame", "origin = pose of the first scan"},
+          {"vehicle_model",
+           {{"length_m", map.params.vehicle.length_m}, {"width_m", map.params.vehicle.width_m}}},
+          {"vehicles", vehicles},
+          {"params", params_to_json(map.params)},
+          {"source", {{"log", map.source_log}, {"scans", map.source_scans}}}};
+}
+
+VehicleMap map_from_json(const json& j, const std::string& what) {
+  auto fail = [&](const std::string& msg) { throw InputError(what + ": " + msg); };
+  if (!j.is_object()) fail("expected a JSON object");
+  if (!j.contains("format") || j["format"] != kMapFormat) {
+    fail(std::string("expected \"format\": \"") + kMapFormat + "\"");
+  }
+  VehicleMap map;
+  if (j.contains("params")) {
+    std::vector<std::string> errors;
+    map.params = params_from_json(j["params"], errors);
+    if (!errors.empty()) fail("params." + errors.front());
+  }
+  if (j.contains("source") && j["source"].is_object()) {
+    map.source_log = j["source"].value("log", "");
+    map.source_scans = j["source"].value("scans", int64_t{0});
+  }
+  if (!j.contains("vehicles") || !j["vehicles"].is_array()) fail("expected a \"vehicles\" array");
+  int index = 0;
+  for (const auto& jv : j["vehicles"]) {
+    const std::string where = "vehicles[" + std::to_string(index++) + "]";
+    try {
+      MapVehicle v;
+      v.id = jv.at("id").get<int>();
+      v.pose = Pose2(jv.at("x_m").get<double>(), jv.at("y_m").get<double>(), 0.0);
+      v.pose.theta = jv.at("theta_rad").get<double>();
+      v.length_m = jv.value("length_m", map.params.vehicle.length_m);
+      v.width_m = jv.value("width_m", map.params.vehicle.width_m);
+      if (jv.contains("cov")) {
+        const auto& c = jv.at("cov");
+        if (!c.is_array() || c.size() != 9) fail(where + ".cov: expected 9 numbers");
+        for (int k = 0; k < 9; ++k) v.cov(k / 3, k % 3) = c[static_cast<size_t>(k)].get<double>();
+      }
+      v.support = jv.value("support", 0.0);
+      v.observations = jv.value("observations", 0);
+      v.first_seen_s = jv.value("first_seen_s", 0.0);
+      v.last_seen_s = jv.value("last_seen_s", 0.0);
+      map.vehicles.push_back(v);
+    } catch (const json::exception& e) {
+      fail(where + ": " + e.what());
+    }
+  }
+  return map;
+}
+
+VehicleMap load_map_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot open map file " + path);
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(Diagnostic{path, 0, static_cast<int64_t>(e.byte),
+                                std::string("invalid JSON: ") + e.what()});
+  }
+  return map_from_json(j, path);
+}
+
+void save_map_file(const std::string& path, const VehicleMap& map) {
+  write_file_atomically(path, [&](std::ostream& out) { out << map_to_json(map).dump(2) << "\n"; });
+}
+
+}  // namespace parkmap
