@@ -1,0 +1,18 @@
+#pragma once
+// Built-in car park layouts. Each preset's drive passes along its rows and around their ends so
+// that most cars are seen from two sides, and one lap lasts 30-60 s; a closed loop, so longer
+// runs repeat it.
+#include <string>
+#include <vector>
+
+#include "core/sim/layout.h"
+
+namespace parkmap {
+
+// "surface-lot", "garage", "street", "angled" (in this order).
+std::vector<std::string> preset_names();
+
+// Throws InputError listing the valid names when `name` is unknown.
+Layout preset_layout(const std::string& name);
+
+}  // namespace parkmap
