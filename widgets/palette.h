@@ -6,6 +6,7 @@
 namespace parkmap::palette {
 
 inline QColor scan_points() { return QColor(40, 40, 40); }
+inline QColor history_points() { return QColor(165, 165, 165); }
 inline QColor segments() { return QColor(30, 110, 230); }
 inline QColor hypothesis_stage1() { return QColor(240, 170, 0); }
 inline QColor accepted_box() { return QColor(0, 190, 60); }

@@ -1,0 +1,69 @@
+#include "widgets/scene/layer_id.h"
+
+#include "widgets/palette.h"
+
+namespace parkmap {
+
+const std::array<LayerInfo, kLayerCount>& layer_infos() {
+  static const std::array<LayerInfo, kLayerCount> kInfos = {{
+      {LayerId::kHistory, "history", "Past scans", 0.00},
+      {LayerId::kMap, "map", "Merged map (vehicles)", 0.01},
+      {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
+      {LayerId::kSegments, "segments", "Segments", 0.03},
+      {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04},
+      {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05},
+      {LayerId::kAccepted, "accepted", "Accepted (gating boxes)", 0.06},
+      {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
+      {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
+      {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kParticles, "particles", "Particles", 0.10},
+      {LayerId::kRobot, "robot", "Robot", 0.11},
+  }};
+  return kInfos;
+}
+
+const LayerInfo& layer_info(LayerId id) {
+  for (const auto& info : layer_infos()) {
+    if (info.id == id) return info;
+  }
+  return layer_infos().front();
+}
+
+std::optional<LayerId> layer_from_name(std::string_view name) {
+  for (const auto& info : layer_infos()) {
+    if (info.name == name) return info.id;
+  }
+  return std::nullopt;
+}
+
+QColor layer_color(LayerId id) {
+  switch (id) {
+    case LayerId::kHistory:
+      return palette::history_points();
+    case LayerId::kScan:
+      return palette::scan_points();
+    case LayerId::kSegments:
+      return palette::segments();
+    case LayerId::kHypotheses:
+      return palette::hypothesis_stage1();
+    case LayerId::kAccepted:
+      return palette::accepted_box();
+    case LayerId::kRejected:
+      return palette::rejected_box();
+    case LayerId::kParticles:
+      return palette::particles();
+    case LayerId::kMeanTrajectory:
+      return palette::mean_trajectory();
+    case LayerId::kBestTrajectory:
+      return palette::best_trajectory();
+    case LayerId::kLandmarks:
+      return palette::landmarks();
+    case LayerId::kMap:
+      return palette::map_vehicle();
+    case LayerId::kRobot:
+      return palette::robot();
+  }
+  return palette::scan_points();
+}
+
+}  // namespace parkmap

@@ -1,0 +1,42 @@
+#pragma once
+// The scene's layers: one id per toggleable thing drawn in the scene view, with the name used
+// on the command line (--layers), the legend label, the legend colour and the draw height.
+#include <QColor>
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace parkmap {
+
+enum class LayerId {
+  kHistory,         // accumulated points of past scans (with decay)
+  kScan,            // current scan points coloured by cluster
+  kSegments,        // split-and-merge segments
+  kHypotheses,      // stage-1 hypotheses (histogram peaks)
+  kAccepted,        // inner/outer gating boxes of accepted hypotheses
+  kRejected,        // inner/outer gating boxes of rejected hypotheses
+  kParticles,       // particle poses, opacity by weight
+  kMeanTrajectory,  // weighted-mean trajectory
+  kBestTrajectory,  // best particle's trajectory
+  kLandmarks,       // best particle's landmarks with 2-sigma ellipses
+  kMap,             // merged map: vehicle rectangles with ids
+  kRobot,           // the robot (sensor pose)
+};
+
+inline constexpr int kLayerCount = 12;
+
+struct LayerInfo {
+  LayerId id;
+  std::string_view name;   // command-line name
+  std::string_view label;  // legend / menu label
+  double z_m;              // draw height: later layers over earlier ones in the top-down view
+};
+
+// In draw order.
+const std::array<LayerInfo, kLayerCount>& layer_infos();
+const LayerInfo& layer_info(LayerId id);
+std::optional<LayerId> layer_from_name(std::string_view name);
+// The legend colour of a layer (from widgets/palette.h).
+QColor layer_color(LayerId id);
+
+}  // namespace parkmap

@@ -1,0 +1,92 @@
+#pragma once
+// VtkView: a Qt 6 QOpenGLWidget that hosts a VTK 9 render window (the recipe of PLATFORM.md:
+// vtkGenericOpenGLRenderWindow drawing into Qt's context, blitted into the widget's
+// framebuffer). VTK's own Qt module is built against Qt 5 here and must never be linked.
+//
+// Camera: top-down 2D by default (world x right, y up, z towards the viewer; parallel
+// projection). Left drag pans, the wheel zooms about the cursor, right drag rotates the view
+// in the ground plane. In 3D mode left drag orbits, the wheel zooms, middle drag pans.
+// GUI thread only.
+#include <vtkSmartPointer.h>
+#include <Eigen/Core>
+#include <QOpenGLWidget>
+#include <QPointF>
+#include <optional>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+class vtkObject;
+
+namespace parkmap {
+
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  enum class CameraMode { kTopDown2D, kOrbit3D };
+
+  // Sets the default QSurfaceFormat VTK needs (OpenGL 3.2 core, depth 24). Call once before
+  // constructing the QApplication.
+  static void install_default_surface_format();
+
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  vtkRenderer* renderer() const;
+  vtkGenericOpenGLRenderWindow* render_window() const;
+
+  // Frames the world rectangle [lo, hi] (metres) top-down with `margin` (fraction) around it.
+  void fit_world_rect(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double margin = 0.05);
+  // World metres per widget logical pixel at the focal plane.
+  double metres_per_pixel() const;
+
+  void set_camera_mode(CameraMode mode);
+  CameraMode camera_mode() const { return mode_; }
+
+  // Moves the content by a widget-pixel offset (as a drag does); zooms by `factor` (> 1 zooms in)
+  // keeping the world point under `anchor` (widget pixels) fixed; rotates the view in the ground
+  // plane. These are what the mouse does, exposed for tests and keyboard shortcuts.
+  void pan_pixels(QPointF delta);
+  void zoom_at(QPointF anchor, double factor);
+  void rotate_view_deg(double degrees);
+
+  // The point of the ground plane z = 0 under a widget position (logical pixels, origin top
+  // left), or nullopt when the view ray is parallel to the ground (3D mode, at the horizon).
+  std::optional<Eigen::Vector2d> world_at(QPointF widget_pos) const;
+  // Where the world point (x, y, z) projects, in widget logical pixels (origin top left).
+  QPointF widget_pos_of(const Eigen::Vector2d& world, double z = 0.0) const;
+
+  // Schedules a redraw. VTK renders only inside paintGL, never synchronously.
+  void request_render() { update(); }
+
+ signals:
+  // The ground-plane point under the mouse (for the status-bar readout).
+  void cursor_world_moved(double x_m, double y_m);
+  // A click without drag on the ground plane (measure tool, hover picking).
+  void world_clicked(double x_m, double y_m, Qt::KeyboardModifiers modifiers);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  void release_gl();
+  void on_vtk_event(vtkObject* caller, unsigned long event_id, void* call_data);
+  void sync_render_window_size() const;
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  CameraMode mode_ = CameraMode::kTopDown2D;
+  Qt::MouseButton drag_button_ = Qt::NoButton;
+  QPointF press_pos_;
+  QPointF last_pos_;
+  bool dragged_ = false;
+  QMetaObject::Connection context_connection_;
+};
+
+}  // namespace parkmap
