@@ -3,7 +3,7 @@ file(GLOB_RECURSE PARKMAP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(parkmap_core STATIC ${PARKMAP_CORE_SOURCES})
 target_include_directories(parkmap_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
   PRIVATE parkmap_warnings ZLIB::ZLIB PkgConfig::LIBZIP)
 target_compile_definitions(parkmap_core PUBLIC PARKMAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(parkmap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

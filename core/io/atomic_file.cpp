@@ -20,7 +20,14 @@ void write_file_atomically(const std::string& path,
       throw IoError("cannot write " + path + ": cannot create temporary file " + tmp + ": " +
                     std::strerror(errno));
     }
-    write(out);
+    try {
+      write(out);
+    } catch (...) {
+      // A writer that fails half-way must not leave its temporary file behind.
+      out.close();
+      std::remove(tmp.c_str());
+      throw;
+    }
     out.flush();
     if (!out) {
       const std::string why = std::strerror(errno);

@@ -89,7 +89,8 @@ VehicleMap load_map_file(const std::string& path) {
   try {
     j = json::parse(in);
   } catch (const json::parse_error& e) {
-    throw InputError(Diagnostic{path, 0, static_cast<int64_t>(e.byte),
+    // nlohmann's `byte` is 1-based (the count of bytes read); Diagnostic offsets are 0-based.
+    throw InputError(Diagnostic{path, 0, static_cast<int64_t>(e.byte > 0 ? e.byte - 1 : 0),
                                 std::string("invalid JSON: ") + e.what()});
   }
   return map_from_json(j, path);

@@ -1,0 +1,192 @@
+#include "core/io/svg_export.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+#include <unordered_set>
+
+#include "core/geometry/angle.h"
+#include "core/io/atomic_file.h"
+#include "core/io/export_style.h"
+#include "core/io/map_extent.h"
+
+namespace parkmap {
+
+namespace {
+
+namespace style = export_style;
+
+// Fixed-point with `decimals` digits, independent of the C locale (the studio's Qt sets it).
+std::string num(double v, int decimals = 2) {
+  std::array<char, 48> buf{};
+  const auto res =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, decimals);
+  std::string s(buf.data(), res.ptr);
+  // "-0.00" reads oddly; a value that rounds to zero is written as zero.
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      case '\'':
+        r += "&apos;";
+        break;
+      default:
+        // Control characters are not allowed in XML 1.0 text.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') r += c;
+    }
+  }
+  return r;
+}
+
+// Tick label: as many decimals as the step needs.
+std::string metres(double v, double step_m) {
+  return num(v, step_m >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step_m) - 1e-9)));
+}
+
+void write_scan_points(std::ostream& o, const PixelMapping& px,
+                       const std::vector<Eigen::Vector2d>& points) {
+  if (points.empty()) return;
+  const double cell_m = std::max(0.05, 1.0 / px.px_per_m);
+  const double side_px = std::max(1.0, 0.05 * px.px_per_m);
+  std::unordered_set<int64_t> seen;
+  o << "<path id=\"scan-points\" fill=\"" << style::kScanPoints.hex() << "\" d=\"";
+  for (const auto& p : points) {
+    const auto ix = static_cast<int64_t>(std::floor(p.x() / cell_m));
+    const auto iy = static_cast<int64_t>(std::floor(p.y() / cell_m));
+    // Exact cell key for |ix|, |iy| < 2^31 (cells of >= 5 cm: up to 100,000 km).
+    if (!seen.insert((ix << 32) ^ (iy & 0xffffffff)).second) continue;
+    const Eigen::Vector2d q = px.to_px(p);
+    o << 'M' << num(q.x() - 0.5 * side_px) << ' ' << num(q.y() - 0.5 * side_px) << 'h'
+      << num(side_px) << 'v' << num(side_px) << 'h' << num(-side_px) << 'z';
+  }
+  o << "\"/>\n";
+}
+
+void write_trajectory(std::ostream& o, const PixelMapping& px, const Trajectory& trajectory) {
+  if (trajectory.empty()) return;
+  o << "<polyline id=\"trajectory\" fill=\"none\" stroke=\"" << style::kTrajectory.hex()
+    << "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"";
+  for (size_t i = 0; i < trajectory.size(); ++i) {
+    const Eigen::Vector2d q = px.to_px(trajectory[i].pose.translation());
+    o << (i ? " " : "") << num(q.x()) << ',' << num(q.y());
+  }
+  o << "\"/>\n";
+}
+
+void write_vehicles(std::ostream& o, const PixelMapping& px, const VehicleMap& map, bool draw_ids) {
+  o << "<g id=\"vehicles\" fill=\"" << style::kVehicleFill.hex() << "\" stroke=\""
+    << style::kVehicleStroke.hex() << "\" stroke-width=\"1\">\n";
+  for (const auto& v : map.vehicles) {
+    const Eigen::Vector2d c = px.to_px(v.pose.translation());
+    const double l = v.length_m * px.px_per_m, w = v.width_m * px.px_per_m;
+    // World angles are counter-clockwise with y up; SVG's rotate() is clockwise on screen.
+    o << "<g id=\"vehicle-" << v.id << "\"><rect x=\"" << num(-0.5 * l) << "\" y=\""
+      << num(-0.5 * w) << "\" width=\"" << num(l) << "\" height=\"" << num(w)
+      << "\" transform=\"translate(" << num(c.x()) << ' ' << num(c.y()) << ") rotate("
+      << num(-rad2deg(v.pose.theta), 3) << ")\"/>";
+    if (draw_ids) {
+      const double font_px = std::clamp(0.6 * w, 4.0, 14.0);
+      o << "<text x=\"" << num(c.x()) << "\" y=\"" << num(c.y() + 0.35 * font_px)
+        << "\" font-size=\"" << num(font_px, 1) << "\" fill=\"" << style::kText.hex()
+        << "\" stroke=\"none\" text-anchor=\"middle\" font-family=\"sans-serif\">" << v.id
+        << "</text>";
+    }
+    o << "</g>\n";
+  }
+  o << "</g>\n";
+}
+
+void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
+  const MapExtent& e = px.extent;
+  const double w = px.width_px(), h = px.height_px();
+  const double step = nice_length_m(std::max(e.width_m(), e.height_m()) / 6.0);
+  const std::string text = style::kText.hex();
+  // World axes at the origin, one step long.
+  const Eigen::Vector2d o0 = px.to_px({0.0, 0.0}), ox = px.to_px({step, 0.0}),
+                        oy = px.to_px({0.0, step});
+  o << "<g id=\"axes\" stroke-width=\"1.5\" font-size=\"11\" font-family=\"sans-serif\">\n"
+    << "<line x1=\"" << num(o0.x()) << "\" y1=\"" << num(o0.y()) << "\" x2=\"" << num(ox.x())
+    << "\" y2=\"" << num(ox.y()) << "\" stroke=\"" << style::kAxisX.hex() << "\"/>"
+    << "<text x=\"" << num(ox.x() + 3) << "\" y=\"" << num(ox.y() + 4) << "\" fill=\""
+    << style::kAxisX.hex() << "\">x</text>\n"
+    << "<line x1=\"" << num(o0.x()) << "\" y1=\"" << num(o0.y()) << "\" x2=\"" << num(oy.x())
+    << "\" y2=\"" << num(oy.y()) << "\" stroke=\"" << style::kAxisY.hex() << "\"/>"
+    << "<text x=\"" << num(oy.x() - 3) << "\" y=\"" << num(oy.y() - 4) << "\" fill=\""
+    << style::kAxisY.hex() << "\">y</text>\n";
+  // Coordinate ticks (metres) along the bottom and left edges.
+  o << "<g stroke=\"" << text << "\" stroke-width=\"1\" fill=\"" << text << "\">\n";
+  for (double x = std::ceil(e.min_x_m / step) * step; x <= e.max_x_m; x += step) {
+    const double u = px.to_px({x, 0.0}).x();
+    o << "<line x1=\"" << num(u) << "\" y1=\"" << num(h) << "\" x2=\"" << num(u) << "\" y2=\""
+      << num(h - 5) << "\"/><text x=\"" << num(u) << "\" y=\"" << num(h - 7)
+      << "\" stroke=\"none\" font-size=\"9\" text-anchor=\"middle\">" << metres(x, step)
+      << "</text>\n";
+  }
+  for (double y = std::ceil(e.min_y_m / step) * step; y <= e.max_y_m; y += step) {
+    const double v = px.to_px({0.0, y}).y();
+    o << "<line x1=\"0\" y1=\"" << num(v) << "\" x2=\"5\" y2=\"" << num(v)
+      << "\"/><text x=\"7\" y=\"" << num(v + 3) << "\" stroke=\"none\" font-size=\"9\">"
+      << metres(y, step) << "</text>\n";
+  }
+  o << "</g>\n</g>\n";
+  // Scale bar, bottom right, at most a quarter of the width.
+  const double bar_m = nice_length_m(0.25 * e.width_m());
+  const double x1 = w - 10.0, x0 = x1 - bar_m * px.px_per_m, y = h - 22.0;
+  o << "<g id=\"scale-bar\" stroke=\"" << text << "\" stroke-width=\"2\" fill=\"" << text
+    << "\" font-size=\"11\" font-family=\"sans-serif\"><path fill=\"none\" d=\"M" << num(x0) << ' '
+    << num(y - 4) << "V" << num(y) << "H" << num(x1) << "V" << num(y - 4) << "\"/><text x=\""
+    << num(0.5 * (x0 + x1)) << "\" y=\"" << num(y - 6)
+    << "\" stroke=\"none\" text-anchor=\"middle\">" << length_label(bar_m) << " m</text></g>\n";
+}
+
+}  // namespace
+
+std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
+                       const ExportOptions& options) {
+  const PixelMapping px{map_extent(map, scan_points, options.margin_m), options.svg_px_per_m};
+  const std::string w = num(px.width_px()), h = num(px.height_px());
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << w << "\" height=\""
+    << h << "\" viewBox=\"0 0 " << w << ' ' << h << "\">\n"
+    << "<title>parkmap map" << (map.source_log.empty() ? "" : " of " + xml_escape(map.source_log))
+    << ": " << map.vehicles.size() << " vehicles</title>\n"
+    << "<desc>World frame: origin = pose of the first scan, x right, y up; " << num(px.px_per_m)
+    << " px per metre; visible x [" << num(px.extent.min_x_m) << ", " << num(px.extent.max_x_m)
+    << "] m, y [" << num(px.extent.min_y_m) << ", " << num(px.extent.max_y_m) << "] m</desc>\n"
+    << "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" << w << "\" height=\"" << h
+    << "\" fill=\"" << export_style::kBackground.hex() << "\"/>\n";
+  write_scan_points(o, px, scan_points);
+  write_trajectory(o, px, map.trajectory);
+  write_vehicles(o, px, map, options.draw_ids);
+  write_axes_and_scale(o, px);
+  o << "</svg>\n";
+  return o.str();
+}
+
+void export_svg(const std::string& path, const VehicleMap& map,
+                const std::vector<Eigen::Vector2d>& scan_points, const ExportOptions& options) {
+  const std::string svg = map_to_svg(map, scan_points, options);
+  write_file_atomically(path, [&](std::ostream& out) { out << svg; });
+}
+
+}  // namespace parkmap

@@ -1,0 +1,84 @@
+#include "core/io/csv_export.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "tests/core/io/map_export_helpers.h"
+
+namespace parkmap {
+namespace {
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, sep)) cells.push_back(cell);
+  return cells;
+}
+
+TEST(VehiclesCsv, HeaderAndOneRowPerVehicleReadBackExactly) {
+  VehicleMap map = test::sample_map();
+  map.vehicles[2].pose.x = 1.0 / 3.0;
+  test::ScratchDir dir;
+  export_vehicles_csv(dir.file("vehicles.csv"), map);
+  std::istringstream in(test::read_file(dir.file("vehicles.csv")));
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line,
+            "id,x_m,y_m,theta_rad,length_m,width_m,support,observations,first_seen_s,last_seen_s,"
+            "cov_xx_m2,cov_xy_m2,cov_xtheta_m_rad,cov_yy_m2,cov_ytheta_m_rad,cov_thetatheta_rad2");
+  for (const auto& v : map.vehicles) {
+    ASSERT_TRUE(std::getline(in, line));
+    const auto c = split(line, ',');
+    ASSERT_EQ(c.size(), 16u) << line;
+    EXPECT_EQ(std::stoi(c[0]), v.id);
+    // Shortest round-trip formatting: strtod gives back the very same doubles.
+    EXPECT_EQ(std::stod(c[1]), v.pose.x);
+    EXPECT_EQ(std::stod(c[2]), v.pose.y);
+    EXPECT_EQ(std::stod(c[3]), v.pose.theta);
+    EXPECT_EQ(std::stod(c[4]), v.length_m);
+    EXPECT_EQ(std::stod(c[5]), v.width_m);
+    EXPECT_EQ(std::stod(c[6]), v.support);
+    EXPECT_EQ(std::stoi(c[7]), v.observations);
+    EXPECT_EQ(std::stod(c[8]), v.first_seen_s);
+    EXPECT_EQ(std::stod(c[9]), v.last_seen_s);
+    EXPECT_EQ(std::stod(c[10]), v.cov(0, 0));
+    EXPECT_EQ(std::stod(c[11]), v.cov(0, 1));
+    EXPECT_EQ(std::stod(c[12]), v.cov(0, 2));
+    EXPECT_EQ(std::stod(c[13]), v.cov(1, 1));
+    EXPECT_EQ(std::stod(c[14]), v.cov(1, 2));
+    EXPECT_EQ(std::stod(c[15]), v.cov(2, 2));
+  }
+  EXPECT_FALSE(std::getline(in, line)) << "unexpected extra line: " << line;
+}
+
+TEST(VehiclesCsv, KnownRowText) {
+  VehicleMap map;
+  MapVehicle v;
+  v.id = 4;
+  v.pose = Pose2(1.25, -2.0, 0.5);
+  v.cov(0, 0) = 0.01;
+  v.cov(2, 2) = 1e-4;
+  v.observations = 3;
+  map.vehicles.push_back(v);
+  std::ostringstream out;
+  write_vehicles_csv(out, map);
+  EXPECT_EQ(out.str().substr(out.str().find('\n') + 1),
+            "4,1.25,-2,0.5,4.5,1.8,0,3,0,0,0.01,0,0,0,0,1e-04\n");
+}
+
+TEST(VehiclesCsv, EmptyMapIsJustTheHeader) {
+  std::ostringstream out;
+  write_vehicles_csv(out, VehicleMap{});
+  EXPECT_EQ(out.str(), std::string(kVehiclesCsvHeader) + "\n");
+}
+
+TEST(VehiclesCsv, ExportIsAtomic) {
+  const VehicleMap map = test::sample_map();
+  test::expect_atomic_write_failures(
+      [&](const std::string& path) { export_vehicles_csv(path, map); }, "vehicles.csv");
+}
+
+}  // namespace
+}  // namespace parkmap
