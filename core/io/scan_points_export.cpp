@@ -1,0 +1,50 @@
+#include "core/io/scan_points_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace parkmap {
+
+std::optional<Pose2> pose_at(const Trajectory& trajectory, double t_s, double tolerance_s) {
+  if (trajectory.empty()) return std::nullopt;
+  if (t_s < trajectory.front().t_s - tolerance_s || t_s > trajectory.back().t_s + tolerance_s) {
+    return std::nullopt;
+  }
+  const auto after = std::lower_bound(trajectory.begin(), trajectory.end(), t_s,
+                                      [](const TimedPose& p, double t) { return p.t_s < t; });
+  if (after == trajectory.begin()) return trajectory.front().pose;
+  if (after == trajectory.end()) return trajectory.back().pose;
+  const TimedPose& a = *(after - 1);
+  const TimedPose& b = *after;
+  const double span = b.t_s - a.t_s;
+  const double u = span > 0.0 ? (t_s - a.t_s) / span : 0.0;
+  return Pose2(a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
+               a.pose.theta + u * angle_diff(b.pose.theta, a.pose.theta));
+}
+
+WorldScanPoints world_scan_points(ScanSource& source, const Trajectory& trajectory, double cell_m) {
+  WorldScanPoints out;
+  std::unordered_set<int64_t> cells;
+  while (auto record = source.next()) {
+    const LaserScan& scan = record->scan;
+    const auto robot = pose_at(trajectory, scan.t_s);
+    if (!robot) {
+      ++out.scans_outside;
+      continue;
+    }
+    ++out.scans_used;
+    const Pose2 sensor = *robot * scan.sensor_in_robot;
+    for (int i = 0; i < scan.size(); ++i) {
+      if (!scan.is_valid(i)) continue;
+      const Eigen::Vector2d w = sensor.transform(scan.point(i));
+      const auto ix = static_cast<int64_t>(std::floor(w.x() / cell_m));
+      const auto iy = static_cast<int64_t>(std::floor(w.y() / cell_m));
+      // Exact key for |ix|, |iy| < 2^31.
+      if (cells.insert((ix << 32) ^ (iy & 0xffffffff)).second) out.points.push_back(w);
+    }
+  }
+  return out;
+}
+
+}  // namespace parkmap
