@@ -40,6 +40,9 @@ struct ReadStats {
   int64_t lines = 0;
   int64_t records = 0;
   int64_t skipped = 0;
+  int64_t ignored = 0;                 // well-formed lines of message types the reader does not use
+  int64_t synthesized_timestamps = 0;  // records whose time the reader made up (none in the log,
+                                       // or the log's times do not increase)
   std::vector<Diagnostic> diagnostics;  // at most kMaxKept are kept; `skipped` counts all
   static constexpr size_t kMaxKept = 100;
 

@@ -1,0 +1,44 @@
+#pragma once
+// Gives the records of a log strictly increasing times, using the log's own times where they
+// can be trusted:
+// - a time greater than the previous record's is used as it is;
+// - a time earlier than the previous one (a clock glitch: Intel steps back 0.1-0.9 s four
+//   times) gives this record previous + period_s; later records use their log times again;
+// - a record without a time, or a time equal to the previous one (Orebro and Freiburg-campus
+//   write 0 for every scan; CSAIL's times are rounded to 10^4 s) means the log's times carry
+//   no information: every record from there on gets previous + period_s.
+// Each made-up time is counted in ReadStats::synthesized_timestamps. The first record keeps its
+// log time (0 when it has none).
+#include <optional>
+
+#include "core/io/diagnostic.h"
+
+namespace parkmap {
+
+class RecordClock {
+ public:
+  explicit RecordClock(double period_s) : period_s_(period_s) {}
+
+  // The time to give a record whose log time is `log_time_s` (nullopt when the log has none).
+  double stamp(std::optional<double> log_time_s, ReadStats& stats) {
+    if (!last_s_ && log_time_s && !synthesizing_) {
+      last_s_ = *log_time_s;
+      return *last_s_;
+    }
+    if (!log_time_s || (last_s_ && *log_time_s == *last_s_)) synthesizing_ = true;
+    if (!synthesizing_ && *log_time_s > *last_s_) {
+      last_s_ = *log_time_s;
+      return *last_s_;
+    }
+    ++stats.synthesized_timestamps;
+    last_s_ = last_s_ ? *last_s_ + period_s_ : 0.0;
+    return *last_s_;
+  }
+
+ private:
+  double period_s_;
+  bool synthesizing_ = false;
+  std::optional<double> last_s_;
+};
+
+}  // namespace parkmap

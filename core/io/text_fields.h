@@ -1,0 +1,45 @@
+#pragma once
+// Splitting a text line into whitespace-separated fields and parsing numbers without copies
+// (std::from_chars: locale-independent, no allocation). Used by every text log reader.
+#include <charconv>
+#include <cmath>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace parkmap {
+
+inline bool is_field_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+// Replaces `fields` with the fields of `line`. The views point into `line`.
+inline void split_fields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  size_t i = 0;
+  const size_t n = line.size();
+  while (i < n) {
+    while (i < n && is_field_space(line[i])) ++i;
+    const size_t start = i;
+    while (i < n && !is_field_space(line[i])) ++i;
+    if (i > start) fields.emplace_back(line.data() + start, i - start);
+  }
+}
+
+// Parses the whole field as a finite double ("1.5", "-2e-3", ".25", "+3"). False otherwise.
+inline bool parse_double(std::string_view s, double& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
+}
+
+// Parses the whole field as a base-10 integer.
+inline bool parse_int(std::string_view s, long& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+}  // namespace parkmap
