@@ -1,9 +1,204 @@
+// parkmap export MAP.json --out DIR [--formats json,csv,svg,png,geojson]
+//   [--origin LAT,LON,HEADING_DEG] [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG]
+//   [--trajectory CSV]
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <ostream>
+#include <set>
+#include <sstream>
 
+#include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/io/csv_export.h"
+#include "core/io/diagnostic.h"
+#include "core/io/geojson_export.h"
+#include "core/io/log_open.h"
+#include "core/io/map_json.h"
+#include "core/io/png_export.h"
+#include "core/io/scan_points_export.h"
+#include "core/io/svg_export.h"
 
 namespace parkmap::cli {
 
-int cmd_export(const Argv&, std::ostream&, std::ostream& err) { return not_implemented("export", err); }
+namespace {
+
+namespace fs = std::filesystem;
+
+// Output file of each format, in the order they are written.
+const std::vector<std::pair<std::string, std::string>> kFormats = {{"json", "map.json"},
+                                                                   {"csv", "vehicles.csv"},
+                                                                   {"svg", "map.svg"},
+                                                                   {"png", "map.png"},
+                                                                   {"geojson", "map.geojson"}};
+
+std::set<std::string> parse_formats(const std::string& list) {
+  std::set<std::string> formats;
+  std::stringstream s(list);
+  std::string f;
+  while (std::getline(s, f, ',')) {
+    const bool known =
+        std::any_of(kFormats.begin(), kFormats.end(), [&](const auto& k) { return k.first == f; });
+    if (!known) {
+      throw UsageError("--formats: unknown format '" + f +
+                       "' (expected a comma-separated subset of json,csv,svg,png,geojson)");
+    }
+    formats.insert(f);
+  }
+  if (formats.empty()) throw UsageError("--formats: expected at least one format");
+  return formats;
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(what + ": expected a number, got '" + text + "'");
+}
+
+GeoOrigin parse_origin(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  std::string p;
+  while (std::getline(s, p, ',')) parts.push_back(p);
+  if (parts.size() != 3) {
+    throw UsageError("--origin: expected LAT,LON,HEADING_DEG (e.g. 45.1885,5.7245,90), got '" +
+                     text + "'");
+  }
+  const GeoOrigin o{parse_number(parts[0], "--origin latitude"),
+                    parse_number(parts[1], "--origin longitude"),
+                    parse_number(parts[2], "--origin heading")};
+  if (std::abs(o.lat_deg) > 90.0) throw UsageError("--origin: latitude must be in [-90, 90]");
+  if (std::abs(o.lon_deg) > 180.0) throw UsageError("--origin: longitude must be in [-180, 180]");
+  return o;
+}
+
+double resolution(const Args& args, const std::string& name, double fallback) {
+  const double v = args.number(name, fallback);
+  if (!(v > 0.0 && v <= 1000.0)) throw UsageError("--" + name + ": expected (0, 1000] px/m");
+  return v;
+}
+
+// trajectory.csv (DESIGN.md): header `t_s,x_m,y_m,theta_rad`, one pose per line. Malformed
+// lines are skipped, counted and reported on `err`.
+Trajectory read_trajectory_csv(const std::string& path, std::ostream& err) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot open trajectory " + path);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("t_s,x_m,y_m,theta_rad", 0) != 0) {
+    throw InputError(Diagnostic{path, 1, -1, "expected the header t_s,x_m,y_m,theta_rad"});
+  }
+  Trajectory t;
+  ReadStats stats;
+  int64_t n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line == "\r") continue;
+    std::stringstream s(line);
+    double v[4];
+    char comma[3];
+    if (!(s >> v[0] >> comma[0] >> v[1] >> comma[1] >> v[2] >> comma[2] >> v[3]) ||
+        comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
+        (!t.empty() && v[0] < t.back().t_s)) {
+      stats.skip(Diagnostic{path, n, -1, "expected 4 numbers t_s,x_m,y_m,theta_rad in time order"});
+      continue;
+    }
+    t.push_back({v[0], Pose2(v[1], v[2], v[3])});
+  }
+  if (stats.skipped > 0) {
+    err << "parkmap export: skipped " << stats.skipped
+        << " malformed trajectory line(s), first: " << stats.diagnostics.front().to_string()
+        << "\n";
+  }
+  return t;
+}
+
+}  // namespace
+
+int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
+  Args args(
+      argv,
+      {"out", "formats", "origin", "png-px-per-m", "svg-px-per-m", "scan-points", "trajectory"},
+      {});
+  if (args.positionals().size() != 1) throw UsageError("expected exactly one MAP.json");
+  const std::string map_path = args.positionals()[0];
+  const fs::path dir = args.required("out");
+  const auto formats = parse_formats(args.value("formats").value_or("json,csv,svg,png,geojson"));
+  ExportOptions options;
+  options.png_px_per_m = resolution(args, "png-px-per-m", options.png_px_per_m);
+  options.svg_px_per_m = resolution(args, "svg-px-per-m", options.svg_px_per_m);
+  if (auto o = args.value("origin")) options.origin = parse_origin(*o);
+
+  VehicleMap map = load_map_file(map_path);
+  // The trajectory is not part of map.json: `parkmap run` writes it next to it.
+  const fs::path default_trajectory = fs::path(map_path).parent_path() / "trajectory.csv";
+  if (auto t = args.value("trajectory")) {
+    map.trajectory = read_trajectory_csv(*t, err);
+  } else if (fs::exists(default_trajectory)) {
+    map.trajectory = read_trajectory_csv(default_trajectory.string(), err);
+  }
+
+  std::vector<Eigen::Vector2d> scan_points;
+  if (auto log = args.value("scan-points")) {
+    if (map.trajectory.empty()) {
+      throw InputError("--scan-points needs the trajectory: no " + default_trajectory.string() +
+                       " (give it with --trajectory CSV)");
+    }
+    auto source = open_log(*log);
+    const WorldScanPoints w = world_scan_points(*source, map.trajectory);
+    if (w.scans_used == 0) {
+      throw InputError(*log + ": no scan lies within the trajectory's time span");
+    }
+    scan_points = w.points;
+    if (w.scans_outside > 0) {
+      err << "parkmap export: " << w.scans_outside << " scan(s) of " << *log
+          << " lie outside the trajectory's time span and are not drawn\n";
+    }
+  }
+
+  // A PNG too large for the map is a usage problem; find it before writing anything.
+  cv::Mat png;
+  if (formats.count("png")) {
+    try {
+      png = render_map_image(map, scan_points, options);
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--png-px-per-m: ") + e.what());
+    }
+  }
+
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw IoError("cannot create output folder " + dir.string() + ": " +
+                  (ec ? ec.message() : "not a folder"));
+  }
+  const std::map<std::string, std::function<void(const std::string&)>> writers = {
+      {"json", [&](const std::string& p) { save_map_file(p, map); }},
+      {"csv", [&](const std::string& p) { export_vehicles_csv(p, map); }},
+      {"svg", [&](const std::string& p) { export_svg(p, map, scan_points, options); }},
+      {"png", [&](const std::string& p) { save_png_image(p, png); }},
+      {"geojson", [&](const std::string& p) { export_geojson(p, map, options.origin); }}};
+  int failures = 0;
+  for (const auto& [format, name] : kFormats) {
+    if (!formats.count(format)) continue;
+    const std::string path = (dir / name).string();
+    try {
+      writers.at(format)(path);
+      out << "wrote " << path << "\n";
+    } catch (const IoError& e) {
+      // Keep going: the other formats may still be writable; the exit code reports the failure.
+      err << "parkmap export: " << e.what() << "\n";
+      ++failures;
+    }
+  }
+  out << "exported " << map.vehicles.size() << " vehicles, " << map.trajectory.size()
+      << " trajectory poses, " << scan_points.size() << " scan points"
+      << (options.origin ? " (GeoJSON in WGS84)" : "") << "\n";
+  return failures > 0 ? kExitIo : kExitOk;
+}
 
 }  // namespace parkmap::cli

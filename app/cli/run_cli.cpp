@@ -17,7 +17,11 @@ const std::vector<Command>& commands() {
       {"run", "run LOG|--port P [--params F] [--particles N] [--seed S] --out DIR", cmd_run},
       {"eval", "eval OUTDIR TRUTH              map and trajectory accuracy", cmd_eval},
       {"eval-gps", "eval-gps OUTDIR GPS.txt        trajectory against GPS fixes", cmd_eval_gps},
-      {"export", "export MAP.json --out DIR [--formats json,csv,svg,png,geojson]", cmd_export},
+      {"export",
+       "export MAP.json --out DIR [--formats json,csv,svg,png,geojson] [--origin "
+       "LAT,LON,HEADING_DEG]"
+       " [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG] [--trajectory CSV]",
+       cmd_export},
       {"record", "record --port P [--baud B] --out FILE [--duration S]", cmd_record},
       {"params", "params --defaults               print the default parameters", cmd_params},
   };

@@ -118,16 +118,20 @@ cv::Mat render_map_image(const VehicleMap& map, const std::vector<Eigen::Vector2
   return img;
 }
 
-void export_png(const std::string& path, const VehicleMap& map,
-                const std::vector<Eigen::Vector2d>& scan_points, const ExportOptions& options) {
-  const cv::Mat img = render_map_image(map, scan_points, options);
+void save_png_image(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> bytes;
-  if (!cv::imencode(".png", img, bytes))
+  if (!cv::imencode(".png", image, bytes)) {
     throw IoError("cannot write " + path + ": PNG encoding failed");
+  }
   write_file_atomically(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(bytes.data()),
               static_cast<std::streamsize>(bytes.size()));
   });
+}
+
+void export_png(const std::string& path, const VehicleMap& map,
+                const std::vector<Eigen::Vector2d>& scan_points, const ExportOptions& options) {
+  save_png_image(path, render_map_image(map, scan_points, options));
 }
 
 }  // namespace parkmap

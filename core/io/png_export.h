@@ -18,6 +18,9 @@ namespace parkmap {
 // would exceed png_max_side_px on a side.
 cv::Mat render_map_image(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
                          const ExportOptions& options = {});
+// Encodes an image as PNG and writes it atomically (core/io/atomic_file.h); throws IoError
+// naming the path on failure.
+void save_png_image(const std::string& path, const cv::Mat& image);
 // Renders, encodes as PNG and writes atomically (core/io/atomic_file.h); throws IoError naming
 // the path on a write failure.
 void export_png(const std::string& path, const VehicleMap& map,
