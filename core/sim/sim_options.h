@@ -51,8 +51,8 @@ struct SimOptions {
   double odom_scale_error = 0.01;
   double odom_trans_sigma_per_sqrt_m = 0.01;
   double odom_lateral_sigma_per_sqrt_m = 0.003;
-  double odom_rot_scale_error = 0.02;
-  double odom_yaw_bias_rad_per_m = 0.0005;
+  double odom_rot_scale_error = 0.01;
+  double odom_yaw_bias_rad_per_m = 0.0003;
   double odom_rot_sigma_per_sqrt_m = 0.002;
   double odom_rot_sigma_per_sqrt_rad = 0.01;
 

@@ -1,0 +1,172 @@
+#include "core/sim/scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/sim/sim_random.h"
+
+namespace parkmap {
+namespace {
+
+constexpr double kClearance_m = 0.2;  // minimum free space between two parked cars
+
+// Car size: length from a normal centred in the population's range (2 sigma at its ends,
+// clamped), width growing with length (bigger cars are wider) plus a little independent spread.
+void draw_size(const CarPopulation& pop, SimRandom& rng, double& length_m, double& width_m) {
+  const double lmid = 0.5 * (pop.length_min_m + pop.length_max_m);
+  const double lspan = pop.length_max_m - pop.length_min_m;
+  length_m = std::clamp(rng.normal(lmid, 0.25 * lspan), pop.length_min_m, pop.length_max_m);
+  const double frac = lspan > 0.0 ? (length_m - pop.length_min_m) / lspan : 0.5;
+  const double wspan = pop.width_max_m - pop.width_min_m;
+  width_m = std::clamp(pop.width_min_m + frac * wspan + rng.normal(0.0, 0.15 * wspan),
+                       pop.width_min_m, pop.width_max_m);
+}
+
+// Whether `box` comes closer than kClearance_m to a car, or touches an obstacle (pillars and
+// trees, as their bounding squares).
+bool overlaps_any(const OrientedBox& box, const std::vector<SceneCar>& cars,
+                  const std::vector<OrientedBox>& obstacles) {
+  const OrientedBox grown{box.pose, box.length_m + kClearance_m, box.width_m + kClearance_m};
+  const double reach = 0.5 * std::hypot(grown.length_m, grown.width_m);
+  auto hits = [&](const Polygon& p, const OrientedBox& other) {
+    const double r = reach + 0.5 * std::hypot(other.length_m, other.width_m);
+    if ((other.pose.translation() - box.pose.translation()).squaredNorm() > r * r) return false;
+    return area(convex_intersection(p, other.polygon())) > 1e-9;
+  };
+  const Polygon grown_poly = grown.polygon(), poly = box.polygon();
+  for (const auto& c : cars) {
+    if (hits(grown_poly, c.box)) return true;
+  }
+  for (const auto& o : obstacles) {
+    if (hits(poly, o)) return true;
+  }
+  return false;
+}
+
+SceneCar make_car(const OrientedBox& box, bool dark, double corner_radius_m) {
+  SceneCar car;
+  car.box = box;
+  car.box.pose.theta = normalize_axis(box.pose.theta);
+  car.dark = dark;
+  car.outline = rounded_outline(car.box, corner_radius_m);
+  return car;
+}
+
+// The cars of one row (layout.h: reference line, side, angle, pitch, gap).
+void place_row(const ParkingRow& row, const CarPopulation& pop, SimRandom& rng,
+               const std::vector<OrientedBox>& obstacles, std::vector<SceneCar>& cars) {
+  const Eigen::Vector2d u(std::cos(row.heading_rad), std::sin(row.heading_rad));
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const double side = row.side >= 0 ? 1.0 : -1.0;
+  const double axis = row.heading_rad + side * row.car_angle_rad;
+  const double sa = std::abs(std::sin(row.car_angle_rad)),
+               ca = std::abs(std::cos(row.car_angle_rad));
+  for (int i = 0; i < row.bays; ++i) {
+    // Draw everything for every bay, occupied or not, so that one bay's randomness does not
+    // depend on its neighbours' occupancy.
+    const bool occupied = rng.uniform() < row.occupancy;
+    double length_m = 0.0, width_m = 0.0;
+    draw_size(pop, rng, length_m, width_m);
+    const bool dark = rng.uniform() < pop.dark_fraction;
+    const double along = rng.normal(0.0, pop.position_jitter_m);
+    const double across = rng.normal(0.0, pop.position_jitter_m);
+    const double turn = rng.normal(0.0, pop.angle_jitter_rad);
+    if (!occupied) continue;
+    // Half extent of the car across the reference line, so its nearest corner keeps the gap.
+    const double half_across = 0.5 * length_m * sa + 0.5 * width_m * ca;
+    auto box_at = [&](double ds, double dn, double dtheta) {
+      const Eigen::Vector2d c = row.start + ((i + 0.5) * row.pitch_m + ds) * u +
+                                side * (row.back_gap_m + half_across + dn) * n;
+      return OrientedBox{Pose2(c.x(), c.y(), axis + dtheta), length_m, width_m};
+    };
+    OrientedBox box = box_at(along, std::max(across, -0.5 * row.back_gap_m), turn);
+    if (overlaps_any(box, cars, obstacles)) box = box_at(0.0, 0.0, 0.0);  // a careful driver
+    if (overlaps_any(box, cars, obstacles)) continue;  // the bay is too small for this car
+    cars.push_back(make_car(box, dark, pop.corner_radius_m));
+  }
+}
+
+Polyline square(const Eigen::Vector2d& c, double size_m) {
+  const double h = 0.5 * size_m;
+  return {{c + Eigen::Vector2d(h, -h), c + Eigen::Vector2d(h, h), c + Eigen::Vector2d(-h, h),
+           c + Eigen::Vector2d(-h, -h), c + Eigen::Vector2d(h, -h)}};
+}
+
+}  // namespace
+
+Polygon rounded_outline(const OrientedBox& box, double corner_radius_m, int arc_points) {
+  const double hl = 0.5 * box.length_m, hw = 0.5 * box.width_m;
+  const double r = std::clamp(corner_radius_m, 0.0, 0.9 * std::min(hl, hw));
+  Polygon out;
+  // Corners in counter-clockwise order starting at (+hl, -hw), as OrientedBox::corners().
+  const double sx[4] = {1, 1, -1, -1}, sy[4] = {-1, 1, 1, -1};
+  for (int k = 0; k < 4; ++k) {
+    if (r <= 0.0 || arc_points < 2) {
+      out.push_back(box.pose.transform({sx[k] * hl, sy[k] * hw}));
+      continue;
+    }
+    const Eigen::Vector2d centre(sx[k] * (hl - r), sy[k] * (hw - r));
+    const double a0 = -kPi / 2.0 + k * kPi / 2.0;
+    for (int j = 0; j < arc_points; ++j) {
+      const double a = a0 + (kPi / 2.0) * j / (arc_points - 1);
+      out.push_back(box.pose.transform(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a))));
+    }
+  }
+  return out;
+}
+
+Scene build_scene(const Layout& layout, uint64_t seed) {
+  Scene scene;
+  SimRandom rng = SimRandom::stream(seed, 1);
+  for (const auto& v : layout.vehicles) {
+    scene.cars.push_back(make_car(v.box, v.dark, layout.cars.corner_radius_m));
+  }
+  std::vector<OrientedBox> obstacles;
+  for (const auto& p : layout.pillars)
+    obstacles.push_back({Pose2(p.centre.x(), p.centre.y(), 0.0), p.size_m, p.size_m});
+  for (const auto& t : layout.trees) {
+    obstacles.push_back(
+        {Pose2(t.centre.x(), t.centre.y(), 0.0), 2.0 * t.radius_m, 2.0 * t.radius_m});
+  }
+  for (const auto& row : layout.rows) {
+    place_row(row, layout.cars, rng, obstacles, scene.cars);
+    if (row.kerb) {
+      const Eigen::Vector2d u(std::cos(row.heading_rad), std::sin(row.heading_rad));
+      scene.kerbs.push_back({{row.start, row.start + row.length_m() * u}});
+    }
+  }
+  scene.walls = layout.walls;
+  for (const auto& p : layout.pillars) {
+    if (p.round) {
+      scene.circles.push_back({p.centre, 0.5 * p.size_m});
+    } else {
+      scene.walls.push_back(square(p.centre, p.size_m));
+    }
+  }
+  for (const auto& t : layout.trees) scene.circles.push_back({t.centre, t.radius_m});
+  scene.kerbs.insert(scene.kerbs.end(), layout.kerbs.begin(), layout.kerbs.end());
+  return scene;
+}
+
+Scene in_frame(const Scene& scene, const Pose2& frame) {
+  const Pose2 inv = frame.inverse();
+  auto map_line = [&](const Polyline& l) {
+    Polyline out;
+    for (const auto& p : l.points) out.points.push_back(inv.transform(p));
+    return out;
+  };
+  Scene out;
+  for (const auto& c : scene.cars) {
+    SceneCar m = c;
+    m.box.pose = inv * c.box.pose;
+    m.box.pose.theta = normalize_axis(m.box.pose.theta);
+    for (auto& p : m.outline) p = inv.transform(p);
+    out.cars.push_back(std::move(m));
+  }
+  for (const auto& w : scene.walls) out.walls.push_back(map_line(w));
+  for (const auto& k : scene.kerbs) out.kerbs.push_back(map_line(k));
+  for (const auto& c : scene.circles) out.circles.push_back({inv.transform(c.centre), c.radius_m});
+  return out;
+}
+
+}  // namespace parkmap
