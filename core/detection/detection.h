@@ -33,6 +33,7 @@ struct VehicleHypothesis {
   OrientedBox inner_box;                  // gating boxes (3.2), same pose as `box`
   OrientedBox outer_box;
   std::vector<int> filtered_segments;     // indices into Detection::segments kept by 3.2
+  std::vector<Segment> filtered_pieces;   // their parts between the boxes, used by eq. 1
   double support = 0.0;                   // eq. 1 normalised by L * l
   bool accepted = false;                  // passed stage 2
   RejectReason reason = RejectReason::kNone;

@@ -1,0 +1,70 @@
+#pragma once
+// Stage 1 of vehicle detection (paper section 3.1): the Bayesian program of figs. 2-3 evaluated
+// on a histogram over vehicle poses Z = (x, y, theta), then its local maxima above a threshold
+// are the vehicle hypotheses.
+#include <memory>
+#include <vector>
+
+#include "core/detection/histogram_options.h"
+#include "core/detection/pose_histogram.h"
+#include "core/detection/vehicle_model_options.h"
+#include "core/geometry/pose2.h"
+#include "core/geometry/segment.h"
+
+namespace parkmap {
+
+struct HistogramPeak {
+  Pose2 pose;              // cell centre: vehicle centre and long axis (theta in (-pi/2, pi/2])
+  double log_value = 0.0;  // H(Z) of the cell (pose_histogram.h)
+  int ix = 0, iy = 0, it = 0;
+};
+
+// Reuses its buffers from scan to scan (no allocation per scan once warm). Not thread-safe: use
+// one builder per thread.
+class PoseHistogramBuilder {
+ public:
+  PoseHistogramBuilder(const VehicleModelOptions& vehicle, const HistogramOptions& options);
+
+  // Fills H(Z) = sum_i log(max(P([M_i = 1] | [V = 1] Z S_i), eps) / eps) (the log of the
+  // question of fig. 2 up to a constant; sensor_model.h gives each factor) for the segments (sensor
+  // frame), one theta slice at a time and only where a segment is compatible (its factor is
+  // positive), then returns the local maxima above peak_threshold: cells not smaller than their 8
+  // neighbours in the slice, best first, no two closer than peak_separation_m, at most
+  // max_hypotheses. When `keep` is non-null it receives the whole filled histogram.
+  std::vector<HistogramPeak> build(const std::vector<Segment>& segments,
+                                   std::shared_ptr<const PoseHistogram>* keep = nullptr);
+
+  const HistogramGrid& grid() const { return grid_; }
+
+ private:
+  struct Rect {  // axis-aligned in the frame of the slice's vehicle axes (w = R(-theta) z)
+    double wx0, wx1, wy0, wy1;
+    bool empty() const { return !(wx0 <= wx1 && wy0 <= wy1); }
+  };
+  struct Candidate {
+    float value;
+    int ix, iy, it;
+  };
+
+  void fill_slice(int it, const std::vector<Segment>& segments);
+  template <class CellFn>
+  void rasterize(const Rect& r, double cos_t, double sin_t, CellFn&& cell);
+  void collect_peaks(int it);
+  void flush_tiles(int it, PoseHistogram* keep);
+  size_t index(int ix, int iy) const {
+    return static_cast<size_t>(iy + 1) * stride_ + static_cast<size_t>(ix + 1);
+  }
+
+  VehicleModelOptions vehicle_;
+  HistogramOptions options_;
+  HistogramGrid grid_;
+  int tiles_x_ = 0, tiles_y_ = 0;
+  size_t stride_ = 0;
+  double log_prior_[2] = {0.0, 0.0};  // log(P(C) / eps) for width, length
+  std::vector<float> slice_;          // one theta slice, zero outside touched tiles, 1-cell border
+  std::vector<uint8_t> tile_marked_;
+  std::vector<int> touched_;  // tiles written in the current slice
+  std::vector<Candidate> candidates_;
+};
+
+}  // namespace parkmap

@@ -1,0 +1,67 @@
+#include "core/detection/sensor_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkmap {
+
+double side_prior(SideKind kind, const VehicleModelOptions& vehicle, bool printed_formula) {
+  const double L = vehicle.length_m, l = vehicle.width_m;
+  const bool width = kind == SideKind::kWidth;
+  if (printed_formula) return width ? L / (l + L) : l / (l + L);
+  return width ? l / (l + L) : L / (l + L);
+}
+
+double side_distance_sq(const Segment& s, const Pose2& pose, SideKind kind,
+                        const VehicleModelOptions& vehicle) {
+  const double hl = 0.5 * vehicle.length_m, hw = 0.5 * vehicle.width_m;
+  const Eigen::Vector2d o = pose.inverse_transform({0.0, 0.0});  // sensor in the vehicle frame
+  const Eigen::Vector2d qa = pose.inverse_transform(s.a), qb = pose.inverse_transform(s.b);
+  // In the vehicle frame the length sides are y = +-l/2 (x in [-L/2, L/2]) and the width sides
+  // x = +-L/2; "along" is the coordinate along the side, "across" the one normal to it.
+  const bool length = kind == SideKind::kLength;
+  const double o_across = length ? o.y() : o.x();
+  const double half_side = length ? hl : hw;    // half extent along the side
+  const double half_offset = length ? hw : hl;  // distance of the side from the centre
+  if (std::abs(o_across) <= half_offset) return -1.0;
+  const double side_at = o_across > 0.0 ? half_offset : -half_offset;
+  auto dist2 = [&](const Eigen::Vector2d& q) {
+    const double along = length ? q.x() : q.y(), across = length ? q.y() : q.x();
+    const double over = std::max(0.0, std::abs(along) - half_side);
+    const double off = across - side_at;
+    return over * over + off * off;
+  };
+  return 0.5 * (dist2(qa) + dist2(qb));
+}
+
+double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind) {
+  const double side_dir = kind == SideKind::kLength ? pose_theta_rad : pose_theta_rad + 0.5 * kPi;
+  return axis_diff(s.angle(), side_dir);
+}
+
+double pseudo_gaussian(const Segment& s, const Pose2& pose, SideKind kind,
+                       const VehicleModelOptions& vehicle, const HistogramOptions& options) {
+  const double d2 = side_distance_sq(s, pose, kind, vehicle);
+  if (d2 < 0.0) return 0.0;
+  const double da = side_angle_diff(s, pose.theta, kind);
+  return std::exp(-d2 / (2.0 * options.sigma_distance_m * options.sigma_distance_m) -
+                  da * da / (2.0 * options.sigma_angle_rad * options.sigma_angle_rad));
+}
+
+double segment_compatibility(const Segment& s, const Pose2& pose,
+                             const VehicleModelOptions& vehicle, const HistogramOptions& options) {
+  double p = 0.0;
+  for (SideKind kind : {SideKind::kWidth, SideKind::kLength}) {
+    p += side_prior(kind, vehicle, options.prior_printed_formula) *
+         pseudo_gaussian(s, pose, kind, vehicle, options);
+  }
+  return p;
+}
+
+double log_factor(const Segment& s, const Pose2& pose, const VehicleModelOptions& vehicle,
+                  const HistogramOptions& options) {
+  const double eps = options.negligible_probability;
+  return std::log(std::max(segment_compatibility(s, pose, vehicle, options), eps) / eps);
+}
+
+}  // namespace parkmap

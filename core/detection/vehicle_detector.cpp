@@ -1,0 +1,39 @@
+#include "core/detection/vehicle_detector.h"
+
+#include "core/detection/vehicle_support.h"
+#include "core/scan/clustering.h"
+#include "core/scan/split_and_merge.h"
+
+namespace parkmap {
+
+VehicleDetector::VehicleDetector(const VehicleModelOptions& vehicle,
+                                 const SegmentationOptions& segmentation,
+                                 const HistogramOptions& histogram, const GatingOptions& gating)
+    : vehicle_(vehicle),
+      segmentation_(segmentation),
+      gating_(gating),
+      histogram_(vehicle, histogram) {}
+
+Detection VehicleDetector::detect(const LaserScan& scan) {
+  Detection d;
+  d.t_s = scan.t_s;
+  // Stage 1.1: clusters by the distance criterion, then split-and-merge segments.
+  BeamClusters clusters = cluster_beams(scan, segmentation_);
+  d.clusters = std::move(clusters.clusters);
+  d.beam_cluster = std::move(clusters.beam_cluster);
+  d.segments = split_and_merge(scan, d.clusters, segmentation_);
+  // Stage 1.2: the Bayesian pose histogram; its peaks are the hypotheses (3.1).
+  const auto peaks = histogram_.build(d.segments, keep_histogram_ ? &d.histogram : nullptr);
+  d.hypotheses.reserve(peaks.size());
+  for (const auto& peak : peaks) {
+    VehicleHypothesis h;
+    h.box = OrientedBox{peak.pose, vehicle_.length_m, vehicle_.width_m};
+    h.score = peak.log_value;
+    // Stage 2: edge filtering and vehicle support (3.2, 3.3).
+    gate_hypothesis(h, d.segments, vehicle_, gating_);
+    d.hypotheses.push_back(std::move(h));
+  }
+  return d;
+}
+
+}  // namespace parkmap

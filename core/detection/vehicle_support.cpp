@@ -1,0 +1,48 @@
+#include "core/detection/vehicle_support.h"
+
+#include <cmath>
+
+#include "core/detection/edge_filter.h"
+#include "core/geometry/angle.h"
+
+namespace parkmap {
+
+double vehicle_support(const std::vector<Segment>& pieces, const VehicleModelOptions& vehicle) {
+  double sum = 0.0;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    for (size_t j = i + 1; j < pieces.size(); ++j) sum += std::abs(pieces[i].cross(pieces[j]));
+  }
+  return sum / (vehicle.length_m * vehicle.width_m);
+}
+
+bool one_side_only(const std::vector<Segment>& pieces, double axis_rad) {
+  bool along = false, across = false;
+  for (const auto& p : pieces) {
+    const bool is_along = std::abs(axis_diff(p.angle(), axis_rad)) < 0.25 * kPi;
+    along = along || is_along;
+    across = across || !is_along;
+  }
+  return !(along && across);
+}
+
+void gate_hypothesis(VehicleHypothesis& h, const std::vector<Segment>& segments,
+                     const VehicleModelOptions& vehicle, const GatingOptions& options) {
+  h.inner_box = h.box.scaled(options.inner_ratio);
+  h.outer_box = h.box.scaled(options.outer_ratio);
+  FilteredEdges edges = filter_edges(segments, h.inner_box, h.outer_box, options);
+  h.filtered_segments = std::move(edges.segments);
+  h.filtered_pieces = std::move(edges.pieces);
+  h.support = vehicle_support(h.filtered_pieces, vehicle);
+  if (h.filtered_pieces.empty()) {
+    h.reason = RejectReason::kNoSegmentsBetweenBoxes;
+  } else if (one_side_only(h.filtered_pieces, h.box.pose.theta)) {
+    h.reason = RejectReason::kOneSideOnly;
+  } else if (!(h.support > options.support_threshold)) {
+    h.reason = RejectReason::kSupportBelowThreshold;
+  } else {
+    h.reason = RejectReason::kNone;
+  }
+  h.accepted = h.reason == RejectReason::kNone;
+}
+
+}  // namespace parkmap

@@ -1,0 +1,27 @@
+#pragma once
+// Vehicle support (paper section 3.3, eq. 1) and the stage-2 decision (validation gating).
+#include <vector>
+
+#include "core/detection/detection.h"
+#include "core/detection/gating_options.h"
+#include "core/detection/vehicle_model_options.h"
+#include "core/geometry/segment.h"
+
+namespace parkmap {
+
+// Eq. 1, normalised: sum over unordered pairs i < j of |S_i x S_j|, divided by L * l. The paper
+// writes the sum over i != j but states that two segments lying exactly on the length and the
+// width give L * l, which is the sum over unordered pairs (ordered pairs would give 2 L l); so
+// the ideal L-shaped view scores 1. Pure function.
+double vehicle_support(const std::vector<Segment>& pieces, const VehicleModelOptions& vehicle);
+
+// Whether the pieces cover one side kind only: every piece is within 45 degrees of the same axis
+// (the vehicle's long axis `axis_rad`, or its normal). True for no pieces.
+bool one_side_only(const std::vector<Segment>& pieces, double axis_rad);
+
+// Stage 2 on one hypothesis whose `box` and `score` are set: fills the inner and outer boxes
+// (3.2), the filtered segments and pieces, the support, the accepted flag and the reason.
+void gate_hypothesis(VehicleHypothesis& h, const std::vector<Segment>& segments,
+                     const VehicleModelOptions& vehicle, const GatingOptions& options);
+
+}  // namespace parkmap
