@@ -6,6 +6,7 @@
 #include "core/io/carmen_reader.h"
 #include "core/io/dpslam_reader.h"
 #include "core/io/line_reader.h"
+#include "core/io/native_log_reader.h"
 #include "core/io/text_fields.h"
 #include "core/io/victoria_park_reader.h"
 
@@ -68,8 +69,8 @@ std::unique_ptr<ScanSource> open_log(const std::string& path) {
   }
 
   // ---- Native LMS recording (owner: the serial engineer, core/io/native_log_*) ----
-  // Its sniff (by magic bytes) and reader belong here, before the text formats below, which
-  // would report a binary recording as an unknown format.
+  // Sniffed by its first line, the format id; before the text formats below.
+  if (is_native_log(path)) return std::make_unique<NativeLogReader>(path);
   // ---- end of native LMS recording ----
 
   switch (sniff_text_log(path)) {
