@@ -104,11 +104,9 @@ void CarmenWriter::write_laser(const LaserScan& scan, const Pose2& robot, double
   out_ << " 0.01 0 " << n;
   for (size_t i = 0; i < n; ++i) {
     const bool ok = i < scan.valid.size() ? scan.valid[i] != 0 : std::isfinite(scan.ranges_m[i]);
-    double r = scan.max_range_m;
-    if (ok) {
-      // A valid beam must read back as valid: keep it below max range after rounding to mm.
-      r = std::min(static_cast<double>(scan.ranges_m[i]), scan.max_range_m - 0.001);
-    }
+    double r = ok ? static_cast<double>(scan.ranges_m[i]) : scan.max_range_m;
+    // A return below max range must read back as one: keep it below max after rounding to mm.
+    if (ok && r < scan.max_range_m) r = std::min(r, scan.max_range_m - 0.001);
     put(out_, r, "%.3f");
   }
   out_ << " 0";  // no remissions

@@ -9,8 +9,9 @@
 //
 // Units: metres, radians, seconds. The robot pose is the record's odometry pose (zero when the
 // record has none); the laser pose is that pose composed with scan.sensor_in_robot. Beams that
-// are not valid are written as the scan's max range (CARMEN's "no return"). tv and rv are
-// finite differences of consecutive odometry poses. Not thread-safe.
+// are not valid are written as the scan's max range (CARMEN's "no return"); valid ranges below
+// max range stay below it after rounding to 1 mm. tv and rv are finite differences of
+// consecutive odometry poses. Not thread-safe.
 #include <optional>
 #include <ostream>
 #include <string>

@@ -22,6 +22,13 @@ bool is_carmen_message(std::string_view w) {
          w == "SYNC" || w == "TRUEPOS" || w == "ROBOTLASER2" || w.starts_with("RAWLASER");
 }
 
+// The start of a line for a message: binary bytes shown as '?'.
+std::string printable(std::string_view s) {
+  std::string out;
+  for (char c : s) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  return out;
+}
+
 // Looks at the first lines that are not comments (the file may be gzip-compressed).
 TextLog sniff_text_log(const std::string& path) {
   constexpr int kLinesToLook = 64;
@@ -39,7 +46,7 @@ TextLog sniff_text_log(const std::string& path) {
       if (is_carmen_message(f[0])) return TextLog::kCarmen;
       if (f[0] == "Odometry" || f[0] == "Laser") return TextLog::kDpslam;
       if (first.empty()) {
-        first = std::string(line->substr(0, 30));
+        first = printable(line->substr(0, 30));
         first_line = lines.line_number();
       }
     }
