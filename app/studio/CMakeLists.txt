@@ -7,6 +7,8 @@ set_target_properties(parkmap_app_qt PROPERTIES AUTOMOC ON)
 target_include_directories(parkmap_app_qt PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_app_qt PUBLIC parkmap_widgets Qt6::SerialPort Qt6::Network Qt6::Svg
                       PRIVATE parkmap_warnings)
+# The source tree's resources/ (bundled demo log) for runs from the build tree.
+target_compile_definitions(parkmap_app_qt PRIVATE PARKMAP_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 
 add_executable(parkmap-studio main.cpp)
 target_link_libraries(parkmap-studio PRIVATE parkmap_app_qt parkmap_warnings)

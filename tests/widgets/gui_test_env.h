@@ -9,7 +9,6 @@
 #include <QImage>
 #include <cmath>
 #include <cstdlib>
-#include <memory>
 
 #include "widgets/vtk_view.h"
 
@@ -24,9 +23,11 @@ inline QApplication& gui_app() {
   static int argc = 1;
   static char name[] = "parkmap-gui-tests";
   static char* argv[] = {name, nullptr};
-  static std::unique_ptr<QApplication> app = [] {
+  // Deliberately never destroyed: destroying it from a static destructor at exit runs Qt's
+  // post routines after Qt's own statics are gone (crash); the process ends right after.
+  static QApplication* app = [] {
     VtkView::install_default_surface_format();
-    return std::make_unique<QApplication>(argc, argv);
+    return new QApplication(argc, argv);
   }();
   return *app;
 }

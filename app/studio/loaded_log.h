@@ -1,0 +1,40 @@
+#pragma once
+// A log read whole into memory for the studio, so playback can seek and scrub (the readers
+// stream; the studio keeps the records, which are small next to the frames they produce).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/io/scan_source.h"
+
+namespace parkmap::studio {
+
+struct LoadedLog {
+  std::string path;
+  std::string name;
+  LandmarkKind suggested_landmarks = LandmarkKind::kVehicles;
+  ReadStats stats;
+  std::vector<std::shared_ptr<const ScanRecord>> records;
+  // Dead-reckoned robot pose of each record in the world frame (origin = the first scan's
+  // pose, paper section 1): odometry if the log has it, else the reference pose, else the
+  // origin.
+  std::vector<Pose2> odometry_world;
+
+  int size() const { return static_cast<int>(records.size()); }
+  double duration_s() const {
+    return records.empty() ? 0.0 : records.back()->scan.t_s - records.front()->scan.t_s;
+  }
+  // The first record index whose time is >= t_s (clamped to the last).
+  int index_at_time(double t_s) const;
+};
+
+// Reads every record of `source`. `progress(records_read)` is called every 256 records and
+// returns false to cancel (then the log read so far is returned). Throws what the source throws.
+LoadedLog load_all(ScanSource& source, const std::function<bool(int)>& progress = {});
+
+// Appends one record (live sources), computing its world odometry pose.
+void append_record(LoadedLog& log, ScanRecord record);
+
+}  // namespace parkmap::studio

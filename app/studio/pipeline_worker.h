@@ -1,0 +1,89 @@
+#pragma once
+// PipelineWorker: lives on one worker thread; owns the open log, runs the pipeline scan by scan
+// and publishes each result as an immutable StudioFrame into the FrameMailbox. It also owns the
+// playback clock, so playing at any speed (or as fast as possible) never involves the UI
+// thread, which only draws the newest frame at display rate.
+//
+// Use from the UI thread only through post() (queued into the worker's thread) and the signals
+// (delivered queued to the UI). interrupt() is the one direct, thread-safe call: it makes a
+// long computation (re-running the log to a scrub position) stop early.
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+
+#include "app/studio/frame_mailbox.h"
+#include "app/studio/loaded_log.h"
+#include "app/studio/playback_clock.h"
+
+class QTimer;
+
+namespace parkmap::studio {
+
+class PipelineWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent = nullptr);
+  ~PipelineWorker() override;
+
+  // Runs `f` in the worker's thread (queued).
+  template <class F>
+  void post(F&& f) {
+    QMetaObject::invokeMethod(this, std::forward<F>(f), Qt::QueuedConnection);
+  }
+  // Thread-safe: abandons the computation in progress at its next scan.
+  void interrupt() { ++generation_; }
+
+  // --- worker-thread API (call through post) ---
+  // Opens and reads a log (CARMEN, Victoria Park, DP-SLAM, native: core/io/log_open.h), then
+  // shows scan 0.
+  void open_log(const QString& path);
+  // Starts an empty live log (e.g. a serial scanner) fed by push_record(); it follows the
+  // newest scan while playing.
+  void open_live(const QString& name);
+  void push_record(ScanRecord record);
+
+  void seek(int index);
+  void step(int delta);
+  void play();
+  void pause();
+  void set_speed(double speed);  // multiple of real time; 0 = as fast as possible
+  void set_loop(bool loop);
+
+  // Worker-thread state, for tests that run a worker without a thread.
+  int current_index() const { return current_; }
+  int scan_count() const { return log_.size(); }
+  bool playing() const { return playing_; }
+
+ signals:
+  void log_loading(QString name);
+  void log_opened(QString name, int scans, double duration_s, QString summary);
+  void failed(QString message);
+  void playing_changed(bool playing);
+  // A long computation (catching up to a scrub position) has done `done` of `total` scans.
+  void progress(int done, int total);
+  void frame_published(int index);
+
+ private:
+  void on_tick();
+  void publish(int index);
+  // Brings the state to scan `index` (running the pipeline over the scans in between) and
+  // publishes it; false when interrupted.
+  bool advance_to(int index);
+  double wall_s() const { return static_cast<double>(wall_.nsecsElapsed()) * 1e-9; }
+
+  std::shared_ptr<FrameMailbox> mailbox_;
+  LoadedLog log_;
+  bool live_ = false;
+  int current_ = -1;
+  bool playing_ = false;
+  bool loop_ = false;
+  PlaybackClock clock_;
+  QElapsedTimer wall_;
+  QTimer* timer_ = nullptr;
+  std::atomic<uint64_t> generation_{0};
+};
+
+}  // namespace parkmap::studio

@@ -1,0 +1,66 @@
+#include "app/studio/studio_options.h"
+
+#include <gtest/gtest.h>
+
+namespace parkmap::studio {
+namespace {
+
+TEST(StudioOptions, PositionalLogAndScreenshotOptions) {
+  const auto p = parse_studio_options(
+      {"demo.log.gz", "--frame", "12", "--screenshot=out.png", "--size", "800x600"});
+  ASSERT_EQ(p.error, "");
+  EXPECT_EQ(p.options.log, "demo.log.gz");
+  ASSERT_TRUE(p.options.frame.has_value());
+  EXPECT_EQ(*p.options.frame, 12);
+  EXPECT_EQ(p.options.screenshot, "out.png");
+  EXPECT_EQ(p.options.size, QSize(800, 600));
+  EXPECT_TRUE(p.options.headless());
+  EXPECT_FALSE(p.options.layers.has_value());
+}
+
+TEST(StudioOptions, NoArgumentsMeansDemoInteractive) {
+  const auto p = parse_studio_options({});
+  ASSERT_EQ(p.error, "");
+  EXPECT_TRUE(p.options.log.empty());
+  EXPECT_TRUE(p.options.port.empty());
+  EXPECT_FALSE(p.options.headless());
+}
+
+TEST(StudioOptions, LayersByName) {
+  const auto p = parse_studio_options({"--log", "x.log", "--layers", "scan,accepted,map"});
+  ASSERT_EQ(p.error, "");
+  ASSERT_TRUE(p.options.layers.has_value());
+  ASSERT_EQ(p.options.layers->size(), 3u);
+  EXPECT_EQ((*p.options.layers)[0], LayerId::kScan);
+  EXPECT_EQ((*p.options.layers)[1], LayerId::kAccepted);
+  EXPECT_EQ((*p.options.layers)[2], LayerId::kMap);
+}
+
+TEST(StudioOptions, UsageErrorsNameTheProblem) {
+  EXPECT_NE(parse_studio_options({"--frame", "-3"}).error.find("--frame"), std::string::npos);
+  EXPECT_NE(parse_studio_options({"--frame"}).error.find("expected a value"), std::string::npos);
+  EXPECT_NE(parse_studio_options({"--size", "10x10"}).error.find("--size"), std::string::npos);
+  EXPECT_NE(parse_studio_options({"--layers", "scan,bogus"}).error.find("bogus"),
+            std::string::npos);
+  EXPECT_NE(parse_studio_options({"--wat"}).error.find("--wat"), std::string::npos);
+  EXPECT_NE(parse_studio_options({"a.log", "b.log"}).error.find("b.log"), std::string::npos);
+  EXPECT_NE(parse_studio_options({"a.log", "--port", "/dev/ttyUSB0"}).error, "");
+}
+
+}  // namespace
+}  // namespace parkmap::studio
+
+namespace parkmap::studio {
+namespace {
+
+TEST(StudioOptions, FrameLastAndPlay) {
+  const auto p = parse_studio_options({"--log", "x.log", "--frame", "last", "--play"});
+  ASSERT_EQ(p.error, "");
+  ASSERT_TRUE(p.options.frame.has_value());
+  EXPECT_EQ(*p.options.frame, kLastFrame);
+  EXPECT_TRUE(p.options.play);
+  EXPECT_FALSE(p.options.headless());
+}
+
+}  // namespace
+}  // namespace parkmap::studio

@@ -1,0 +1,35 @@
+#pragma once
+// SceneView: the top-down scene (VtkView) with one SceneLayer per LayerId, in the draw order of
+// layer_infos(). Callers hand it polydata per layer (built with PolyBuilder by the scene
+// builders); it owns visibility and draw styles. GUI thread only.
+#include <array>
+#include <memory>
+
+#include "widgets/scene/layer_id.h"
+#include "widgets/scene/scene_layer.h"
+#include "widgets/vtk_view.h"
+
+namespace parkmap {
+
+class SceneView : public VtkView {
+  Q_OBJECT
+
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  SceneLayer& layer(LayerId id);
+  const SceneLayer& layer(LayerId id) const;
+  void set_layer_data(LayerId id, vtkSmartPointer<vtkPolyData> poly);
+
+  void set_layer_visible(LayerId id, bool visible);
+  bool layer_visible(LayerId id) const;
+
+ signals:
+  void layer_visibility_changed(LayerId id, bool visible);
+
+ private:
+  std::array<std::unique_ptr<SceneLayer>, kLayerCount> layers_;  // indexed by LayerId
+};
+
+}  // namespace parkmap
