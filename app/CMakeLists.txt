@@ -1,4 +1,4 @@
-# Executables. The CLI links only core; the studio and the device simulator need Qt.
+# Executables. The CLI and the device simulator link only core; the studio needs Qt.
 file(GLOB PARKMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER PARKMAP_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(parkmap_cli STATIC ${PARKMAP_CLI_SOURCES})
@@ -9,7 +9,7 @@ add_executable(parkmap cli/main.cpp)
 target_link_libraries(parkmap PRIVATE parkmap_cli parkmap_warnings)
 install(TARGETS parkmap RUNTIME DESTINATION bin)
 
+add_subdirectory(lms_sim)
 if(PARKMAP_BUILD_STUDIO)
   add_subdirectory(studio)
-  add_subdirectory(lms_sim)
 endif()

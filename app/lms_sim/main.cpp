@@ -1,19 +1,18 @@
-// parkmap-lms-sim: a simulated SICK LMS 2xx (issue: live serial). Placeholder until then.
-#include <cstring>
+// parkmap-lms-sim: a simulated SICK LMS 2xx on a pseudo-terminal (lms_sim_cli.h).
+#include <csignal>
 #include <iostream>
 
+#include "app/lms_sim/lms_sim_cli.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--version") == 0) {
-      std::cout << "parkmap-lms-sim " << PARKMAP_VERSION << "\n";
-      return 0;
-    }
-    if (std::strcmp(argv[i], "--help") == 0) {
-      std::cout << "Usage: parkmap-lms-sim [--log FILE | --preset NAME] [--tty PATH]\n"
-                   "(not implemented yet)\n";
-      return 0;
-    }
-  }
-  std::cerr << "parkmap-lms-sim: not implemented yet\n";
-  return 1;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGPIPE, SIG_IGN);
+  return parkmap::lms_sim::run_lms_sim(std::vector<std::string>(argv + 1, argv + argc), std::cout,
+                                       std::cerr, g_stop);
 }
