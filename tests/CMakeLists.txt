@@ -36,3 +36,4 @@ if(PARKMAP_BUILD_STUDIO)
 endif()
 
 add_subdirectory(bench)
+add_subdirectory(packaging)

@@ -132,10 +132,11 @@ void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
     << "\" y2=\"" << num(oy.y()) << "\" stroke=\"" << style::kAxisY.hex() << "\"/>"
     << "<text x=\"" << num(oy.x() - 3) << "\" y=\"" << num(oy.y() - 4) << "\" fill=\""
     << style::kAxisY.hex() << "\">y</text>\n";
-  // Coordinate ticks (metres) along the bottom and left edges.
+  // Coordinate ticks (metres) along the bottom and left edges, none in the corners.
   o << "<g stroke=\"" << text << "\" stroke-width=\"1\" fill=\"" << text << "\">\n";
   for (double x = std::ceil(e.min_x_m / step) * step; x <= e.max_x_m; x += step) {
     const double u = px.to_px({x, 0.0}).x();
+    if (u < 20.0 || u > w - 10.0) continue;  // keep the corners free for the other axis' labels
     o << "<line x1=\"" << num(u) << "\" y1=\"" << num(h) << "\" x2=\"" << num(u) << "\" y2=\""
       << num(h - 5) << "\"/><text x=\"" << num(u) << "\" y=\"" << num(h - 7)
       << "\" stroke=\"none\" font-size=\"9\" text-anchor=\"middle\">" << metres(x, step)
@@ -143,6 +144,7 @@ void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
   }
   for (double y = std::ceil(e.min_y_m / step) * step; y <= e.max_y_m; y += step) {
     const double v = px.to_px({0.0, y}).y();
+    if (v < 12.0 || v > h - 20.0) continue;
     o << "<line x1=\"0\" y1=\"" << num(v) << "\" x2=\"5\" y2=\"" << num(v)
       << "\"/><text x=\"7\" y=\"" << num(v + 3) << "\" stroke=\"none\" font-size=\"9\">"
       << metres(y, step) << "</text>\n";

@@ -228,9 +228,10 @@ TEST(SvgExport, TrajectoryAxesAndScaleBar) {
   ASSERT_NE(axes, nullptr);
   std::vector<const Element*> lines;
   axes->collect("line", lines);
-  // Two axis arrows one 2 m step long (max(26.9, 24.25) / 6 -> 2 m), then ticks every 2 m:
-  // x -8..18 (14), y -12..10 (12).
-  ASSERT_EQ(lines.size(), 2u + 14u + 12u);
+  // Two axis arrows one 2 m step long (max(26.9, 24.25) / 6 -> 2 m), then ticks every 2 m
+  // except near the corners: x -6..16 (x = -8 is at 9 px, 18 at 269 px), y -10..8 (y = 10 is
+  // at 10 px from the top, -12 at 12.5 px from the bottom).
+  ASSERT_EQ(lines.size(), 2u + 12u + 10u);
   EXPECT_EQ(numbers(lines[0]->attr("x2"))[0] - numbers(lines[0]->attr("x1"))[0], 20.0);
   EXPECT_EQ(numbers(lines[1]->attr("y1"))[0] - numbers(lines[1]->attr("y2"))[0], 20.0);  // y up
   const Element* bar = root->find_id("scale-bar");
