@@ -8,7 +8,7 @@ namespace parkmap::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      {"info", "info LOG                       summary of a log", cmd_info},
+      {"info", "info LOG [--json]              summary of a log", cmd_info},
       {"simulate", "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH",
        cmd_simulate},
       {"detect", "detect LOG --scan K [--json] | detect LOG --out DIR", cmd_detect},
@@ -23,6 +23,7 @@ const std::vector<Command>& commands() {
        " [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG] [--trajectory CSV]",
        cmd_export},
       {"record", "record --port P [--baud B] --out FILE [--duration S]", cmd_record},
+      {"convert", "convert NATIVE --out LOG        native LMS recording -> CARMEN log", cmd_convert},
       {"params", "params --defaults               print the default parameters", cmd_params},
   };
   return all;

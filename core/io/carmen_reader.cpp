@@ -1,5 +1,7 @@
 #include "core/io/carmen_reader.h"
 
+#include <filesystem>
+
 #include "core/io/text_fields.h"
 
 namespace parkmap {
@@ -22,6 +24,10 @@ std::string quote(std::string_view s) {
 
 CarmenReader::CarmenReader(const std::string& path) : lines_(path) {}
 CarmenReader::CarmenReader(std::unique_ptr<ByteSource> source) : lines_(std::move(source)) {}
+
+std::string CarmenReader::name() const {
+  return std::filesystem::path(lines_.name()).filename().string();
+}
 
 bool CarmenReader::bad(const std::string& what) {
   stats_.skip(Diagnostic{lines_.name(), lines_.line_number(), -1, what});

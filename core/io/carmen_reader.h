@@ -39,7 +39,7 @@ class CarmenReader final : public ScanSource {
 
   std::optional<ScanRecord> next() override;
   const ReadStats& stats() const override { return stats_; }
-  std::string name() const override { return lines_.name(); }
+  std::string name() const override;  // the file name
 
   // PARAM lines read so far (name -> value).
   const std::map<std::string, std::string>& params() const { return params_; }

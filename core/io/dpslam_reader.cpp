@@ -1,5 +1,7 @@
 #include "core/io/dpslam_reader.h"
 
+#include <filesystem>
+
 #include "core/io/carmen_laser_config.h"
 #include "core/io/text_fields.h"
 
@@ -7,6 +9,10 @@ namespace parkmap {
 
 DpslamReader::DpslamReader(const std::string& path) : lines_(path) {}
 DpslamReader::DpslamReader(std::unique_ptr<ByteSource> source) : lines_(std::move(source)) {}
+
+std::string DpslamReader::name() const {
+  return std::filesystem::path(lines_.name()).filename().string();
+}
 
 void DpslamReader::bad(const std::string& what) {
   stats_.skip(Diagnostic{lines_.name(), lines_.line_number(), -1, what});

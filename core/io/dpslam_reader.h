@@ -30,7 +30,7 @@ class DpslamReader final : public ScanSource {
 
   std::optional<ScanRecord> next() override;
   const ReadStats& stats() const override { return stats_; }
-  std::string name() const override { return lines_.name(); }
+  std::string name() const override;  // the file name
 
  private:
   bool parse_laser(ScanRecord& rec);

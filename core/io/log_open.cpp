@@ -90,3 +90,15 @@ std::unique_ptr<ScanSource> open_log(const std::string& path) {
 }
 
 }  // namespace parkmap
+
+namespace parkmap {
+
+std::string log_format_name(const ScanSource& source) {
+  if (dynamic_cast<const CarmenReader*>(&source) != nullptr) return "CARMEN";
+  if (dynamic_cast<const DpslamReader*>(&source) != nullptr) return "DP-SLAM";
+  if (dynamic_cast<const VictoriaParkReader*>(&source) != nullptr) return "Victoria Park";
+  if (dynamic_cast<const NativeLogReader*>(&source) != nullptr) return "native LMS recording";
+  return "unknown";
+}
+
+}  // namespace parkmap

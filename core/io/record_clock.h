@@ -21,23 +21,32 @@ class RecordClock {
 
   // The time to give a record whose log time is `log_time_s` (nullopt when the log has none).
   double stamp(std::optional<double> log_time_s, ReadStats& stats) {
-    if (!last_s_ && log_time_s && !synthesizing_) {
+    const bool unusable = !log_time_s || (last_s_ && *log_time_s == *last_s_);
+    if (unusable && !synthesizing_) {
+      synthesizing_ = true;
+      // Made-up times continue from the last time as anchor + k * period (no rounding drift
+      // over long logs); a first record without a time gets 0.
+      anchor_s_ = last_s_ ? *last_s_ : -period_s_;
+    }
+    if (synthesizing_) {
+      ++stats.synthesized_timestamps;
+      last_s_ = anchor_s_ + static_cast<double>(++steps_) * period_s_;
+      return *last_s_;
+    }
+    if (!last_s_ || *log_time_s > *last_s_) {
       last_s_ = *log_time_s;
       return *last_s_;
     }
-    if (!log_time_s || (last_s_ && *log_time_s == *last_s_)) synthesizing_ = true;
-    if (!synthesizing_ && *log_time_s > *last_s_) {
-      last_s_ = *log_time_s;
-      return *last_s_;
-    }
-    ++stats.synthesized_timestamps;
-    last_s_ = last_s_ ? *last_s_ + period_s_ : 0.0;
+    ++stats.synthesized_timestamps;  // stepped back: this record only
+    last_s_ = *last_s_ + period_s_;
     return *last_s_;
   }
 
  private:
   double period_s_;
   bool synthesizing_ = false;
+  double anchor_s_ = 0.0;
+  long steps_ = 0;
   std::optional<double> last_s_;
 };
 
