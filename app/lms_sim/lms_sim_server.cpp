@@ -44,14 +44,14 @@ LmsSimStats LmsSimServer::stats() const {
                      garbage_,  naks_,       disconnects_,    mismatch_};
 }
 
-bool LmsSimServer::rates_match() const {
+bool LmsSimServer::rates_match(int device_baud) const {
   if (!options_.emulate_baud || !port_.is_pty()) return true;
   const int host = port_.host_baud();
-  return host == 0 || host == device_.baud();
+  return host == 0 || host == device_baud;
 }
 
-void LmsSimServer::send(std::vector<uint8_t> bytes, bool is_telegram) {
-  if (!rates_match()) {
+void LmsSimServer::send(std::vector<uint8_t> bytes, bool is_telegram, int device_baud) {
+  if (!rates_match(device_baud)) {
     // Bits sampled at the wrong rate: the host receives noise.
     for (auto& b : bytes) b = static_cast<uint8_t>(rng_());
     mismatch_ += static_cast<int64_t>(bytes.size());
@@ -66,13 +66,15 @@ void LmsSimServer::service_input(double t) {
   port_.read_some(in);
   if (in.empty()) return;
   if (offline_until_ >= 0.0) return;  // powered off: nothing listens
-  if (!rates_match()) {
+  const int baud = device_.baud();
+  if (!rates_match(baud)) {
     mismatch_ += static_cast<int64_t>(in.size());
     return;
   }
   const auto response = device_.receive(in);
   requests_ = device_.requests();
-  send(response.bytes, false);
+  // The reply goes out at the old rate; a baud switch takes effect after it.
+  send(response.bytes, false, baud);
   if (response.new_baud) {
     port_.set_device_baud(*response.new_baud);
     say("device switched to " + std::to_string(*response.new_baud) + " baud");
@@ -112,11 +114,11 @@ void LmsSimServer::stream(double t) {
       std::vector<uint8_t> junk(1 + rng_() % 32);
       for (auto& b : junk) b = static_cast<uint8_t>(rng_());
       bytes_out += junk.size();
-      send(std::move(junk), false);
+      send(std::move(junk), false, device_.baud());
       ++garbage_;
     }
     bytes_out += frame.size();
-    send(std::move(frame), true);
+    send(std::move(frame), true, device_.baud());
   }
   ++next_scan_;
   ++scans_sent_;

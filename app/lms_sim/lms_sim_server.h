@@ -48,8 +48,8 @@ class LmsSimServer {
   void service_input(double t);
   void stream(double t);
   void handle_disconnect(double t);
-  void send(std::vector<uint8_t> bytes, bool is_telegram);
-  bool rates_match() const;
+  void send(std::vector<uint8_t> bytes, bool is_telegram, int device_baud);
+  bool rates_match(int device_baud) const;
   void say(const std::string& s) const {
     if (log_) log_(s);
   }
