@@ -93,10 +93,14 @@ LaserScan LmsScanner::scan(const RayCaster& world, const Pose2& sensor_at_start,
     if (ok && o.mixed_pixel_prob > 0.0 && half_beam > 0.0) {
       // Only beams next to a depth jump can straddle an edge; for those the footprint's two
       // borders are cast, and a foreground/background split gives a range in between.
+      auto edge = [&](const RayHit& u, const RayHit& v) {
+        // A depth edge is two different objects at clearly different ranges; one oblique
+        // surface changes range quickly too but is continuous.
+        return u.hit() && v.hit() && (u.kind != v.kind || u.index != v.index) &&
+               std::abs(u.range_m - v.range_m) > o.mixed_pixel_min_gap_m;
+      };
       auto jump = [&](int j) {
-        if (j < 0 || j >= beams_) return false;
-        const RayHit& n = hits[static_cast<size_t>(j)];
-        return n.hit() && std::abs(n.range_m - r) > o.mixed_pixel_min_gap_m;
+        return j >= 0 && j < beams_ && edge(h, hits[static_cast<size_t>(j)]);
       };
       if (jump(i - 1) || jump(i + 1)) {
         const RayHit lo =
@@ -105,8 +109,7 @@ LaserScan LmsScanner::scan(const RayCaster& world, const Pose2& sensor_at_start,
         const RayHit hi =
             world.cast(p.translation(), {std::cos(a + half_beam), std::sin(a + half_beam)},
                        o.max_range_m, kerb_visible);
-        if (lo.hit() && hi.hit() && std::abs(lo.range_m - hi.range_m) > o.mixed_pixel_min_gap_m &&
-            rng.bernoulli(o.mixed_pixel_prob)) {
+        if (edge(lo, hi) && rng.bernoulli(o.mixed_pixel_prob)) {
           const double near = std::min(lo.range_m, hi.range_m),
                        far = std::max(lo.range_m, hi.range_m);
           r = near + rng.uniform(0.1, 0.9) * (far - near);
