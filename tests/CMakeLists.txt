@@ -22,6 +22,10 @@ endfunction()
 
 parkmap_add_test_group(parkmap_core_tests core parkmap_core)
 parkmap_add_test_group(parkmap_cli_tests app/cli parkmap_cli)
+# The record tests drive the parkmap-lms-sim executable on a pseudo-terminal.
+if(TARGET parkmap_cli_tests AND TARGET parkmap-lms-sim)
+  add_dependencies(parkmap_cli_tests parkmap-lms-sim)
+endif()
 if(PARKMAP_BUILD_STUDIO)
   # GUI-side tests link every Qt library the project builds.
   set(gui_libs parkmap_widgets Qt6::Test)
