@@ -8,7 +8,8 @@
 namespace parkmap {
 namespace {
 
-constexpr double kClearance_m = 0.2;  // minimum free space between two parked cars
+constexpr double kClearance_m = 0.2;           // minimum free space between two parked cars
+constexpr double kObstacleClearance_m = 0.05;  // ... and between a car and a pillar or tree
 
 // Car size: length from a normal centred in the population's range (2 sigma at its ends,
 // clamped), width growing with length (bigger cars are wider) plus a little independent spread.
@@ -22,8 +23,8 @@ void draw_size(const CarPopulation& pop, SimRandom& rng, double& length_m, doubl
                        pop.width_min_m, pop.width_max_m);
 }
 
-// Whether `box` comes closer than kClearance_m to a car, or touches an obstacle (pillars and
-// trees, as their bounding squares).
+// Whether `box` comes closer than kClearance_m to a car, or kObstacleClearance_m to an
+// obstacle (pillars and trees, as their bounding squares).
 bool overlaps_any(const OrientedBox& box, const std::vector<SceneCar>& cars,
                   const std::vector<OrientedBox>& obstacles) {
   const OrientedBox grown{box.pose, box.length_m + kClearance_m, box.width_m + kClearance_m};
@@ -33,7 +34,9 @@ bool overlaps_any(const OrientedBox& box, const std::vector<SceneCar>& cars,
     if ((other.pose.translation() - box.pose.translation()).squaredNorm() > r * r) return false;
     return area(convex_intersection(p, other.polygon())) > 1e-9;
   };
-  const Polygon grown_poly = grown.polygon(), poly = box.polygon();
+  const OrientedBox near{box.pose, box.length_m + 2 * kObstacleClearance_m,
+                         box.width_m + 2 * kObstacleClearance_m};
+  const Polygon grown_poly = grown.polygon(), poly = near.polygon();
   for (const auto& c : cars) {
     if (hits(grown_poly, c.box)) return true;
   }
