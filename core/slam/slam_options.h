@@ -6,33 +6,85 @@ namespace parkmap {
 
 struct SlamOptions {
   int particles = 100;
-  double odom_noise_trans_per_m = 0.05;   // std of translation error per metre travelled
-  double odom_noise_rot_per_rad = 0.05;   // std of rotation error per radian turned
-  double odom_noise_rot_per_m = 0.01;     // std of rotation error (rad) per metre travelled
-  double random_walk_trans_m = 0.2;       // laser-only mode: std per scan of translation
-  double random_walk_rot_rad = 0.05;      // laser-only mode: std per scan of rotation
-  double obs_sigma_xy_m = 0.15;           // observation noise of a vehicle centre
-  double obs_sigma_theta_rad = 0.05;      // observation noise of a vehicle axis
-  double association_gate = 9.21;         // Mahalanobis^2 gate (chi2, 3 dof ~ 97 %)
-  double resample_neff_fraction = 0.5;    // resample when Neff < this * N
-  double missed_detection_log_odds = -0.4;// evidence lost when expected but unseen
-  double remove_log_odds = -2.0;          // landmarks below this are removed
+  bool improved_proposal = true;  // FastSLAM 2.0 proposal (false: FastSLAM 1.0)
+  // Odometry noise as stds accumulated over one metre / one radian (variance grows linearly
+  // with the motion, motion_model.h).
+  double odom_noise_trans_per_m = 0.02;     // std of translation error over a metre travelled
+  double odom_noise_rot_per_rad = 0.03;     // std of rotation error over a radian turned
+  double odom_noise_rot_per_m = 0.005;      // std of rotation error (rad) over a metre travelled
+  double random_walk_trans_m = 0.05;        // laser-only mode: std per scan of translation
+  double random_walk_rot_rad = 0.02;        // laser-only mode: std per scan of rotation
+  double obs_sigma_xy_m = 0.15;             // observation noise of a vehicle centre
+  double obs_sigma_xy_per_m = 0.005;        // ... growing with the range to the vehicle
+  double obs_sigma_theta_rad = 0.05;        // observation noise of a vehicle axis
+  double association_gate = 11.34;          // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
+  double new_landmark_gate = 30.0;          // a new landmark needs every candidate beyond this
+  double association_radius_m = 2.5;        // candidates are searched this far from the observation
+  double resample_neff_fraction = 0.5;      // resample when Neff < this * N
+  double hit_log_odds = 1.0;                // evidence gained when observed
+  double missed_detection_log_odds = -0.4;  // evidence lost when expected but unseen
+  double max_log_odds = 4.0;                // evidence saturates here (static world, but bounded)
+  double remove_log_odds = -2.0;            // landmarks below this are removed
+  double evidence_step_m = 0.5;             // evidence is counted once per this much travel...
+  double evidence_step_rad = 0.15;          // ... or this much turn (not per scan: scan-rate free)
+  double evidence_range_m = 15.0;           // a vehicle nearer than this should be detected
+  double occlusion_margin_m = 0.5;          // a beam this much shorter than the near side hides it
+  double index_cell_m = 8.0;                // cell size of the landmark store's spatial key
   int seed = 1;
 
   template <class V>
   void visit(V& v) {
     v("particles", particles, FieldSpec{1, 5000, "", "number of FastSLAM particles"});
-    v("odom_noise_trans_per_m", odom_noise_trans_per_m, FieldSpec{0.0, 1.0, "m/m", "odometry translation noise per metre"});
-    v("odom_noise_rot_per_rad", odom_noise_rot_per_rad, FieldSpec{0.0, 1.0, "rad/rad", "odometry rotation noise per radian"});
-    v("odom_noise_rot_per_m", odom_noise_rot_per_m, FieldSpec{0.0, 1.0, "rad/m", "odometry rotation noise per metre"});
-    v("random_walk_trans_m", random_walk_trans_m, FieldSpec{0.0, 5.0, "m", "laser-only motion: translation std per scan"});
-    v("random_walk_rot_rad", random_walk_rot_rad, FieldSpec{0.0, 1.0, "rad", "laser-only motion: rotation std per scan"});
-    v("obs_sigma_xy_m", obs_sigma_xy_m, FieldSpec{0.01, 5.0, "m", "vehicle observation noise, centre"});
-    v("obs_sigma_theta_rad", obs_sigma_theta_rad, FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis"});
-    v("association_gate", association_gate, FieldSpec{0.1, 100.0, "", "Mahalanobis squared distance gate for association"});
-    v("resample_neff_fraction", resample_neff_fraction, FieldSpec{0.0, 1.0, "", "resample when Neff falls below this fraction of N"});
-    v("missed_detection_log_odds", missed_detection_log_odds, FieldSpec{-10.0, 0.0, "", "log-odds lost when a landmark in view is not observed"});
-    v("remove_log_odds", remove_log_odds, FieldSpec{-50.0, 0.0, "", "remove landmarks whose log-odds fall below"});
+    v("improved_proposal", improved_proposal,
+      FieldSpec{0, 1, "",
+                "sample poses from the motion prior sharpened by the observations (FastSLAM 2.0)"});
+    v("odom_noise_trans_per_m", odom_noise_trans_per_m,
+      FieldSpec{0.0, 1.0, "m/sqrt(m)", "odometry translation noise: std accumulated over 1 m"});
+    v("odom_noise_rot_per_rad", odom_noise_rot_per_rad,
+      FieldSpec{0.0, 1.0, "rad/sqrt(rad)",
+                "odometry rotation noise: std accumulated over 1 rad turned"});
+    v("odom_noise_rot_per_m", odom_noise_rot_per_m,
+      FieldSpec{0.0, 1.0, "rad/sqrt(m)",
+                "odometry rotation noise: std accumulated over 1 m travelled"});
+    v("random_walk_trans_m", random_walk_trans_m,
+      FieldSpec{0.0, 5.0, "m", "laser-only motion: translation std per scan"});
+    v("random_walk_rot_rad", random_walk_rot_rad,
+      FieldSpec{0.0, 1.0, "rad", "laser-only motion: rotation std per scan"});
+    v("obs_sigma_xy_m", obs_sigma_xy_m,
+      FieldSpec{0.01, 5.0, "m", "vehicle observation noise, centre"});
+    v("obs_sigma_xy_per_m", obs_sigma_xy_per_m,
+      FieldSpec{0.0, 0.5, "m/m", "vehicle observation noise, centre, added per metre of range"});
+    v("obs_sigma_theta_rad", obs_sigma_theta_rad,
+      FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis"});
+    v("association_gate", association_gate,
+      FieldSpec{0.1, 100.0, "", "Mahalanobis squared distance gate for association"});
+    v("new_landmark_gate", new_landmark_gate,
+      FieldSpec{
+          0.1, 1000.0, "",
+          "Mahalanobis squared distance beyond which an unmatched observation starts a landmark"});
+    v("association_radius_m", association_radius_m,
+      FieldSpec{0.1, 50.0, "m", "search radius for association candidates"});
+    v("resample_neff_fraction", resample_neff_fraction,
+      FieldSpec{0.0, 1.0, "", "resample when Neff falls below this fraction of N"});
+    v("hit_log_odds", hit_log_odds,
+      FieldSpec{0.0, 10.0, "",
+                "log-odds gained by a landmark observed since the last evidence step"});
+    v("missed_detection_log_odds", missed_detection_log_odds,
+      FieldSpec{-10.0, 0.0, "", "log-odds lost when a landmark in view is not observed"});
+    v("max_log_odds", max_log_odds,
+      FieldSpec{0.0, 100.0, "", "landmark log-odds saturate at this value"});
+    v("remove_log_odds", remove_log_odds,
+      FieldSpec{-50.0, 0.0, "", "remove landmarks whose log-odds fall below"});
+    v("evidence_step_m", evidence_step_m,
+      FieldSpec{0.0, 20.0, "m", "travel between two evidence counts"});
+    v("evidence_step_rad", evidence_step_rad,
+      FieldSpec{0.0, 3.2, "rad", "turn between two evidence counts"});
+    v("evidence_range_m", evidence_range_m,
+      FieldSpec{0.0, 100.0, "m", "landmarks nearer than this are expected to be detected"});
+    v("occlusion_margin_m", occlusion_margin_m,
+      FieldSpec{0.0, 10.0, "m", "beams shorter than a landmark's near side by this hide it"});
+    v("index_cell_m", index_cell_m,
+      FieldSpec{1.0, 1000.0, "m", "cell size of the landmark store's spatial index"});
     v("seed", seed, FieldSpec{0, 2147483647, "", "random seed"});
   }
 };

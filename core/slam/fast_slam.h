@@ -1,0 +1,92 @@
+#pragma once
+// FastSLAM with vehicles as landmarks (paper, sections 2 and 4; Montemerlo et al. [5, 6]):
+// particles over the robot path, each with one small EKF per landmark. A scan step is
+//   1. predict: the motion prior of every particle (odometry model, or a random walk when
+//      there is no odometry);
+//   2. update (particle_update.h): per particle, maximum-likelihood data association of every
+//      observation with a Mahalanobis gate; the pose sampled per particle, from the motion
+//      model (FastSLAM 1.0) or from the prior sharpened by the associated observations
+//      (FastSLAM 2.0, option improved_proposal); EKF updates of the matched landmarks, new
+//      landmarks for the rest, the observation likelihoods multiplied into the weight (log
+//      domain);
+//   3. evidence: once per evidence_step of travel, landmarks expected in view but not observed
+//      lose log-odds and are removed below remove_log_odds;
+//   4. resample (low variance) when Neff < resample_neff_fraction * N.
+// Landmark maps are persistent trees shared between particles (persistent_map.h), so a step
+// costs O(N * observations * log landmarks). World frame: the robot pose at the first scan.
+// Deterministic for a seed. Not thread-safe; the particles it returns may be kept and read on
+// any thread (they are values sharing immutable nodes).
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/io/scan_source.h"
+#include "core/scan/laser_scan.h"
+#include "core/slam/landmark.h"
+#include "core/slam/motion_model.h"
+#include "core/slam/observation.h"
+#include "core/slam/particle.h"
+#include "core/slam/slam_options.h"
+
+namespace parkmap {
+
+// The landmarks' kind and the size used to decide what they hide and whether they are in view.
+struct LandmarkShape {
+  LandmarkKind kind = LandmarkKind::kVehicles;
+  double length_m = 4.5;  // vehicles: the assumed vehicle size; points: the footprint diameter
+  double width_m = 1.8;
+};
+
+// What one update did (counts summed over particles, except where named).
+struct SlamUpdate {
+  int associated = 0;      // observations matched to an existing landmark
+  int created = 0;         // landmarks started
+  int removed = 0;         // landmarks removed by negative evidence
+  int evidence_steps = 0;  // 1 when this update counted evidence
+  double neff = 0.0;       // effective sample size before any resampling
+  bool resampled = false;
+  std::vector<int> best_association;  // per observation: landmark id in the best particle, -1
+};
+
+class FastSlam {
+ public:
+  explicit FastSlam(const SlamOptions& options, const LandmarkShape& shape = {});
+
+  // Step 1. `odometry_delta`: the odometry's motion since the previous scan, in the previous
+  // robot frame; nullopt: random-walk model (laser-only mode). The poses are drawn in update().
+  void predict(const std::optional<Pose2>& odometry_delta);
+
+  // Steps 2-4 for the scan taken at `scan.t_s`. `observations` are in the scan's sensor frame;
+  // the sensor pose of a particle is its pose * scan.sensor_in_robot. Appends every particle's
+  // pose to its path.
+  SlamUpdate update(const std::vector<LandmarkObservation>& observations, const LaserScan& scan);
+
+  const std::vector<Particle>& particles() const { return particles_; }
+  // The particle with the highest weight (after resampling: a copy of the one before it).
+  const Particle& best() const { return particles_[best_]; }
+  size_t best_index() const { return best_; }
+  // Weighted mean pose (heading averaged on the circle).
+  Pose2 mean_pose() const;
+  double effective_sample_size() const;
+  const SlamOptions& options() const { return options_; }
+  const LandmarkShape& shape() const { return shape_; }
+
+ private:
+  void count_evidence(Particle& p, const Pose2& sensor, const LaserScan& scan,
+                      SlamUpdate& stats) const;
+  void resample();
+
+  SlamOptions options_;
+  LandmarkShape shape_;
+  std::vector<Particle> particles_;
+  size_t best_ = 0;
+  Rng rng_;
+  int next_id_ = 0;
+  bool predicted_ = false;        // predict() was called since the last update
+  std::optional<Pose2> motion_;   // its odometry delta (nullopt: random walk)
+  Pose2 evidence_pose_;           // mean pose at the last evidence step
+  double evidence_t_s_ = -1e300;  // time of the last evidence step
+  bool first_update_ = true;
+};
+
+}  // namespace parkmap

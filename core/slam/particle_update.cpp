@@ -1,0 +1,129 @@
+#include "core/slam/particle_update.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/slam/landmark_ekf.h"
+#include "core/slam/landmark_index.h"
+#include "core/slam/landmark_model.h"
+
+namespace parkmap {
+namespace {
+
+// The observed-this-scan keys are few (one per observation): a vector beats a set.
+bool contains(const std::vector<LandmarkKey>& keys, const LandmarkKey& k) {
+  return std::find(keys.begin(), keys.end(), k) != keys.end();
+}
+
+}  // namespace
+
+template <class Model>
+void update_particle(Particle& p, const MotionPrior& prior,
+                     const std::vector<LandmarkObservation>& obs, const ScanStep& step,
+                     std::vector<int>& association, UpdateCounts& counts) {
+  constexpr int D = Model::kDim;
+  using Vec = typename Model::Vec;
+  using Mat = typename Model::Mat;
+  using PoseJac = Eigen::Matrix<double, D, 3>;
+  const SlamOptions& o = *step.options;
+  association.assign(obs.size(), -1);
+  const LandmarkMap before = p.landmarks;  // keeps the nodes the candidates point into alive
+
+  Eigen::Vector3d mu(prior.mean.x, prior.mean.y, prior.mean.theta);
+  Eigen::Matrix3d sigma = prior.cov;
+  struct Match {
+    size_t obs;
+    LandmarkKey key;
+    const Landmark* lm;
+  };
+  std::vector<Match> matches;
+  std::vector<size_t> fresh;
+  std::vector<LandmarkKey> used;  // one landmark explains at most one observation
+  for (size_t j = 0; j < obs.size(); ++j) {
+    const LandmarkObservation& ob = obs[j];
+    const Pose2 robot(mu.x(), mu.y(), mu.z());
+    const Pose2 sensor = robot * step.mount;
+    const Vec z = ob.z.head<D>();
+    const Mat r = observation_noise<Model>(ob);
+    const Mat h = Model::jacobian(sensor);
+    struct Best {
+      const Landmark* lm = nullptr;
+      LandmarkKey key;
+      double log_likelihood = -std::numeric_limits<double>::infinity();
+      Vec nu;
+      Mat s_inv;
+      PoseJac g;
+    } best;
+    double nearest_d2 = std::numeric_limits<double>::infinity();
+    for_each_landmark_near(
+        before, sensor.transform(ob.z.head<2>()), o.association_radius_m, o.index_cell_m,
+        [&](const LandmarkKey& key, const Landmark& lm) {
+          const Vec m = lm.mean.head<D>();
+          const PoseJac g = Model::pose_jacobian(robot, sensor, m);
+          const Vec nu = Model::residual(z, Model::predict(sensor, m));
+          const Mat s =
+              h * lm.cov.topLeftCorner<D, D>() * h.transpose() + r + g * sigma * g.transpose();
+          const Mat s_inv = s.inverse();
+          const double d2 = nu.dot(s_inv * nu);
+          nearest_d2 = std::min(nearest_d2, d2);
+          if (d2 > o.association_gate || contains(used, key)) return;
+          const double ll = -0.5 * d2 - 0.5 * std::log(std::pow(2.0 * kPi, D) * s.determinant());
+          if (ll > best.log_likelihood) best = {&lm, key, ll, nu, s_inv, g};
+        });
+    if (best.lm) {
+      p.log_weight += best.log_likelihood;
+      // FastSLAM 2.0: condition the pose on this observation before sampling.
+      const Eigen::Matrix<double, 3, D> k = sigma * best.g.transpose() * best.s_inv;
+      mu += k * best.nu;
+      mu.z() = normalize_angle(mu.z());
+      const Eigen::Matrix3d s_new = (Eigen::Matrix3d::Identity() - k * best.g) * sigma;
+      sigma = 0.5 * (s_new + s_new.transpose());
+      matches.push_back({j, best.key, best.lm});
+      used.push_back(best.key);
+      continue;
+    }
+    // Unexplained: the particle pays p0 whether or not it may start a landmark, so that
+    // rescued observations (4.1) favour the particles that can explain them.
+    p.log_weight += new_landmark_log_likelihood<Model>(ob, o.association_gate);
+    // Between the gates the observation is ambiguous (a landmark seen badly, or a neighbour):
+    // starting a landmark there would duplicate one, so it is not used.
+    if (ob.may_create && nearest_d2 > o.new_landmark_gate) fresh.push_back(j);
+  }
+
+  p.pose = sample_pose(Pose2(mu.x(), mu.y(), mu.z()), sigma, *step.rng);
+  const Pose2 sensor = p.pose * step.mount;
+  for (const Match& m : matches) {
+    const LandmarkObservation& ob = obs[m.obs];
+    Landmark lm = *m.lm;
+    ekf_update<Model>(lm, ob, innovation<Model>(lm, sensor, ob));
+    ++lm.observations;
+    lm.last_seen_s = step.t_s;
+    lm.support = std::max(lm.support, ob.support);
+    const LandmarkKey key = landmark_key(lm.mean, lm.id, o.index_cell_m);
+    if (key != m.key) p.landmarks.erase(m.key);  // its mean moved into another cell
+    p.landmarks.assign(key, lm);
+    association[m.obs] = lm.id;
+    ++counts.associated;
+  }
+  for (size_t j : fresh) {
+    int& id = (*step.birth_ids)[j];
+    if (id < 0) id = (*step.next_id)++;  // shared by every particle starting it: one group
+    const Landmark lm = new_landmark<Model>(sensor, obs[j], id, step.t_s);
+    p.landmarks.assign(landmark_key(lm.mean, lm.id, o.index_cell_m), lm);
+    association[j] = id;
+    ++counts.created;
+  }
+}
+
+template void update_particle<VehicleLandmarkModel>(Particle&, const MotionPrior&,
+                                                    const std::vector<LandmarkObservation>&,
+                                                    const ScanStep&, std::vector<int>&,
+                                                    UpdateCounts&);
+template void update_particle<PointLandmarkModel>(Particle&, const MotionPrior&,
+                                                  const std::vector<LandmarkObservation>&,
+                                                  const ScanStep&, std::vector<int>&,
+                                                  UpdateCounts&);
+
+}  // namespace parkmap
