@@ -12,6 +12,12 @@ const char* to_string(RejectReason r) {
       return "one side only";
     case RejectReason::kSupportBelowThreshold:
       return "support below threshold";
+    case RejectReason::kSeenThrough:
+      return "seen through";
+    case RejectReason::kOverlapsBetter:
+      return "overlaps a better hypothesis";
+    case RejectReason::kAmbiguous:
+      return "ambiguous";
   }
   return "?";
 }

@@ -24,27 +24,33 @@ enum class RejectReason {
   kNoSegmentsBetweenBoxes,  // edge filtering kept nothing between the inner and outer box
   kOneSideOnly,             // the kept segments cover one side of the vehicle only
   kSupportBelowThreshold,   // eq. 1 support too small
+  kSeenThrough,             // beams end inside or pass through the vehicle (free-space check)
+  kOverlapsBetter,          // overlaps an accepted hypothesis that explains the scan better
+  kAmbiguous,               // another reading of the same segments is as good (conservative)
 };
 const char* to_string(RejectReason r);
 
 struct VehicleHypothesis {
-  OrientedBox box;                        // hypothesised vehicle (pose = centre + long axis)
-  double score = 0.0;                     // log value of the histogram peak (stage 1)
-  OrientedBox inner_box;                  // gating boxes (3.2), same pose as `box`
+  OrientedBox box;        // hypothesised vehicle (pose = centre + long axis)
+  double score = 0.0;     // log value of the histogram peak (stage 1)
+  OrientedBox inner_box;  // gating boxes (3.2), same pose as `box`
   OrientedBox outer_box;
-  std::vector<int> filtered_segments;     // indices into Detection::segments kept by 3.2
-  std::vector<Segment> filtered_pieces;   // their parts between the boxes, used by eq. 1
-  double support = 0.0;                   // eq. 1 normalised by L * l
-  bool accepted = false;                  // passed stage 2
+  std::vector<int> filtered_segments;    // indices into Detection::segments kept by 3.2
+  std::vector<Segment> filtered_pieces;  // their parts between the boxes, used by eq. 1
+  double support = 0.0;                  // eq. 1 normalised by L * l
+  double unconnected_m = 0.0;  // 3.2: length of relevant segments the growth did not reach
+  int beams_through = -1;      // free-space check: valid beams into the shrunk box (-1: not run)
+  int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
+  bool accepted = false;       // passed stage 2
   RejectReason reason = RejectReason::kNone;
 };
 
 struct Detection {
   double t_s = 0.0;
   std::vector<Cluster> clusters;
-  std::vector<int> beam_cluster;          // per beam: cluster index, -1 for invalid/unclustered
+  std::vector<int> beam_cluster;  // per beam: cluster index, -1 for invalid/unclustered
   std::vector<Segment> segments;
-  std::vector<VehicleHypothesis> hypotheses;  // stage-1 peaks, best score first
+  std::vector<VehicleHypothesis> hypotheses;       // stage-1 peaks, best score first
   std::shared_ptr<const PoseHistogram> histogram;  // for inspection (studio); may be null
 
   int accepted_count() const {

@@ -108,6 +108,10 @@ FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedB
       order.push_back(static_cast<int>(j));
     }
   }
+  for (const Candidate& c : cands) {
+    if (c.kept) continue;
+    for (const auto& p : c.pieces) out.unconnected_m += p.length();
+  }
   for (int k : order) {
     const Candidate& c = cands[static_cast<size_t>(k)];
     out.segments.push_back(c.segment);

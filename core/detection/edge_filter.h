@@ -15,6 +15,7 @@ namespace parkmap {
 struct FilteredEdges {
   std::vector<int> segments;    // indices into the input segments, in growth order
   std::vector<Segment> pieces;  // their parts between the boxes (what eq. 1 uses)
+  double unconnected_m = 0.0;   // length between the boxes of relevant segments not reached
 };
 
 // The parts of `s` inside `outer` and outside `inner` (0, 1 or 2 pieces; inner must lie inside

@@ -5,11 +5,18 @@
 namespace parkmap {
 
 struct GatingOptions {
-  double inner_ratio = 0.8;          // inner box = vehicle size x this
-  double outer_ratio = 1.2;          // outer box = vehicle size x this
-  double endpoint_join_m = 0.5;      // grow to segments whose endpoint is this close
-  double support_threshold = 0.35;   // eq. 1 support / (L l) must exceed this
-  double min_inside_fraction = 0.8;  // a segment is relevant when this share lies between boxes
+  double inner_ratio = 0.8;              // inner box = vehicle size x this
+  double outer_ratio = 1.2;              // outer box = vehicle size x this
+  double endpoint_join_m = 0.5;          // grow to segments whose endpoint is this close
+  double support_threshold = 0.1;        // eq. 1 support / (L l) must exceed this
+  double min_inside_fraction = 0.8;      // a segment is relevant when this share lies between boxes
+  double free_space_length_ratio = 0.6;  // free-space box = vehicle length x this (0 = no
+                                         // check): the model length errs by up to 0.7 m
+  double free_space_width_ratio = 0.8;   // ... and vehicle width x this
+  int max_see_through_beams = 0;         // more beams than this through that box reject
+  double max_overlap = 0.1;              // accepted boxes overlapping more (eq. 2's f) conflict
+  int no_return_margin = 2;              // a conflict is decided by this many more no-return beams
+  double ambiguity_margin = 0.1;         // ... else by support differing by more than this share
 
   template <class V>
   void visit(V& v) {
@@ -24,6 +31,20 @@ struct GatingOptions {
     v("min_inside_fraction", min_inside_fraction,
       FieldSpec{0.0, 1.0, "",
                 "edge filtering: share of a segment's length that must lie between the boxes"});
+    v("free_space_length_ratio", free_space_length_ratio,
+      FieldSpec{0.0, 1.0, "", "free-space check box length relative to the vehicle (0 disables)"});
+    v("free_space_width_ratio", free_space_width_ratio,
+      FieldSpec{0.0, 1.0, "", "free-space check box width relative to the vehicle"});
+    v("max_see_through_beams", max_see_through_beams,
+      FieldSpec{0, 1000, "", "beams allowed to end in or cross the free-space box"});
+    v("max_overlap", max_overlap,
+      FieldSpec{0.0, 1.0, "",
+                "accepted hypotheses overlapping more than this (eq. 2) keep the best"});
+    v("no_return_margin", no_return_margin,
+      FieldSpec{1, 1000, "", "overlapping hypotheses: no-return beams that decide between them"});
+    v("ambiguity_margin", ambiguity_margin,
+      FieldSpec{0.0, 1.0, "",
+                "overlapping hypotheses with supports closer than this share are both rejected"});
   }
 };
 

@@ -1,5 +1,6 @@
 #include "core/detection/vehicle_detector.h"
 
+#include "core/detection/overlap_resolution.h"
 #include "core/detection/vehicle_support.h"
 #include "core/scan/clustering.h"
 #include "core/scan/split_and_merge.h"
@@ -30,9 +31,10 @@ Detection VehicleDetector::detect(const LaserScan& scan) {
     h.box = OrientedBox{peak.pose, vehicle_.length_m, vehicle_.width_m};
     h.score = peak.log_value;
     // Stage 2: edge filtering and vehicle support (3.2, 3.3).
-    gate_hypothesis(h, d.segments, vehicle_, gating_);
+    gate_hypothesis(h, scan, d.segments, vehicle_, gating_);
     d.hypotheses.push_back(std::move(h));
   }
+  reject_overlapping(d.hypotheses, gating_);
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/detection/edge_filter.h"
+#include "core/detection/free_space.h"
 #include "core/geometry/angle.h"
 
 namespace parkmap {
@@ -25,13 +26,15 @@ bool one_side_only(const std::vector<Segment>& pieces, double axis_rad) {
   return !(along && across);
 }
 
-void gate_hypothesis(VehicleHypothesis& h, const std::vector<Segment>& segments,
-                     const VehicleModelOptions& vehicle, const GatingOptions& options) {
+void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
+                     const std::vector<Segment>& segments, const VehicleModelOptions& vehicle,
+                     const GatingOptions& options) {
   h.inner_box = h.box.scaled(options.inner_ratio);
   h.outer_box = h.box.scaled(options.outer_ratio);
   FilteredEdges edges = filter_edges(segments, h.inner_box, h.outer_box, options);
   h.filtered_segments = std::move(edges.segments);
   h.filtered_pieces = std::move(edges.pieces);
+  h.unconnected_m = edges.unconnected_m;
   h.support = vehicle_support(h.filtered_pieces, vehicle);
   if (h.filtered_pieces.empty()) {
     h.reason = RejectReason::kNoSegmentsBetweenBoxes;
@@ -41,6 +44,14 @@ void gate_hypothesis(VehicleHypothesis& h, const std::vector<Segment>& segments,
     h.reason = RejectReason::kSupportBelowThreshold;
   } else {
     h.reason = RejectReason::kNone;
+    if (options.free_space_length_ratio > 0.0) {
+      const OrientedBox core{h.box.pose, h.box.length_m * options.free_space_length_ratio,
+                             h.box.width_m * options.free_space_width_ratio};
+      const BeamsThroughBox through = beams_through_box(scan, core);
+      h.beams_through = through.valid;
+      h.no_return_beams = through.no_return;
+      if (through.valid > options.max_see_through_beams) h.reason = RejectReason::kSeenThrough;
+    }
   }
   h.accepted = h.reason == RejectReason::kNone;
 }

@@ -6,6 +6,7 @@
 #include "core/detection/gating_options.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/geometry/segment.h"
+#include "core/scan/laser_scan.h"
 
 namespace parkmap {
 
@@ -20,8 +21,15 @@ double vehicle_support(const std::vector<Segment>& pieces, const VehicleModelOpt
 bool one_side_only(const std::vector<Segment>& pieces, double axis_rad);
 
 // Stage 2 on one hypothesis whose `box` and `score` are set: fills the inner and outer boxes
-// (3.2), the filtered segments and pieces, the support, the accepted flag and the reason.
-void gate_hypothesis(VehicleHypothesis& h, const std::vector<Segment>& segments,
-                     const VehicleModelOptions& vehicle, const GatingOptions& options);
+// (3.2), the filtered segments and pieces, the support, the accepted flag and the reason. The
+// checks, in order: edge filtering keeps something, it covers both side kinds, support (eq. 1)
+// exceeds support_threshold, and (an addition to the paper, free_space.h) no more than
+// max_see_through_beams beams of `scan` end in or cross the box scaled by the free-space ratios:
+// without it the rotated reading of a car corner (its front taken as a long side, the seen part
+// of its long side as the short side, the box reaching over the bay gap and the neighbour) has
+// the very same support as the right one.
+void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
+                     const std::vector<Segment>& segments, const VehicleModelOptions& vehicle,
+                     const GatingOptions& options);
 
 }  // namespace parkmap

@@ -6,7 +6,7 @@ namespace parkmap {
 
 struct SegmentationOptions {
   double cluster_gap_base_m = 0.15;  // gap threshold at zero range
-  double cluster_gap_per_m = 0.03;   // added per metre of range (range-adaptive)
+  double cluster_gap_per_m = 0.08;   // added per metre of range (range-adaptive; grazing views)
   double split_distance_m = 0.08;    // split when a point is farther than this from the chord
   double merge_angle_rad = 0.08;     // merge neighbours whose directions differ less
   double merge_distance_m = 0.06;    // ... and whose joint fit residual stays below

@@ -38,10 +38,11 @@ VehicleHypothesis hypothesis_at(const Pose2& pose) {
 }
 
 TEST(GateHypothesis, AcceptsAnLShapeAndNamesEachRejection) {
-  const GatingOptions opt;           // threshold 0.35
+  GatingOptions opt;
+  opt.support_threshold = 0.35;
   const Pose2 pose(10.0, 3.0, 0.0);  // facing sides y = 2.1 and x = 7.75
   auto h = hypothesis_at(pose);
-  gate_hypothesis(h, {seg(12, 2.1, 7.75, 2.1), seg(7.75, 2.1, 7.75, 3.6)}, kCar, opt);
+  gate_hypothesis(h, LaserScan{}, {seg(12, 2.1, 7.75, 2.1), seg(7.75, 2.1, 7.75, 3.6)}, kCar, opt);
   EXPECT_TRUE(h.accepted);
   EXPECT_EQ(h.reason, RejectReason::kNone);
   EXPECT_NEAR(h.support, 4.25 * 1.5 / (4.5 * 1.8), 1e-9);
@@ -50,16 +51,16 @@ TEST(GateHypothesis, AcceptsAnLShapeAndNamesEachRejection) {
   EXPECT_NEAR(h.outer_box.width_m, 2.16, 1e-12);
 
   h = hypothesis_at(pose);
-  gate_hypothesis(h, {seg(3, 0, 4, 0)}, kCar, opt);
+  gate_hypothesis(h, LaserScan{}, {seg(3, 0, 4, 0)}, kCar, opt);
   EXPECT_FALSE(h.accepted);
   EXPECT_EQ(h.reason, RejectReason::kNoSegmentsBetweenBoxes);
 
   h = hypothesis_at(pose);  // a wall along the long side: the figs. 6-7 case
-  gate_hypothesis(h, {seg(7, 2.1, 13, 2.1)}, kCar, opt);
+  gate_hypothesis(h, LaserScan{}, {seg(7, 2.1, 13, 2.1)}, kCar, opt);
   EXPECT_EQ(h.reason, RejectReason::kOneSideOnly);
 
   h = hypothesis_at(pose);  // a long side and a stub of the short side
-  gate_hypothesis(h, {seg(12, 2.1, 7.75, 2.1), seg(7.75, 2.1, 7.75, 2.4)}, kCar, opt);
+  gate_hypothesis(h, LaserScan{}, {seg(12, 2.1, 7.75, 2.1), seg(7.75, 2.1, 7.75, 2.4)}, kCar, opt);
   EXPECT_EQ(h.reason, RejectReason::kSupportBelowThreshold);
   EXPECT_NEAR(h.support, 4.25 * 0.3 / (4.5 * 1.8), 1e-9);
 }

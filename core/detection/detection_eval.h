@@ -1,0 +1,65 @@
+#pragma once
+// Accuracy of vehicle detection against ground truth (issue 3): per stage, precision of the
+// hypotheses, recall of the vehicles that are "seen" in each scan, and pose errors.
+//   - A truth vehicle is seen in a scan when at least min_side_seen_m of each of two adjacent
+//     sides (one long side and one short side) is hit by beams. The hit length of a side is the
+//     stretch its hits cover, where two hits (neighbours along the side) farther apart than
+//     max_hit_spacing_m leave the stretch between them unobserved: a side seen at grazing
+//     incidence with two or three scattered hits metres apart is not seen, by any detector.
+//   - A hypothesis matches a truth vehicle when its centre is within centre_tolerance_m and its
+//     axis within axis_tolerance_rad (modulo pi); matching is one-to-one, nearest first.
+//   - Stage 1 = every histogram peak; stage 2 = the accepted hypotheses.
+// Everything here is plain computation on values: reusable by the CLI, the tests, the studio.
+#include <vector>
+
+#include "core/detection/detection.h"
+#include "core/geometry/angle.h"
+#include "core/geometry/oriented_box.h"
+#include "core/scan/laser_scan.h"
+
+namespace parkmap {
+
+struct DetectionMatchOptions {
+  double centre_tolerance_m = 0.4;
+  double axis_tolerance_rad = deg2rad(8.0);
+  double min_side_seen_m = 0.5;
+  double hit_tolerance_m = 0.1;    // a beam endpoint this close to a side hits it
+  double max_hit_spacing_m = 0.3;  // neighbouring hits farther apart do not cover the stretch
+};
+
+struct StageStats {
+  long hypotheses = 0;            // counted hypotheses (stage 1: all, stage 2: accepted)
+  long matched = 0;               // of them, matching some truth vehicle (seen or not)
+  long seen = 0;                  // seen truth vehicles, summed over scans
+  long seen_matched = 0;          // of them, matched by a hypothesis
+  double sum_centre_err_m = 0.0;  // over matched hypotheses
+  double sum_axis_err_rad = 0.0;
+
+  // Precision is 1 and recall 1 when there is nothing to count (no hypothesis / nothing seen).
+  double precision() const { return hypotheses ? double(matched) / double(hypotheses) : 1.0; }
+  double recall() const { return seen ? double(seen_matched) / double(seen) : 1.0; }
+  double mean_centre_err_m() const { return matched ? sum_centre_err_m / double(matched) : 0.0; }
+  double mean_axis_err_rad() const { return matched ? sum_axis_err_rad / double(matched) : 0.0; }
+};
+
+struct DetectionEval {
+  long scans = 0;
+  StageStats stage1, stage2;
+};
+
+// The truth vehicles (world frame) expressed in the sensor frame of a scan taken with the robot
+// at `robot_pose` (world) and the sensor mounted at `sensor_in_robot`. Axes stay modulo pi.
+std::vector<OrientedBox> vehicles_in_sensor_frame(const std::vector<OrientedBox>& world_vehicles,
+                                                  const Pose2& robot_pose,
+                                                  const Pose2& sensor_in_robot);
+
+// Per vehicle (sensor frame): whether the scan sees it by the definition above.
+std::vector<bool> seen_vehicles(const LaserScan& scan, const std::vector<OrientedBox>& vehicles,
+                                const DetectionMatchOptions& options);
+
+// Adds one scan's detection to `eval`; `vehicles` and the detection in the sensor frame.
+void accumulate_detection(const LaserScan& scan, const Detection& detection,
+                          const std::vector<OrientedBox>& vehicles,
+                          const DetectionMatchOptions& options, DetectionEval& eval);
+
+}  // namespace parkmap
