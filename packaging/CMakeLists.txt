@@ -2,7 +2,8 @@
 # paths are relative to the project root). `cmake --install` puts:
 #   bin/parkmap, bin/parkmap-studio, bin/parkmap-lms-sim          (app/*/CMakeLists.txt)
 #   share/parkmap/demo.log.gz                                      (resources/CMakeLists.txt)
-#   share/man/man1/parkmap.1.gz, parkmap-studio.1.gz               (docs/man, gzip -9n)
+#   share/man/man1/parkmap.1.gz, parkmap-lms-sim.1.gz,
+#                  parkmap-studio.1.gz                             (docs/man, gzip -9n)
 #   share/applications/io.github.parkmap.studio.desktop            (with the studio)
 #   share/metainfo/io.github.parkmap.studio.metainfo.xml           (AppStream, with the studio)
 #   share/icons/hicolor/scalable/apps/io.github.parkmap.studio.svg (with the studio)
@@ -16,7 +17,7 @@ set(PARKMAP_MAINTAINER "parkmap maintainers <maintainers@users.noreply.h-seed-af
 
 # Man pages, compressed as Debian policy asks (gzip -9n: no name or time stamp, reproducible).
 find_program(PARKMAP_GZIP gzip REQUIRED)
-set(parkmap_man_pages parkmap)
+set(parkmap_man_pages parkmap parkmap-lms-sim)
 if(PARKMAP_BUILD_STUDIO)
   list(APPEND parkmap_man_pages parkmap-studio)
 endif()

@@ -47,6 +47,8 @@ expect_file() { grep -qx "$1" "$tmp/files" || fail "the package lacks $1"; }
 expect_file /usr/bin/parkmap
 expect_file /usr/share/parkmap/demo.log.gz
 expect_file /usr/share/man/man1/parkmap.1.gz
+expect_file /usr/bin/parkmap-lms-sim
+expect_file /usr/share/man/man1/parkmap-lms-sim.1.gz
 if [ "$studio" = 1 ]; then
   expect_file /usr/bin/parkmap-studio
   expect_file /usr/share/man/man1/parkmap-studio.1.gz
@@ -98,6 +100,7 @@ out=$("$pm" --version)
 [ "$out" = "parkmap $version" ] || fail "parkmap --version printed '$out'"
 "$pm" --help | grep -q "export MAP.json" || fail "parkmap --help does not list export"
 "$pm" params --defaults >"$tmp/params.json" || fail "parkmap params --defaults failed"
+"$root/usr/bin/parkmap-lms-sim" --help | grep -q "SICK LMS" || fail "parkmap-lms-sim --help failed"
 info=$("$pm" info "$root/usr/share/parkmap/demo.log.gz") || fail "parkmap info on the demo log failed"
 echo "$info"
 echo "$info" | grep -Eiq 'scans[^0-9]*[1-9]' || fail "parkmap info did not report any scans"
@@ -108,7 +111,7 @@ if [ "$studio" = 1 ]; then
 fi
 
 step "man pages"
-pages=(parkmap)
+pages=(parkmap parkmap-lms-sim)
 [ "$studio" = 1 ] && pages+=(parkmap-studio)
 for page in "${pages[@]}"; do
   gz="$root/usr/share/man/man1/$page.1.gz"
