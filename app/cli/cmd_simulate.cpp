@@ -40,7 +40,7 @@ int cmd_simulate(const Argv& argv, std::ostream& out, std::ostream& err) {
   const auto preset = args.value("preset");
   const auto layout_file = args.value("layout");
   if (preset.has_value() == layout_file.has_value()) {
-    err << kUsage;
+    if (argv.empty()) err << kUsage;
     throw UsageError("expected exactly one of --preset NAME and --layout FILE");
   }
   if (args.value("scans") && args.value("duration")) {

@@ -9,7 +9,9 @@ namespace parkmap::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"info", "info LOG [--json]              summary of a log", cmd_info},
-      {"simulate", "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH",
+      {"simulate",
+       "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH "
+       "[--scans N|--duration S] [--resolution-deg 0.5|1] (--list-presets)",
        cmd_simulate},
       {"detect", "detect LOG --scan K [--json] | detect LOG --out DIR", cmd_detect},
       {"eval-detect", "eval-detect LOG TRUTH          detection precision/recall per stage",
