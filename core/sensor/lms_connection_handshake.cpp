@@ -2,6 +2,8 @@
 // and what a timeout means (lms_connection.h has the sequence).
 #include "core/sensor/lms_connection.h"
 
+#include <algorithm>
+
 #include "core/sensor/lms_protocol.h"
 
 namespace parkmap::lms {
@@ -61,7 +63,10 @@ void LmsConnection::resend(double now_s) {
     fail(e.kind, e.message, now_s);
     return;
   }
-  deadline_s_ = now_s + options_.reply_timeout_s + transfer_s(frame.size() + kReplyAllowanceBytes);
+  double wait_s = options_.reply_timeout_s;
+  if (step_ == Step::kInstall) wait_s = std::max(wait_s, options_.install_timeout_s);
+  if (step_ == Step::kConfigWrite) wait_s = std::max(wait_s, options_.config_write_timeout_s);
+  deadline_s_ = now_s + wait_s + transfer_s(frame.size() + kReplyAllowanceBytes);
 }
 
 void LmsConnection::on_reply(const Telegram& t, double now_s) {
