@@ -1,144 +1,27 @@
 // Layout <-> JSON (schema in layout.h). Every error names the key by its path in the file.
 #include <fstream>
-#include <set>
 
 #include "core/io/atomic_file.h"
 #include "core/io/diagnostic.h"
 #include "core/sim/layout.h"
+#include "core/sim/layout_json_reader.h"
 
 namespace parkmap {
 namespace {
 
+using layout_json::describe;
+using layout_json::Reader;
 using nlohmann::json;
-
-std::string describe(const json& v) {
-  std::string s = v.dump();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
-  return std::string(v.type_name()) + " " + s;
-}
-
-// A JSON object being read: remembers which keys were used so that the rest are reported as
-// unknown (a misspelt key must not silently fall back to a default).
-class Reader {
- public:
-  Reader(const json& j, std::string where, const std::string& file)
-      : j_(j), where_(std::move(where)), file_(file) {
-    if (!j_.is_object()) fail("", "expected an object, got " + describe(j_));
-  }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
-    std::string path = where_;
-    if (!key.empty()) path += (path.empty() ? "" : ".") + key;
-    throw InputError(file_ + ": " + (path.empty() ? "" : path + ": ") + msg);
-  }
-  std::string path(const std::string& key) const {
-    return where_.empty() ? key : where_ + "." + key;
-  }
-
-  const json* get(const std::string& key) {
-    used_.insert(key);
-    const auto it = j_.find(key);
-    return it == j_.end() ? nullptr : &*it;
-  }
-  const json& require(const std::string& key) {
-    const json* v = get(key);
-    if (!v) fail(key, "missing (required)");
-    return *v;
-  }
-
-  double number(const std::string& key, double fallback, double min, double max) {
-    const json* v = get(key);
-    if (!v) return fallback;
-    return check_number(key, *v, min, max);
-  }
-  double required_number(const std::string& key, double min, double max) {
-    return check_number(key, require(key), min, max);
-  }
-  int integer(const std::string& key, int fallback, int min, int max) {
-    const json* v = get(key);
-    if (!v) return fallback;
-    if (!v->is_number_integer() || v->get<int64_t>() < min || v->get<int64_t>() > max) {
-      fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-                    "], got " + describe(*v));
-    }
-    return v->get<int>();
-  }
-  bool boolean(const std::string& key, bool fallback) {
-    const json* v = get(key);
-    if (!v) return fallback;
-    if (!v->is_boolean()) fail(key, "expected true or false, got " + describe(*v));
-    return v->get<bool>();
-  }
-  std::string string(const std::string& key, const std::string& fallback) {
-    const json* v = get(key);
-    if (!v) return fallback;
-    if (!v->is_string()) fail(key, "expected a string, got " + describe(*v));
-    return v->get<std::string>();
-  }
-  Eigen::Vector2d point(const std::string& key) { return to_point(key, require(key)); }
-  Eigen::Vector2d to_point(const std::string& key, const json& v) const {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-      fail(key, "expected a point [x, y] in metres, got " + describe(v));
-    }
-    return {v[0].get<double>(), v[1].get<double>()};
-  }
-  // [min, max] pair of numbers within [lo, hi].
-  void range(const std::string& key, double& min, double& max, double lo, double hi) {
-    const json* v = get(key);
-    if (!v) return;
-    if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number() ||
-        (*v)[0].get<double>() > (*v)[1].get<double>() || (*v)[0].get<double>() < lo ||
-        (*v)[1].get<double>() > hi) {
-      fail(key,
-           "expected [min, max] within [" + fmt(lo) + ", " + fmt(hi) + "], got " + describe(*v));
-    }
-    min = (*v)[0].get<double>();
-    max = (*v)[1].get<double>();
-  }
-  const json& array(const std::string& key) {
-    static const json empty = json::array();
-    const json* v = get(key);
-    if (!v) return empty;
-    if (!v->is_array()) fail(key, "expected an array, got " + describe(*v));
-    return *v;
-  }
-  void finish() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!used_.count(it.key())) fail(it.key(), "unknown key");
-    }
-  }
-  const std::string& file() const { return file_; }
-
-  static std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-  }
-
- private:
-  double check_number(const std::string& key, const json& v, double min, double max) const {
-    if (!v.is_number() || v.get<double>() < min || v.get<double>() > max) {
-      fail(key, "expected a number in [" + fmt(min) + ", " + fmt(max) + "], got " + describe(v));
-    }
-    return v.get<double>();
-  }
-
-  const json& j_;
-  std::string where_;
-  const std::string& file_;
-  std::set<std::string> used_;
-};
 
 constexpr double kBig = 1e5;  // metres: bound of any coordinate
 
-Polyline read_polyline(Reader& r, const std::string& key_path) {
+Polyline read_polyline(Reader& r) {
   Polyline line;
   const json& pts = r.require("points");
   if (!pts.is_array() || pts.size() < 2) r.fail("points", "expected an array of >= 2 points");
   for (size_t i = 0; i < pts.size(); ++i) {
     line.points.push_back(r.to_point("points[" + std::to_string(i) + "]", pts[i]));
   }
-  (void)key_path;
   r.finish();
   return line;
 }
@@ -267,8 +150,8 @@ Layout layout_from_json(const json& j, const std::string& what) {
     v.dark = r.boolean("dark", false);
     layout.vehicles.push_back(v);
   });
-  each(top, "walls", [&](Reader& r) { layout.walls.push_back(read_polyline(r, "walls")); });
-  each(top, "kerbs", [&](Reader& r) { layout.kerbs.push_back(read_polyline(r, "kerbs")); });
+  each(top, "walls", [&](Reader& r) { layout.walls.push_back(read_polyline(r)); });
+  each(top, "kerbs", [&](Reader& r) { layout.kerbs.push_back(read_polyline(r)); });
   each(top, "pillars", [&](Reader& r) {
     Pillar p;
     p.centre = r.point("at");
