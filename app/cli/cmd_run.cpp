@@ -1,9 +1,219 @@
+// parkmap run LOG | --port P [--params FILE] [--particles N] [--seed S]
+//            [--landmarks vehicles|trees] [--max-scans K] --out DIR
+// Runs the whole pipeline (detection, FastSLAM, map construction; core/pipeline/pipeline.h)
+// over a log or a live scanner and writes DIR/map.json, trajectory.csv (weighted mean),
+// trajectory_best.csv (best particle), trajectory_odom.csv (dead reckoning, when the log has
+// odometry) and stats.json. A progress bar goes to stderr when it is a terminal. The same
+// input, params and seed give the same map and trajectories.
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <ostream>
 
+#include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/serial_args.h"
+#include "app/cli/serial_source.h"
+#include "core/io/atomic_file.h"
+#include "core/io/log_open.h"
+#include "core/io/map_json.h"
+#include "core/io/params_json.h"
+#include "core/io/trajectory_csv.h"
+#include "core/pipeline/pipeline.h"
+#include "core/pipeline/run_stats.h"
 
 namespace parkmap::cli {
+namespace {
 
-int cmd_run(const Argv&, std::ostream&, std::ostream& err) { return not_implemented("run", err); }
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+// SIGINT/SIGTERM end a live run cleanly (the outputs are still written).
+class SignalScope {
+ public:
+  SignalScope() {
+    g_stop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalScope() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// "[=========>          ]  45%  1234/2740 scans  2100 scans/s" redrawn in place, or without a
+// known total "1234 scans  2100 scans/s".
+class ProgressBar {
+ public:
+  ProgressBar(std::ostream* err, int64_t total) : err_(err), total_(total), start_(Clock::now()) {}
+  void update(int64_t done, bool final = false) {
+    if (!err_) return;
+    const auto now = Clock::now();
+    if (!final && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
+    char line[160];
+    if (total_ > 0) {
+      const int width = 30;
+      const double f = std::min(1.0, static_cast<double>(done) / static_cast<double>(total_));
+      std::string bar(static_cast<size_t>(width), ' ');
+      const int filled = static_cast<int>(f * width);
+      for (int i = 0; i < filled; ++i) bar[static_cast<size_t>(i)] = '=';
+      if (filled < width) bar[static_cast<size_t>(filled)] = '>';
+      std::snprintf(line, sizeof line, "\r[%s] %3d%%  %lld/%lld scans  %.0f scans/s", bar.c_str(),
+                    static_cast<int>(f * 100.0), static_cast<long long>(done),
+                    static_cast<long long>(total_), rate);
+    } else {
+      std::snprintf(line, sizeof line, "\r%lld scans  %.0f scans/s", static_cast<long long>(done),
+                    rate);
+    }
+    *err_ << line << (final ? "\n" : "") << std::flush;
+  }
+
+ private:
+  std::ostream* err_;
+  int64_t total_;
+  Clock::time_point start_, last_{};
+};
+
+int64_t count_scans(const std::string& log) {
+  auto source = open_log(log);
+  int64_t n = 0;
+  while (source->next()) ++n;
+  return n;
+}
+
+// Only vehicles exist so far; a source's suggestion of trees falls back to them with a note.
+void check_landmarks(const Args& args, ScanSource& source, std::ostream& err) {
+  const auto v = args.value("landmarks");
+  if (v && *v != "vehicles" && *v != "trees") {
+    throw UsageError("--landmarks: expected vehicles or trees, got '" + *v + "'");
+  }
+  if (v && *v == "trees") {
+    throw UsageError("--landmarks trees: tree-trunk landmarks are not implemented yet (issue 10)");
+  }
+  if (!v && source.suggested_landmarks() == LandmarkKind::kTrees) {
+    err << "parkmap run: " << source.name()
+        << " suggests tree landmarks, which are not implemented yet (issue 10): using vehicles\n";
+  }
+}
+
+// Returns the number of map vehicles.
+size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::string& name,
+                     const RunStats& stats, double wall_s, const ReadStats& read) {
+  const VehicleMap map = pipeline.build_map(name);
+  save_map_file((dir / "map.json").string(), map);
+  save_trajectory_csv((dir / "trajectory.csv").string(), map.trajectory);
+  save_trajectory_csv((dir / "trajectory_best.csv").string(),
+                      pipeline.best_trajectory().to_trajectory());
+  if (!pipeline.odometry_trajectory().empty()) {
+    save_trajectory_csv((dir / "trajectory_odom.csv").string(),
+                        pipeline.odometry_trajectory().to_trajectory());
+  }
+  nlohmann::json j = stats.to_json(wall_s, static_cast<int64_t>(map.vehicles.size()));
+  j["source"] = {{"log", name}, {"records", read.records}, {"skipped", read.skipped}};
+  j["seed"] = pipeline.params().slam.seed;
+  write_file_atomically((dir / "stats.json").string(),
+                        [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  return map.vehicles.size();
+}
+
+}  // namespace
+
+int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
+  std::set<std::string> value_options = serial_value_options();
+  value_options.insert(
+      {"port", "out", "params", "particles", "seed", "landmarks", "max-scans", "duration"});
+  const Args args(argv, value_options, {});
+  const auto port = args.value("port");
+  if (port ? !args.positionals().empty() : args.positionals().size() != 1) {
+    throw UsageError("expected exactly one LOG, or --port P");
+  }
+  const fs::path dir = args.required("out");
+  Params params = args.value("params") ? load_params_file(*args.value("params")) : Params{};
+  const long particles = args.integer("particles", params.slam.particles);
+  if (particles < 1 || particles > 5000) throw UsageError("--particles: expected 1..5000");
+  params.slam.particles = static_cast<int>(particles);
+  const long seed = args.integer("seed", params.slam.seed);
+  if (seed < 0 || seed > 2147483647L) throw UsageError("--seed: expected 0..2147483647");
+  params.slam.seed = static_cast<int>(seed);
+  const long max_scans = args.integer("max-scans", 0);
+  if (max_scans < 0) throw UsageError("--max-scans: expected >= 0");
+  const double duration_s = args.number("duration", 0.0);
+
+  SignalScope signals;
+  std::unique_ptr<ScanSource> source;
+  SerialScanSource* serial = nullptr;
+  if (port) {
+    SerialSourceOptions options = serial_options_from_args(args, *port);
+    options.log = &err;
+    options.should_stop = [&] {
+      return g_stop != 0 || (duration_s > 0.0 && serial && serial->streaming_s() >= duration_s);
+    };
+    auto s = open_serial_source(options);
+    serial = s.get();
+    source = std::move(s);
+  } else {
+    source = open_log(args.positionals()[0]);
+  }
+  check_landmarks(args, *source, err);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw IoError("cannot create output folder " + dir.string() + ": " + ec.message());
+  }
+
+  // A bar only for a person watching: stderr is the process's terminal.
+  const bool tty = &err == &std::cerr && isatty(STDERR_FILENO);
+  int64_t total = 0;
+  if (tty && !port) total = count_scans(args.positionals()[0]);
+  if (max_scans > 0 && (total == 0 || total > max_scans)) total = tty ? max_scans : 0;
+  ProgressBar bar(tty ? &err : nullptr, total);
+
+  Pipeline pipeline(params);
+  RunStats stats;
+  const auto start = Clock::now();
+  while (!g_stop && (max_scans == 0 || pipeline.scans() < max_scans)) {
+    std::optional<ScanRecord> r = source->next();
+    if (!r) break;
+    stats.add(*pipeline.step(r->scan, r->odometry));
+    bar.update(pipeline.scans());
+  }
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  bar.update(pipeline.scans(), true);
+  if (pipeline.scans() == 0) throw InputError(source->name() + ": no scans to run on");
+  const size_t vehicles =
+      write_outputs(dir, pipeline, source->name(), stats, wall_s, source->stats());
+
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "run: %lld scans in %.2f s (%.0f scans/s), %zu map vehicles -> %s\n",
+                static_cast<long long>(pipeline.scans()), wall_s,
+                wall_s > 0.0 ? static_cast<double>(pipeline.scans()) / wall_s : 0.0, vehicles,
+                dir.string().c_str());
+  out << line;
+  if (source->stats().skipped > 0) {
+    err << "parkmap run: skipped " << source->stats().skipped
+        << " malformed record(s), first: " << source->stats().diagnostics.front().to_string()
+        << "\n";
+  }
+  return kExitOk;
+}
 
 }  // namespace parkmap::cli

@@ -16,8 +16,11 @@ const std::vector<Command>& commands() {
       {"detect", "detect LOG --scan K [--json] | detect LOG --out DIR", cmd_detect},
       {"eval-detect", "eval-detect LOG TRUTH          detection precision/recall per stage",
        cmd_eval_detect},
-      {"run", "run LOG|--port P [--params F] [--particles N] [--seed S] --out DIR", cmd_run},
-      {"eval", "eval OUTDIR TRUTH              map and trajectory accuracy", cmd_eval},
+      {"run",
+       "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "
+       "[--max-scans K] --out DIR",
+       cmd_run},
+      {"eval", "eval OUTDIR TRUTH [--log LOG] [--json]  map and trajectory accuracy", cmd_eval},
       {"eval-gps", "eval-gps OUTDIR GPS.txt        trajectory against GPS fixes", cmd_eval_gps},
       {"export",
        "export MAP.json --out DIR [--formats json,csv,svg,png,geojson] [--origin "

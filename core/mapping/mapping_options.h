@@ -6,12 +6,27 @@ namespace parkmap {
 
 struct MappingOptions {
   double similarity_threshold = 0.6;  // rescue when min(f, g) exceeds this (eqs. 2-3)
+  double rescue_noise_scale = 2.0;    // rescued hypotheses are this much noisier (std factor)
   int min_observations = 2;           // a map vehicle needs this many observations
+  double min_group_weight = 0.3;      // a landmark's group (its particles) must weigh this much
+  double conflict_overlap = 0.3;      // groups whose boxes overlap more (f, eq. 2) conflict
+  int merge_every_scans = 25;         // the pipeline re-merges the map this often (and at the end)
 
   template <class V>
   void visit(V& v) {
-    v("similarity_threshold", similarity_threshold, FieldSpec{0.0, 1.0, "", "min(f, g) above which a rejected hypothesis is rescued"});
-    v("min_observations", min_observations, FieldSpec{1, 1000, "", "observations needed before a vehicle enters the map"});
+    v("similarity_threshold", similarity_threshold,
+      FieldSpec{0.0, 1.0, "", "min(f, g) above which a rejected hypothesis is rescued"});
+    v("rescue_noise_scale", rescue_noise_scale,
+      FieldSpec{1.0, 100.0, "", "observation noise factor of rescued hypotheses (4.1)"});
+    v("min_observations", min_observations,
+      FieldSpec{1, 1000, "", "observations needed before a vehicle enters the map"});
+    v("min_group_weight", min_group_weight,
+      FieldSpec{0.0, 1.0, "", "total particle weight a landmark needs to enter the map"});
+    v("conflict_overlap", conflict_overlap,
+      FieldSpec{0.0, 1.0, "",
+                "overlap f (eq. 2) above which two merged landmarks are one vehicle"});
+    v("merge_every_scans", merge_every_scans,
+      FieldSpec{1, 100000, "scans", "how often the pipeline rebuilds the merged map"});
   }
 };
 

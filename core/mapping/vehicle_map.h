@@ -13,11 +13,11 @@ namespace parkmap {
 
 struct MapVehicle {
   int id = 0;
-  Pose2 pose;                  // centre and long axis; theta in (-pi/2, pi/2]
+  Pose2 pose;  // centre and long axis; theta in (-pi/2, pi/2]
   double length_m = 4.5;
   double width_m = 1.8;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // over (x, y, theta)
-  double support = 0.0;        // best vehicle support seen (eq. 1, normalised)
+  double support = 0.0;                           // best vehicle support seen (eq. 1, normalised)
   int observations = 0;
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;
@@ -27,10 +27,10 @@ struct MapVehicle {
 
 struct VehicleMap {
   std::vector<MapVehicle> vehicles;
-  Params params;                // the full params used to build it
-  std::string source_log;       // name of the log
+  Params params;           // the full params used to build it
+  std::string source_log;  // name of the log
   int64_t source_scans = 0;
-  Trajectory trajectory;        // weighted-mean robot trajectory (not part of map.json)
+  Trajectory trajectory;  // weighted-mean robot trajectory (not part of map.json)
 };
 
 }  // namespace parkmap

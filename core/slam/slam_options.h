@@ -14,9 +14,10 @@ struct SlamOptions {
   double odom_noise_rot_per_m = 0.005;      // std of rotation error (rad) over a metre travelled
   double random_walk_trans_m = 0.05;        // laser-only mode: std per scan of translation
   double random_walk_rot_rad = 0.02;        // laser-only mode: std per scan of rotation
-  double obs_sigma_xy_m = 0.15;             // observation noise of a vehicle centre
+  double obs_sigma_xy_m = 0.08;             // observation noise of a vehicle centre
+  double obs_sigma_along_m = 0.18;          // ... plus this along its axis (true lengths vary)
   double obs_sigma_xy_per_m = 0.005;        // ... growing with the range to the vehicle
-  double obs_sigma_theta_rad = 0.05;        // observation noise of a vehicle axis
+  double obs_sigma_theta_rad = 0.04;        // observation noise of a vehicle axis
   double association_gate = 11.34;          // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
   double new_landmark_gate = 30.0;          // a new landmark needs every candidate beyond this
   double association_radius_m = 2.5;        // candidates are searched this far from the observation
@@ -52,6 +53,8 @@ struct SlamOptions {
       FieldSpec{0.0, 1.0, "rad", "laser-only motion: rotation std per scan"});
     v("obs_sigma_xy_m", obs_sigma_xy_m,
       FieldSpec{0.01, 5.0, "m", "vehicle observation noise, centre"});
+    v("obs_sigma_along_m", obs_sigma_along_m,
+      FieldSpec{0.0, 5.0, "m", "vehicle observation noise, centre, added along the vehicle axis"});
     v("obs_sigma_xy_per_m", obs_sigma_xy_per_m,
       FieldSpec{0.0, 0.5, "m/m", "vehicle observation noise, centre, added per metre of range"});
     v("obs_sigma_theta_rad", obs_sigma_theta_rad,

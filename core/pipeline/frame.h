@@ -1,0 +1,67 @@
+#pragma once
+// Everything the views show for one scan: an immutable snapshot the pipeline hands out as a
+// std::shared_ptr<const Frame>, so the studio's UI thread can draw it while the worker thread
+// computes the next one. Growing things are shared, not copied: landmark maps are persistent
+// trees, trajectories share their frozen chunks (core/slam/shared_path.h), the merged map is
+// shared between the frames until it is rebuilt.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/detection/detection.h"
+#include "core/geometry/pose2.h"
+#include "core/mapping/rescue.h"
+#include "core/mapping/vehicle_map.h"
+#include "core/scan/laser_scan.h"
+#include "core/scan/odometry.h"
+#include "core/slam/fast_slam.h"
+
+namespace parkmap {
+
+struct StageTimings {
+  double detect_ms = 0.0;  // clustering, segmentation, histogram, gating (section 3)
+  double slam_ms = 0.0;    // rescue (4.1) and the FastSLAM step (2, 4)
+  double map_ms = 0.0;     // merging the particles into the map (4), when it ran
+  double total_ms = 0.0;
+};
+
+struct ParticleView {
+  Pose2 pose;           // robot, world frame
+  double weight = 0.0;  // normalised
+};
+
+struct Frame {
+  int64_t index = 0;  // scans stepped before this one
+  double t_s = 0.0;
+  std::shared_ptr<const LaserScan> scan;
+  std::optional<Odometry> odometry;
+  std::shared_ptr<const Detection> detection;  // sensor frame of the scan
+  // Stage-2 rejected hypotheses taken as observations of known vehicles (4.1).
+  std::vector<Rescue> rescued;
+  // Per hypothesis of `detection`: the landmark id the best particle associated it with (or
+  // started), -1 when it was not used (rejected and not rescued, or ambiguous).
+  std::vector<int> hypothesis_landmark;
+
+  std::vector<ParticleView> particles;
+  size_t best_particle = 0;
+  Pose2 mean_pose;    // weighted mean robot pose, world frame
+  Pose2 best_pose;    // the best particle's robot pose
+  Pose2 sensor_pose;  // mean_pose * scan->sensor_in_robot
+  double neff = 0.0;  // effective sample size after the update, before resampling
+  bool resampled = false;
+  SlamUpdate slam;  // what the update did
+
+  // The best particle's landmarks (mean and covariance, world frame): an O(1) shared snapshot.
+  LandmarkMap best_landmarks;
+  // The merged map (section 4), rebuilt every mapping.merge_every_scans scans; built from the
+  // particles of scan `map_index`. Its trajectory is left empty (see mean_trajectory).
+  std::shared_ptr<const VehicleMap> map;
+  int64_t map_index = -1;
+
+  SharedPath mean_trajectory;  // weighted mean pose at every scan so far
+  SharedPath best_trajectory;  // the best particle's path (its ancestry) so far
+  StageTimings timings;
+};
+
+}  // namespace parkmap

@@ -1,0 +1,69 @@
+#pragma once
+// The whole method on one scan at a time (DESIGN.md data flow; paper fig. 1):
+//   1. vehicle detection: stage 1 (clustering, split-and-merge, pose histogram peaks) and
+//      stage 2 (edge filtering, vehicle support gating) (section 3);
+//   2. rescue (4.1): stage-2 rejected hypotheses similar (min(f, g) > threshold) to a vehicle
+//      already accepted in the map become observations of it;
+//   3. FastSLAM with the accepted vehicles as landmarks, odometry as the motion model, or a
+//      random walk without odometry (sections 2, 4);
+//   4. map construction: the particles' hypotheses merged into one map (section 4), every
+//      mapping.merge_every_scans scans and on demand.
+// World frame: the robot pose at the first scan is the origin (section 1).
+// Not thread-safe: one Pipeline per thread. The Frames it returns are immutable and may be
+// read on any thread.
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/detection/vehicle_detector.h"
+#include "core/pipeline/frame.h"
+#include "core/pipeline/params.h"
+#include "core/slam/fast_slam.h"
+
+namespace parkmap {
+
+class Pipeline {
+ public:
+  explicit Pipeline(const Params& params);
+
+  // One scan with the odometry at its time (nullopt: none; laser-only mode for that step).
+  std::shared_ptr<const Frame> step(const LaserScan& scan, const std::optional<Odometry>& odometry);
+
+  // The merged map now (section 4) with the weighted-mean trajectory, the params and the
+  // number of scans; `source_log` names the log in map.json.
+  VehicleMap build_map(const std::string& source_log = "") const;
+
+  const Params& params() const { return params_; }
+  const FastSlam& slam() const { return slam_; }
+  int64_t scans() const { return scans_; }
+  // The latest frame (null before the first step).
+  const std::shared_ptr<const Frame>& last_frame() const { return last_; }
+  // Weighted-mean and best-particle trajectories, one pose per scan.
+  const SharedPath& mean_trajectory() const { return mean_trajectory_; }
+  const SharedPath& best_trajectory() const { return slam_.best().path; }
+  // Dead reckoning in the world frame (the odometry relative to its reading at the first scan
+  // with odometry), one pose per scan that had odometry.
+  const SharedPath& odometry_trajectory() const { return odometry_trajectory_; }
+
+ private:
+  std::vector<LandmarkObservation> observations(const Detection& detection,
+                                                const std::vector<Rescue>& rescued) const;
+  std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
+  std::shared_ptr<const VehicleMap> merge_map() const;
+
+  Params params_;
+  VehicleDetector detector_;
+  FastSlam slam_;
+  int64_t scans_ = 0;
+  std::optional<Odometry> previous_odometry_;
+  std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one
+  Pose2 odometry_origin_world_;           // the world pose the robot had then
+  SharedPath mean_trajectory_;
+  SharedPath odometry_trajectory_;
+  std::shared_ptr<const VehicleMap> map_;
+  int64_t map_index_ = -1;
+  std::shared_ptr<const Frame> last_;
+};
+
+}  // namespace parkmap
