@@ -3,7 +3,6 @@
 //   [--trajectory CSV]
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <ostream>
 #include <set>
@@ -19,6 +18,7 @@
 #include "core/io/png_export.h"
 #include "core/io/scan_points_export.h"
 #include "core/io/svg_export.h"
+#include "core/io/trajectory_csv.h"
 
 namespace parkmap::cli {
 
@@ -83,32 +83,10 @@ double resolution(const Args& args, const std::string& name, double fallback) {
   return v;
 }
 
-// trajectory.csv (DESIGN.md): header `t_s,x_m,y_m,theta_rad`, one pose per line. Malformed
-// lines are skipped, counted and reported on `err`.
-Trajectory read_trajectory_csv(const std::string& path, std::ostream& err) {
-  std::ifstream in(path);
-  if (!in) throw IoError("cannot open trajectory " + path);
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("t_s,x_m,y_m,theta_rad", 0) != 0) {
-    throw InputError(Diagnostic{path, 1, -1, "expected the header t_s,x_m,y_m,theta_rad"});
-  }
-  Trajectory t;
+// trajectory.csv (core/io/trajectory_csv.h); malformed lines are skipped and reported on `err`.
+Trajectory read_trajectory(const std::string& path, std::ostream& err) {
   ReadStats stats;
-  int64_t n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty() || line == "\r") continue;
-    std::stringstream s(line);
-    double v[4];
-    char comma[3];
-    if (!(s >> v[0] >> comma[0] >> v[1] >> comma[1] >> v[2] >> comma[2] >> v[3]) ||
-        comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
-        (!t.empty() && v[0] < t.back().t_s)) {
-      stats.skip(Diagnostic{path, n, -1, "expected 4 numbers t_s,x_m,y_m,theta_rad in time order"});
-      continue;
-    }
-    t.push_back({v[0], Pose2(v[1], v[2], v[3])});
-  }
+  Trajectory t = load_trajectory_csv(path, &stats);
   if (stats.skipped > 0) {
     err << "parkmap export: skipped " << stats.skipped
         << " malformed trajectory line(s), first: " << stats.diagnostics.front().to_string()
@@ -137,9 +115,9 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
   // The trajectory is not part of map.json: `parkmap run` writes it next to it.
   const fs::path default_trajectory = fs::path(map_path).parent_path() / "trajectory.csv";
   if (auto t = args.value("trajectory")) {
-    map.trajectory = read_trajectory_csv(*t, err);
+    map.trajectory = read_trajectory(*t, err);
   } else if (fs::exists(default_trajectory)) {
-    map.trajectory = read_trajectory_csv(default_trajectory.string(), err);
+    map.trajectory = read_trajectory(default_trajectory.string(), err);
   }
 
   std::vector<Eigen::Vector2d> scan_points;
