@@ -52,25 +52,51 @@ TEST(StudioLive, WindowShowsTheLiveScanFromTheSimulatedScanner) {
   ASSERT_TRUE(frame);
   EXPECT_GE(test::find_in(log, frame->record->scan), 0);  // a scan the scanner sent
 
+  QString error;
+  const QString out = QString::fromStdString(test::binary_dir() + "/studio_live.png");
+  EXPECT_TRUE(save_png(grab_widget(window), out, &error)) << error.toStdString();
+
+  window.apply_layers({LayerId::kScan});
   const QImage img = grab_widget(*window.scene_view()).convertToFormat(QImage::Format_RGB32);
   ASSERT_FALSE(img.isNull());
-  int inside = 0, hits = 0;
+  // Only the scan layer: something is drawn (not background) where the scan's points project,
+  // whatever colour the layer uses, and not half-way between the scanner and them.
+  const auto drawn_near = [&](const QPointF& px) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const QColor c =
+            img.pixelColor(static_cast<int>(px.x()) + dx, static_cast<int>(px.y()) + dy);
+        if (test::color_distance(c, palette::background()) > 60.0) return true;
+      }
+    }
+    return false;
+  };
+  const auto on_screen = [&](const QPointF& px) {
+    return px.x() >= 3 && px.y() >= 3 && px.x() <= img.width() - 4 && px.y() <= img.height() - 4;
+  };
+  int inside = 0, hits = 0, half_inside = 0, half_hits = 0;
+  const Eigen::Vector2d centre(frame->sensor_world.x, frame->sensor_world.y);
   for (const auto& p : scan_points_world(frame->record->scan, frame->sensor_world)) {
     const QPointF px = window.scene_view()->widget_pos_of(p);
-    if (px.x() < 3 || px.y() < 3 || px.x() > img.width() - 4 || px.y() > img.height() - 4) continue;
-    ++inside;
-    if (test::count_color_near(img, px, 1, palette::scan_points(), 60.0) > 0) ++hits;
+    if (on_screen(px)) {
+      ++inside;
+      hits += drawn_near(px) ? 1 : 0;
+    }
+    const QPointF hx = window.scene_view()->widget_pos_of(0.5 * (centre + p));
+    if (on_screen(hx)) {
+      ++half_inside;
+      half_hits += drawn_near(hx) ? 1 : 0;
+    }
   }
   ASSERT_GT(inside, 50);
   EXPECT_GT(static_cast<double>(hits) / inside, 0.9);
+  ASSERT_GT(half_inside, 50);
+  EXPECT_LT(static_cast<double>(half_hits) / half_inside, 0.3);
   ASSERT_TRUE(live.indicator());
   EXPECT_TRUE(live.indicator()->isVisible());
   EXPECT_TRUE(live.indicator()->text().startsWith("streaming"))
       << live.indicator()->text().toStdString();
 
-  QString error;
-  const QString out = QString::fromStdString(test::binary_dir() + "/studio_live.png");
-  EXPECT_TRUE(save_png(grab_widget(window), out, &error)) << error.toStdString();
   live.disconnect_scanner();
 }
 
