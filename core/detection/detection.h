@@ -31,7 +31,9 @@ enum class RejectReason {
 const char* to_string(RejectReason r);
 
 struct VehicleHypothesis {
-  OrientedBox box;        // hypothesised vehicle (pose = centre + long axis)
+  OrientedBox box;        // the vehicle estimate (pose = centre + long axis): the histogram peak
+                          // with the model size, refined in stage 2 when it passes the support
+  Pose2 peak_pose;        // the histogram cell of the peak (stage 1)
   double score = 0.0;     // log value of the histogram peak (stage 1)
   OrientedBox inner_box;  // gating boxes (3.2), same pose as `box`
   OrientedBox outer_box;

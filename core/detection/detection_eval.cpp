@@ -115,9 +115,13 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const DetectionMatchOptions& options, DetectionEval& eval) {
   const std::vector<bool> seen = seen_vehicles(scan, vehicles, options);
   std::vector<const OrientedBox*> all, accepted;
-  for (const auto& h : detection.hypotheses) {
-    all.push_back(&h.box);
-    if (h.accepted) accepted.push_back(&h.box);
+  std::vector<OrientedBox> peaks;  // stage 1 is judged on the histogram peak itself
+  peaks.reserve(detection.hypotheses.size());
+  for (const auto& h : detection.hypotheses)
+    peaks.push_back({h.peak_pose, h.box.length_m, h.box.width_m});
+  for (size_t i = 0; i < detection.hypotheses.size(); ++i) {
+    all.push_back(&peaks[i]);
+    if (detection.hypotheses[i].accepted) accepted.push_back(&detection.hypotheses[i].box);
   }
   ++eval.scans;
   add_stage(all, vehicles, seen, options, eval.stage1);

@@ -8,7 +8,8 @@
 //     incidence with two or three scattered hits metres apart is not seen, by any detector.
 //   - A hypothesis matches a truth vehicle when its centre is within centre_tolerance_m and its
 //     axis within axis_tolerance_rad (modulo pi); matching is one-to-one, nearest first.
-//   - Stage 1 = every histogram peak; stage 2 = the accepted hypotheses.
+//   - Stage 1 = every histogram peak (its cell pose); stage 2 = the accepted hypotheses (their
+//     refined boxes).
 // Everything here is plain computation on values: reusable by the CLI, the tests, the studio.
 #include <vector>
 

@@ -17,6 +17,10 @@ struct GatingOptions {
   double max_overlap = 0.1;              // accepted boxes overlapping more (eq. 2's f) conflict
   int no_return_margin = 2;              // a conflict is decided by this many more no-return beams
   double ambiguity_margin = 0.1;         // ... else by support differing by more than this share
+  bool refine_pose = true;               // measure the vehicle's size and centre from its segments
+  double end_jump_m = 0.3;  // a segment ends truly when the next beam is this much farther
+  double end_line_tolerance_m = 0.15;  // ... and off the segment's line by more than this
+  double corner_allowance_m = 0.15;    // added to a measured side for its rounded corner
 
   template <class V>
   void visit(V& v) {
@@ -45,6 +49,17 @@ struct GatingOptions {
     v("ambiguity_margin", ambiguity_margin,
       FieldSpec{0.0, 1.0, "",
                 "overlapping hypotheses with supports closer than this share are both rejected"});
+    v("refine_pose", refine_pose,
+      FieldSpec{0, 1, "",
+                "refine accepted poses from the segments (sizes where the sides' ends are seen)"});
+    v("end_jump_m", end_jump_m,
+      FieldSpec{0.0, 5.0, "m",
+                "range jump beyond a segment's end that marks the end of the surface"});
+    v("corner_allowance_m", corner_allowance_m,
+      FieldSpec{0.0, 1.0, "m", "length added to a side measured up to its end (rounded corner)"});
+    v("end_line_tolerance_m", end_line_tolerance_m,
+      FieldSpec{0.0, 2.0, "m",
+                "a beam beyond a segment's end this close to its line continues it"});
   }
 };
 

@@ -9,9 +9,12 @@ struct HistogramOptions {
   double theta_resolution_rad = 0.0349;  // cell size in theta (about 2 degrees; rounded so that
                                          // a whole number of cells spans pi)
   double range_m = 30.0;                 // histogram covers |x|, |y| <= range in the sensor frame
-  double sigma_distance_m = 0.15;        // pseudo-gaussian G: spread of side-to-segment distance
-  double sigma_angle_rad = 0.08;         // pseudo-gaussian G: spread of orientation difference
-  bool prior_printed_formula = false;    // P(C_i): true = the printed formula, false = the sentence
+  double sigma_distance_m = 0.08;      // pseudo-gaussian G: spread of the segment's distance normal
+                                       // to the side (sets how sharply a vehicle is located)
+  double sigma_overhang_m = 0.25;      // G: spread of the segment's overhang beyond the side's
+                                       // ends (vehicles longer or wider than the model)
+  double sigma_angle_rad = 0.06;       // pseudo-gaussian G: spread of orientation difference
+  bool prior_printed_formula = false;  // P(C_i): true = the printed formula, false = the sentence
   double negligible_probability = 0.01;  // eps: P(M_i = 1 | ...) below this counts as "not
                                          // compatible"; the histogram stores log(max(P, eps)/eps)
   double peak_threshold = 3.0;           // log value a local maximum must exceed (log units of
@@ -28,7 +31,9 @@ struct HistogramOptions {
     v("range_m", range_m,
       FieldSpec{2.0, 100.0, "m", "half-width of the histogram around the sensor"});
     v("sigma_distance_m", sigma_distance_m,
-      FieldSpec{0.01, 2.0, "m", "pseudo-gaussian spread in distance"});
+      FieldSpec{0.01, 2.0, "m", "pseudo-gaussian spread of the segment-to-side distance"});
+    v("sigma_overhang_m", sigma_overhang_m,
+      FieldSpec{0.01, 3.0, "m", "pseudo-gaussian spread of a segment's overhang beyond the side"});
     v("sigma_angle_rad", sigma_angle_rad,
       FieldSpec{0.005, 1.0, "rad", "pseudo-gaussian spread in orientation"});
     v("prior_printed_formula", prior_printed_formula,

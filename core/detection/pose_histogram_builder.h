@@ -39,18 +39,24 @@ class PoseHistogramBuilder {
  private:
   struct Rect {  // axis-aligned in the frame of the slice's vehicle axes (w = R(-theta) z)
     double wx0, wx1, wy0, wy1;
-    bool empty() const { return !(wx0 <= wx1 && wy0 <= wy1); }
   };
   struct Candidate {
     float value;
     int ix, iy, it;
   };
+  struct SliceTerm {  // a segment compatible with one side kind in one theta slice
+    int segment;
+    bool length;
+    double c0;  // log(P(C) / eps) - dtheta^2 / (2 sigma_theta^2) > 0
+  };
 
+  void bucket_terms(const std::vector<Segment>& segments);
   void fill_slice(int it, const std::vector<Segment>& segments);
-  template <class CellFn>
-  void rasterize(const Rect& r, double cos_t, double sin_t, CellFn&& cell);
+  template <class RowFn>
+  void rasterize(const Rect& r, double cos_t, double sin_t, RowFn&& row);
   void collect_peaks(int it);
-  void flush_tiles(int it, PoseHistogram* keep);
+  void store_tiles(int it, PoseHistogram& keep);
+  void clear_slice();
   size_t index(int ix, int iy) const {
     return static_cast<size_t>(iy + 1) * stride_ + static_cast<size_t>(ix + 1);
   }
@@ -62,8 +68,14 @@ class PoseHistogramBuilder {
   size_t stride_ = 0;
   double log_prior_[2] = {0.0, 0.0};  // log(P(C) / eps) for width, length
   std::vector<float> slice_;          // one theta slice, zero outside touched tiles, 1-cell border
+  struct Span {                       // cells ix0..ix1 of row iy written in the current slice
+    int iy, ix0, ix1;
+  };
+  std::vector<Span> spans_;
+  bool keep_ = false;  // also mark tiles, for the kept histogram
   std::vector<uint8_t> tile_marked_;
-  std::vector<int> touched_;  // tiles written in the current slice
+  std::vector<int> touched_;                   // tiles written in the current slice (when keep_)
+  std::vector<std::vector<SliceTerm>> terms_;  // per theta slice, grouped by segment
   std::vector<Candidate> candidates_;
 };
 

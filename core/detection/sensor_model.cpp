@@ -12,8 +12,8 @@ double side_prior(SideKind kind, const VehicleModelOptions& vehicle, bool printe
   return width ? l / (l + L) : L / (l + L);
 }
 
-double side_distance_sq(const Segment& s, const Pose2& pose, SideKind kind,
-                        const VehicleModelOptions& vehicle) {
+SideMismatch side_mismatch(const Segment& s, const Pose2& pose, SideKind kind,
+                           const VehicleModelOptions& vehicle) {
   const double hl = 0.5 * vehicle.length_m, hw = 0.5 * vehicle.width_m;
   const Eigen::Vector2d o = pose.inverse_transform({0.0, 0.0});  // sensor in the vehicle frame
   const Eigen::Vector2d qa = pose.inverse_transform(s.a), qb = pose.inverse_transform(s.b);
@@ -23,15 +23,18 @@ double side_distance_sq(const Segment& s, const Pose2& pose, SideKind kind,
   const double o_across = length ? o.y() : o.x();
   const double half_side = length ? hl : hw;    // half extent along the side
   const double half_offset = length ? hw : hl;  // distance of the side from the centre
-  if (std::abs(o_across) <= half_offset) return -1.0;
+  SideMismatch m;
+  m.visible = std::abs(o_across) > half_offset;
+  if (!m.visible) return m;
   const double side_at = o_across > 0.0 ? half_offset : -half_offset;
-  auto dist2 = [&](const Eigen::Vector2d& q) {
-    const double along = length ? q.x() : q.y(), across = length ? q.y() : q.x();
+  for (const Eigen::Vector2d* q : {&qa, &qb}) {
+    const double along = length ? q->x() : q->y(), across = length ? q->y() : q->x();
     const double over = std::max(0.0, std::abs(along) - half_side);
     const double off = across - side_at;
-    return over * over + off * off;
-  };
-  return 0.5 * (dist2(qa) + dist2(qb));
+    m.overhang_sq += 0.5 * over * over;
+    m.offset_sq += 0.5 * off * off;
+  }
+  return m;
 }
 
 double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind) {
@@ -41,11 +44,13 @@ double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind) {
 
 double pseudo_gaussian(const Segment& s, const Pose2& pose, SideKind kind,
                        const VehicleModelOptions& vehicle, const HistogramOptions& options) {
-  const double d2 = side_distance_sq(s, pose, kind, vehicle);
-  if (d2 < 0.0) return 0.0;
+  const SideMismatch m = side_mismatch(s, pose, kind, vehicle);
+  if (!m.visible) return 0.0;
   const double da = side_angle_diff(s, pose.theta, kind);
-  return std::exp(-d2 / (2.0 * options.sigma_distance_m * options.sigma_distance_m) -
-                  da * da / (2.0 * options.sigma_angle_rad * options.sigma_angle_rad));
+  const double sd = options.sigma_distance_m, so = options.sigma_overhang_m;
+  const double sa = options.sigma_angle_rad;
+  return std::exp(-m.offset_sq / (2.0 * sd * sd) - m.overhang_sq / (2.0 * so * so) -
+                  da * da / (2.0 * sa * sa));
 }
 
 double segment_compatibility(const Segment& s, const Pose2& pose,

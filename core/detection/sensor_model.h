@@ -21,20 +21,28 @@ enum class SideKind { kWidth = 1, kLength = 2 };
 // point of a vehicle's outline is more likely on a long side); printed_formula selects the other.
 double side_prior(SideKind kind, const VehicleModelOptions& vehicle, bool printed_formula);
 
-// Squared pseudo-distance between segment s_i and the side S_c of the vehicle at `pose` that
-// faces the sensor: the mean of the squared distances of s_i's two endpoints to the side
-// (a closed segment), so a segment lying on the side costs 0 wherever it sits along it (the
-// centre "slides along the side where the segment is shorter than it") and overhang beyond the
-// side's ends costs like an offset. Returns a negative value when that side is not visible from
-// the sensor (the sensor does not lie strictly outside the side's line), i.e. the vehicle is not
+// How segment s_i departs from the side S_c of the vehicle at `pose` that faces the sensor,
+// as means over s_i's two endpoints (sensor frame): `offset_sq` is the squared distance normal to
+// the side, `overhang_sq` the squared distance beyond the side's ends along it. A segment lying
+// on the side costs nothing wherever it sits along it (the centre "slides along the side where
+// the segment is shorter than it"); a segment longer than the side overhangs. Not `visible`
+// when the sensor does not lie strictly outside the side's line, i.e. when the vehicle is not
 // behind the segment as seen from the sensor.
-double side_distance_sq(const Segment& s, const Pose2& pose, SideKind kind,
-                        const VehicleModelOptions& vehicle);
+struct SideMismatch {
+  bool visible = false;
+  double offset_sq = 0.0;
+  double overhang_sq = 0.0;
+};
+SideMismatch side_mismatch(const Segment& s, const Pose2& pose, SideKind kind,
+                           const VehicleModelOptions& vehicle);
 
 // Orientation difference between s_i and the side S_c (modulo pi), radians in (-pi/2, pi/2].
 double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind);
 
-// G(S_c, s_i) = exp(-d^2 / (2 sigma_d^2) - dtheta^2 / (2 sigma_theta^2)); 0 when not visible.
+// G(S_c, s_i) = exp(-offset^2 / (2 sigma_d^2) - overhang^2 / (2 sigma_o^2)
+//                   - dtheta^2 / (2 sigma_theta^2)), 0 when the side is not visible. The offset
+// spread is the measurement's (it sets how sharply the histogram locates the vehicle); the
+// overhang spread allows for vehicles longer or wider than the model.
 double pseudo_gaussian(const Segment& s, const Pose2& pose, SideKind kind,
                        const VehicleModelOptions& vehicle, const HistogramOptions& options);
 

@@ -29,6 +29,7 @@ Detection VehicleDetector::detect(const LaserScan& scan) {
   for (const auto& peak : peaks) {
     VehicleHypothesis h;
     h.box = OrientedBox{peak.pose, vehicle_.length_m, vehicle_.width_m};
+    h.peak_pose = peak.pose;
     h.score = peak.log_value;
     // Stage 2: edge filtering and vehicle support (3.2, 3.3).
     gate_hypothesis(h, scan, d.segments, vehicle_, gating_);

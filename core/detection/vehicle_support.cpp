@@ -4,6 +4,7 @@
 
 #include "core/detection/edge_filter.h"
 #include "core/detection/free_space.h"
+#include "core/detection/pose_refinement.h"
 #include "core/geometry/angle.h"
 
 namespace parkmap {
@@ -44,6 +45,7 @@ void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
     h.reason = RejectReason::kSupportBelowThreshold;
   } else {
     h.reason = RejectReason::kNone;
+    if (options.refine_pose) h.box = refine_vehicle_pose(h, segments, scan, vehicle, options);
     if (options.free_space_length_ratio > 0.0) {
       const OrientedBox core{h.box.pose, h.box.length_m * options.free_space_length_ratio,
                              h.box.width_m * options.free_space_width_ratio};

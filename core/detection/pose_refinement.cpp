@@ -1,0 +1,102 @@
+#include "core/detection/pose_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkmap {
+namespace {
+
+// Whether the end of segment `s` at beam `end_beam` (first or last) is where the surface ends
+// rather than where something nearer hides it, where dark paint stops returning, or where the
+// clustering broke a side seen at grazing incidence: the first valid beam outward, within
+// kLookBeams, returns from at least `jump` farther and off the segment's line (by more than
+// `line_tolerance`).
+bool true_end(const Segment& s, int end_beam, const LaserScan& scan, double jump,
+              double line_tolerance) {
+  constexpr int kLookBeams = 2;
+  const int step = end_beam == s.first_beam ? -1 : 1;
+  const Eigen::Vector2d dir = s.vector().normalized();
+  for (int k = 1; k <= kLookBeams; ++k) {
+    const int next = end_beam + k * step;
+    if (next < 0 || next >= scan.size()) return false;  // the field of view ends: unknown
+    if (!scan.is_valid(next)) continue;
+    const Eigen::Vector2d d = scan.point(next) - s.a;
+    const double off_line = std::abs(dir.x() * d.y() - dir.y() * d.x());
+    return off_line > line_tolerance && scan.ranges_m[static_cast<size_t>(next)] >=
+                                            scan.ranges_m[static_cast<size_t>(end_beam)] + jump;
+  }
+  return false;  // only dropouts beyond: unknown
+}
+
+struct SideFit {
+  double weight = 0.0;  // total length of the pieces of this side kind
+  double offset = 0.0;  // their mean coordinate normal to their direction (box frame)
+};
+
+}  // namespace
+
+OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Segment>& segments,
+                                const LaserScan& scan, const VehicleModelOptions& vehicle,
+                                const GatingOptions& options) {
+  const Pose2& pose = h.box.pose;
+  // 1. Axis: pieces within kAxisTolerance of the long axis or its normal vote with their length
+  //    (pieces cut across a rounded corner are not evidence of the axis).
+  constexpr double kAxisTolerance = 0.26;  // 15 degrees
+  double turn = 0.0, total = 0.0;
+  for (const auto& p : h.filtered_pieces) {
+    const double d = axis_diff(p.angle(), pose.theta);
+    const double to_axis =
+        std::abs(d) < 0.25 * kPi ? d : axis_diff(p.angle(), pose.theta + 0.5 * kPi);
+    if (std::abs(to_axis) > kAxisTolerance) continue;
+    turn += p.length() * to_axis;
+    total += p.length();
+  }
+  const double theta = total > 0.0 ? normalize_axis(pose.theta + turn / total) : pose.theta;
+  const Pose2 frame(pose.x, pose.y, theta);
+  // 2. In that frame, the seen long side (y = const) and short side (x = const).
+  SideFit along_x, along_y;  // pieces parallel to the axis (long side) / normal to it (short side)
+  for (const auto& p : h.filtered_pieces) {
+    const Eigen::Vector2d a = frame.inverse_transform(p.a), b = frame.inverse_transform(p.b);
+    const bool long_side = std::abs(b.y() - a.y()) < std::abs(b.x() - a.x());
+    SideFit& f = long_side ? along_x : along_y;
+    const double w = p.length();
+    f.offset += w * (long_side ? 0.5 * (a.y() + b.y()) : 0.5 * (a.x() + b.x()));
+    f.weight += w;
+  }
+  if (along_x.weight > 0.0) along_x.offset /= along_x.weight;
+  if (along_y.weight > 0.0) along_y.offset /= along_y.weight;
+  // 3. Each dimension from the side that bounds it: the short side bounds x, the long side y.
+  //    `seen_at` is the side's coordinate, the vehicle extends from it towards the centre;
+  //    the extent is measured on the pieces of the other side kind, and believed when the far
+  //    end of its segment is a true end.
+  auto dimension = [&](bool x_axis, const SideFit& bounding, double model, double centre) {
+    if (bounding.weight <= 0.0) return std::pair{centre, model};
+    const double seen_at = bounding.offset;
+    const double dir = seen_at > 0.0 ? -1.0 : 1.0;  // from the seen side into the vehicle
+    double extent = 0.0;
+    bool terminated = false;
+    for (int idx : h.filtered_segments) {
+      const Segment& s = segments[static_cast<size_t>(idx)];
+      const Eigen::Vector2d a = frame.inverse_transform(s.a), b = frame.inverse_transform(s.b);
+      const bool runs_along_x = std::abs(b.y() - a.y()) < std::abs(b.x() - a.x());
+      if (runs_along_x != x_axis) continue;  // only the sides that run along this dimension
+      for (const auto& [q, beam] : {std::pair{a, s.first_beam}, std::pair{b, s.last_beam}}) {
+        const double e = dir * ((x_axis ? q.x() : q.y()) - seen_at);
+        if (e > extent) {
+          extent = e;
+          terminated = true_end(s, beam, scan, options.end_jump_m, options.end_line_tolerance_m);
+        }
+      }
+    }
+    // A segment fit stops where the body's corner starts to round off.
+    double size = terminated ? extent + options.corner_allowance_m : std::max(model, extent);
+    size = std::clamp(size, options.inner_ratio * model, options.outer_ratio * model);
+    return std::pair{seen_at + dir * 0.5 * size, size};
+  };
+  const auto [cx, length] = dimension(true, along_y, vehicle.length_m, 0.0);
+  const auto [cy, width] = dimension(false, along_x, vehicle.width_m, 0.0);
+  return OrientedBox{Pose2(frame.transform({cx, cy}).x(), frame.transform({cx, cy}).y(), theta),
+                     length, width};
+}
+
+}  // namespace parkmap
