@@ -11,37 +11,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/serial_args.h"
 #include "app/cli/serial_source.h"
+#include "app/cli/stop_signal.h"
 #include "core/io/native_log_writer.h"
 
 namespace parkmap::cli {
-
-namespace {
-
-volatile std::sig_atomic_t g_interrupted = 0;
-void on_signal(int) { g_interrupted = 1; }
-
-// Installs SIGINT/SIGTERM handlers for the lifetime of the object and restores the old ones.
-class SignalScope {
- public:
-  SignalScope() {
-    g_interrupted = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalScope() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-
-}  // namespace
 
 int cmd_record(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::set<std::string> value_options = serial_value_options();
@@ -54,14 +27,14 @@ int cmd_record(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (duration_s < 0.0) throw UsageError("--duration must be >= 0");
   SerialSourceOptions options = serial_options_from_args(args, port);
 
-  SignalScope signals;
+  StopSignalScope signals;
   NativeLogWriter writer(path);
   writer.comment("parkmap " PARKMAP_VERSION " recording of " + port);
   options.recorder = &writer;
   options.log = &err;
   SerialScanSource* source_ptr = nullptr;
   options.should_stop = [&] {
-    return g_interrupted != 0 ||
+    return stop_requested() ||
            (duration_s > 0.0 && source_ptr && source_ptr->streaming_s() >= duration_s);
   };
   auto source = open_serial_source(options);

@@ -18,6 +18,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/serial_args.h"
 #include "app/cli/serial_source.h"
+#include "app/cli/stop_signal.h"
 #include "core/io/atomic_file.h"
 #include "core/io/log_open.h"
 #include "core/io/map_json.h"
@@ -31,30 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-
-// SIGINT/SIGTERM end a live run cleanly (the outputs are still written).
-class SignalScope {
- public:
-  SignalScope() {
-    g_stop = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalScope() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 // "[=========>          ]  45%  1234/2740 scans  2100 scans/s" redrawn in place, or without a
 // known total "1234 scans  2100 scans/s".
@@ -157,14 +134,15 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (max_scans < 0) throw UsageError("--max-scans: expected >= 0");
   const double duration_s = args.number("duration", 0.0);
 
-  SignalScope signals;
+  StopSignalScope signals;
   std::unique_ptr<ScanSource> source;
   SerialScanSource* serial = nullptr;
   if (port) {
     SerialSourceOptions options = serial_options_from_args(args, *port);
     options.log = &err;
     options.should_stop = [&] {
-      return g_stop != 0 || (duration_s > 0.0 && serial && serial->streaming_s() >= duration_s);
+      return stop_requested() ||
+             (duration_s > 0.0 && serial && serial->streaming_s() >= duration_s);
     };
     auto s = open_serial_source(options);
     serial = s.get();
@@ -189,7 +167,7 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   Pipeline pipeline(params);
   RunStats stats;
   const auto start = Clock::now();
-  while (!g_stop && (max_scans == 0 || pipeline.scans() < max_scans)) {
+  while (!stop_requested() && (max_scans == 0 || pipeline.scans() < max_scans)) {
     std::optional<ScanRecord> r = source->next();
     if (!r) break;
     stats.add(*pipeline.step(r->scan, r->odometry));
