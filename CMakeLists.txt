@@ -5,6 +5,7 @@ project(parkmap VERSION 0.1.0 LANGUAGES C CXX
 option(PARKMAP_BUILD_STUDIO "Build the Qt 6 / VTK studio and widgets" ON)
 option(PARKMAP_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 option(PARKMAP_WERROR "Treat warnings as errors" OFF)
+option(PARKMAP_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,6 +60,10 @@ add_subdirectory(resources)
 if(PARKMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PARKMAP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(packaging/CMakeLists.txt OPTIONAL)

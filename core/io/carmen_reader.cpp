@@ -15,9 +15,22 @@ bool numbers(const std::vector<std::string_view>& f, size_t first, size_t count,
   return true;
 }
 
+// The field for a message, binary bytes shown as '?'.
 std::string quote(std::string_view s) {
   constexpr size_t kMax = 40;
-  return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
+  std::string out = "'";
+  for (const char c : s.substr(0, kMax)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  return out + (s.size() > kMax ? "...'" : "'");
+}
+
+// CARMEN message names are upper-case words (ODOM, RAWLASER1, ROBOTLASER1, GPSNMEA, ...);
+// anything else on a line is not a message at all (binary garbage, a broken line).
+bool is_message_name(std::string_view w) {
+  if (w.empty() || w.front() < 'A' || w.front() > 'Z') return false;
+  for (const char c : w) {
+    if (!((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -50,6 +63,10 @@ std::optional<ScanRecord> CarmenReader::next() {
       continue;
     } else if (type == "PARAM") {
       apply_param();
+      continue;
+    } else if (!is_message_name(type)) {
+      bad("expected a CARMEN message (ODOM, FLASER, ROBOTLASER1, PARAM, ...), found " +
+          quote(type));
       continue;
     } else {
       ++stats_.ignored;

@@ -153,6 +153,7 @@ std::optional<ScanRecord> NativeLogReader::next() {
         ++stats_.records;
         ScanRecord rec;
         rec.scan = std::move(*scan);
+        rec.scan.t_s = clock_.stamp(rec.scan.t_s, stats_);
         rec.odometry = odometry_;
         return rec;
       }

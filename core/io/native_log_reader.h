@@ -3,7 +3,9 @@
 // Two levels: next_entry() gives the recorded lines (telegram bytes exactly as received,
 // odometry, session settings); next() is the ScanSource view, decoding the telegrams with the
 // same LmsScanDecoder the live connection uses, so a recording replays to the very scans seen
-// live. A scan's odometry is the latest ODOM line before it. Malformed lines (bad hex, CRC
+// live. A scan's odometry is the latest ODOM line before it. Scan times are the receive times
+// made strictly increasing (record_clock.h: a host clock stepping back gives a made-up time,
+// counted in stats().synthesized_timestamps). Malformed lines (bad hex, CRC
 // mismatch, a scan that does not fit the variant, bad numbers) are skipped and reported with
 // file and line in stats(). Not thread-safe.
 #include <cstdint>
@@ -13,6 +15,7 @@
 
 #include "core/io/line_reader.h"
 #include "core/io/native_log_writer.h"
+#include "core/io/record_clock.h"
 #include "core/io/scan_source.h"
 #include "core/sensor/lms_scan_decoder.h"
 
@@ -33,6 +36,9 @@ bool is_native_log(const std::string& path);
 
 class NativeLogReader final : public ScanSource {
  public:
+  // Period of made-up scan times: one mirror turn of an LMS 2xx (75 Hz).
+  static constexpr double kSynthesizedPeriodS = 1.0 / 75.0;
+
   // Throws IoError when the file cannot be opened, InputError when its first line is not
   // kNativeLogMagic.
   explicit NativeLogReader(const std::string& path);
@@ -55,6 +61,7 @@ class NativeLogReader final : public ScanSource {
   NativeSession session_;
   lms::LmsScanDecoder decoder_;
   std::optional<Odometry> odometry_;
+  RecordClock clock_{kSynthesizedPeriodS};
 };
 
 }  // namespace parkmap

@@ -127,7 +127,9 @@ struct Describer {
   void add(const char* name, const char* type, std::string def, const FieldSpec& spec) {
     rows.push_back({prefix + name, spec.unit, type, spec.min, spec.max, std::move(def), spec.doc});
   }
-  void operator()(const char* name, double& v, const FieldSpec& s) { add(name, "double", fmt(v), s); }
+  void operator()(const char* name, double& v, const FieldSpec& s) {
+    add(name, "double", fmt(v), s);
+  }
   void operator()(const char* name, int& v, const FieldSpec& s) {
     add(name, "int", std::to_string(v), s);
   }
@@ -172,8 +174,15 @@ Params load_params_file(const std::string& path) {
   try {
     j = json::parse(in);
   } catch (const json::parse_error& e) {
-    throw InputError(Diagnostic{path, 0, static_cast<int64_t>(e.byte), 
+    throw InputError(Diagnostic{path, 0, static_cast<int64_t>(e.byte),
                                 std::string("invalid JSON: ") + e.what()});
+  } catch (const json::exception& e) {
+    // E.g. out_of_range 406, a number too large for a double ("1e400"): it carries no
+    // position, so report where the parser stopped (just past the offending value).
+    in.clear();
+    const int64_t at = static_cast<int64_t>(in.tellg());
+    throw InputError(
+        Diagnostic{path, 0, at > 0 ? at - 1 : 0, std::string("invalid JSON: ") + e.what()});
   }
   std::vector<std::string> errors;
   Params p = params_from_json(j, errors);
@@ -186,7 +195,8 @@ Params load_params_file(const std::string& path) {
 }
 
 void save_params_file(const std::string& path, const Params& params) {
-  write_file_atomically(path, [&](std::ostream& out) { out << params_to_json(params).dump(2) << "\n"; });
+  write_file_atomically(path,
+                        [&](std::ostream& out) { out << params_to_json(params).dump(2) << "\n"; });
 }
 
 std::vector<ParamInfo> describe_params(const Params& params) {

@@ -44,9 +44,11 @@ std::optional<std::string_view> TokenReader::next() {
                                   "field longer than " + std::to_string(kMaxTokenBytes) +
                                       " bytes: expected a table of numbers"});
     }
+    // fill() moves the field to the front even when it then finds the end of the stream.
     const size_t consumed = i - begin_;
-    if (!fill()) break;
+    const bool more = fill();
     i = begin_ + consumed;
+    if (!more) break;
   }
   token_offset_ = buf_offset_ + static_cast<int64_t>(begin_);
   std::string_view token(buf_.data() + begin_, i - begin_);
