@@ -3,23 +3,25 @@
 // adds "Connect to scanner..." / "Disconnect scanner" actions to a menu and the live indicator
 // (frames/s, CRC errors, reconnects, Record) to the status bar, runs the Connect dialog, and
 // feeds every scan to the pipeline worker as a live log (PipelineWorker::open_live /
-// push_record, queued into the worker's thread). The Record button asks for a file and
-// records the session to the native log. GUI thread only.
+// push_record, queued into the worker's thread). The serial source runs in its own I/O thread
+// so that a busy UI never delays reading the port (receive times stay accurate). The Record
+// button asks for a file and records the session to the native log. Use from the GUI thread.
 #include <QObject>
 #include <QPointer>
 
+#include "app/studio/serial_live_source.h"
 #include "app/studio/serial_settings.h"
 
 class QAction;
 class QMenu;
 class QStatusBar;
+class QThread;
 class QWidget;
 
 namespace parkmap::studio {
 
 class LiveIndicator;
 class PipelineWorker;
-class SerialLiveSource;
 
 class SerialLiveSession : public QObject {
   Q_OBJECT
@@ -37,7 +39,8 @@ class SerialLiveSession : public QObject {
   // Starts or stops recording; an empty path asks with a file dialog.
   bool set_recording(bool on, const QString& path = {});
 
-  SerialLiveSource* source() const { return source_; }
+  // The latest statistics the source reported (updated four times a second).
+  const LiveStats& stats() const { return stats_; }
   LiveIndicator* indicator() const { return indicator_; }
   const SerialSettings& last_settings() const { return settings_; }
 
@@ -46,14 +49,19 @@ class SerialLiveSession : public QObject {
   void message(QString text);
 
  private:
+  // Runs `f` in the I/O thread and waits for it.
+  template <class F>
+  void in_io_thread(F&& f);
+
   QWidget* window_;
   QPointer<PipelineWorker> worker_;
-  SerialLiveSource* source_ = nullptr;
+  QThread* io_thread_ = nullptr;
+  SerialLiveSource* source_ = nullptr;  // lives in io_thread_
   LiveIndicator* indicator_ = nullptr;
   QAction* connect_action_ = nullptr;
   QAction* disconnect_action_ = nullptr;
   SerialSettings settings_;
-  bool first_scan_ = true;
+  LiveStats stats_;
 };
 
 }  // namespace parkmap::studio

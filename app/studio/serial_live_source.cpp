@@ -8,7 +8,9 @@
 
 namespace parkmap::studio {
 
-SerialLiveSource::SerialLiveSource(QObject* parent) : QObject(parent) {
+SerialLiveSource::SerialLiveSource(QObject* parent)
+    : QObject(parent), port_(this), tick_timer_(this) {
+  // port_ and tick_timer_ are children so that moveToThread() takes them along.
   connect(&port_, &QSerialPort::readyRead, this, &SerialLiveSource::read_port);
   // Port failures (e.g. the adapter unplugged) are noted here and handed to the connection
   // from the tick, never re-entrantly from inside one of its own calls.

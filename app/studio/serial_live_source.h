@@ -4,8 +4,9 @@
 // units, variant, baud switch, reopen, continuous output; timeouts, retries, reconnect with
 // backoff on unplug or silence). Emits each scan with the latest odometry (loopback UDP, or
 // none: laser-only), says what it is doing through state_changed / log_message, and can
-// record the session to the native log. Lives in the GUI thread (serial I/O is light; the
-// pipeline runs on the studio's worker, fed through scan_received).
+// record the session to the native log. Single-threaded: call it from the thread it lives in
+// (the studio moves it to its own I/O thread, serial_live_session.h, so a busy UI does not
+// delay the receive times; tests use it in the main thread).
 #include <QElapsedTimer>
 #include <QObject>
 #include <QSerialPort>
