@@ -48,6 +48,9 @@ struct Frame {
   Pose2 mean_pose;    // weighted mean robot pose, world frame
   Pose2 best_pose;    // the best particle's robot pose
   Pose2 sensor_pose;  // mean_pose * scan->sensor_in_robot
+  // Whether FastSLAM updated on this scan (slam.update_distance_m / update_angle_rad); on
+  // the other scans the particles only move with the odometry and the detection is unused.
+  bool updated = false;
   double neff = 0.0;  // effective sample size after the update, before resampling
   bool resampled = false;
   SlamUpdate slam;  // what the update did

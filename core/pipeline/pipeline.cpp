@@ -94,28 +94,40 @@ std::shared_ptr<const VehicleMap> Pipeline::merge_map() const {
 
 std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
                                             const std::optional<Odometry>& odometry) {
+  // 1. Detection (section 3).
+  const auto t0 = Clock::now();
+  auto detection = std::make_shared<const Detection>(detector_.detect(scan));
+  const double detect_ms = ms_since(t0);
+  return run_step(scan, odometry, std::move(detection), detect_ms);
+}
+
+std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
+                                            const std::optional<Odometry>& odometry,
+                                            std::shared_ptr<const Detection> detection) {
+  return run_step(scan, odometry, std::move(detection), 0.0);
+}
+
+std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
+                                                const std::optional<Odometry>& odometry,
+                                                std::shared_ptr<const Detection> detection,
+                                                double detect_ms) {
   const auto t_start = Clock::now();
   auto frame = std::make_shared<Frame>();
+  frame->timings.detect_ms = detect_ms;
   frame->index = scans_;
   frame->t_s = scan.t_s;
   frame->scan = std::make_shared<const LaserScan>(scan);
   frame->odometry = odometry;
-
-  // 1. Detection (section 3).
   auto t0 = Clock::now();
-  auto detection = std::make_shared<Detection>(detector_.detect(scan));
-  frame->timings.detect_ms = ms_since(t0);
 
   // 2-3. Rescue (4.1) against the map so far, then FastSLAM (2, 4).
   t0 = Clock::now();
-  const Pose2 best_sensor = slam_.best().pose * scan.sensor_in_robot;
   // The rescue compares with where the known vehicles will be seen from the predicted pose:
-  // the best particle's pose moved by this step's odometry.
-  Pose2 predicted_sensor = best_sensor;
-  if (odometry && previous_odometry_) {
-    predicted_sensor =
-        slam_.best().pose * odometry->delta_from(*previous_odometry_) * scan.sensor_in_robot;
-  }
+  // the best particle's pose moved by the motion since its last update and this scan's.
+  Pose2 predicted_robot = slam_.best().pose * slam_.pending_motion();
+  if (odometry && previous_odometry_)
+    predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
+  const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
   frame->rescued = rescue_rejected(*detection, accepted_in_view(predicted_sensor),
                                    params_.mapping.similarity_threshold);
   std::erase_if(frame->rescued, [&](const Rescue& r) {
@@ -129,10 +141,22 @@ std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
       slam_.predict(std::nullopt);
     }
   }
-  frame->slam = slam_.update(obs, scan);
+  // Update once the robot has moved enough since the last update (always without odometry).
+  const Pose2& moved = slam_.pending_motion();
+  const bool update = scans_ == 0 || !odometry || !previous_odometry_ ||
+                      std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
+                      std::abs(moved.theta) >= params_.slam.update_angle_rad;
+  if (update) {
+    frame->slam = slam_.update(obs, scan);
+  } else {
+    slam_.coast(scan.t_s);
+    frame->slam.neff = slam_.effective_sample_size();
+    frame->slam.best_association.assign(obs.size(), -1);
+  }
+  frame->updated = update;
   frame->timings.slam_ms = ms_since(t0);
 
-  const Pose2 mean = slam_.mean_pose();
+  const Pose2 mean = slam_.predicted_mean_pose();
   mean_trajectory_.push_back({scan.t_s, mean});
   if (odometry) {
     if (!odometry_origin_) {
@@ -163,10 +187,12 @@ std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
   frame->detection = std::move(detection);
   const auto& particles = slam_.particles();
   frame->particles.reserve(particles.size());
-  for (const auto& p : particles) frame->particles.push_back({p.pose, std::exp(p.log_weight)});
+  for (const auto& p : particles) {
+    frame->particles.push_back({p.pose * slam_.pending_motion(), std::exp(p.log_weight)});
+  }
   frame->best_particle = slam_.best_index();
   frame->mean_pose = mean;
-  frame->best_pose = slam_.best().pose;
+  frame->best_pose = slam_.best().pose * slam_.pending_motion();
   frame->sensor_pose = mean * scan.sensor_in_robot;
   frame->neff = frame->slam.neff;
   frame->resampled = frame->slam.resampled;
@@ -175,15 +201,43 @@ std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
   frame->map_index = map_index_;
   frame->mean_trajectory = mean_trajectory_;
   frame->best_trajectory = slam_.best().path;
-  frame->timings.total_ms = ms_since(t_start);
+  frame->timings.total_ms = detect_ms + ms_since(t_start);
   last_ = frame;
   return last_;
+}
+
+Trajectory Pipeline::smoothed_trajectory() const {
+  struct Sum {
+    double t = 0.0, w = 0.0, x = 0.0, y = 0.0, s = 0.0, c = 0.0;
+  };
+  std::vector<Sum> sums(static_cast<size_t>(scans_));
+  for (const auto& p : slam_.particles()) {
+    const double w = std::exp(p.log_weight);
+    size_t i = 0;
+    p.path.for_each([&](const TimedPose& q) {
+      if (i >= sums.size()) return;
+      Sum& a = sums[i++];
+      a.t = q.t_s;
+      a.w += w;
+      a.x += w * q.pose.x;
+      a.y += w * q.pose.y;
+      a.s += w * std::sin(q.pose.theta);
+      a.c += w * std::cos(q.pose.theta);
+    });
+  }
+  Trajectory t;
+  t.reserve(sums.size());
+  for (const Sum& a : sums) {
+    if (a.w <= 0.0) continue;
+    t.push_back({a.t, Pose2(a.x / a.w, a.y / a.w, std::atan2(a.s, a.c))});
+  }
+  return t;
 }
 
 VehicleMap Pipeline::build_map(const std::string& source_log) const {
   VehicleMap map = *merge_map();
   map.source_log = source_log;
-  map.trajectory = mean_trajectory_.to_trajectory();
+  map.trajectory = smoothed_trajectory();
   return map;
 }
 

@@ -30,6 +30,11 @@ class Pipeline {
   // One scan with the odometry at its time (nullopt: none; laser-only mode for that step).
   std::shared_ptr<const Frame> step(const LaserScan& scan, const std::optional<Odometry>& odometry);
 
+  // The same with the scan's detection already computed (by this params' detector), e.g.
+  // to re-run only SLAM and mapping after a change of their parameters.
+  std::shared_ptr<const Frame> step(const LaserScan& scan, const std::optional<Odometry>& odometry,
+                                    std::shared_ptr<const Detection> detection);
+
   // The merged map now (section 4) with the weighted-mean trajectory, the params and the
   // number of scans; `source_log` names the log in map.json.
   VehicleMap build_map(const std::string& source_log = "") const;
@@ -39,14 +44,23 @@ class Pipeline {
   int64_t scans() const { return scans_; }
   // The latest frame (null before the first step).
   const std::shared_ptr<const Frame>& last_frame() const { return last_; }
-  // Weighted-mean and best-particle trajectories, one pose per scan.
+  // Weighted-mean and best-particle trajectories, one pose per scan. The mean is the filter's
+  // estimate at each scan as it ran (what the studio shows live).
   const SharedPath& mean_trajectory() const { return mean_trajectory_; }
+  // The weighted mean of the current particles' whole paths, one pose per scan: the path
+  // estimate that goes with the map (later observations, e.g. a closed loop, correct earlier
+  // poses through the particles' ancestry). This is trajectory.csv. O(N * scans).
+  Trajectory smoothed_trajectory() const;
   const SharedPath& best_trajectory() const { return slam_.best().path; }
   // Dead reckoning in the world frame (the odometry relative to its reading at the first scan
   // with odometry), one pose per scan that had odometry.
   const SharedPath& odometry_trajectory() const { return odometry_trajectory_; }
 
  private:
+  std::shared_ptr<const Frame> run_step(const LaserScan& scan,
+                                        const std::optional<Odometry>& odometry,
+                                        std::shared_ptr<const Detection> detection,
+                                        double detect_ms);
   std::vector<LandmarkObservation> observations(const Detection& detection,
                                                 const std::vector<Rescue>& rescued) const;
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;

@@ -19,8 +19,16 @@ FastSlam::FastSlam(const SlamOptions& options, const LandmarkShape& shape)
 }
 
 void FastSlam::predict(const std::optional<Pose2>& odometry_delta) {
-  predicted_ = true;
-  motion_ = odometry_delta;
+  if (odometry_delta) {
+    odometry_motion_ = odometry_motion_ * *odometry_delta;
+    has_odometry_motion_ = true;
+  } else {
+    ++random_walk_steps_;
+  }
+}
+
+void FastSlam::coast(double t_s) {
+  for (auto& p : particles_) p.path.push_back({t_s, p.pose * odometry_motion_});
 }
 
 void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan& scan,
@@ -72,7 +80,7 @@ SlamUpdate FastSlam::update(const std::vector<LandmarkObservation>& observations
                             const LaserScan& scan) {
   SlamUpdate stats;
   const double t_s = scan.t_s;
-  const Pose2 mean_before = mean_pose();
+  const Pose2 mean_before = predicted_mean_pose();
   const bool evidence_due =
       first_update_ ||
       std::hypot(mean_before.x - evidence_pose_.x, mean_before.y - evidence_pose_.y) >=
@@ -88,14 +96,18 @@ SlamUpdate FastSlam::update(const std::vector<LandmarkObservation>& observations
     Particle& p = particles_[i];
     MotionPrior prior;  // no motion before the first scan: the pose is known (the origin)
     prior.mean = p.pose;
-    if (predicted_) {
-      if (!options_.improved_proposal) {
-        // FastSLAM 1.0: draw from the motion model itself; the update then only weighs.
-        prior.mean = motion_ ? sample_odometry_motion(p.pose, *motion_, options_, rng_)
-                             : sample_random_walk(p.pose, options_, rng_);
-      } else {
-        prior = motion_ ? odometry_motion_prior(p.pose, *motion_, options_)
-                        : random_walk_prior(p.pose, options_);
+    if (!options_.improved_proposal) {
+      // FastSLAM 1.0: draw from the motion model itself; the update then only weighs.
+      if (has_odometry_motion_) {
+        prior.mean = sample_odometry_motion(prior.mean, odometry_motion_, options_, rng_);
+      }
+      for (int k = 0; k < random_walk_steps_; ++k) {
+        prior.mean = sample_random_walk(prior.mean, options_, rng_);
+      }
+    } else {
+      if (has_odometry_motion_) prior = odometry_motion_prior(p.pose, odometry_motion_, options_);
+      if (random_walk_steps_ > 0) {
+        prior.cov += random_walk_steps_ * random_walk_prior(prior.mean, options_).cov;
       }
     }
     if (shape_.kind == LandmarkKind::kTrees) {
@@ -106,7 +118,9 @@ SlamUpdate FastSlam::update(const std::vector<LandmarkObservation>& observations
     if (evidence_due) count_evidence(p, p.pose * scan.sensor_in_robot, scan, stats);
     p.path.push_back({t_s, p.pose});
   }
-  predicted_ = false;
+  has_odometry_motion_ = false;
+  odometry_motion_ = Pose2();
+  random_walk_steps_ = 0;
   stats.associated = counts.associated;
   stats.created = counts.created;
   if (evidence_due) {
@@ -160,6 +174,19 @@ Pose2 FastSlam::mean_pose() const {
     y += w * p.pose.y;
     s += w * std::sin(p.pose.theta);
     c += w * std::cos(p.pose.theta);
+  }
+  return {x, y, std::atan2(s, c)};
+}
+
+Pose2 FastSlam::predicted_mean_pose() const {
+  double x = 0.0, y = 0.0, s = 0.0, c = 0.0;
+  for (const auto& p : particles_) {
+    const double w = std::exp(p.log_weight);
+    const Pose2 q = p.pose * odometry_motion_;
+    x += w * q.x;
+    y += w * q.y;
+    s += w * std::sin(q.theta);
+    c += w * std::cos(q.theta);
   }
   return {x, y, std::atan2(s, c)};
 }

@@ -53,8 +53,16 @@ class FastSlam {
   explicit FastSlam(const SlamOptions& options, const LandmarkShape& shape = {});
 
   // Step 1. `odometry_delta`: the odometry's motion since the previous scan, in the previous
-  // robot frame; nullopt: random-walk model (laser-only mode). The poses are drawn in update().
+  // robot frame; nullopt: one step of the random-walk model (laser-only mode). Motions of
+  // scans without an update accumulate; the poses are drawn from their sum in update().
   void predict(const std::optional<Pose2>& odometry_delta);
+
+  // A scan without an update: every particle's path records its pose moved by the motion
+  // accumulated since the last update (no sampling; O(N)).
+  void coast(double t_s);
+
+  // The odometry motion accumulated since the last update (identity when none).
+  const Pose2& pending_motion() const { return odometry_motion_; }
 
   // Steps 2-4 for the scan taken at `scan.t_s`. `observations` are in the scan's sensor frame;
   // the sensor pose of a particle is its pose * scan.sensor_in_robot. Appends every particle's
@@ -65,8 +73,10 @@ class FastSlam {
   // The particle with the highest weight (after resampling: a copy of the one before it).
   const Particle& best() const { return particles_[best_]; }
   size_t best_index() const { return best_; }
-  // Weighted mean pose (heading averaged on the circle).
+  // Weighted mean pose (heading averaged on the circle) at the last update, and moved by the
+  // pending motion (the estimate for the latest scan).
   Pose2 mean_pose() const;
+  Pose2 predicted_mean_pose() const;
   double effective_sample_size() const;
   const SlamOptions& options() const { return options_; }
   const LandmarkShape& shape() const { return shape_; }
@@ -82,10 +92,11 @@ class FastSlam {
   size_t best_ = 0;
   Rng rng_;
   int next_id_ = 0;
-  bool predicted_ = false;        // predict() was called since the last update
-  std::optional<Pose2> motion_;   // its odometry delta (nullopt: random walk)
-  Pose2 evidence_pose_;           // mean pose at the last evidence step
-  double evidence_t_s_ = -1e300;  // time of the last evidence step
+  bool has_odometry_motion_ = false;  // predict() had odometry since the last update
+  Pose2 odometry_motion_;             // its accumulated delta
+  int random_walk_steps_ = 0;         // predict() calls without odometry since then
+  Pose2 evidence_pose_;               // mean pose at the last evidence step
+  double evidence_t_s_ = -1e300;      // time of the last evidence step
   bool first_update_ = true;
 };
 

@@ -6,6 +6,12 @@ namespace parkmap {
 
 struct SlamOptions {
   int particles = 100;
+  // With odometry, the filter updates once the robot has moved this far or turned this much
+  // since the last update (consecutive scans at 75 Hz repeat nearly the same, correlated
+  // detections; counting each would make the filter overconfident). Without odometry: every
+  // scan.
+  double update_distance_m = 0.2;
+  double update_angle_rad = 0.05;
   bool improved_proposal = true;  // FastSLAM 2.0 proposal (false: FastSLAM 1.0)
   // Odometry noise as stds accumulated over one metre / one radian (variance grows linearly
   // with the motion, motion_model.h).
@@ -36,6 +42,10 @@ struct SlamOptions {
   template <class V>
   void visit(V& v) {
     v("particles", particles, FieldSpec{1, 5000, "", "number of FastSLAM particles"});
+    v("update_distance_m", update_distance_m,
+      FieldSpec{0.0, 10.0, "m", "travel between two filter updates (0: every scan)"});
+    v("update_angle_rad", update_angle_rad,
+      FieldSpec{0.0, 3.2, "rad", "turn between two filter updates"});
     v("improved_proposal", improved_proposal,
       FieldSpec{0, 1, "",
                 "sample poses from the motion prior sharpened by the observations (FastSLAM 2.0)"});

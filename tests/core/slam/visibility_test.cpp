@@ -18,7 +18,7 @@ LaserScan flat_scan(float range) {
   return s;
 }
 
-TEST(Visibility, ExtentOfABoxAhead) {
+TEST(LandmarkVisibility, ExtentOfABoxAhead) {
   // A 4 x 2 box centred 10 m ahead, long axis across the view: corners at (9, +-2), (11, +-2).
   const OrientedBox box{Pose2(10.0, 0.0, kPi / 2), 4.0, 2.0};
   const AngularExtent e = angular_extent(box);
@@ -28,7 +28,7 @@ TEST(Visibility, ExtentOfABoxAhead) {
   EXPECT_NEAR(e.bearing_lo_rad, -std::atan2(2.0, 9.0), 1e-12);
 }
 
-TEST(Visibility, ClearViewOccludedViewAndOutsideTheFieldOfView) {
+TEST(LandmarkVisibility, ClearViewOccludedViewAndOutsideTheFieldOfView) {
   const OrientedBox box{Pose2(10.0, 0.0, kPi / 2), 4.0, 2.0};
   const AngularExtent e = angular_extent(box);
   // The beams reach the car (or beyond): fully open.
