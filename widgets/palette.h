@@ -18,8 +18,13 @@ inline QColor landmarks() { return QColor(200, 0, 150); }
 inline QColor map_vehicle() { return QColor(0, 120, 60); }
 inline QColor robot() { return QColor(0, 0, 0); }
 inline QColor background() { return QColor(250, 250, 247); }
+inline QColor measure() { return QColor(230, 0, 230); }
 
 // Distinct colours for clusters, cycling.
 QColor cluster(int index);
+
+// The heat-map ramp of the pose histogram: u in [0, 1] from dark purple through red and orange
+// to pale yellow (perceptually ordered, readable on the light background).
+QColor heat(double u);
 
 }  // namespace parkmap::palette

@@ -101,6 +101,7 @@ void PlaybackBar::set_speed_index(int i) {
 }
 int PlaybackBar::speed_index() const { return speed_->currentIndex(); }
 bool PlaybackBar::loop() const { return loop_->isChecked(); }
+void PlaybackBar::set_loop(bool loop) { loop_->setChecked(loop); }
 int PlaybackBar::position() const { return slider_->value(); }
 
 void PlaybackBar::update_time_label(int index, double t_s) {

@@ -32,6 +32,7 @@ class PlaybackBar : public QWidget {
   void set_speed_index(int i);
   int speed_index() const;
   bool loop() const;
+  void set_loop(bool loop);  // emits loop_changed
   int position() const;
 
  signals:

@@ -1,6 +1,10 @@
 #include "widgets/scene_view.h"
 
+#include <vtkCoordinate.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 namespace parkmap {
 
@@ -26,6 +30,16 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent) {
   layer(LayerId::kMeanTrajectory).set_line_width(2.0);
   layer(LayerId::kBestTrajectory).set_line_width(2.0);
   layer(LayerId::kRobot).set_line_width(3.0);
+  overlay_ = std::make_unique<SceneLayer>(LayerId::kRobot);
+  overlay_->set_line_width(2.0);
+  renderer()->AddActor(overlay_->actor());
+}
+
+void SceneView::clear_overlay() { set_overlay_data(nullptr); }
+
+void SceneView::set_overlay_data(vtkSmartPointer<vtkPolyData> poly) {
+  overlay_->set_data(std::move(poly));
+  request_render();
 }
 
 SceneView::~SceneView() = default;
@@ -38,9 +52,43 @@ void SceneView::set_layer_data(LayerId id, vtkSmartPointer<vtkPolyData> poly) {
   request_render();
 }
 
+void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labels) {
+  auto& pool = labels_[slot(id)];
+  const QColor c = layer_color(id);
+  while (pool.size() < labels.size()) {
+    auto a = vtkSmartPointer<vtkTextActor>::New();
+    a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    vtkTextProperty* tp = a->GetTextProperty();
+    tp->SetFontSize(13);
+    tp->SetBold(true);
+    tp->SetColor(c.redF(), c.greenF(), c.blueF());
+    tp->SetJustificationToCentered();
+    tp->SetVerticalJustificationToCentered();
+    renderer()->AddActor2D(a);
+    pool.push_back(a);
+  }
+  const bool visible = layer_visible(id);
+  for (size_t i = 0; i < pool.size(); ++i) {
+    if (i < labels.size()) {
+      pool[i]->SetInput(labels[i].text.c_str());
+      pool[i]->GetPositionCoordinate()->SetValue(labels[i].at.x(), labels[i].at.y(),
+                                                 layer_info(id).z_m);
+    }
+    pool[i]->SetVisibility(visible && i < labels.size());
+  }
+  labels_used_[slot(id)] = static_cast<int>(labels.size());
+  request_render();
+}
+
+int SceneView::label_count(LayerId id) const { return labels_used_[slot(id)]; }
+
 void SceneView::set_layer_visible(LayerId id, bool visible) {
   if (layer(id).visible() == visible) return;
   layer(id).set_visible(visible);
+  auto& pool = labels_[slot(id)];
+  for (size_t i = 0; i < pool.size(); ++i) {
+    pool[i]->SetVisibility(visible && static_cast<int>(i) < labels_used_[slot(id)]);
+  }
   request_render();
   emit layer_visibility_changed(id, visible);
 }

@@ -7,7 +7,10 @@
 
 #include "widgets/scene/layer_id.h"
 #include "widgets/scene/scene_layer.h"
+#include "widgets/scene/slam_layers.h"
 #include "widgets/vtk_view.h"
+
+class vtkTextActor;
 
 namespace parkmap {
 
@@ -25,11 +28,23 @@ class SceneView : public VtkView {
   void set_layer_visible(LayerId id, bool visible);
   bool layer_visible(LayerId id) const;
 
+  // Text labels of a layer (map vehicle ids), shown with the layer.
+  void set_layer_labels(LayerId id, const std::vector<SceneLabel>& labels);
+  int label_count(LayerId id) const;
+
+  // Tool graphics (the measure tool) drawn over every layer, not toggleable.
+  void set_overlay_data(vtkSmartPointer<vtkPolyData> poly);
+  void clear_overlay();
+
  signals:
   void layer_visibility_changed(LayerId id, bool visible);
 
  private:
   std::array<std::unique_ptr<SceneLayer>, kLayerCount> layers_;  // indexed by LayerId
+  std::unique_ptr<SceneLayer> overlay_;
+  // Label actors per layer, reused between frames (grown as needed, extra ones hidden).
+  std::array<std::vector<vtkSmartPointer<vtkTextActor>>, kLayerCount> labels_;
+  std::array<int, kLayerCount> labels_used_{};
 };
 
 }  // namespace parkmap

@@ -1,32 +1,94 @@
 #include "app/studio/frame_scene.h"
 
 #include "widgets/palette.h"
+#include "widgets/scene/detection_layers.h"
+#include "widgets/scene/slam_layers.h"
 
 namespace parkmap::studio {
 
 namespace {
 double z_of(LayerId id) { return layer_info(id).z_m; }
+
+template <class F>
+void set_layer(SceneView& view, LayerId id, F&& fill) {
+  PolyBuilder b;
+  fill(b, z_of(id));
+  view.set_layer_data(id, b.build());
+}
 }  // namespace
 
 void FrameScene::show(SceneView& view, const StudioFrame& frame) {
   const LaserScan& scan = frame.record->scan;
+  const Pose2& sensor = frame.sensor_world;
+  const Detection* det = frame.detection.get();
+  static const std::vector<int> kNoClusters;
+  set_layer(view, LayerId::kScan, [&](PolyBuilder& b, double z) {
+    add_scan_points(b, scan, sensor, det ? det->beam_cluster : kNoClusters, z);
+  });
+  history_.add(frame.index, scan_points_world(scan, sensor));
   {
-    PolyBuilder b;
-    add_scan_points(b, scan, frame.sensor_world, {}, z_of(LayerId::kScan));
-    view.set_layer_data(LayerId::kScan, b.build());
+    Eigen::Vector2d lo, hi;
+    scan_bounds(frame, lo, hi);
+    grow_extent(lo, hi);
   }
-  history_.add(frame.index, scan_points_world(scan, frame.sensor_world));
-  {
-    PolyBuilder b;
-    history_.build(b, z_of(LayerId::kHistory));
-    view.set_layer_data(LayerId::kHistory, b.build());
+  set_layer(view, LayerId::kHistory, [&](PolyBuilder& b, double z) { history_.build(b, z); });
+  set_layer(view, LayerId::kRobot, [&](PolyBuilder& b, double z) {
+    b.add_arrow(frame.robot_world, 1.5, palette::robot(), z);
+    b.add_box(OrientedBox{frame.robot_world, 1.2, 0.8}, palette::robot(), z);
+  });
+  show_slam(view, frame);
+  if (!det) return;
+  set_layer(view, LayerId::kSegments,
+            [&](PolyBuilder& b, double z) { add_segments(b, *det, sensor, z); });
+  set_layer(view, LayerId::kHypotheses,
+            [&](PolyBuilder& b, double z) { add_hypotheses(b, *det, sensor, z); });
+  set_layer(view, LayerId::kAccepted,
+            [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, true, z); });
+  set_layer(view, LayerId::kRejected,
+            [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, false, z); });
+}
+
+void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
+  const Frame* f = frame.pipeline.get();
+  if (!f) return;
+  set_layer(view, LayerId::kParticles,
+            [&](PolyBuilder& b, double z) { add_particles(b, f->particles, 0.8, z); });
+  set_layer(view, LayerId::kMeanTrajectory, [&](PolyBuilder& b, double z) {
+    add_path(b, f->mean_trajectory, palette::mean_trajectory(), z);
+  });
+  set_layer(view, LayerId::kBestTrajectory, [&](PolyBuilder& b, double z) {
+    add_path(b, f->best_trajectory, palette::best_trajectory(), z);
+  });
+  set_layer(view, LayerId::kLandmarks, [&](PolyBuilder& b, double z) {
+    add_landmarks(b, f->best_landmarks, frame.vehicle.length_m, frame.vehicle.width_m, z);
+  });
+  for (const auto& p : f->particles) grow_extent(p.pose.translation(), p.pose.translation());
+  // The map changes only every few scans: rebuild it (and its labels) when it does.
+  if (f->map.get() != shown_map_) {
+    shown_map_ = f->map.get();
+    std::vector<SceneLabel> labels;
+    set_layer(view, LayerId::kMap, [&](PolyBuilder& b, double z) {
+      if (f->map) add_map(b, *f->map, z, &labels);
+    });
+    view.set_layer_labels(LayerId::kMap, labels);
+    if (f->map) {
+      for (const auto& v : f->map->vehicles) {
+        for (const auto& c : v.box().corners()) grow_extent(c, c);
+      }
+    }
   }
-  {
-    PolyBuilder b;
-    b.add_arrow(frame.robot_world, 1.5, palette::robot(), z_of(LayerId::kRobot));
-    b.add_box(OrientedBox{frame.robot_world, 1.2, 0.8}, palette::robot(), z_of(LayerId::kRobot));
-    view.set_layer_data(LayerId::kRobot, b.build());
-  }
+}
+
+void FrameScene::grow_extent(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  extent_lo_ = has_extent_ ? extent_lo_.cwiseMin(lo) : lo;
+  extent_hi_ = has_extent_ ? extent_hi_.cwiseMax(hi) : hi;
+  has_extent_ = true;
+}
+
+bool FrameScene::extent(Eigen::Vector2d& lo, Eigen::Vector2d& hi) const {
+  lo = extent_lo_;
+  hi = extent_hi_;
+  return has_extent_;
 }
 
 void scan_bounds(const StudioFrame& frame, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {

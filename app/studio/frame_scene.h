@@ -11,11 +11,24 @@ class FrameScene {
   // Rebuilds every layer of `view` for `frame` (and adds its scan to the history).
   void show(SceneView& view, const StudioFrame& frame);
   // Forgets accumulated state (a new log).
-  void reset() { history_.clear(); }
+  void reset() {
+    history_.clear();
+    has_extent_ = false;
+    shown_map_ = nullptr;
+  }
+  // The world rectangle covering everything shown since the last reset (scans, robot, map);
+  // false when nothing was shown.
+  bool extent(Eigen::Vector2d& lo, Eigen::Vector2d& hi) const;
   ScanHistory& history() { return history_; }
 
  private:
+  void show_slam(SceneView& view, const StudioFrame& frame);
+  void grow_extent(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+
   ScanHistory history_;
+  bool has_extent_ = false;
+  const void* shown_map_ = nullptr;  // the map drawn (identity only, never dereferenced)
+  Eigen::Vector2d extent_lo_{0.0, 0.0}, extent_hi_{0.0, 0.0};
 };
 
 // The world-frame bounding box of the frame's scan points and robot (for framing the view).

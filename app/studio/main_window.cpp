@@ -1,24 +1,30 @@
 #include "app/studio/main_window.h"
 
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
-#include <QMenuBar>
-#include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QSettings>
-#include <QShortcut>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTimer>
-#include <QToolBar>
+#include <QToolTip>
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
+#include "widgets/histogram_view.h"
+#include "widgets/histogram_volume_view.h"
+#include "widgets/layer_panel.h"
+#include "widgets/param_panel.h"
 #include "widgets/playback_bar.h"
+#include "widgets/scene/detection_layers.h"
+#include "widgets/scene/slam_layers.h"
 #include "widgets/scene_view.h"
+#include "widgets/stats_view.h"
 
 namespace parkmap::studio {
 
@@ -31,6 +37,7 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
     : QMainWindow(parent), persist_(persist_settings), mailbox_(std::make_shared<FrameMailbox>()) {
   setWindowTitle(QStringLiteral("parkmap-studio"));
   setAcceptDrops(true);
+  setDockNestingEnabled(true);
 
   auto* central = new QWidget(this);
   auto* column = new QVBoxLayout(central);
@@ -44,15 +51,76 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
   column->addWidget(playback_);
   setCentralWidget(central);
 
-  frame_label_ = new QLabel(this);
+  measure_label_ = new QLabel(this);
   cursor_label_ = new QLabel(this);
-  cursor_label_->setMinimumWidth(220);
-  statusBar()->addWidget(frame_label_, 1);
+  cursor_label_->setMinimumWidth(200);
+  progress_ = new QProgressBar(this);
+  progress_->setMaximumWidth(220);
+  progress_->setVisible(false);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(measure_label_);
   statusBar()->addPermanentWidget(cursor_label_);
-  connect(scene_, &VtkView::cursor_world_moved, this, [this](double x, double y) {
-    cursor_label_->setText(tr("x %1 m  y %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+  connect(scene_, &VtkView::cursor_world_moved, this, &MainWindow::on_cursor);
+  connect(scene_, &VtkView::world_clicked, this, [this](double x, double y, Qt::KeyboardModifiers) {
+    if (measuring_) measure_click({x, y});
   });
 
+  build_docks();
+  connect_worker();
+
+  redraw_timer_ = new QTimer(this);
+  redraw_timer_->setInterval(kRedrawMs);
+  connect(redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw_if_newer);
+  redraw_timer_->start();
+
+  build_menus();
+  build_shortcuts();
+  resize(1500, 950);
+  if (persist_) {
+    QSettings s;
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
+  }
+}
+
+MainWindow::~MainWindow() {
+  worker_->interrupt();
+  thread_.quit();
+  thread_.wait();
+}
+
+void MainWindow::build_docks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                     Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);  // saveState() keys
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  layers_ = new LayerPanel(scene_, this);
+  dock(tr("Layers"), "dock_layers", layers_, Qt::LeftDockWidgetArea);
+  stats_ = new StatsView(this);
+  dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
+  params_ = new ParamPanel(this);
+  params_->setMinimumWidth(360);
+  dock(tr("Parameters"), "dock_params", params_, Qt::RightDockWidgetArea);
+  histogram_tabs_ = new QTabWidget(this);
+  histogram_ = new HistogramView(histogram_tabs_);
+  volume_ = new HistogramVolumeView(histogram_tabs_);
+  histogram_tabs_->addTab(histogram_, tr("Heat map"));
+  histogram_tabs_->addTab(volume_, tr("3D volume"));
+  histogram_tabs_->setMinimumHeight(300);
+  dock(tr("Pose histogram"), "dock_histogram", histogram_tabs_, Qt::RightDockWidgetArea);
+  connect(params_, &ParamPanel::params_changed, this,
+          [this](const Params& p, ParamEffect effect, const QString&) {
+            on_params_changed(p, effect);
+          });
+}
+
+void MainWindow::show_histogram_tab(int index) { histogram_tabs_->setCurrentIndex(index); }
+
+void MainWindow::connect_worker() {
   // The worker and its thread: everything the worker does runs there.
   worker_ = new PipelineWorker(mailbox_);
   worker_->moveToThread(&thread_);
@@ -68,7 +136,11 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
   connect(worker_, &PipelineWorker::log_loading, this, [this](const QString& name) {
     statusBar()->showMessage(tr("Reading %1 ...").arg(name));
   });
-
+  connect(worker_, &PipelineWorker::progress, this, [this](int done, int total) {
+    progress_->setVisible(done < total);
+    progress_->setRange(0, std::max(1, total));
+    progress_->setValue(done);
+  });
   connect(playback_, &PlaybackBar::play_requested, this, &MainWindow::play);
   connect(playback_, &PlaybackBar::pause_requested, this, &MainWindow::pause);
   connect(playback_, &PlaybackBar::seek_requested, this, &MainWindow::seek);
@@ -80,78 +152,24 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
           [this](double s) { worker_->post([w = worker_, s] { w->set_speed(s); }); });
   connect(playback_, &PlaybackBar::loop_changed, this,
           [this](bool loop) { worker_->post([w = worker_, loop] { w->set_loop(loop); }); });
-
-  redraw_timer_ = new QTimer(this);
-  redraw_timer_->setInterval(kRedrawMs);
-  connect(redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw_if_newer);
-  redraw_timer_->start();
-
-  build_menus();
-  build_shortcuts();
-  resize(1400, 900);
-  if (persist_) {
-    QSettings s;
-    restoreGeometry(s.value("window/geometry").toByteArray());
-    restoreState(s.value("window/state").toByteArray());
-  }
 }
 
-MainWindow::~MainWindow() {
-  worker_->interrupt();
-  thread_.quit();
-  thread_.wait();
+void MainWindow::on_params_changed(const Params& params, ParamEffect effect) {
+  worker_->interrupt();  // a re-run in progress is superseded
+  worker_->post([w = worker_, params, effect] { w->set_params(params, effect); });
 }
 
-void MainWindow::build_menus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open log..."), QKeySequence::Open, this, [this] {
-    QSettings s;
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open log"), s.value("files/last_log_dir").toString(),
-                                     tr("Logs (*.log *.gz *.zip *.txt *.pklog);;All files (*)"));
-    if (!path.isEmpty()) open_log(path);
-  });
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Fit to scan"), QKeySequence(Qt::Key_F), this, &MainWindow::fit_to_frame);
-  auto* mode3d = view->addAction(tr("&3D camera"));
-  mode3d->setCheckable(true);
-  connect(mode3d, &QAction::toggled, this, [this](bool on) {
-    scene_->set_camera_mode(on ? VtkView::CameraMode::kOrbit3D : VtkView::CameraMode::kTopDown2D);
-  });
-  QMenu* layers = view->addMenu(tr("&Layers"));
-  for (const auto& info : layer_infos()) {
-    auto* a = layers->addAction(
-        QString::fromUtf8(info.label.data(), static_cast<int>(info.label.size())));
-    a->setCheckable(true);
-    a->setChecked(scene_->layer_visible(info.id));
-    const LayerId id = info.id;
-    connect(a, &QAction::toggled, this, [this, id](bool on) { scene_->set_layer_visible(id, on); });
-    connect(scene_, &SceneView::layer_visibility_changed, a, [a, id](LayerId changed, bool on) {
-      if (changed == id) a->setChecked(on);
-    });
-  }
-}
-
-void MainWindow::build_shortcuts() {
-  auto add = [this](QKeySequence key, auto fn) {
-    auto* sc = new QShortcut(key, this);
-    sc->setContext(Qt::WindowShortcut);
-    connect(sc, &QShortcut::activated, this, fn);
-  };
-  add(QKeySequence(Qt::Key_Space), [this] { playback_->playing() ? pause() : play(); });
-  add(QKeySequence(Qt::Key_Right), [this] { emit playback_->step_requested(1); });
-  add(QKeySequence(Qt::Key_Left), [this] { emit playback_->step_requested(-1); });
-  add(QKeySequence(Qt::SHIFT | Qt::Key_Right), [this] { emit playback_->step_requested(10); });
-  add(QKeySequence(Qt::SHIFT | Qt::Key_Left), [this] { emit playback_->step_requested(-10); });
+bool MainWindow::load_params(const QString& path, QString* error) {
+  if (!params_->load_preset(path, error)) return false;
+  if (persist_) QSettings().setValue("files/last_params", path);
+  return true;
 }
 
 void MainWindow::open_log(const QString& path) {
   log_path_ = path;
   fit_pending_ = true;
   frame_scene_.reset();
+  measure_.clear();
   worker_->interrupt();
   worker_->post([w = worker_, path] { w->open_log(path); });
   if (persist_) {
@@ -191,25 +209,82 @@ void MainWindow::on_log_opened(const QString& name, int scans, double duration_s
   emit log_opened(name, scans);
 }
 
+void MainWindow::on_cursor(double x, double y) {
+  cursor_label_->setText(tr("x %1 m  y %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+  // Hover: the rejection reason and support of the hypothesis under the cursor, else the map
+  // vehicle under it.
+  if (!shown_) return;
+  std::string tip;
+  const bool boxes_visible = scene_->layer_visible(LayerId::kAccepted) ||
+                             scene_->layer_visible(LayerId::kRejected) ||
+                             scene_->layer_visible(LayerId::kHypotheses);
+  if (boxes_visible && shown_->detection) {
+    if (const auto i = hypothesis_at(*shown_->detection, shown_->sensor_world, {x, y})) {
+      tip = describe_hypothesis(shown_->detection->hypotheses[static_cast<size_t>(*i)]);
+    }
+  }
+  const Frame* f = shown_->pipeline.get();
+  if (tip.empty() && f && f->map && scene_->layer_visible(LayerId::kMap)) {
+    if (const auto i = map_vehicle_at(*f->map, {x, y})) {
+      tip = describe_map_vehicle(f->map->vehicles[static_cast<size_t>(*i)]);
+    }
+  }
+  if (tip.empty()) {
+    QToolTip::hideText();
+  } else {
+    QToolTip::showText(QCursor::pos(), QString::fromStdString(tip), scene_);
+  }
+}
+
+void MainWindow::set_measuring(bool on) {
+  measuring_ = on;
+  measure_.clear();
+  scene_->clear_overlay();
+  measure_label_->setText(on ? measure_.describe() : QString());
+  scene_->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+void MainWindow::measure_click(const Eigen::Vector2d& world) {
+  measure_.click(world);
+  PolyBuilder b;
+  measure_.build(b, 0.2);
+  scene_->set_overlay_data(b.build());
+  measure_label_->setText(measure_.describe());
+}
+
 bool MainWindow::redraw_if_newer() {
   auto [frame, seq] = mailbox_->latest();
   if (!frame || seq == shown_sequence_) return false;
   shown_sequence_ = seq;
   shown_ = frame;
-  frame_scene_.show(*scene_, *frame);
+  show_frame(*frame);
+  emit frame_shown(frame->index);
+  return true;
+}
+
+void MainWindow::show_frame(const StudioFrame& frame) {
+  frame_scene_.show(*scene_, frame);
   if (fit_pending_) {
     fit_to_frame();
     fit_pending_ = false;
   }
-  if (frame->scan_count != shown_scan_count_) {  // a new log, or a live log that grew
-    shown_scan_count_ = frame->scan_count;
-    playback_->set_range(frame->scan_count, 0.0, frame->t_end_s - frame->t0_s);
+  if (frame.scan_count != shown_scan_count_) {  // a live log that grew
+    shown_scan_count_ = frame.scan_count;
+    playback_->set_range(frame.scan_count, 0.0, frame.t_end_s - frame.t0_s);
   }
-  playback_->set_position(frame->index, frame->t_s - frame->t0_s);
-  frame_label_->setText(
-      tr("scan %1  t = %2 s").arg(frame->index).arg(frame->t_s - frame->t0_s, 0, 'f', 2));
-  emit frame_shown(frame->index);
-  return true;
+  playback_->set_position(frame.index, frame.t_s - frame.t0_s);
+  if (frame.detection) {
+    std::vector<PeakMarker> peaks;
+    for (const auto& h : frame.detection->hypotheses)
+      peaks.push_back({h.box.pose.translation(), h.accepted});
+    histogram_->set_histogram(frame.detection->histogram, std::move(peaks));
+    volume_->set_histogram(frame.detection->histogram);
+  }
+  // The statistics panel at a few Hz while playing: its labels and plots repaint the window.
+  if (!playback_->playing() || !stats_clock_.isValid() || stats_clock_.elapsed() > 150) {
+    stats_clock_.start();
+    frame_stats_.show(*stats_, frame);
+  }
 }
 
 void MainWindow::fit_to_frame() {
@@ -217,6 +292,11 @@ void MainWindow::fit_to_frame() {
   Eigen::Vector2d lo, hi;
   scan_bounds(*shown_, lo, hi);
   scene_->fit_world_rect(lo, hi, 0.05);
+}
+
+void MainWindow::fit_to_map() {
+  Eigen::Vector2d lo, hi;
+  if (frame_scene_.extent(lo, hi)) scene_->fit_world_rect(lo, hi, 0.03);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -234,10 +314,16 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 
 void MainWindow::dropEvent(QDropEvent* event) {
   const auto urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.front().isLocalFile()) {
-    open_log(urls.front().toLocalFile());
-    event->acceptProposedAction();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  const QString path = urls.front().toLocalFile();
+  // A dropped .json is a parameter preset; anything else a log.
+  if (path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) {
+    QString error;
+    if (!load_params(path, &error)) statusBar()->showMessage(error);
+  } else {
+    open_log(path);
   }
+  event->acceptProposedAction();
 }
 
 }  // namespace parkmap::studio

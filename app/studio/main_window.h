@@ -1,21 +1,35 @@
 #pragma once
-// The studio's main window: the scene view in the centre, the playback bar below, menus and
-// the status bar. Thin: it wires the worker (PipelineWorker on its own thread), the mailbox
-// and the views; logic lives in those classes. GUI thread only.
+// The studio's main window: the scene view in the centre with the playback bar below; docks
+// for layers/legend, parameters, the pose histogram (heat map and 3D volume) and statistics;
+// menus, shortcuts and the status bar (cursor world coordinates, measure read-out, progress).
+// Thin: it wires the worker (PipelineWorker on its own thread), the mailbox and the views;
+// the logic lives in those classes. GUI thread only.
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QThread>
 #include <memory>
 
 #include "app/studio/frame_mailbox.h"
 #include "app/studio/frame_scene.h"
+#include "app/studio/frame_stats.h"
 #include "app/studio/studio_options.h"
+#include "widgets/measure_tool.h"
+#include "widgets/param_model.h"
 
+class QAction;
 class QLabel;
+class QProgressBar;
+class QTabWidget;
 class QTimer;
 
 namespace parkmap {
+class HistogramView;
+class HistogramVolumeView;
+class LayerPanel;
+class ParamPanel;
 class PlaybackBar;
 class SceneView;
+class StatsView;
 }  // namespace parkmap
 
 namespace parkmap::studio {
@@ -32,15 +46,31 @@ class MainWindow : public QMainWindow {
 
   SceneView* scene_view() const { return scene_; }
   PlaybackBar* playback_bar() const { return playback_; }
+  ParamPanel* param_panel() const { return params_; }
+  HistogramView* histogram_view() const { return histogram_; }
+  HistogramVolumeView* histogram_volume_view() const { return volume_; }
+  StatsView* stats_view() const { return stats_; }
   PipelineWorker* worker() const { return worker_; }
+  // Shows one of the histogram tabs: 0 = heat map, 1 = 3D volume.
+  void show_histogram_tab(int index);
 
   void open_log(const QString& path);
   void seek(int index);
   void play();
   void pause();
   void apply_layers(const std::vector<LayerId>& visible);
+  // Loads a params preset (JSON) into the panel and the worker; false with `error` on failure.
+  bool load_params(const QString& path, QString* error);
   // Frames the next frame shown (as after opening a log).
   void request_fit() { fit_pending_ = true; }
+  void fit_to_frame();
+  // Frames everything shown since the log was opened (the map, the trajectory, the scans).
+  void fit_to_map();
+
+  // The measure tool: while active, clicks in the scene measure.
+  void set_measuring(bool on);
+  const MeasureTool& measure_tool() const { return measure_; }
+  void measure_click(const Eigen::Vector2d& world);
 
   // Draws the newest published frame if it is newer than the one shown (the redraw timer calls
   // this at display rate). Returns whether it drew.
@@ -59,10 +89,14 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
-  void build_menus();
+  void build_docks();
+  void build_menus();  // main_window_menus.cpp
   void build_shortcuts();
+  void connect_worker();
   void on_log_opened(const QString& name, int scans, double duration_s, const QString& summary);
-  void fit_to_frame();
+  void on_params_changed(const Params& params, ParamEffect effect);
+  void on_cursor(double x, double y);
+  void show_frame(const StudioFrame& frame);
 
   bool persist_;
   std::shared_ptr<FrameMailbox> mailbox_;
@@ -70,14 +104,26 @@ class MainWindow : public QMainWindow {
   PipelineWorker* worker_ = nullptr;
   SceneView* scene_ = nullptr;
   PlaybackBar* playback_ = nullptr;
+  ParamPanel* params_ = nullptr;
+  LayerPanel* layers_ = nullptr;
+  HistogramView* histogram_ = nullptr;
+  HistogramVolumeView* volume_ = nullptr;
+  QTabWidget* histogram_tabs_ = nullptr;
+  StatsView* stats_ = nullptr;
   QLabel* cursor_label_ = nullptr;
-  QLabel* frame_label_ = nullptr;
+  QLabel* measure_label_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QAction* measure_action_ = nullptr;
   QTimer* redraw_timer_ = nullptr;
   FrameScene frame_scene_;
+  FrameStats frame_stats_;
+  MeasureTool measure_;
+  bool measuring_ = false;
   std::shared_ptr<const StudioFrame> shown_;
   uint64_t shown_sequence_ = 0;
   int shown_scan_count_ = -1;
   bool fit_pending_ = true;
+  QElapsedTimer stats_clock_;
   QString log_path_;
 };
 

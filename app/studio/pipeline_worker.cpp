@@ -14,6 +14,11 @@ constexpr int kTickMs = 4;
 // Longest stretch of work per tick when playing as fast as possible, so queued commands
 // (pause, seek) are served promptly.
 constexpr double kBudgetS = 0.015;
+// While playing as fast as possible, the inspection detection (histogram) runs at most this
+// often; otherwise on every published scan.
+constexpr double kInspectPeriodS = 0.05;
+// A catch-up longer than this many scans reports progress.
+constexpr int kProgressMin = 64;
 }  // namespace
 
 PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent)
@@ -23,6 +28,10 @@ PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* p
   timer_->setInterval(kTickMs);
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &PipelineWorker::on_tick);
+  rerun_timer_ = new QTimer(this);
+  rerun_timer_->setSingleShot(true);
+  rerun_timer_->setInterval(kRerunDelayMs);
+  connect(rerun_timer_, &QTimer::timeout, this, &PipelineWorker::flush_params);
 }
 
 PipelineWorker::~PipelineWorker() = default;
@@ -46,6 +55,8 @@ void PipelineWorker::open_log(const QString& path) {
   }
   live_ = false;
   current_ = -1;
+  runner_.reset(params_);
+  rerun_pending_ = false;
   QString summary =
       QStringLiteral("%1 scans, %2 s").arg(log_.size()).arg(log_.duration_s(), 0, 'f', 1);
   if (log_.stats.skipped > 0)
@@ -60,6 +71,7 @@ void PipelineWorker::open_live(const QString& name) {
   log_.name = name.toStdString();
   live_ = true;
   current_ = -1;
+  runner_.reset(params_);
   emit log_opened(name, 0, 0.0, QStringLiteral("live"));
 }
 
@@ -72,7 +84,8 @@ void PipelineWorker::push_record(ScanRecord record) {
 void PipelineWorker::seek(int index) {
   if (log_.records.empty()) return;
   advance_to(std::clamp(index, 0, log_.size() - 1));
-  if (playing_) clock_.anchor(log_.records[static_cast<size_t>(current_)]->scan.t_s, wall_s());
+  if (playing_)
+    clock_.anchor(log_.records[static_cast<size_t>(std::max(current_, 0))]->scan.t_s, wall_s());
 }
 
 void PipelineWorker::step(int delta) {
@@ -94,6 +107,7 @@ void PipelineWorker::pause() {
   playing_ = false;
   timer_->stop();
   emit playing_changed(false);
+  if (current_ >= 0) publish(current_, shown_frame_);  // with the histogram of the scan shown
 }
 
 void PipelineWorker::set_speed(double speed) {
@@ -101,20 +115,40 @@ void PipelineWorker::set_speed(double speed) {
   // After "as fast as possible" the clock cannot know where playback got to: re-anchor.
   if (current_ >= 0) clock_.anchor(log_.records[static_cast<size_t>(current_)]->scan.t_s, wall_s());
 }
+
 void PipelineWorker::set_loop(bool loop) { loop_ = loop; }
+
+void PipelineWorker::set_params(const Params& params, ParamEffect effect) {
+  params_ = params;
+  detector_.reset();  // rebuilt with the new options on next use
+  rerun_pending_ = true;
+  rerun_timer_->start();  // restarts: the re-run waits for the changes to settle
+  // Detection changes show at once on the scan on screen.
+  if (effect == ParamEffect::kRedetect && current_ >= 0) publish(current_, shown_frame_);
+}
+
+void PipelineWorker::flush_params() {
+  rerun_timer_->stop();
+  if (!rerun_pending_) return;
+  rerun_pending_ = false;
+  runner_.reset(params_);
+  if (current_ >= 0) advance_to(current_);
+}
+
+VehicleMap PipelineWorker::build_map() { return runner_.build_map(log_.name); }
 
 void PipelineWorker::on_tick() {
   if (!playing_ || log_.records.empty()) return;
+  if (rerun_pending_) flush_params();
   const double start = wall_s();
   const double due = clock_.scan_time_at(start);
-  int target = current_;
   const int last = log_.size() - 1;
-  while (target < last && log_.records[static_cast<size_t>(target) + 1]->scan.t_s <= due) {
-    ++target;
-    if (clock_.as_fast_as_possible() && wall_s() - start > kBudgetS) break;
-    if (!clock_.as_fast_as_possible() && target - current_ > 64) break;  // catch up gradually
+  while (playing_ && current_ < last) {
+    const int next = current_ + 1;
+    if (log_.records[static_cast<size_t>(next)]->scan.t_s > due) break;
+    if (!advance_to(next)) break;
+    if (wall_s() - start > kBudgetS) break;  // serve queued commands; continue next tick
   }
-  if (target > current_) advance_to(target);
   if (current_ >= last && !live_) {
     if (loop_) {
       advance_to(0);
@@ -127,12 +161,37 @@ void PipelineWorker::on_tick() {
 
 bool PipelineWorker::advance_to(int index) {
   if (index < 0 || index >= log_.size()) return false;
+  const uint64_t gen = generation_;
+  const bool long_run = index < runner_.position() - 1 || index - runner_.position() > kProgressMin;
+  QElapsedTimer since_progress;
+  since_progress.start();
+  auto keep_going = [&](int done, int total) {
+    if (generation_ != gen) return false;
+    if (long_run && since_progress.elapsed() > 100) {
+      since_progress.restart();
+      emit progress(done, total);
+    }
+    return true;
+  };
+  auto frame = runner_.frame_at(log_, index, keep_going);
+  stepped_ = runner_.steps_total();
+  if (long_run) emit progress(1, 1);
+  if (!frame) return false;  // interrupted by a newer command
   current_ = index;
-  publish(index);
+  publish(index, std::move(frame));
   return true;
 }
 
-void PipelineWorker::publish(int index) {
+std::shared_ptr<const Detection> PipelineWorker::inspect(const LaserScan& scan) {
+  if (!detector_) {
+    detector_ = std::make_unique<VehicleDetector>(params_.vehicle, params_.segmentation,
+                                                  params_.histogram, params_.gating);
+    detector_->set_keep_histogram(true);
+  }
+  return std::make_shared<const Detection>(detector_->detect(scan));
+}
+
+void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   const auto i = static_cast<size_t>(index);
   auto f = std::make_shared<StudioFrame>();
   f->index = index;
@@ -141,8 +200,22 @@ void PipelineWorker::publish(int index) {
   f->t_s = f->record->scan.t_s;
   f->t0_s = log_.records.front()->scan.t_s;
   f->t_end_s = log_.records.back()->scan.t_s;
-  f->robot_world = log_.odometry_world[i];
-  f->sensor_world = f->robot_world * f->record->scan.sensor_in_robot;
+  f->pipeline = frame;
+  f->vehicle = runner_.params().vehicle;
+  f->robot_world = frame ? frame->mean_pose : log_.odometry_world[i];
+  f->sensor_world = frame ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
+  f->detection = frame ? frame->detection : nullptr;
+  f->detect_ms = frame ? frame->timings.detect_ms : 0.0;
+  // The histogram for the views comes from a detection with the current options (the same
+  // detection as the pipeline's when its options are current: detection is deterministic).
+  const bool fast = playing_ && clock_.as_fast_as_possible();
+  const double now = wall_s();
+  if (!fast || rerun_pending_ || now - last_inspect_s_ > kInspectPeriodS) {
+    last_inspect_s_ = now;
+    f->detection = inspect(f->record->scan);
+    f->detection_is_current = !rerun_pending_;
+  }
+  shown_frame_ = std::move(frame);
   mailbox_->publish(std::move(f));
   emit frame_published(index);
 }

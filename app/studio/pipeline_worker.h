@@ -1,8 +1,13 @@
 #pragma once
-// PipelineWorker: lives on one worker thread; owns the open log, runs the pipeline scan by scan
-// and publishes each result as an immutable StudioFrame into the FrameMailbox. It also owns the
-// playback clock, so playing at any speed (or as fast as possible) never involves the UI
-// thread, which only draws the newest frame at display rate.
+// PipelineWorker: lives on one worker thread; owns the open log and the pipeline
+// (PipelineRunner), runs it scan by scan and publishes each result as an immutable StudioFrame
+// into the FrameMailbox. It also owns the playback clock, so playing at any speed (or as fast
+// as possible) never involves the UI thread, which only draws the newest frame at display rate.
+//
+// Parameters: a detection change re-detects the scan on screen at once (a detector with the new
+// options); after a short pause in the changes (slider released or still) the log is re-run
+// from the start to that scan with the new parameters, with progress, interruptible. SLAM and
+// map changes only do the re-run.
 //
 // Use from the UI thread only through post() (queued into the worker's thread) and the signals
 // (delivered queued to the UI). interrupt() is the one direct, thread-safe call: it makes a
@@ -15,7 +20,11 @@
 
 #include "app/studio/frame_mailbox.h"
 #include "app/studio/loaded_log.h"
+#include "app/studio/pipeline_runner.h"
 #include "app/studio/playback_clock.h"
+#include "core/detection/vehicle_detector.h"
+#include "core/pipeline/params.h"
+#include "widgets/param_model.h"
 
 class QTimer;
 
@@ -25,6 +34,9 @@ class PipelineWorker : public QObject {
   Q_OBJECT
 
  public:
+  // Quiet time after the last parameter change before the log is re-run.
+  static constexpr int kRerunDelayMs = 300;
+
   explicit PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent = nullptr);
   ~PipelineWorker() override;
 
@@ -33,8 +45,10 @@ class PipelineWorker : public QObject {
   void post(F&& f) {
     QMetaObject::invokeMethod(this, std::forward<F>(f), Qt::QueuedConnection);
   }
-  // Thread-safe: abandons the computation in progress at its next scan.
+  // Thread-safe: abandons the computation in progress at its next few scans.
   void interrupt() { ++generation_; }
+  // Thread-safe: pipeline steps taken so far (re-runs included), for rates and tests.
+  int64_t scans_stepped() const { return stepped_; }
 
   // --- worker-thread API (call through post) ---
   // Opens and reads a log (CARMEN, Victoria Park, DP-SLAM, native: core/io/log_open.h), then
@@ -51,11 +65,18 @@ class PipelineWorker : public QObject {
   void pause();
   void set_speed(double speed);  // multiple of real time; 0 = as fast as possible
   void set_loop(bool loop);
+  void set_params(const Params& params, ParamEffect effect);
+  // Runs a pending parameter re-run now (tests; normally a timer does it).
+  void flush_params();
+  // The merged map of the log up to the scan on screen (for File > Export).
+  VehicleMap build_map();
 
   // Worker-thread state, for tests that run a worker without a thread.
   int current_index() const { return current_; }
   int scan_count() const { return log_.size(); }
   bool playing() const { return playing_; }
+  const Params& params() const { return params_; }
+  bool rerun_pending() const { return rerun_pending_; }
 
  signals:
   void log_loading(QString name);
@@ -68,14 +89,15 @@ class PipelineWorker : public QObject {
 
  private:
   void on_tick();
-  void publish(int index);
-  // Brings the state to scan `index` (running the pipeline over the scans in between) and
-  // publishes it; false when interrupted.
+  // Runs the pipeline to scan `index` and publishes it; false when interrupted.
   bool advance_to(int index);
+  void publish(int index, std::shared_ptr<const Frame> frame);
+  std::shared_ptr<const Detection> inspect(const LaserScan& scan);
   double wall_s() const { return static_cast<double>(wall_.nsecsElapsed()) * 1e-9; }
 
   std::shared_ptr<FrameMailbox> mailbox_;
   LoadedLog log_;
+  PipelineRunner runner_;
   bool live_ = false;
   int current_ = -1;
   bool playing_ = false;
@@ -83,7 +105,14 @@ class PipelineWorker : public QObject {
   PlaybackClock clock_;
   QElapsedTimer wall_;
   QTimer* timer_ = nullptr;
+  QTimer* rerun_timer_ = nullptr;
   std::atomic<uint64_t> generation_{0};
+  std::atomic<int64_t> stepped_{0};
+  Params params_;
+  bool rerun_pending_ = false;
+  std::unique_ptr<VehicleDetector> detector_;  // the inspection detector (keeps the histogram)
+  double last_inspect_s_ = -1.0;
+  std::shared_ptr<const Frame> shown_frame_;
 };
 
 }  // namespace parkmap::studio

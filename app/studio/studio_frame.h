@@ -3,8 +3,11 @@
 // pipeline runs) the pipeline's Frame. Immutable once published; shared between threads.
 #include <memory>
 
+#include "core/detection/detection.h"
+#include "core/detection/vehicle_model_options.h"
 #include "core/geometry/pose2.h"
 #include "core/io/scan_record.h"
+#include "core/pipeline/frame.h"
 
 namespace parkmap::studio {
 
@@ -15,8 +18,17 @@ struct StudioFrame {
   double t0_s = 0.0;     // time of the first scan of the log
   double t_end_s = 0.0;  // time of the last scan of the log (so far)
   std::shared_ptr<const ScanRecord> record;
-  Pose2 robot_world;   // robot pose in the world frame (SLAM mean if available, else odometry)
+  Pose2 robot_world;   // robot pose in the world frame: the particles' weighted mean
   Pose2 sensor_world;  // robot_world * scan.sensor_in_robot
+  // Vehicle detection on this scan (section 3), with its pose histogram when the worker had
+  // time to keep one (not every scan while playing as fast as possible).
+  std::shared_ptr<const Detection> detection;
+  // False while new detection options are shown before the log was re-run with them (then
+  // `pipeline` is from the old options).
+  bool detection_is_current = true;
+  double detect_ms = 0.0;                 // time the pipeline's detection took
+  std::shared_ptr<const Frame> pipeline;  // the pipeline's frame (SLAM, map); may be null
+  VehicleModelOptions vehicle;            // the vehicle size the pipeline assumed
 };
 
 }  // namespace parkmap::studio

@@ -26,6 +26,12 @@ void PolyBuilder::add_point3(const Eigen::Vector3d& p, const QColor& c) {
   verts_.push_back(push(p, c));
 }
 
+void PolyBuilder::add_line3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const QColor& c) {
+  const int ia = push(a, c);
+  const int ib = push(b, c);
+  lines_.push_back({ia, ib});
+}
+
 void PolyBuilder::add_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const QColor& c,
                            double z) {
   const int ia = push({a.x(), a.y(), z}, c);

@@ -34,8 +34,9 @@ class PolyBuilder {
                    const QColor& c, double z = 0.0, int sides = 40);
   // A pose arrow: a shaft of `length_m` along the heading with a two-stroke head.
   void add_arrow(const Pose2& pose, double length_m, const QColor& c, double z = 0.0);
-  // A 3D point (histogram volume view).
+  // A 3D point and a 3D line (histogram volume view).
   void add_point3(const Eigen::Vector3d& p, const QColor& c);
+  void add_line3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const QColor& c);
 
   int point_count() const { return static_cast<int>(xyz_.size()); }
   int vertex_count() const { return static_cast<int>(verts_.size()); }

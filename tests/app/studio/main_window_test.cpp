@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QImage>
+#include <optional>
 
 #include "app/studio/screenshot.h"
 #include "tests/app/studio/studio_test_helpers.h"
@@ -35,16 +36,25 @@ class MainWindowTest : public ::testing::Test {
   std::unique_ptr<MainWindow> window_;
 };
 
-// Fraction of the frame's scan points drawn in the scan colour at their projected pixel.
-double scan_points_on_screen(MainWindow& w, const QImage& img, const QColor& color) {
+// Fraction of the frame's scan points drawn at their projected pixel (plus `offset`) in their
+// colour: their cluster's colour, or `color` if given.
+double scan_points_on_screen(MainWindow& w, const QImage& img, std::optional<QColor> color = {},
+                             QPointF offset = {}) {
+  // Only points inside the scene widget (in `img` coordinates) count.
+  const QRectF clip =
+      QRectF(offset, QSizeF(w.scene_view()->size())).intersected(QRectF(img.rect()));
   const auto frame = w.shown_frame();
-  const auto pts = scan_points_world(frame->record->scan, frame->sensor_world);
+  const LaserScan& scan = frame->record->scan;
   int hits = 0, inside = 0;
-  for (const auto& p : pts) {
-    const QPointF px = w.scene_view()->widget_pos_of(p);
-    if (px.x() < 3 || px.y() < 3 || px.x() > img.width() - 4 || px.y() > img.height() - 4) continue;
+  for (int i = 0; i < scan.size(); ++i) {
+    if (!scan.is_valid(i)) continue;
+    const QPointF px =
+        w.scene_view()->widget_pos_of(frame->sensor_world.transform(scan.point(i))) + offset;
+    if (!clip.adjusted(3, 3, -4, -4).contains(px)) continue;
     ++inside;
-    if (test::count_color_near(img, px, 1, color, 60.0) > 0) ++hits;
+    const QColor expected =
+        color ? *color : palette::cluster(frame->detection->beam_cluster[static_cast<size_t>(i)]);
+    if (test::count_color_near(img, px, 1, expected, 60.0) > 0) ++hits;
   }
   return inside > 0 ? static_cast<double>(hits) / inside : 0.0;
 }
@@ -55,11 +65,13 @@ TEST_F(MainWindowTest, ShowsTheScanWhereItsPointsProject) {
   ASSERT_TRUE(wait_for_frame(*window_, 12, 20000, &error)) << error.toStdString();
   const auto frame = window_->shown_frame();
   EXPECT_EQ(frame->scan_count, 40);
-  EXPECT_NEAR(frame->robot_world.x, 6.0, 1e-3);  // room_record(12): 0.5 m per scan
+  // room_record(12) is at x = 6 m; the SLAM mean follows the odometry within its noise.
+  EXPECT_NEAR(frame->record->odometry->pose.x, 6.0, 1e-3);
+  EXPECT_NEAR(frame->robot_world.x, 6.0, 0.1);
   // The window was framed on scan 0; every point of scan 12 is still in the room.
   const QImage img = grab_widget(*window_->scene_view()).convertToFormat(QImage::Format_RGB32);
   ASSERT_FALSE(img.isNull());
-  EXPECT_GT(scan_points_on_screen(*window_, img, palette::scan_points()), 0.95);
+  EXPECT_GT(scan_points_on_screen(*window_, img), 0.95);
   // Away from the walls (the room's centre line far behind the robot) only background.
   const QPointF empty = window_->scene_view()->widget_pos_of({3.0, 2.0});
   EXPECT_EQ(test::count_color_near(img, empty, 4, palette::scan_points(), 60.0), 0);
@@ -70,11 +82,11 @@ TEST_F(MainWindowTest, HiddenLayersAreNotDrawn) {
   window_->apply_layers({LayerId::kRobot});
   window_->scene_view()->update();
   const QImage img = grab_widget(*window_->scene_view()).convertToFormat(QImage::Format_RGB32);
-  EXPECT_LT(scan_points_on_screen(*window_, img, palette::scan_points()), 0.02);
+  EXPECT_LT(scan_points_on_screen(*window_, img), 0.02);
   EXPECT_LT(scan_points_on_screen(*window_, img, palette::history_points()), 0.02);
   window_->apply_layers({LayerId::kScan});
   const QImage img2 = grab_widget(*window_->scene_view()).convertToFormat(QImage::Format_RGB32);
-  EXPECT_GT(scan_points_on_screen(*window_, img2, palette::scan_points()), 0.95);
+  EXPECT_GT(scan_points_on_screen(*window_, img2), 0.95);
 }
 
 TEST_F(MainWindowTest, PlaysAsFastAsPossibleToTheEnd) {
@@ -95,16 +107,9 @@ TEST_F(MainWindowTest, ScreenshotFileDecodesToTheWindow) {
   EXPECT_EQ(back.size(), window_->size() * window_->devicePixelRatio());
   // The scene is inside the window: scan points show in the saved file too.
   const QPoint offset = window_->scene_view()->mapTo(window_.get(), QPoint(0, 0));
-  const auto frame = window_->shown_frame();
-  int hits = 0, n = 0;
-  for (const auto& p : scan_points_world(frame->record->scan, frame->sensor_world)) {
-    const QPointF px = window_->scene_view()->widget_pos_of(p) + QPointF(offset);
-    if (!back.rect().adjusted(3, 3, -3, -3).contains(px.toPoint())) continue;
-    ++n;
-    hits += test::count_color_near(back, px, 1, palette::scan_points(), 60.0) > 0 ? 1 : 0;
-  }
-  ASSERT_GT(n, 100);
-  EXPECT_GT(static_cast<double>(hits) / n, 0.95);
+  EXPECT_GT(scan_points_on_screen(*window_, back.convertToFormat(QImage::Format_RGB32), {},
+                                  QPointF(offset)),
+            0.95);
 }
 
 }  // namespace

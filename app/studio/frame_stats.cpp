@@ -1,0 +1,76 @@
+#include "app/studio/frame_stats.h"
+
+#include "widgets/palette.h"
+#include "widgets/time_plot.h"
+
+namespace parkmap::studio {
+
+void RateMeter::add(int index) {
+  const double now = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+  if (!recent_.empty() && index < recent_.back().second) recent_.clear();  // seek backwards
+  recent_.emplace_back(now, index);
+  while (recent_.size() > 2 && now - recent_.front().first > 1.0) recent_.pop_front();
+  const double dt = recent_.back().first - recent_.front().first;
+  rate_ = dt > 0.05 ? (recent_.back().second - recent_.front().second) / dt : 0.0;
+}
+
+void FrameStats::show(StatsView& view, const StudioFrame& frame) {
+  rate_.add(frame.index);
+  view.set_value(QObject::tr("scan"),
+                 QObject::tr("%1 of %2").arg(frame.index).arg(frame.scan_count));
+  view.set_value(QObject::tr("time"), QObject::tr("%1 s").arg(frame.t_s - frame.t0_s, 0, 'f', 3));
+  view.set_value(QObject::tr("rate"),
+                 QObject::tr("%1 scans/s").arg(rate_.scans_per_s(), 0, 'f', 1));
+  if (const Detection* d = frame.detection.get()) {
+    view.set_value(QObject::tr("detection"),
+                   QObject::tr("%1 ms: %2 clusters, %3 segments, %4 hypotheses, %5 accepted")
+                       .arg(frame.detect_ms, 0, 'f', 2)
+                       .arg(d->clusters.size())
+                       .arg(d->segments.size())
+                       .arg(d->hypotheses.size())
+                       .arg(d->accepted_count()));
+  }
+  TimePlot* timing = view.timing_plot();
+  TimePlot* neff = view.neff_plot();
+  if (detect_series_ < 0) {
+    detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
+    slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
+    map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
+    neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
+  }
+  const double t = frame.t_s - frame.t0_s;
+  timing->add_sample(detect_series_, t, frame.detect_ms);
+  const Frame* f = frame.pipeline.get();
+  if (!f) return;
+  timing->add_sample(slam_series_, t, f->timings.slam_ms);
+  timing->add_sample(map_series_, t, f->timings.map_ms);
+  neff->add_sample(neff_series_, t, f->neff);
+  view.set_value(QObject::tr("timings"), QObject::tr("detect %1, slam %2, map %3, total %4 ms")
+                                             .arg(f->timings.detect_ms, 0, 'f', 2)
+                                             .arg(f->timings.slam_ms, 0, 'f', 2)
+                                             .arg(f->timings.map_ms, 0, 'f', 2)
+                                             .arg(f->timings.total_ms, 0, 'f', 2));
+  view.set_value(QObject::tr("particles"),
+                 QObject::tr("%1, Neff %2%3")
+                     .arg(f->particles.size())
+                     .arg(f->neff, 0, 'f', 1)
+                     .arg(f->resampled ? QObject::tr(" (resampled)") : QString()));
+  view.set_value(QObject::tr("landmarks"),
+                 QObject::tr("%1 in the best particle (+%2 new, %3 matched, %4 removed)")
+                     .arg(f->best_landmarks.size())
+                     .arg(f->slam.created)
+                     .arg(f->slam.associated)
+                     .arg(f->slam.removed));
+  view.set_value(QObject::tr("map"), f->map ? QObject::tr("%1 vehicles (merged at scan %2)")
+                                                  .arg(f->map->vehicles.size())
+                                                  .arg(f->map_index)
+                                            : QObject::tr("not merged yet"));
+  if (!frame.detection_is_current) {
+    view.set_value(QObject::tr("note"),
+                   QObject::tr("new detection options: re-running the log..."));
+  } else {
+    view.set_value(QObject::tr("note"), QString());
+  }
+}
+
+}  // namespace parkmap::studio

@@ -1,0 +1,35 @@
+#pragma once
+// Fills the statistics panel from the frame on screen.
+#include <QElapsedTimer>
+#include <deque>
+
+#include "app/studio/studio_frame.h"
+#include "widgets/stats_view.h"
+
+namespace parkmap::studio {
+
+// Scans per second over the last second of frames shown (counts scans advanced, so playing
+// faster than the display rate still reports the pipeline's rate).
+class RateMeter {
+ public:
+  RateMeter() { clock_.start(); }
+  void add(int index);
+  double scans_per_s() const { return rate_; }
+
+ private:
+  QElapsedTimer clock_;
+  std::deque<std::pair<double, int>> recent_;  // (wall s, scan index)
+  double rate_ = 0.0;
+};
+
+// The read-outs and plots for `frame`; `series` are the plot series created by the first call.
+class FrameStats {
+ public:
+  void show(StatsView& view, const StudioFrame& frame);
+
+ private:
+  RateMeter rate_;
+  int detect_series_ = -1, slam_series_ = -1, map_series_ = -1, neff_series_ = -1;
+};
+
+}  // namespace parkmap::studio

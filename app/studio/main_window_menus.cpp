@@ -1,0 +1,92 @@
+// MainWindow's menus and keyboard shortcuts (split from main_window.cpp to keep it short).
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QSettings>
+#include <QShortcut>
+#include <QStatusBar>
+
+#include "app/studio/main_window.h"
+#include "app/studio/pipeline_worker.h"
+#include "widgets/param_panel.h"
+#include "widgets/playback_bar.h"
+#include "widgets/scene_view.h"
+
+namespace parkmap::studio {
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open log..."), QKeySequence::Open, this, [this] {
+    QSettings s;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open log"), s.value("files/last_log_dir").toString(),
+                                     tr("Logs (*.log *.gz *.zip *.txt *.pklog);;All files (*)"));
+    if (!path.isEmpty()) open_log(path);
+  });
+  QMenu* recent = file->addMenu(tr("Open &recent"));
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    recent->clear();
+    const QString last = QSettings().value("files/last_log").toString();
+    if (last.isEmpty()) {
+      recent->addAction(tr("(none)"))->setEnabled(false);
+    } else {
+      recent->addAction(last, this, [this, last] { open_log(last); });
+    }
+  });
+  file->addSeparator();
+  file->addAction(tr("&Load parameters..."), this, [this] {
+    QSettings s;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load parameters"),
+                                                      s.value("files/last_params").toString(),
+                                                      tr("Parameters (*.json);;All files (*)"));
+    QString error;
+    if (!path.isEmpty() && !load_params(path, &error)) statusBar()->showMessage(error);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Fit to scan"), QKeySequence(Qt::Key_F), this, &MainWindow::fit_to_frame);
+  view->addAction(tr("Fit to &map"), QKeySequence(Qt::SHIFT | Qt::Key_F), this,
+                  &MainWindow::fit_to_map);
+  auto* mode3d = view->addAction(tr("&3D camera"));
+  mode3d->setCheckable(true);
+  connect(mode3d, &QAction::toggled, this, [this](bool on) {
+    scene_->set_camera_mode(on ? VtkView::CameraMode::kOrbit3D : VtkView::CameraMode::kTopDown2D);
+  });
+  QMenu* layers = view->addMenu(tr("&Layers"));
+  for (const auto& info : layer_infos()) {
+    auto* a = layers->addAction(
+        QString::fromUtf8(info.label.data(), static_cast<int>(info.label.size())));
+    a->setCheckable(true);
+    a->setChecked(scene_->layer_visible(info.id));
+    const LayerId id = info.id;
+    connect(a, &QAction::toggled, this, [this, id](bool on) { scene_->set_layer_visible(id, on); });
+    connect(scene_, &SceneView::layer_visibility_changed, a, [a, id](LayerId changed, bool on) {
+      if (changed == id) a->setChecked(on);
+    });
+  }
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  measure_action_ = tools->addAction(tr("&Measure distance and bearing"));
+  measure_action_->setShortcut(QKeySequence(Qt::Key_M));
+  measure_action_->setCheckable(true);
+  connect(measure_action_, &QAction::toggled, this, &MainWindow::set_measuring);
+}
+
+void MainWindow::build_shortcuts() {
+  auto add = [this](QKeySequence key, auto fn) {
+    auto* sc = new QShortcut(key, this);
+    sc->setContext(Qt::WindowShortcut);
+    connect(sc, &QShortcut::activated, this, fn);
+  };
+  add(QKeySequence(Qt::Key_Space), [this] { playback_->playing() ? pause() : play(); });
+  add(QKeySequence(Qt::Key_Right), [this] { emit playback_->step_requested(1); });
+  add(QKeySequence(Qt::Key_Left), [this] { emit playback_->step_requested(-1); });
+  add(QKeySequence(Qt::SHIFT | Qt::Key_Right), [this] { emit playback_->step_requested(10); });
+  add(QKeySequence(Qt::SHIFT | Qt::Key_Left), [this] { emit playback_->step_requested(-10); });
+}
+
+}  // namespace parkmap::studio

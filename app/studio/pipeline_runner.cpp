@@ -1,0 +1,65 @@
+#include "app/studio/pipeline_runner.h"
+
+#include <type_traits>
+
+namespace parkmap::studio {
+
+namespace {
+// Poll keep_going every this many scans during a catch-up (a few ms of work).
+constexpr int kPollEvery = 8;
+constexpr bool kCanCheckpoint = std::is_copy_constructible_v<Pipeline>;
+}  // namespace
+
+void PipelineRunner::reset(const Params& params) {
+  params_ = params;
+  pipeline_.emplace(params);
+  checkpoints_.clear();
+  recent_.clear();
+}
+
+std::shared_ptr<const Frame> PipelineRunner::recent(int index) const {
+  for (const auto& f : recent_) {
+    if (f->index == index) return f;
+  }
+  return nullptr;
+}
+
+void PipelineRunner::restore_before(int index) {
+  if constexpr (kCanCheckpoint) {
+    auto it = checkpoints_.upper_bound(index);  // first checkpoint after index
+    if (it != checkpoints_.begin()) {
+      --it;
+      pipeline_.emplace(it->second);
+      return;
+    }
+  }
+  pipeline_.emplace(params_);
+}
+
+std::shared_ptr<const Frame> PipelineRunner::frame_at(
+    const LoadedLog& log, int index, const std::function<bool(int, int)>& keep_going) {
+  if (index < 0 || index >= log.size()) return nullptr;
+  if (auto f = recent(index)) return f;
+  if (index < position()) restore_before(index);
+  const int start = static_cast<int>(position());
+  std::shared_ptr<const Frame> last;
+  while (position() <= index) {
+    const int64_t i = position();
+    if constexpr (kCanCheckpoint) {
+      if (i % kCheckpointEvery == 0 && !checkpoints_.count(i)) checkpoints_.emplace(i, *pipeline_);
+    }
+    const ScanRecord& r = *log.records[static_cast<size_t>(i)];
+    last = pipeline_->step(r.scan, r.odometry);
+    ++steps_total_;
+    recent_.push_back(last);
+    if (recent_.size() > kRecentFrames) recent_.pop_front();
+    const int done = static_cast<int>(i) + 1 - start;
+    if (keep_going && done % kPollEvery == 0 && position() <= index &&
+        !keep_going(done, index + 1 - start)) {
+      return nullptr;
+    }
+  }
+  return last;
+}
+
+}  // namespace parkmap::studio

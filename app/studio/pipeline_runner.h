@@ -1,0 +1,56 @@
+#pragma once
+// PipelineRunner: the pipeline over a LoadedLog with random access. Stepping forward runs
+// Pipeline::step scan by scan; going back restores the nearest checkpoint (a copy of the
+// pipeline state every kCheckpointEvery scans; copies share the particles' landmark trees and
+// paths) and steps from there; the last frames are kept for instant stepping back. Pure C++
+// (no Qt): the worker thread owns one. Not thread-safe.
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "app/studio/loaded_log.h"
+#include "core/pipeline/pipeline.h"
+
+namespace parkmap::studio {
+
+class PipelineRunner {
+ public:
+  static constexpr int64_t kCheckpointEvery = 200;
+  static constexpr size_t kRecentFrames = 64;
+
+  explicit PipelineRunner(const Params& params = Params{}) { reset(params); }
+
+  // A fresh pipeline with `params` (drops checkpoints and kept frames).
+  void reset(const Params& params);
+  const Params& params() const { return params_; }
+
+  // The frame of scan `index` of `log`. `keep_going(done, total)` is called every few scans of
+  // a long catch-up; returning false stops it (then nullptr is returned; the state stays
+  // consistent and a later call continues from where it stopped).
+  std::shared_ptr<const Frame> frame_at(const LoadedLog& log, int index,
+                                        const std::function<bool(int, int)>& keep_going = {});
+
+  // Scans the pipeline has stepped (its next scan index).
+  int64_t position() const { return pipeline_ ? pipeline_->scans() : 0; }
+  // Pipeline steps taken since construction (every reset and re-run included).
+  int64_t steps_total() const { return steps_total_; }
+  const Pipeline& pipeline() const { return *pipeline_; }
+  // The merged map of the scans stepped so far (section 4), with the mean trajectory.
+  VehicleMap build_map(const std::string& source_log) const {
+    return pipeline_->build_map(source_log);
+  }
+
+ private:
+  std::shared_ptr<const Frame> recent(int index) const;
+  void restore_before(int index);
+
+  Params params_;
+  std::optional<Pipeline> pipeline_;
+  std::map<int64_t, Pipeline> checkpoints_;  // position -> state before stepping that scan
+  std::deque<std::shared_ptr<const Frame>> recent_;
+  int64_t steps_total_ = 0;
+};
+
+}  // namespace parkmap::studio

@@ -1,0 +1,122 @@
+// PipelineWorker driven directly (no thread): opening, seeking, stepping and re-detection
+// publish the right frames into the mailbox.
+#include "app/studio/pipeline_worker.h"
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+
+#include "tests/app/studio/studio_test_helpers.h"
+
+namespace parkmap::studio {
+namespace {
+
+class PipelineWorkerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    log_ = test::temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+           "/room.log";
+    test::write_room_log(log_, 30);
+  }
+  std::shared_ptr<const StudioFrame> latest() const { return mailbox_->latest().first; }
+
+  std::string log_;
+  std::shared_ptr<FrameMailbox> mailbox_ = std::make_shared<FrameMailbox>();
+};
+
+TEST_F(PipelineWorkerTest, OpeningALogPublishesScanZeroWithItsDetection) {
+  PipelineWorker w(mailbox_);
+  QSignalSpy opened(&w, &PipelineWorker::log_opened);
+  w.open_log(QString::fromStdString(log_));
+  ASSERT_EQ(opened.count(), 1);
+  EXPECT_EQ(opened.at(0).at(1).toInt(), 30);
+  ASSERT_TRUE(latest());
+  EXPECT_EQ(latest()->index, 0);
+  EXPECT_EQ(latest()->scan_count, 30);
+  ASSERT_TRUE(latest()->detection);
+  EXPECT_EQ(latest()->detection->beam_cluster.size(), 181u);
+  EXPECT_GT(latest()->detection->segments.size(), 0u);  // the room's walls
+}
+
+TEST_F(PipelineWorkerTest, SeekAndStepPublishThatScan) {
+  PipelineWorker w(mailbox_);
+  w.open_log(QString::fromStdString(log_));
+  w.seek(17);
+  EXPECT_EQ(latest()->index, 17);
+  EXPECT_NEAR(latest()->record->odometry->pose.x, 8.5, 1e-3);
+  EXPECT_NEAR(latest()->robot_world.x, 8.5, 0.1);  // the SLAM mean, within odometry noise
+  ASSERT_TRUE(latest()->pipeline);
+  EXPECT_EQ(latest()->pipeline->index, 17);
+  EXPECT_NEAR(latest()->t_s - latest()->t0_s, 1.7, 1e-6);
+  w.step(-5);
+  EXPECT_EQ(latest()->index, 12);
+  w.seek(1000);  // clamped
+  EXPECT_EQ(latest()->index, 29);
+  EXPECT_EQ(w.current_index(), 29);
+}
+
+TEST_F(PipelineWorkerTest, NewParamsRedetectTheCurrentScan) {
+  PipelineWorker w(mailbox_);
+  w.open_log(QString::fromStdString(log_));
+  w.seek(5);
+  const auto before = latest();
+  Params p;
+  p.segmentation.min_points = 100;  // no wall piece has that many points: no segments
+  w.set_params(p, ParamEffect::kRedetect);
+  const auto after = latest();
+  ASSERT_NE(before.get(), after.get());
+  EXPECT_EQ(after->index, 5);
+  EXPECT_GT(before->detection->segments.size(), 0u);
+  EXPECT_LT(after->detection->segments.size(), before->detection->segments.size());
+}
+
+TEST_F(PipelineWorkerTest, AMissingLogFailsWithItsName) {
+  PipelineWorker w(mailbox_);
+  QSignalSpy failed(&w, &PipelineWorker::failed);
+  w.open_log("/nonexistent/dir/x.log");
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_TRUE(failed.at(0).at(0).toString().contains("/nonexistent/dir/x.log"));
+  EXPECT_FALSE(latest());
+}
+
+TEST_F(PipelineWorkerTest, LivePushesAreShownWhenFollowing) {
+  PipelineWorker w(mailbox_);
+  w.open_live("live");
+  w.push_record(test::room_record(0));
+  EXPECT_EQ(latest()->index, 0);
+  w.push_record(test::room_record(1));  // paused: the log grows, the view stays
+  EXPECT_EQ(w.scan_count(), 2);
+  EXPECT_EQ(latest()->index, 0);
+}
+
+}  // namespace
+}  // namespace parkmap::studio
+
+namespace parkmap::studio {
+namespace {
+
+TEST(PipelineWorkerParams, SlamChangesRerunTheLogToTheScanShown) {
+  const std::string log = test::temp_dir("worker_rerun") + "/room.log";
+  test::write_room_log(log, 30);
+  auto mailbox = std::make_shared<FrameMailbox>();
+  PipelineWorker w(mailbox);
+  w.open_log(QString::fromStdString(log));
+  w.seek(20);
+  EXPECT_EQ(mailbox->latest().first->pipeline->particles.size(),
+            static_cast<size_t>(Params{}.slam.particles));
+  Params p;
+  p.slam.particles = 9;
+  w.set_params(p, ParamEffect::kRerunLog);
+  EXPECT_TRUE(w.rerun_pending());  // waits for the changes to settle
+  w.flush_params();
+  EXPECT_FALSE(w.rerun_pending());
+  const auto f = mailbox->latest().first;
+  EXPECT_EQ(f->index, 20);
+  ASSERT_TRUE(f->pipeline);
+  EXPECT_EQ(f->pipeline->particles.size(), 9u);
+  EXPECT_EQ(f->pipeline->index, 20);
+  EXPECT_TRUE(f->detection_is_current);
+}
+
+}  // namespace
+}  // namespace parkmap::studio

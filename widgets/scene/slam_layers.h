@@ -1,0 +1,41 @@
+#pragma once
+// Scene-layer builders for the SLAM side of a Frame (paper sections 2 and 4): particles (pose
+// arrows, opacity by weight), trajectories, the best particle's landmarks with their 2-sigma
+// ellipses, and the merged map (vehicle rectangles with ids). World frame.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mapping/vehicle_map.h"
+#include "core/pipeline/frame.h"
+#include "widgets/scene/poly_builder.h"
+
+namespace parkmap {
+
+// A text label at a world position (map vehicle ids).
+struct SceneLabel {
+  Eigen::Vector2d at{0.0, 0.0};
+  std::string text;
+};
+
+// Arrows of `arrow_m` at each particle; alpha from ~10 % (lightest) to 100 % (heaviest).
+void add_particles(PolyBuilder& out, const std::vector<ParticleView>& particles, double arrow_m,
+                   double z);
+// The path as one polyline, thinned to at most `max_points` vertices (long logs).
+void add_path(PolyBuilder& out, const SharedPath& path, const QColor& color, double z,
+              size_t max_points = 4000);
+// Each landmark: its 2-sigma position ellipse, a centre cross and, for vehicles (dim 3), the
+// vehicle outline of `length_m` x `width_m` at its mean pose.
+void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length_m, double width_m,
+                   double z);
+// Each map vehicle's rectangle with a tick along its long axis; its id label is appended to
+// `labels` (at the vehicle centre).
+void add_map(PolyBuilder& out, const VehicleMap& map, double z, std::vector<SceneLabel>* labels);
+
+// The map vehicle whose rectangle contains `p`, or nullopt.
+std::optional<int> map_vehicle_at(const VehicleMap& map, const Eigen::Vector2d& p);
+// "vehicle 7: support 0.83, 14 observations, seen 12.0-40.2 s"
+std::string describe_map_vehicle(const MapVehicle& v);
+
+}  // namespace parkmap
