@@ -1,9 +1,155 @@
+// parkmap eval-detect LOG TRUTH [--every N] [--params FILE] [--json] [--errors]
+// Runs vehicle detection (paper section 3) on every N-th scan of LOG and scores it against the
+// simulator's truth.json (core/detection/detection_eval.h, issue 3's definitions): per stage,
+// the precision of the hypotheses (stage 1: every histogram peak; stage 2: the accepted ones),
+// the recall of the truth vehicles seen in each scan (0.5 m of two adjacent sides hit) and the
+// mean centre and axis errors of the matches (centre within 0.4 m, axis within 8 deg mod 180).
+// --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/detection/detection_eval.h"
+#include "core/detection/vehicle_detector.h"
+#include "core/io/log_open.h"
+#include "core/io/params_json.h"
+#include "core/sim/truth.h"
 
 namespace parkmap::cli {
+namespace {
 
-int cmd_eval_detect(const Argv&, std::ostream&, std::ostream& err) { return not_implemented("eval-detect", err); }
+std::string num(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string pose_text(const Pose2& p) {
+  return "(" + num(p.x, 2) + ", " + num(p.y, 2) + ", " + num(rad2deg(p.theta), 1) + " deg)";
+}
+
+// The hypothesis whose box centre is nearest `at` (-1 when there is none).
+int nearest_hypothesis(const Detection& d, const Pose2& at) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < d.hypotheses.size(); ++i) {
+    const double dist = (d.hypotheses[i].box.pose.translation() - at.translation()).norm();
+    if (dist < best_d) best_d = dist, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+int nearest_vehicle(const std::vector<OrientedBox>& vehicles, const Pose2& at) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    const double dist = (vehicles[i].pose.translation() - at.translation()).norm();
+    if (dist < best_d) best_d = dist, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// One line per stage-2 error of one scan (sensor frame poses).
+void print_errors(int64_t index, const Detection& d, const std::vector<OrientedBox>& vehicles,
+                  const DetectionErrors& e, std::ostream& out) {
+  const std::string head = "scan " + std::to_string(index) + " t_s=" + num(d.t_s, 3) + ": ";
+  for (int v : e.missed) {
+    const OrientedBox& b = vehicles[static_cast<size_t>(v)];
+    out << head << "missed vehicle " << v << " " << pose_text(b.pose) << " " << num(b.length_m, 2)
+        << "x" << num(b.width_m, 2) << " m";
+    const int h = nearest_hypothesis(d, b.pose);
+    if (h >= 0) {
+      const VehicleHypothesis& n = d.hypotheses[static_cast<size_t>(h)];
+      out << "; nearest hypothesis " << pose_text(n.box.pose) << " support=" << num(n.support, 3)
+          << " " << to_string(n.reason);
+    }
+    out << "\n";
+  }
+  for (int h : e.false_accepted) {
+    const VehicleHypothesis& n = d.hypotheses[static_cast<size_t>(h)];
+    out << head << "false vehicle " << pose_text(n.box.pose) << " support=" << num(n.support, 3);
+    const int v = nearest_vehicle(vehicles, n.box.pose);
+    if (v >= 0) {
+      out << "; nearest truth vehicle " << v << " "
+          << pose_text(vehicles[static_cast<size_t>(v)].pose);
+    }
+    out << "\n";
+  }
+}
+
+nlohmann::json stage_json(const StageStats& s) {
+  return {{"precision", s.precision()},
+          {"recall", s.recall()},
+          {"centre_err_m", s.mean_centre_err_m()},
+          {"axis_err_deg", rad2deg(s.mean_axis_err_rad())},
+          {"hypotheses", s.hypotheses},
+          {"matched", s.matched},
+          {"seen", s.seen},
+          {"seen_matched", s.seen_matched}};
+}
+
+void print_stage(const char* name, const StageStats& s, std::ostream& out) {
+  out << name << " precision=" << num(s.precision(), 3) << " recall=" << num(s.recall(), 3)
+      << " centre_err_m=" << num(s.mean_centre_err_m(), 3)
+      << " axis_err_deg=" << num(rad2deg(s.mean_axis_err_rad()), 2)
+      << " hypotheses=" << s.hypotheses << " matched=" << s.matched << " seen=" << s.seen
+      << " seen_matched=" << s.seen_matched << "\n";
+}
+
+}  // namespace
+
+int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
+  const Args args(argv, {"every", "params"}, {"json", "errors"});
+  if (args.positionals().size() != 2) throw UsageError("expected LOG and TRUTH");
+  const long every = args.integer("every", 1);
+  if (every < 1) throw UsageError("--every: expected a positive integer");
+  const Params params = args.value("params") ? load_params_file(*args.value("params")) : Params{};
+  const std::string& log = args.positionals()[0];
+  const std::string& truth_file = args.positionals()[1];
+  const Truth truth = load_truth_file(truth_file);
+  if (truth.trajectory.empty()) {
+    throw InputError(truth_file + ": the truth has no trajectory: cannot place its vehicles");
+  }
+
+  auto source = open_log(log);
+  VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating);
+  const DetectionMatchOptions match;
+  DetectionEval eval;
+  int64_t index = 0;
+  for (; auto r = source->next(); ++index) {
+    if (index % every != 0) continue;
+    const Detection d = detector.detect(r->scan);
+    const auto vehicles = vehicles_in_sensor_frame(
+        truth.vehicles, pose_at(truth.trajectory, r->scan.t_s), r->scan.sensor_in_robot);
+    DetectionErrors errors;
+    accumulate_detection(r->scan, d, vehicles, match, eval, &errors);
+    if (args.flag("errors")) print_errors(index, d, vehicles, errors, out);
+  }
+  if (eval.scans == 0) throw InputError(source->name() + ": no scans to evaluate");
+  if (source->stats().skipped > 0) {
+    err << "parkmap eval-detect: skipped " << source->stats().skipped
+        << " malformed record(s), first: " << source->stats().diagnostics.front().to_string()
+        << "\n";
+  }
+
+  if (args.flag("json")) {
+    const nlohmann::json j = {{"log", source->name()},
+                              {"scans", eval.scans},
+                              {"every", every},
+                              {"truth_vehicles", truth.vehicles.size()},
+                              {"stage1", stage_json(eval.stage1)},
+                              {"stage2", stage_json(eval.stage2)}};
+    out << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  out << "eval-detect: " << eval.scans << " scans of " << index << " (every " << every << "), "
+      << truth.vehicles.size() << " truth vehicles\n";
+  print_stage("stage1", eval.stage1, out);
+  print_stage("stage2", eval.stage2, out);
+  return kExitOk;
+}
 
 }  // namespace parkmap::cli

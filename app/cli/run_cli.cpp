@@ -13,8 +13,12 @@ const std::vector<Command>& commands() {
        "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH "
        "[--scans N|--duration S] [--resolution-deg 0.5|1] (--list-presets)",
        cmd_simulate},
-      {"detect", "detect LOG --scan K [--json] | detect LOG --out DIR", cmd_detect},
-      {"eval-detect", "eval-detect LOG TRUTH          detection precision/recall per stage",
+      {"detect",
+       "detect LOG --scan K [--json] [--params F] | detect LOG --out DIR [--every N] [--params F]",
+       cmd_detect},
+      {"eval-detect",
+       "eval-detect LOG TRUTH [--every N] [--params F] [--json] [--errors]  detection "
+       "precision/recall per stage",
        cmd_eval_detect},
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "

@@ -38,10 +38,10 @@ std::vector<Pair> match(const std::vector<const OrientedBox*>& boxes,
   return out;
 }
 
-void add_stage(const std::vector<const OrientedBox*>& boxes,
-               const std::vector<OrientedBox>& vehicles, const std::vector<bool>& seen,
-               const DetectionMatchOptions& options, StageStats& s) {
-  const auto pairs = match(boxes, vehicles, options);
+std::vector<Pair> add_stage(const std::vector<const OrientedBox*>& boxes,
+                            const std::vector<OrientedBox>& vehicles, const std::vector<bool>& seen,
+                            const DetectionMatchOptions& options, StageStats& s) {
+  auto pairs = match(boxes, vehicles, options);
   s.hypotheses += static_cast<long>(boxes.size());
   s.matched += static_cast<long>(pairs.size());
   for (bool b : seen) s.seen += b ? 1 : 0;
@@ -50,6 +50,7 @@ void add_stage(const std::vector<const OrientedBox*>& boxes,
     s.sum_centre_err_m += p.centre_err;
     s.sum_axis_err_rad += p.axis_err;
   }
+  return pairs;
 }
 
 }  // namespace
@@ -112,20 +113,48 @@ std::vector<bool> seen_vehicles(const LaserScan& scan, const std::vector<Oriente
 
 void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const std::vector<OrientedBox>& vehicles,
-                          const DetectionMatchOptions& options, DetectionEval& eval) {
+                          const DetectionMatchOptions& options, DetectionEval& eval,
+                          DetectionErrors* errors) {
   const std::vector<bool> seen = seen_vehicles(scan, vehicles, options);
   std::vector<const OrientedBox*> all, accepted;
+  std::vector<int> accepted_index;
   std::vector<OrientedBox> peaks;  // stage 1 is judged on the histogram peak itself
   peaks.reserve(detection.hypotheses.size());
   for (const auto& h : detection.hypotheses)
     peaks.push_back({h.peak_pose, h.box.length_m, h.box.width_m});
   for (size_t i = 0; i < detection.hypotheses.size(); ++i) {
     all.push_back(&peaks[i]);
-    if (detection.hypotheses[i].accepted) accepted.push_back(&detection.hypotheses[i].box);
+    if (!detection.hypotheses[i].accepted) continue;
+    accepted.push_back(&detection.hypotheses[i].box);
+    accepted_index.push_back(static_cast<int>(i));
   }
   ++eval.scans;
   add_stage(all, vehicles, seen, options, eval.stage1);
-  add_stage(accepted, vehicles, seen, options, eval.stage2);
+  const auto pairs = add_stage(accepted, vehicles, seen, options, eval.stage2);
+  if (!errors) return;
+  std::vector<bool> veh_matched(vehicles.size(), false), hyp_matched(accepted.size(), false);
+  for (const Pair& p : pairs) {
+    veh_matched[static_cast<size_t>(p.veh)] = true;
+    hyp_matched[static_cast<size_t>(p.hyp)] = true;
+  }
+  for (size_t v = 0; v < vehicles.size(); ++v) {
+    if (seen[v] && !veh_matched[v]) errors->missed.push_back(static_cast<int>(v));
+  }
+  for (size_t h = 0; h < accepted.size(); ++h) {
+    if (!hyp_matched[h]) errors->false_accepted.push_back(accepted_index[h]);
+  }
+}
+
+Pose2 pose_at(const Trajectory& trajectory, double t_s) {
+  const auto after = std::lower_bound(trajectory.begin(), trajectory.end(), t_s,
+                                      [](const TimedPose& p, double t) { return p.t_s < t; });
+  if (after == trajectory.begin()) return trajectory.front().pose;
+  if (after == trajectory.end()) return trajectory.back().pose;
+  const TimedPose& a = *(after - 1);
+  const TimedPose& b = *after;
+  const double f = b.t_s > a.t_s ? (t_s - a.t_s) / (b.t_s - a.t_s) : 0.0;
+  return {a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
+          normalize_angle(a.pose.theta + f * angle_diff(b.pose.theta, a.pose.theta))};
 }
 
 }  // namespace parkmap

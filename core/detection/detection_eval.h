@@ -16,6 +16,7 @@
 #include "core/detection/detection.h"
 #include "core/geometry/angle.h"
 #include "core/geometry/oriented_box.h"
+#include "core/geometry/timed_pose.h"
 #include "core/scan/laser_scan.h"
 
 namespace parkmap {
@@ -58,9 +59,21 @@ std::vector<OrientedBox> vehicles_in_sensor_frame(const std::vector<OrientedBox>
 std::vector<bool> seen_vehicles(const LaserScan& scan, const std::vector<OrientedBox>& vehicles,
                                 const DetectionMatchOptions& options);
 
-// Adds one scan's detection to `eval`; `vehicles` and the detection in the sensor frame.
+// What stage 2 got wrong on one scan, for diagnosis (eval-detect --errors, tuning).
+struct DetectionErrors {
+  std::vector<int> missed;          // seen truth vehicles (indices) no accepted hypothesis matches
+  std::vector<int> false_accepted;  // accepted hypotheses (indices) matching no truth vehicle
+};
+
+// Adds one scan's detection to `eval`; `vehicles` and the detection in the sensor frame. When
+// `errors` is given it receives this scan's stage-2 misses and false acceptances.
 void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const std::vector<OrientedBox>& vehicles,
-                          const DetectionMatchOptions& options, DetectionEval& eval);
+                          const DetectionMatchOptions& options, DetectionEval& eval,
+                          DetectionErrors* errors = nullptr);
+
+// The pose of `trajectory` (sorted by time, not empty) at t_s: linear interpolation between the
+// neighbouring poses (heading along the shorter arc), the end pose outside its time span.
+Pose2 pose_at(const Trajectory& trajectory, double t_s);
 
 }  // namespace parkmap
