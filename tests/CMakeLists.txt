@@ -21,7 +21,8 @@ function(parkmap_add_test_group name glob_dir)
 endfunction()
 
 parkmap_add_test_group(parkmap_core_tests core parkmap_core)
-parkmap_add_test_group(parkmap_cli_tests app/cli parkmap_cli)
+# The serial threads test runs the simulated scanner in-process (parkmap_lms_sim_lib).
+parkmap_add_test_group(parkmap_cli_tests app/cli parkmap_cli parkmap_lms_sim_lib)
 # The record tests drive the parkmap-lms-sim executable on a pseudo-terminal.
 if(TARGET parkmap_cli_tests AND TARGET parkmap-lms-sim)
   add_dependencies(parkmap_cli_tests parkmap-lms-sim)
