@@ -8,3 +8,6 @@ if(PARKMAP_BENCH_SOURCES)
   target_compile_definitions(parkmap_bench PRIVATE PARKMAP_TEST_DATA_DIR="${PARKMAP_DATA_DIR}"
                              PARKMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(PARKMAP_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()

@@ -1,0 +1,249 @@
+// Studio performance (issue 8), run under Xvfb by scripts/bench; not part of ctest (it measures
+// and reports, it asserts nothing about speed). Two measurements on the real main window:
+//  1. replay: a log replayed at 1x (75 Hz for a 1-degree LMS log) with every scene layer on;
+//     per displayed frame, the UI thread's busy time from the redraw that picked up the frame to
+//     the next one (layer rebuild, the scene view's paintGL, the window's composition and
+//     every other event in between), measured around each top-level event in
+//     QApplication::notify; also the interval between displayed frames and the lateness of a
+//     5 ms probe timer (how long the event loop was blocked);
+//  2. points: N accumulated scan points (default 1 million) in the history layer; after each
+//     camera change (pan, zoom in, zoom out), the time of a synchronous render of the scene
+//     view (grabFramebuffer: paintGL plus the read-back of its pixels), and the same without the
+//     points (the fixed cost of a render).
+// Usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] [--points N]
+//        [--size WxH]
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFile>
+#include <QImage>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/studio/main_window.h"
+#include "app/studio/pipeline_worker.h"
+#include "app/studio/screenshot.h"
+#include "widgets/playback_bar.h"
+#include "widgets/scene/layer_id.h"
+#include "widgets/scene/poly_builder.h"
+#include "widgets/scene_view.h"
+
+namespace {
+
+using parkmap::LayerId;
+using parkmap::studio::MainWindow;
+
+double now_ms(const QElapsedTimer& c) { return static_cast<double>(c.nsecsElapsed()) * 1e-6; }
+
+nlohmann::json summary(std::vector<double> v) {
+  if (v.empty()) return {{"n", 0}};
+  std::sort(v.begin(), v.end());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return {{"n", v.size()},
+          {"mean", sum / static_cast<double>(v.size())},
+          {"median", v[v.size() / 2]},
+          {"p95", v[std::min(v.size() - 1, v.size() * 95 / 100)]},
+          {"max", v.back()}};
+}
+
+// Times every top-level event delivered on the GUI thread (nested deliveries are part of their
+// parent's time).
+class TimedApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  bool notify(QObject* receiver, QEvent* event) override {
+    if (depth_ > 0) return QApplication::notify(receiver, event);
+    ++depth_;
+    const double t0 = now_ms(clock_);
+    const bool r = QApplication::notify(receiver, event);
+    busy_ms_ += now_ms(clock_) - t0;
+    --depth_;
+    return r;
+  }
+  double busy_ms() const { return busy_ms_; }
+  const QElapsedTimer& clock() const { return clock_; }
+  void start_clock() { clock_.start(); }
+
+ private:
+  int depth_ = 0;
+  double busy_ms_ = 0.0;
+  QElapsedTimer clock_;
+};
+
+void run_events_for(int ms) {
+  QEventLoop loop;
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  loop.exec();
+}
+
+nlohmann::json measure_replay(TimedApplication& app, MainWindow& w, int seconds) {
+  std::vector<LayerId> all;
+  for (const auto& info : parkmap::layer_infos()) all.push_back(info.id);
+  w.apply_layers(all);
+  w.playback_bar()->set_speed_index(2);  // 1x
+  w.playback_bar()->set_loop(true);
+  w.play();
+  run_events_for(1500);  // warm-up: shader compilation under llvmpipe
+
+  std::vector<double> frame_busy_ms, frame_interval_ms, late_ms;
+  double last_busy = app.busy_ms(), last_t = now_ms(app.clock());
+  const int scans_before = w.worker()->scans_stepped();
+  const auto c = QObject::connect(&w, &MainWindow::frame_shown, &w, [&](int) {
+    const double busy = app.busy_ms(), t = now_ms(app.clock());
+    frame_busy_ms.push_back(busy - last_busy);
+    frame_interval_ms.push_back(t - last_t);
+    last_busy = busy;
+    last_t = t;
+  });
+  constexpr int kProbeMs = 5;
+  QTimer probe;
+  probe.setTimerType(Qt::PreciseTimer);
+  probe.setInterval(kProbeMs);
+  double probe_last = now_ms(app.clock());
+  QObject::connect(&probe, &QTimer::timeout, &probe, [&] {
+    const double t = now_ms(app.clock());
+    late_ms.push_back(std::max(0.0, t - probe_last - kProbeMs));
+    probe_last = t;
+  });
+  probe.start();
+  const double t0 = now_ms(app.clock());
+  run_events_for(seconds * 1000);
+  const double elapsed_s = (now_ms(app.clock()) - t0) * 1e-3;
+  probe.stop();
+  QObject::disconnect(c);
+  const int scans = w.worker()->scans_stepped() - scans_before;
+  w.pause();
+  // The first sample spans the warm-up boundary.
+  if (!frame_busy_ms.empty()) frame_busy_ms.erase(frame_busy_ms.begin());
+  if (!frame_interval_ms.empty()) frame_interval_ms.erase(frame_interval_ms.begin());
+  return {{"seconds", elapsed_s},
+          {"frames_shown", frame_busy_ms.size()},
+          {"frames_per_s", static_cast<double>(frame_busy_ms.size()) / elapsed_s},
+          {"scans_stepped", scans},
+          {"scans_per_s", scans / elapsed_s},
+          {"frame_ms", summary(frame_busy_ms)},
+          {"frame_interval_ms", summary(frame_interval_ms)},
+          {"event_loop_late_ms", summary(late_ms)}};
+}
+
+// Synchronous renders of the scene view after `n` camera changes (pan, zoom in, zoom out).
+std::vector<double> renders_after_camera_changes(parkmap::SceneView& view, int n) {
+  std::vector<double> ms;
+  const QPointF centre(view.width() / 2.0, view.height() / 2.0);
+  QElapsedTimer c;
+  for (int k = 0; k < n; ++k) {
+    switch (k % 3) {
+      case 0:
+        view.pan_pixels({37.0, -23.0});
+        break;
+      case 1:
+        view.zoom_at(centre, 1.25);
+        break;
+      default:
+        view.zoom_at(centre, 1.0 / 1.25);
+        break;
+    }
+    c.start();
+    const QImage img = view.grabFramebuffer();
+    ms.push_back(now_ms(c));
+    if (img.isNull()) std::cerr << "studio_bench: empty grab\n";
+  }
+  return ms;
+}
+
+nlohmann::json measure_points(MainWindow& w, int points) {
+  parkmap::SceneView& view = *w.scene_view();
+  // The same renders with the last replayed frame's layers only: the fixed cost of a render.
+  const auto baseline = renders_after_camera_changes(view, 12);
+  // Points spread uniformly over a 100 m x 60 m car park (the history layer's geometry: one
+  // vertex per point).
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  parkmap::PolyBuilder b;
+  const QColor colour(90, 90, 90);
+  for (int i = 0; i < points; ++i) {
+    const double cx = 100.0 * u(rng), cy = 60.0 * u(rng);
+    b.add_point({cx, cy}, colour, 0.0);
+  }
+  QElapsedTimer c;
+  c.start();
+  view.set_layer_data(LayerId::kHistory, b.build());
+  view.set_layer_visible(LayerId::kHistory, true);
+  view.fit_world_rect({0.0, 0.0}, {100.0, 60.0});
+  const QImage first = view.grabFramebuffer();
+  const double first_ms = now_ms(c);
+  const auto render_ms = renders_after_camera_changes(view, 30);
+  return {{"points", points},
+          {"first_render_ms", first_ms},
+          {"render_ms", summary(render_ms)},
+          {"baseline_render_ms", summary(baseline)},
+          {"view_px", {view.width(), view.height()}}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log, out;
+  int seconds = 10, points = 1'000'000, width = 1400, height = 900;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "studio_bench: " << a << " needs a value\n";
+        std::exit(1);
+      }
+      return argv[++i];
+    };
+    if (a == "--log")
+      log = value();
+    else if (a == "--out")
+      out = value();
+    else if (a == "--seconds")
+      seconds = std::stoi(value());
+    else if (a == "--points")
+      points = std::stoi(value());
+    else if (a == "--size") {
+      const std::string s = value();
+      width = std::stoi(s.substr(0, s.find('x')));
+      height = std::stoi(s.substr(s.find('x') + 1));
+    } else {
+      std::cerr << "usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] "
+                   "[--points N] [--size WxH]\n";
+      return 1;
+    }
+  }
+  if (log.empty() || out.empty()) {
+    std::cerr << "usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] "
+                 "[--points N] [--size WxH]\n";
+    return 1;
+  }
+  parkmap::VtkView::install_default_surface_format();
+  TimedApplication app(argc, argv);
+  app.start_clock();
+  MainWindow w(/*persist_settings=*/false);
+  w.resize(width, height);
+  w.show();
+  w.open_log(QString::fromStdString(log));
+  QString error;
+  if (!parkmap::studio::wait_for_frame(w, 0, 120000, &error)) {
+    std::cerr << "studio_bench: " << error.toStdString() << "\n";
+    return 2;
+  }
+  nlohmann::json result;
+  result["log"] = log;
+  result["window_px"] = {width, height};
+  result["replay"] = measure_replay(app, w, seconds);
+  run_events_for(500);  // frames still in the mailbox are drawn before the points replace them
+  result["points"] = measure_points(w, points);
+  std::ofstream(out) << result.dump(1) << "\n";
+  std::cout << result.dump(1) << "\n";
+  return 0;
+}
