@@ -8,6 +8,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
 #include "app/studio/screenshot_set.h"
+#include "widgets/playback_bar.h"
 
 namespace parkmap::studio {
 
@@ -37,6 +38,7 @@ int run_studio(const StudioOptions& options, const std::string& app_dir) {
   if (!options.screenshot.empty()) return run_single_screenshot(window, options);
   if (!options.screenshots_dir.empty()) return run_screenshot_set(window, options);
   if (options.frame) window.seek(*options.frame == kLastFrame ? 1 << 30 : *options.frame);
+  if (options.loop) window.playback_bar()->set_loop(true);
   if (options.play || (demo && !log.empty())) window.play();  // no arguments: play the demo
   return QApplication::exec();
 }

@@ -27,7 +27,7 @@ std::optional<QSize> parse_size(const std::string& s) {
 
 std::string studio_usage() {
   std::ostringstream os;
-  os << "usage: parkmap-studio [[--log] LOG] [--port P] [--params FILE] [--play]\n"
+  os << "usage: parkmap-studio [[--log] LOG] [--port P] [--params FILE] [--play [--loop]]\n"
         "                      [--frame K --screenshot OUT.png [--size WxH]] [--layers L,...]\n"
         "                      [--screenshots DIR]\n"
         "Watch and tune parkmap's vehicle detection and FastSLAM on a log or a live scanner.\n"
@@ -37,6 +37,7 @@ std::string studio_usage() {
         "  --params FILE      start with these parameters (JSON, see parkmap params)\n"
         "  --frame K          start at scan K (0-based, or 'last'); the scan --screenshot shows\n"
         "  --play             start playing (the default without a log)\n"
+        "  --loop             play the log again from the start at its end\n"
         "  --screenshot OUT   render the window to OUT.png and exit\n"
         "  --size WxH         window size for screenshots (default 1600x1000)\n"
         "  --layers L,...     visible scene layers:";
@@ -81,6 +82,8 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
       o.version = true;
     } else if (a == "--play") {
       o.play = true;
+    } else if (a == "--loop") {
+      o.loop = true;
     } else if (a == "--log" || a == "--port" || a == "--params" || a == "--screenshot" ||
                a == "--screenshots" || a == "--frame" || a == "--size" || a == "--layers") {
       if (!take(v)) return fail(a + ": expected a value");

@@ -27,6 +27,7 @@ struct StudioOptions {
   std::string params;           // a params preset (JSON) to start with
   std::optional<int> frame;     // scan to show first (and to --screenshot); kLastFrame
   bool play = false;            // start playing
+  bool loop = false;            // at the end of the log, play it again from the start
   std::string screenshot;       // write one PNG of the window and exit
   QSize size{1600, 1000};       // window size for screenshots
   std::string screenshots_dir;  // write the README set and exit
