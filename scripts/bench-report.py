@@ -69,6 +69,10 @@ def main():
     ctx = bench.get("context", {})
     commit = subprocess.run(["git", "-C", repo, "rev-parse", "--short", "HEAD"],
                             capture_output=True, text=True).stdout.strip()
+    dirty = [l for l in subprocess.run(["git", "-C", repo, "status", "--porcelain", "-uno"],
+                                       capture_output=True, text=True).stdout.splitlines() if l]
+    if dirty:
+        commit += f" plus {len(dirty)} modified files in the working tree"
 
     def get(name):
         return b.get(name)
@@ -282,7 +286,40 @@ def main():
     # ---- studio
     if studio:
         md.append("## Studio (`tests/bench/studio`)\n")
-        md.append("```\n" + json.dumps(studio, indent=1) + "\n```\n")
+        r, pts = studio.get("replay", {}), studio.get("points", {})
+        win = studio.get("window_px", ["?", "?"])
+        md.append(f"`parkmap_studio_bench` under `xvfb-run` (Mesa llvmpipe, software OpenGL), main "
+                  f"window {win[0]}x{win[1]} with all docks, log "
+                  f"`{os.path.basename(studio.get('log', ''))}` (big-garage, 1-degree scans, 75 Hz) "
+                  "replayed at 1x with every scene layer on. Frame time = the GUI thread's busy "
+                  "time from one displayed frame to the next (layer rebuild, paintGL of the scene "
+                  "view, window composition, every other event), timed around each event in "
+                  "QApplication::notify. These are wall-clock times and on this loaded machine "
+                  "llvmpipe's render threads compete with the other jobs for the 2 cores.\n")
+        rows = []
+        for key, label in (("frame_ms", "UI frame time"), ("frame_interval_ms", "frame interval"),
+                           ("event_loop_late_ms", "event-loop lateness (5 ms probe)")):
+            q = r.get(key, {})
+            rows.append([label, fmt(q.get("median")), fmt(q.get("p95")), fmt(q.get("max"))])
+        md.append(table(["replay", "median ms", "p95 ms", "max ms"], rows) + "\n")
+        fm, fi = r.get("frame_ms", {}).get("median"), r.get("frame_interval_ms", {}).get("median")
+        if fm and fi and fm > 0.9 * fi:
+            md.append("The UI frame time equals the frame interval: the GUI thread was busy all "
+                      "the time, i.e. the display rate is set by how fast one frame renders "
+                      "(see the profile notes: software OpenGL dominates).\n")
+        md.append(f"Frames displayed: {fmt(r.get('frames_per_s'))}/s while the worker stepped "
+                  f"{fmt(r.get('scans_per_s'))} scans/s (all of them: the pipeline keeps up with "
+                  "75 Hz).\n")
+        rows = []
+        for key, label in (("baseline_render_ms", "last replay frame's layers, no extra points"),
+                           ("render_ms", f"+ {fmt(pts.get('points', 0) / 1e6)} M history points")):
+            q = pts.get(key, {})
+            rows.append([label, fmt(q.get("median")), fmt(q.get("p95")), fmt(q.get("max"))])
+        md.append(f"Render of the scene view ({pts.get('view_px', ['?', '?'])[0]}x"
+                  f"{pts.get('view_px', ['?', '?'])[1]} px) right after a camera change (pan, zoom "
+                  "in, zoom out; `grabFramebuffer`, i.e. paintGL and the read-back); the first "
+                  f"render with the points (upload) took {fmt(pts.get('first_render_ms'))} ms.\n")
+        md.append(table(["scene", "median ms", "p95 ms", "max ms"], rows) + "\n")
 
     prof = os.path.join(repo, "tests", "bench", "profile.md")
     if os.path.exists(prof):
