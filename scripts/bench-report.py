@@ -279,6 +279,17 @@ def main():
         md.append(table(["scans", "particles", "CPU s", "scans/s (CPU)", "peak RSS MB",
                          "detect ms", "slam ms", "map ms/scan", "total median ms",
                          "landmarks", "map vehicles"], rows) + "\n")
+        mem = sorted((r for r in runs if r["particles"] == 100), key=lambda r: r["scans"])
+        if len(mem) >= 2 and mem[-1]["scans"] > mem[0]["scans"]:
+            per_scan = ((mem[-1]["peak_rss_mb"] - mem[0]["peak_rss_mb"]) * 1024 * 1024 /
+                        (mem[-1]["scans"] - mem[0]["scans"]))
+            md.append(f"Peak RSS grows by {fmt(mem[-1]['peak_rss_mb'] - mem[0]['peak_rss_mb'])} MB "
+                      f"from {mem[0]['scans']} to {mem[-1]['scans']} scans, about "
+                      f"{per_scan:.0f} bytes per scan: the per-scan records the outputs need "
+                      "(the weighted-mean, best-particle and odometry trajectories, one pose each, "
+                      "and the per-scan stage times behind the quantiles of stats.json); scans, "
+                      "detections and frames are not kept, and the landmark maps grow with the number of "
+                      "landmarks (see the landmarks column), not of scans.\n")
         md.append("Map and trajectory accuracy of these runs (`parkmap eval`), for reference:\n")
         md.append("```\n" + "\n".join(f"{r['scans']} scans, {r['particles']} particles: " +
                                       r["eval"].replace("\n", "\n    ") for r in runs) + "\n```\n")
