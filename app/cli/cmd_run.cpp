@@ -76,22 +76,21 @@ int64_t count_scans(const std::string& log) {
   return n;
 }
 
-// Only vehicles exist so far; a source's suggestion of trees falls back to them with a note.
-void check_landmarks(const Args& args, ScanSource& source, std::ostream& err) {
+// The landmark kind: --landmarks, else params' pipeline.landmarks, else (-1) what the source
+// suggests (Victoria Park: trees).
+void resolve_landmarks(const Args& args, const ScanSource& source, Params& params) {
   const auto v = args.value("landmarks");
   if (v && *v != "vehicles" && *v != "trees") {
     throw UsageError("--landmarks: expected vehicles or trees, got '" + *v + "'");
   }
-  if (v && *v == "trees") {
-    throw UsageError("--landmarks trees: tree-trunk landmarks are not implemented yet (issue 10)");
-  }
-  if (!v && source.suggested_landmarks() == LandmarkKind::kTrees) {
-    err << "parkmap run: " << source.name()
-        << " suggests tree landmarks, which are not implemented yet (issue 10): using vehicles\n";
+  if (v) {
+    params.pipeline.landmarks = *v == "trees" ? 1 : 0;
+  } else if (params.pipeline.landmarks < 0) {
+    params.pipeline.landmarks = source.suggested_landmarks() == LandmarkKind::kTrees ? 1 : 0;
   }
 }
 
-// Returns the number of map vehicles.
+// Returns the number of map landmarks (vehicles or trees).
 size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::string& name,
                      const RunStats& stats, double wall_s, const ReadStats& read) {
   const VehicleMap map = pipeline.build_map(name);
@@ -104,11 +103,12 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                         pipeline.odometry_trajectory().to_trajectory());
   }
   nlohmann::json j = stats.to_json(wall_s, static_cast<int64_t>(map.vehicles.size()));
+  if (!map.trees.empty()) j["map_trees"] = map.trees.size();
   j["source"] = {{"log", name}, {"records", read.records}, {"skipped", read.skipped}};
   j["seed"] = pipeline.params().slam.seed;
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });
-  return map.vehicles.size();
+  return map.vehicles.size() + map.trees.size();
 }
 
 }  // namespace
@@ -150,7 +150,7 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   } else {
     source = open_log(args.positionals()[0]);
   }
-  check_landmarks(args, *source, err);
+  resolve_landmarks(args, *source, params);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
@@ -180,11 +180,10 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
       write_outputs(dir, pipeline, source->name(), stats, wall_s, source->stats());
 
   char line[256];
-  std::snprintf(line, sizeof line,
-                "run: %lld scans in %.2f s (%.0f scans/s), %zu map vehicles -> %s\n",
+  std::snprintf(line, sizeof line, "run: %lld scans in %.2f s (%.0f scans/s), %zu map %s -> %s\n",
                 static_cast<long long>(pipeline.scans()), wall_s,
                 wall_s > 0.0 ? static_cast<double>(pipeline.scans()) / wall_s : 0.0, vehicles,
-                dir.string().c_str());
+                params.pipeline.landmarks == 1 ? "trees" : "vehicles", dir.string().c_str());
   out << line;
   if (source->stats().skipped > 0) {
     err << "parkmap run: skipped " << source->stats().skipped

@@ -29,13 +29,30 @@ json map_to_json(const VehicleMap& map) {
                         {"first_seen_s", v.first_seen_s},
                         {"last_seen_s", v.last_seen_s}});
   }
-  return {{"format", kMapFormat},
-          {"frame", "origin = pose of the first scan"},
-          {"vehicle_model",
-           {{"length_m", map.params.vehicle.length_m}, {"width_m", map.params.vehicle.width_m}}},
-          {"vehicles", vehicles},
-          {"params", params_to_json(map.params)},
-          {"source", {{"log", map.source_log}, {"scans", map.source_scans}}}};
+  json out = {
+      {"format", kMapFormat},
+      {"frame", "origin = pose of the first scan"},
+      {"vehicle_model",
+       {{"length_m", map.params.vehicle.length_m}, {"width_m", map.params.vehicle.width_m}}},
+      {"vehicles", vehicles},
+      {"params", params_to_json(map.params)},
+      {"source", {{"log", map.source_log}, {"scans", map.source_scans}}}};
+  // Point landmarks (issue 10): "trees" only when there are any, so vehicle maps are unchanged.
+  if (!map.trees.empty()) {
+    json trees = json::array();
+    for (const auto& t : map.trees) {
+      trees.push_back({{"id", t.id},
+                       {"x_m", t.position.x()},
+                       {"y_m", t.position.y()},
+                       {"diameter_m", t.diameter_m},
+                       {"cov", {t.cov(0, 0), t.cov(0, 1), t.cov(1, 0), t.cov(1, 1)}},
+                       {"observations", t.observations},
+                       {"first_seen_s", t.first_seen_s},
+                       {"last_seen_s", t.last_seen_s}});
+    }
+    out["trees"] = trees;
+  }
+  return out;
 }
 
 VehicleMap map_from_json(const json& j, const std::string& what) {
@@ -77,6 +94,30 @@ VehicleMap map_from_json(const json& j, const std::string& what) {
       map.vehicles.push_back(v);
     } catch (const json::exception& e) {
       fail(where + ": " + e.what());
+    }
+  }
+  if (j.contains("trees")) {
+    if (!j["trees"].is_array()) fail("\"trees\": expected an array");
+    index = 0;
+    for (const auto& jt : j["trees"]) {
+      const std::string where = "trees[" + std::to_string(index++) + "]";
+      try {
+        MapTree t;
+        t.id = jt.at("id").get<int>();
+        t.position = {jt.at("x_m").get<double>(), jt.at("y_m").get<double>()};
+        t.diameter_m = jt.value("diameter_m", 0.0);
+        if (jt.contains("cov")) {
+          const auto& c = jt.at("cov");
+          if (!c.is_array() || c.size() != 4) fail(where + ".cov: expected 4 numbers");
+          for (int k = 0; k < 4; ++k) t.cov(k / 2, k % 2) = c[static_cast<size_t>(k)].get<double>();
+        }
+        t.observations = jt.value("observations", 0);
+        t.first_seen_s = jt.value("first_seen_s", 0.0);
+        t.last_seen_s = jt.value("last_seen_s", 0.0);
+        map.trees.push_back(t);
+      } catch (const json::exception& e) {
+        fail(where + ": " + e.what());
+      }
     }
   }
   return map;

@@ -25,10 +25,22 @@ struct MapVehicle {
   OrientedBox box() const { return {pose, length_m, width_m}; }
 };
 
+// A tree trunk of the map (point landmarks, issue 10): its centre in the world frame.
+struct MapTree {
+  int id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double diameter_m = 0.0;                        // largest fitted diameter seen
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();  // over (x, y)
+  int observations = 0;
+  double first_seen_s = 0.0;
+  double last_seen_s = 0.0;
+};
+
 struct VehicleMap {
   std::vector<MapVehicle> vehicles;
-  Params params;           // the full params used to build it
-  std::string source_log;  // name of the log
+  std::vector<MapTree> trees;  // with pipeline.landmarks = trees (then `vehicles` is empty)
+  Params params;               // the full params used to build it
+  std::string source_log;      // name of the log
   int64_t source_scans = 0;
   Trajectory trajectory;  // weighted-mean robot trajectory (not part of map.json)
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/detection/detection.h"
+#include "core/detection/landmark_extractor.h"
 #include "core/geometry/pose2.h"
 #include "core/mapping/rescue.h"
 #include "core/mapping/vehicle_map.h"
@@ -42,6 +43,9 @@ struct Frame {
   // Per hypothesis of `detection`: the landmark id the best particle associated it with (or
   // started), -1 when it was not used (rejected and not rescued, or ambiguous).
   std::vector<int> hypothesis_landmark;
+  // Point landmarks (pipeline.landmarks = trees): the extracted trunks and their observations,
+  // sensor frame; `detection` is then empty. Null with vehicles.
+  std::shared_ptr<const LandmarkExtraction> landmarks;
 
   std::vector<ParticleView> particles;
   size_t best_particle = 0;

@@ -3,8 +3,10 @@
 // core/io/params_json.h; the studio panel and the README table walk the same visit().
 #include "core/detection/gating_options.h"
 #include "core/detection/histogram_options.h"
+#include "core/detection/tree_options.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/mapping/mapping_options.h"
+#include "core/pipeline/pipeline_options.h"
 #include "core/scan/segmentation_options.h"
 #include "core/slam/slam_options.h"
 
@@ -17,6 +19,8 @@ struct Params {
   GatingOptions gating;
   SlamOptions slam;
   MappingOptions mapping;
+  PipelineOptions pipeline;  // issue 10: the landmark kind
+  TreeOptions tree;          // tree-trunk landmarks (issue 10)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>
@@ -27,6 +31,8 @@ struct Params {
     v.group("gating", gating);
     v.group("slam", slam);
     v.group("mapping", mapping);
+    v.group("pipeline", pipeline);
+    v.group("tree", tree);
   }
 };
 

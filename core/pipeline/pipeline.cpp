@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/mapping/map_builder.h"
+#include "core/mapping/tree_map.h"
 #include "core/slam/landmark_index.h"
 
 namespace parkmap {
@@ -14,7 +15,8 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-LandmarkShape vehicle_shape(const Params& p) {
+LandmarkShape landmark_shape(const Params& p) {
+  if (p.pipeline.landmarks == 1) return TreeExtractor(p.tree).shape();
   return {LandmarkKind::kVehicles, p.vehicle.length_m, p.vehicle.width_m};
 }
 
@@ -25,12 +27,25 @@ bool rescuable(RejectReason r) {
          r != RejectReason::kOverlapsBetter;
 }
 
+// Whether the kept pieces of `h` show a long side: at least kMinSide metres within 20 deg of
+// its axis.
+bool long_side_seen(const VehicleHypothesis& h) {
+  constexpr double kMinSide = 1.5, kTolerance = 0.35;
+  double side = 0.0;
+  for (const Segment& p : h.filtered_pieces) {
+    if (std::abs(axis_diff(p.angle(), h.box.pose.theta)) < kTolerance) side += p.length();
+  }
+  return side >= kMinSide;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const Params& params)
     : params_(params),
       detector_(params.vehicle, params.segmentation, params.histogram, params.gating),
-      slam_(params.slam, vehicle_shape(params)) {}
+      slam_(params.slam, landmark_shape(params)) {
+  if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
+}
 
 std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
                                                         const std::vector<Rescue>& rescued) const {
@@ -47,7 +62,10 @@ std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
     ob.noise.setZero();
     ob.noise.topLeftCorner<2, 2>() =
         sxy * sxy * Eigen::Matrix2d::Identity() + sa * sa * r.col(0) * r.col(0).transpose();
-    ob.noise(2, 2) = std::pow(scale * o.obs_sigma_theta_rad, 2);
+    // The axis is measured well along a seen long side, poorly from an end alone (measured
+    // on simulated car parks: 0.5 deg against 1.3-2 deg rms).
+    const double st = long_side_seen(h) ? o.obs_sigma_theta_rad : o.obs_sigma_theta_end_only_rad;
+    ob.noise(2, 2) = std::pow(scale * st, 2);
     ob.support = h.support;
     ob.source = index;
     return ob;
@@ -84,9 +102,12 @@ std::vector<AcceptedVehicle> Pipeline::accepted_in_view(const Pose2& sensor_pose
 
 std::shared_ptr<const VehicleMap> Pipeline::merge_map() const {
   auto map = std::make_shared<VehicleMap>();
-  map->vehicles =
-      to_map_vehicles(merge_particle_hypotheses(slam_.particles(), slam_.shape(), params_.mapping),
-                      params_.vehicle);
+  const auto merged = merge_particle_hypotheses(slam_.particles(), slam_.shape(), params_.mapping);
+  if (trees_) {
+    map->trees = to_map_trees(merged);
+  } else {
+    map->vehicles = to_map_vehicles(merged, params_.vehicle);
+  }
   map->params = params_;
   map->source_scans = scans_;
   return map;
@@ -96,6 +117,14 @@ std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
                                             const std::optional<Odometry>& odometry) {
   // 1. Detection (section 3).
   const auto t0 = Clock::now();
+  if (trees_) {
+    // Point landmarks (issue 10): the trunks replace the vehicle detection, which stays empty.
+    auto points = std::make_shared<const LandmarkExtraction>(trees_->extract(scan));
+    auto none = std::make_shared<Detection>();
+    none->t_s = scan.t_s;
+    const double extract_ms = ms_since(t0);
+    return run_step(scan, odometry, std::move(none), extract_ms, std::move(points));
+  }
   auto detection = std::make_shared<const Detection>(detector_.detect(scan));
   const double detect_ms = ms_since(t0);
   return run_step(scan, odometry, std::move(detection), detect_ms);
@@ -110,7 +139,8 @@ std::shared_ptr<const Frame> Pipeline::step(const LaserScan& scan,
 std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
                                                 const std::optional<Odometry>& odometry,
                                                 std::shared_ptr<const Detection> detection,
-                                                double detect_ms) {
+                                                double detect_ms,
+                                                std::shared_ptr<const LandmarkExtraction> points) {
   const auto t_start = Clock::now();
   auto frame = std::make_shared<Frame>();
   frame->timings.detect_ms = detect_ms;
@@ -128,12 +158,15 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   if (odometry && previous_odometry_)
     predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
   const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
-  frame->rescued = rescue_rejected(*detection, accepted_in_view(predicted_sensor),
-                                   params_.mapping.similarity_threshold);
-  std::erase_if(frame->rescued, [&](const Rescue& r) {
-    return !rescuable(detection->hypotheses[static_cast<size_t>(r.hypothesis)].reason);
-  });
-  const std::vector<LandmarkObservation> obs = observations(*detection, frame->rescued);
+  if (!points) {
+    frame->rescued = rescue_rejected(*detection, accepted_in_view(predicted_sensor),
+                                     params_.mapping.similarity_threshold);
+    std::erase_if(frame->rescued, [&](const Rescue& r) {
+      return !rescuable(detection->hypotheses[static_cast<size_t>(r.hypothesis)].reason);
+    });
+  }
+  const std::vector<LandmarkObservation> obs =
+      points ? points->observations : observations(*detection, frame->rescued);
   if (scans_ > 0) {
     if (odometry && previous_odometry_) {
       slam_.predict(odometry->delta_from(*previous_odometry_));
@@ -180,10 +213,11 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   }
 
   frame->hypothesis_landmark.assign(detection->hypotheses.size(), -1);
-  for (size_t j = 0; j < obs.size(); ++j) {
+  for (size_t j = 0; j < obs.size() && !points; ++j) {
     frame->hypothesis_landmark[static_cast<size_t>(obs[j].source)] =
         frame->slam.best_association[j];
   }
+  frame->landmarks = std::move(points);
   frame->detection = std::move(detection);
   const auto& particles = slam_.particles();
   frame->particles.reserve(particles.size());

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "core/detection/tree_extractor.h"
 #include "core/detection/vehicle_detector.h"
 #include "core/pipeline/frame.h"
 #include "core/pipeline/params.h"
@@ -60,7 +61,8 @@ class Pipeline {
   std::shared_ptr<const Frame> run_step(const LaserScan& scan,
                                         const std::optional<Odometry>& odometry,
                                         std::shared_ptr<const Detection> detection,
-                                        double detect_ms);
+                                        double detect_ms,
+                                        std::shared_ptr<const LandmarkExtraction> points = nullptr);
   std::vector<LandmarkObservation> observations(const Detection& detection,
                                                 const std::vector<Rescue>& rescued) const;
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
@@ -68,6 +70,8 @@ class Pipeline {
 
   Params params_;
   VehicleDetector detector_;
+  // Set when params.pipeline.landmarks == 1: tree trunks replace vehicles (issue 10).
+  std::optional<TreeExtractor> trees_;
   FastSlam slam_;
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;

@@ -22,7 +22,7 @@ struct Landmark {
   int observations = 0;   // updates received, the creating one included
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;  // time of the latest observation
-  double support = 0.0;      // best normalised vehicle support seen (eq. 1); 0 for points
+  double support = 0.0;      // best normalised vehicle support seen (eq. 1); trees: diameter m
 };
 
 // Where a landmark is stored: the grid cell of its mean (cx major, then cy), then the id. Cells
