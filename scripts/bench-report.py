@@ -207,6 +207,15 @@ def main():
                   "negative-evidence reach around the robot (max range 30 m + a car length), "
                   "which is why it grows up to the point where the map extends beyond that reach "
                   "(10 -> 100 landmarks).\n")
+        reach = [(int(n.split(":")[1]), cpu_us(e)) for n, e in b.items()
+                 if n.startswith("BM_FastSlamStepScanRange/")]
+        if reach:
+            reach.sort()
+            md.append("The same step (100 particles, 500 landmarks) with scans of " +
+                      ", ".join(f"{r} m" for r, _ in reach) + " maximum range: " +
+                      ", ".join(f"{fmt(t)} us" for _, t in reach) + " per step (the negative "
+                      "evidence visits every landmark within max(max range, 15 m) + a car length; "
+                      "profile note 2).\n")
 
     # ---- map
     rows = []

@@ -24,15 +24,17 @@ namespace {
 
 using namespace bench;
 
-void BM_FastSlamStep(benchmark::State& state) {
+// Times steps with `particles` particles on a map of `landmarks` cars, the scans having a
+// maximum range of `max_range_m`.
+void time_steps(benchmark::State& state, int particles, int landmarks, double max_range_m) {
   Params params;
-  params.slam.particles = static_cast<int>(state.range(0));
-  const int landmarks = static_cast<int>(state.range(1));
+  params.slam.particles = particles;
   const std::vector<Pose2> cars = car_row(landmarks);
   const double start_x = -5.0;
 
   FastSlam built(params.slam);
-  built.update(observe(cars, Pose2(start_x, 0.0, 0.0), 0.0, params.slam, true), empty_scan(0.0));
+  built.update(observe(cars, Pose2(start_x, 0.0, 0.0), 0.0, params.slam, true),
+               empty_scan(0.0, max_range_m));
   const size_t stored = built.best().landmarks.size();
 
   // The drive's observations, computed once (not timed).
@@ -41,7 +43,7 @@ void BM_FastSlamStep(benchmark::State& state) {
   for (int k = 1; k <= kStepsPerDrive; ++k) {
     drive.push_back(observe(cars, Pose2(start_x + kStepM * k, 0.0, 0.0),
                             params.slam.evidence_range_m, params.slam));
-    scans.push_back(empty_scan(0.1 * k));
+    scans.push_back(empty_scan(0.1 * k, max_range_m));
   }
 
   FastSlam slam = built;
@@ -68,11 +70,30 @@ void BM_FastSlamStep(benchmark::State& state) {
   state.counters["obs_per_step"] = updates > 0 ? observed / static_cast<double>(updates) : 0.0;
   state.counters["landmarks_end"] = static_cast<double>(slam.best().landmarks.size());
 }
+
+void BM_FastSlamStep(benchmark::State& state) {
+  time_steps(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 30.0);
+}
 BENCHMARK(BM_FastSlamStep)
     ->ArgNames({"particles", "landmarks"})
     ->ArgsProduct({{10, 100, 1000}, {10, 30, 100, 300, 500}})
     ->Args({100, 1000})
     ->Args({100, 2000})
+    ->Unit(benchmark::kMicrosecond);
+
+// The same step (100 particles, 500 landmarks) with scans of 15, 30 and 80 m maximum range:
+// negative evidence visits every landmark within max(max range, evidence_range_m = 15 m) plus a
+// car length, so this shows what a query limited to the evidence range would save
+// (tests/bench/profile.md, finding 2).
+void BM_FastSlamStepScanRange(benchmark::State& state) {
+  time_steps(state, 100, 500, static_cast<double>(state.range(0)));
+  state.counters["max_range_m"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_FastSlamStepScanRange)
+    ->ArgName("max_range_m")
+    ->Arg(15)
+    ->Arg(30)
+    ->Arg(80)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -30,14 +30,14 @@ inline std::vector<Pose2> car_row(int n) {
 }
 
 // An empty 361-beam scan (nothing returned) at time t_s: no beam hides a landmark. 30 m maximum
-// range, as the simulated LMS (core/sim/sim_options.h).
-inline LaserScan empty_scan(double t_s) {
+// range by default, as the simulated LMS (core/sim/sim_options.h).
+inline LaserScan empty_scan(double t_s, double max_range_m = 30.0) {
   LaserScan s;
   s.t_s = t_s;
   s.angle_min_rad = -kPi / 2.0;
   s.angle_increment_rad = kPi / 360.0;
-  s.max_range_m = 30.0;
-  s.ranges_m.assign(361, 30.0f);
+  s.max_range_m = max_range_m;
+  s.ranges_m.assign(361, static_cast<float>(max_range_m));
   s.mark_valid_by_range();
   return s;
 }
