@@ -37,6 +37,10 @@ if(PARKMAP_BUILD_STUDIO)
   endforeach()
   parkmap_add_test_group(parkmap_widgets_tests widgets ${gui_libs})
   parkmap_add_test_group(parkmap_app_tests app/studio ${gui_libs})
+  # The studio live test drives the parkmap-lms-sim executable on a pseudo-terminal.
+  if(TARGET parkmap_app_tests AND TARGET parkmap-lms-sim)
+    add_dependencies(parkmap_app_tests parkmap-lms-sim)
+  endif()
   parkmap_add_test_group(parkmap_serial_tests app/serial ${gui_libs})
 endif()
 

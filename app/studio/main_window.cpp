@@ -6,6 +6,7 @@
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QSettings>
@@ -16,6 +17,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/serial_live_session.h"
 #include "widgets/histogram_view.h"
 #include "widgets/histogram_volume_view.h"
 #include "widgets/layer_panel.h"
@@ -75,6 +77,16 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
 
   build_menus();
   build_shortcuts();
+  live_ = new SerialLiveSession(this, worker_, live_menu_, statusBar());
+  connect(live_, &SerialLiveSession::connecting, this, [this](const QString& port) {
+    log_path_.clear();
+    fit_pending_ = true;
+    frame_scene_.reset();
+    measure_.clear();
+    statusBar()->showMessage(tr("Connecting to %1 ...").arg(port));
+  });
+  connect(live_, &SerialLiveSession::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
   resize(1500, 950);
   if (persist_) {
     QSettings s;
@@ -84,6 +96,8 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+  delete live_;  // stops the serial I/O thread while the worker and the status bar still exist
+  live_ = nullptr;
   worker_->interrupt();
   thread_.quit();
   thread_.wait();
@@ -177,6 +191,28 @@ void MainWindow::open_log(const QString& path) {
     s.setValue("files/last_log", path);
     s.setValue("files/last_log_dir", QFileInfo(path).absolutePath());
   }
+}
+
+void MainWindow::connect_live(const SerialSettings& settings) { live_->connect_to(settings); }
+
+void MainWindow::export_state(const StateExportRequest& request) {
+  last_export_ = request;
+  statusBar()->showMessage(tr("Exporting to %1 ...").arg(request.dir));
+  worker_->post([this, w = worker_, request] {
+    const StateExportResult result = w->export_state(request);
+    // Back in the UI thread; dropped if the window is gone by then.
+    QMetaObject::invokeMethod(this, [this, result] {
+      statusBar()->showMessage(result.summary(), 15000);
+      if (!result.ok()) show_warning(tr("Export"), result.errors.join("\n"));
+      emit exported(result);
+    });
+  });
+}
+
+void MainWindow::show_warning(const QString& title, const QString& text) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
 }
 
 void MainWindow::seek(int index) {

@@ -12,12 +12,15 @@
 #include "app/studio/frame_mailbox.h"
 #include "app/studio/frame_scene.h"
 #include "app/studio/frame_stats.h"
+#include "app/studio/serial_settings.h"
+#include "app/studio/state_export.h"
 #include "app/studio/studio_options.h"
 #include "widgets/measure_tool.h"
 #include "widgets/param_model.h"
 
 class QAction;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QTabWidget;
 class QTimer;
@@ -35,6 +38,7 @@ class StatsView;
 namespace parkmap::studio {
 
 class PipelineWorker;
+class SerialLiveSession;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -51,6 +55,8 @@ class MainWindow : public QMainWindow {
   HistogramVolumeView* histogram_volume_view() const { return volume_; }
   StatsView* stats_view() const { return stats_; }
   PipelineWorker* worker() const { return worker_; }
+  // The live scanner session (Live menu, live indicator and Record button in the status bar).
+  SerialLiveSession* live_session() const { return live_; }
   // Shows one of the histogram tabs: 0 = heat map, 1 = 3D volume.
   void show_histogram_tab(int index);
 
@@ -61,6 +67,16 @@ class MainWindow : public QMainWindow {
   void apply_layers(const std::vector<LayerId>& visible);
   // Loads a params preset (JSON) into the panel and the worker; false with `error` on failure.
   bool load_params(const QString& path, QString* error);
+  // Goes live with a scanner (as Live > Connect... does): the view is cleared and follows the
+  // newest scan; laser-only motion unless settings.odometry_udp_port is set.
+  void connect_live(const SerialSettings& settings);
+  // Writes the current state (map, trajectory, optionally scan points) in the worker's thread;
+  // exported() reports the result, a failure also in a message box (not modal).
+  void export_state(const StateExportRequest& request);
+  // File > Export...: the export dialog, then export_state().
+  void show_export_dialog();
+  // A non-modal warning box (does not block headless runs or tests).
+  void show_warning(const QString& title, const QString& text);
   // Frames the next frame shown (as after opening a log).
   void request_fit() { fit_pending_ = true; }
   void fit_to_frame();
@@ -82,6 +98,7 @@ class MainWindow : public QMainWindow {
   void frame_shown(int index);
   void log_opened(QString name, int scans);
   void failed(QString message);
+  void exported(const StateExportResult& result);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -115,6 +132,9 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QAction* measure_action_ = nullptr;
   QTimer* redraw_timer_ = nullptr;
+  QMenu* live_menu_ = nullptr;         // built by build_menus()
+  SerialLiveSession* live_ = nullptr;  // destroyed before the worker
+  StateExportRequest last_export_;     // the export dialog's last choices
   FrameScene frame_scene_;
   FrameStats frame_stats_;
   MeasureTool measure_;

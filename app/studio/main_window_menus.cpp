@@ -6,6 +6,7 @@
 #include <QShortcut>
 #include <QStatusBar>
 
+#include "app/studio/export_dialog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
 #include "widgets/param_panel.h"
@@ -40,10 +41,16 @@ void MainWindow::build_menus() {
                                                       s.value("files/last_params").toString(),
                                                       tr("Parameters (*.json);;All files (*)"));
     QString error;
-    if (!path.isEmpty() && !load_params(path, &error)) statusBar()->showMessage(error);
+    if (!path.isEmpty() && !load_params(path, &error)) show_warning(tr("Load parameters"), error);
   });
   file->addSeparator();
+  file->addAction(tr("&Export map..."), QKeySequence(Qt::CTRL | Qt::Key_E), this,
+                  &MainWindow::show_export_dialog);
+  file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  // Live > Connect to scanner... / Disconnect scanner: added by the SerialLiveSession.
+  live_menu_ = menuBar()->addMenu(tr("&Live"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Fit to scan"), QKeySequence(Qt::Key_F), this, &MainWindow::fit_to_frame);
@@ -74,6 +81,18 @@ void MainWindow::build_menus() {
   measure_action_->setShortcut(QKeySequence(Qt::Key_M));
   measure_action_->setCheckable(true);
   connect(measure_action_, &QAction::toggled, this, &MainWindow::set_measuring);
+}
+
+void MainWindow::show_export_dialog() {
+  ExportDialog dialog(this);
+  StateExportRequest r = last_export_;
+  QSettings s;
+  if (r.dir.isEmpty()) r.dir = s.value("files/last_export_dir").toString();
+  dialog.set_request(r);
+  if (dialog.exec() != QDialog::Accepted) return;
+  r = dialog.request();
+  if (persist_) s.setValue("files/last_export_dir", r.dir);
+  export_state(r);
 }
 
 void MainWindow::build_shortcuts() {

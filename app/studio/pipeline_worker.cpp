@@ -135,7 +135,21 @@ void PipelineWorker::flush_params() {
   if (current_ >= 0) advance_to(current_);
 }
 
-VehicleMap PipelineWorker::build_map() { return runner_.build_map(log_.name); }
+VehicleMap PipelineWorker::build_map() {
+  if (log_.records.empty()) {  // no log yet: an empty map with the current parameters
+    VehicleMap empty;
+    empty.params = params_;
+    return empty;
+  }
+  return runner_.build_map(log_.name);
+}
+
+StateExportResult PipelineWorker::export_state(const StateExportRequest& request) {
+  const VehicleMap map = build_map();
+  std::vector<Eigen::Vector2d> points;
+  if (request.scan_points) points = state_scan_points(log_, current_, map.trajectory);
+  return parkmap::studio::export_state(map, points, request);
+}
 
 void PipelineWorker::on_tick() {
   if (!playing_ || log_.records.empty()) return;

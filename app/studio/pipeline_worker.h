@@ -22,6 +22,7 @@
 #include "app/studio/loaded_log.h"
 #include "app/studio/pipeline_runner.h"
 #include "app/studio/playback_clock.h"
+#include "app/studio/state_export.h"
 #include "core/detection/vehicle_detector.h"
 #include "core/pipeline/params.h"
 #include "widgets/param_model.h"
@@ -68,8 +69,11 @@ class PipelineWorker : public QObject {
   void set_params(const Params& params, ParamEffect effect);
   // Runs a pending parameter re-run now (tests; normally a timer does it).
   void flush_params();
-  // The merged map of the log up to the scan on screen (for File > Export).
+  // The merged map of the scans the pipeline has stepped (for File > Export): the log up to the
+  // scan on screen, or a few scans past it after stepping back (those frames come from a cache).
   VehicleMap build_map();
+  // File > Export: writes build_map() (and the scans up to the one on screen when asked).
+  StateExportResult export_state(const StateExportRequest& request);
 
   // Worker-thread state, for tests that run a worker without a thread.
   int current_index() const { return current_; }

@@ -114,6 +114,7 @@ void SerialLiveSession::choose_and_connect() {
 
 void SerialLiveSession::connect_to(const SerialSettings& settings) {
   settings_ = settings;
+  emit connecting(settings.port);
   if (worker_) {
     PipelineWorker* w = worker_;
     const QString name = QStringLiteral("live %1").arg(settings.port);

@@ -47,6 +47,9 @@ class SerialLiveSession : public QObject {
  signals:
   // Progress and errors for the window's status bar.
   void message(QString text);
+  // A connection to `port` starts (the worker has been told to open a live log): the window
+  // clears what the previous log drew.
+  void connecting(QString port);
 
  private:
   // Runs `f` in the I/O thread and waits for it.

@@ -27,13 +27,17 @@ std::optional<QSize> parse_size(const std::string& s) {
 
 std::string studio_usage() {
   std::ostringstream os;
-  os << "usage: parkmap-studio [[--log] LOG] [--port P] [--params FILE] [--play [--loop]]\n"
+  os << "usage: parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]]\n"
+        "                      [--params FILE] [--play [--loop]]\n"
         "                      [--frame K --screenshot OUT.png [--size WxH]] [--layers L,...]\n"
         "                      [--screenshots DIR]\n"
         "Watch and tune parkmap's vehicle detection and FastSLAM on a log or a live scanner.\n"
         "Without a log or port it opens and plays the bundled demo log.\n"
         "  --log LOG          CARMEN (.log/.gz), Victoria Park (zip), DP-SLAM or native log\n"
-        "  --port P           a SICK LMS 2xx on serial port P (live)\n"
+        "  --port P           a SICK LMS 2xx on serial port P (live; laser-only motion\n"
+        "                     unless --odom-udp is given)\n"
+        "  --baud B           session baud rate: 9600, 19200, 38400 (default) or 500000\n"
+        "  --odom-udp PORT    live odometry datagrams \"ODOM t x y theta\" on 127.0.0.1:PORT\n"
         "  --params FILE      start with these parameters (JSON, see parkmap params)\n"
         "  --frame K          start at scan K (0-based, or 'last'); the scan --screenshot shows\n"
         "  --play             start playing (the default without a log)\n"
@@ -51,6 +55,7 @@ std::string studio_usage() {
 ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
   ParsedOptions out;
   StudioOptions& o = out.options;
+  bool has_baud = false;
   auto fail = [&](std::string msg) {
     out.error = std::move(msg);
     return out;
@@ -85,7 +90,8 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
     } else if (a == "--loop") {
       o.loop = true;
     } else if (a == "--log" || a == "--port" || a == "--params" || a == "--screenshot" ||
-               a == "--screenshots" || a == "--frame" || a == "--size" || a == "--layers") {
+               a == "--screenshots" || a == "--frame" || a == "--size" || a == "--layers" ||
+               a == "--baud" || a == "--odom-udp") {
       if (!take(v)) return fail(a + ": expected a value");
       if (a == "--log") o.log = v;
       if (a == "--port") o.port = v;
@@ -100,6 +106,21 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
           return fail("--frame: expected a scan index >= 0 or 'last', got '" + v + "'");
         }
         o.frame = k;
+      }
+      if (a == "--baud") {
+        has_baud = true;
+        int b = 0;
+        if (!parse_int(v, b) || (b != 9600 && b != 19200 && b != 38400 && b != 500000)) {
+          return fail("--baud: expected 9600, 19200, 38400 or 500000, got '" + v + "'");
+        }
+        o.baud = b;
+      }
+      if (a == "--odom-udp") {
+        int p = 0;
+        if (!parse_int(v, p) || p < 1 || p > 65535) {
+          return fail("--odom-udp: expected a UDP port 1..65535, got '" + v + "'");
+        }
+        o.odom_udp_port = p;
       }
       if (a == "--size") {
         const auto s = parse_size(v);
@@ -127,6 +148,9 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
     }
   }
   if (!o.log.empty() && !o.port.empty()) return fail("give either a log or --port, not both");
+  if (o.port.empty() && (has_baud || o.odom_udp_port > 0)) {
+    return fail("--baud and --odom-udp need --port");
+  }
   return out;
 }
 

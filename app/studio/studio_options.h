@@ -1,8 +1,8 @@
 #pragma once
 // The command line of parkmap-studio (DESIGN.md):
-//   parkmap-studio [[--log] LOG] [--port P] [--params FILE] [--play] [--frame K --screenshot
-//   OUT.png
-//                  [--size WxH]] [--layers a,b,...] [--screenshots DIR]
+//   parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]] [--params FILE]
+//                  [--play [--loop]] [--frame K --screenshot OUT.png [--size WxH]]
+//                  [--layers a,b,...] [--screenshots DIR]
 #include <QSize>
 #include <optional>
 #include <string>
@@ -24,6 +24,8 @@ inline constexpr int kLastFrame = -1;
 struct StudioOptions {
   std::string log;              // empty: the bundled demo log (or the live port)
   std::string port;             // serial port of a live scanner
+  int baud = 38400;             // session baud rate of the live scanner (after the handshake)
+  int odom_udp_port = 0;        // > 0: live odometry as "ODOM t x y theta" on 127.0.0.1:port
   std::string params;           // a params preset (JSON) to start with
   std::optional<int> frame;     // scan to show first (and to --screenshot); kLastFrame
   bool play = false;            // start playing

@@ -64,3 +64,33 @@ TEST(StudioOptions, FrameLastAndPlay) {
 
 }  // namespace
 }  // namespace parkmap::studio
+
+namespace parkmap::studio {
+namespace {
+
+TEST(StudioOptions, PortWithBaudAndOdometry) {
+  const auto p = parse_studio_options(
+      {"--port", "/dev/pts/7", "--baud", "500000", "--odom-udp=40123", "--params", "p.json"});
+  ASSERT_EQ(p.error, "");
+  EXPECT_EQ(p.options.port, "/dev/pts/7");
+  EXPECT_EQ(p.options.baud, 500000);
+  EXPECT_EQ(p.options.odom_udp_port, 40123);
+  EXPECT_EQ(p.options.params, "p.json");
+  EXPECT_TRUE(p.options.log.empty());
+  // Defaults: 38400 baud, laser-only.
+  const auto d = parse_studio_options({"--port", "/dev/ttyUSB0"});
+  ASSERT_EQ(d.error, "");
+  EXPECT_EQ(d.options.baud, 38400);
+  EXPECT_EQ(d.options.odom_udp_port, 0);
+}
+
+TEST(StudioOptions, BaudErrorsNameTheOption) {
+  EXPECT_NE(parse_studio_options({"--port", "p", "--baud", "12345"}).error.find("--baud"),
+            std::string::npos);
+  EXPECT_NE(parse_studio_options({"--port", "p", "--odom-udp", "0"}).error.find("--odom-udp"),
+            std::string::npos);
+  EXPECT_NE(parse_studio_options({"--baud", "9600"}).error.find("need --port"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace parkmap::studio
