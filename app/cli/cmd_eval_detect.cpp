@@ -1,10 +1,13 @@
 // parkmap eval-detect LOG TRUTH [--every N] [--params FILE] [--json] [--errors]
+//                   [--max-hit-spacing M]
 // Runs vehicle detection (paper section 3) on every N-th scan of LOG and scores it against the
 // simulator's truth.json (core/detection/detection_eval.h, issue 3's definitions): per stage,
 // the precision of the hypotheses (stage 1: every histogram peak; stage 2: the accepted ones),
 // the recall of the truth vehicles seen in each scan (0.5 m of two adjacent sides hit) and the
 // mean centre and axis errors of the matches (centre within 0.4 m, axis within 8 deg mod 180).
 // --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
+// --max-hit-spacing changes what "hit" means for a side (default 0.3 m: neighbouring hits
+// farther apart leave the stretch between them unobserved; a large value counts the extent).
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -16,6 +19,7 @@
 #include "core/detection/vehicle_detector.h"
 #include "core/io/log_open.h"
 #include "core/io/params_json.h"
+#include "core/io/scan_points_export.h"
 #include "core/sim/truth.h"
 
 namespace parkmap::cli {
@@ -102,7 +106,7 @@ void print_stage(const char* name, const StageStats& s, std::ostream& out) {
 }  // namespace
 
 int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
-  const Args args(argv, {"every", "params"}, {"json", "errors"});
+  const Args args(argv, {"every", "params", "max-hit-spacing"}, {"json", "errors"});
   if (args.positionals().size() != 2) throw UsageError("expected LOG and TRUTH");
   const long every = args.integer("every", 1);
   if (every < 1) throw UsageError("--every: expected a positive integer");
@@ -116,14 +120,20 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
 
   auto source = open_log(log);
   VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating);
-  const DetectionMatchOptions match;
+  DetectionMatchOptions match;
+  match.max_hit_spacing_m = args.number("max-hit-spacing", match.max_hit_spacing_m);
+  if (!(match.max_hit_spacing_m > 0.0)) throw UsageError("--max-hit-spacing: expected metres > 0");
   DetectionEval eval;
   int64_t index = 0;
   for (; auto r = source->next(); ++index) {
     if (index % every != 0) continue;
+    const std::optional<Pose2> robot = pose_at(truth.trajectory, r->scan.t_s);
+    if (!robot) {
+      throw InputError(truth_file + ": no truth pose near t_s=" + num(r->scan.t_s, 3) + " (scan " +
+                       std::to_string(index) + " of " + source->name() + ")");
+    }
     const Detection d = detector.detect(r->scan);
-    const auto vehicles = vehicles_in_sensor_frame(
-        truth.vehicles, pose_at(truth.trajectory, r->scan.t_s), r->scan.sensor_in_robot);
+    const auto vehicles = vehicles_in_sensor_frame(truth.vehicles, *robot, r->scan.sensor_in_robot);
     DetectionErrors errors;
     accumulate_detection(r->scan, d, vehicles, match, eval, &errors);
     if (args.flag("errors")) print_errors(index, d, vehicles, errors, out);
@@ -139,6 +149,7 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
     const nlohmann::json j = {{"log", source->name()},
                               {"scans", eval.scans},
                               {"every", every},
+                              {"max_hit_spacing_m", match.max_hit_spacing_m},
                               {"truth_vehicles", truth.vehicles.size()},
                               {"stage1", stage_json(eval.stage1)},
                               {"stage2", stage_json(eval.stage2)}};

@@ -17,8 +17,8 @@ const std::vector<Command>& commands() {
        "detect LOG --scan K [--json] [--params F] | detect LOG --out DIR [--every N] [--params F]",
        cmd_detect},
       {"eval-detect",
-       "eval-detect LOG TRUTH [--every N] [--params F] [--json] [--errors]  detection "
-       "precision/recall per stage",
+       "eval-detect LOG TRUTH [--every N] [--params F] [--json] [--errors] "
+       "[--max-hit-spacing M]  detection precision/recall per stage",
        cmd_eval_detect},
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "

@@ -145,16 +145,4 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
   }
 }
 
-Pose2 pose_at(const Trajectory& trajectory, double t_s) {
-  const auto after = std::lower_bound(trajectory.begin(), trajectory.end(), t_s,
-                                      [](const TimedPose& p, double t) { return p.t_s < t; });
-  if (after == trajectory.begin()) return trajectory.front().pose;
-  if (after == trajectory.end()) return trajectory.back().pose;
-  const TimedPose& a = *(after - 1);
-  const TimedPose& b = *after;
-  const double f = b.t_s > a.t_s ? (t_s - a.t_s) / (b.t_s - a.t_s) : 0.0;
-  return {a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
-          normalize_angle(a.pose.theta + f * angle_diff(b.pose.theta, a.pose.theta))};
-}
-
 }  // namespace parkmap

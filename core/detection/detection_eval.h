@@ -16,7 +16,6 @@
 #include "core/detection/detection.h"
 #include "core/geometry/angle.h"
 #include "core/geometry/oriented_box.h"
-#include "core/geometry/timed_pose.h"
 #include "core/scan/laser_scan.h"
 
 namespace parkmap {
@@ -71,9 +70,5 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const std::vector<OrientedBox>& vehicles,
                           const DetectionMatchOptions& options, DetectionEval& eval,
                           DetectionErrors* errors = nullptr);
-
-// The pose of `trajectory` (sorted by time, not empty) at t_s: linear interpolation between the
-// neighbouring poses (heading along the shorter arc), the end pose outside its time span.
-Pose2 pose_at(const Trajectory& trajectory, double t_s);
 
 }  // namespace parkmap

@@ -31,6 +31,11 @@ bool clip_interval(const Eigen::Vector2d& p, const Eigen::Vector2d& d, double hx
 
 }  // namespace
 
+double mean_point_spacing(const Segment& s) {
+  if (s.first_beam < 0 || s.last_beam < 0) return 0.0;
+  return s.length() / std::max(1, s.last_beam - s.first_beam);
+}
+
 std::vector<Segment> clip_between_boxes(const Segment& s, const OrientedBox& inner,
                                         const OrientedBox& outer) {
   std::vector<Segment> out;
@@ -67,6 +72,12 @@ FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedB
   int seed = -1;
   double seed_range = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < segments.size(); ++i) {
+    // A sparse segment is no evidence of a continuous side: at grazing incidence, hits metres
+    // apart bridge the gap between two parked cars' fronts and read as one long side.
+    if (options.max_point_spacing_m > 0.0 &&
+        mean_point_spacing(segments[i]) > options.max_point_spacing_m) {
+      continue;
+    }
     auto pieces = clip_between_boxes(segments[i], inner, outer);
     if (pieces.empty()) continue;
     // A segment mostly outside the valid area belongs to something else (a wall running past,

@@ -8,8 +8,11 @@ struct GatingOptions {
   double inner_ratio = 0.8;              // inner box = vehicle size x this
   double outer_ratio = 1.2;              // outer box = vehicle size x this
   double endpoint_join_m = 0.5;          // grow to segments whose endpoint is this close
-  double support_threshold = 0.1;        // eq. 1 support / (L l) must exceed this
+  double support_threshold = 0.08;       // eq. 1 support / (L l) must exceed this
   double min_inside_fraction = 0.8;      // a segment is relevant when this share lies between boxes
+  double max_point_spacing_m = 0.45;     // ... and its points lie at most this far apart on
+                                         // average (0 = any): seen at grazing incidence, the
+                                         // fronts of two neighbours make one sparse "side"
   double free_space_length_ratio = 0.6;  // free-space box = vehicle length x this (0 = no
                                          // check): the model length errs by up to 0.7 m
   double free_space_width_ratio = 0.8;   // ... and vehicle width x this
@@ -35,6 +38,9 @@ struct GatingOptions {
     v("min_inside_fraction", min_inside_fraction,
       FieldSpec{0.0, 1.0, "",
                 "edge filtering: share of a segment's length that must lie between the boxes"});
+    v("max_point_spacing_m", max_point_spacing_m,
+      FieldSpec{0.0, 5.0, "m",
+                "edge filtering: maximum mean spacing of a segment's points (0 = no limit)"});
     v("free_space_length_ratio", free_space_length_ratio,
       FieldSpec{0.0, 1.0, "", "free-space check box length relative to the vehicle (0 disables)"});
     v("free_space_width_ratio", free_space_width_ratio,

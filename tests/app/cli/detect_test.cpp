@@ -12,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "core/detection/detection_eval.h"
 #include "core/io/log_open.h"
+#include "core/io/scan_points_export.h"
 #include "core/sim/truth.h"
 #include "tests/test_paths.h"
 
@@ -49,7 +50,7 @@ class DetectCli : public ::testing::Test {
     const Truth t = load_truth_file(truth());
     auto source = open_log(log());
     while (auto r = source->next()) {
-      const auto v = vehicles_in_sensor_frame(t.vehicles, pose_at(t.trajectory, r->scan.t_s),
+      const auto v = vehicles_in_sensor_frame(t.vehicles, *pose_at(t.trajectory, r->scan.t_s),
                                               r->scan.sensor_in_robot);
       vehicles_.push_back(v);
       seen_.push_back(seen_vehicles(r->scan, v, DetectionMatchOptions{}));

@@ -2,13 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace parkmap {
 namespace {
 
-Segment seg(double ax, double ay, double bx, double by) {
+// A segment whose beams hit it every `spacing_m` (beam indices from 0).
+Segment seg(double ax, double ay, double bx, double by, double spacing_m = 0.1) {
   Segment s;
   s.a = {ax, ay};
   s.b = {bx, by};
+  s.first_beam = 0;
+  s.last_beam = std::max(1, static_cast<int>(std::lround(s.length() / spacing_m)));
   return s;
 }
 
@@ -53,6 +59,22 @@ TEST(FilterEdges, GrowsFromTheNearestSegmentThroughCloseEndpoints) {
   opt.endpoint_join_m = 0.2;  // the dropout is now too wide
   EXPECT_EQ(filter_edges(segs, kInner, kOuter, opt).segments.size(), 2u);
   EXPECT_TRUE(filter_edges({segs[4]}, kInner, kOuter, opt).segments.empty());
+}
+
+TEST(FilterEdges, SparseSegmentsAreNoEdges) {
+  // The long side seen at grazing incidence: 3.25 m with a beam every 0.65 m (5 steps).
+  const std::vector<Segment> segs = {seg(9.1, -2.25, 9.1, 1.0, 0.65), seg(9.1, -2.25, 10.9, -2.25)};
+  EXPECT_NEAR(mean_point_spacing(segs[0]), 0.65, 1e-9);
+  GatingOptions opt;
+  opt.max_point_spacing_m = 0.45;
+  EXPECT_EQ(filter_edges(segs, kInner, kOuter, opt).segments, (std::vector<int>{1}));
+  opt.max_point_spacing_m = 0.7;
+  EXPECT_EQ(filter_edges(segs, kInner, kOuter, opt).segments, (std::vector<int>{0, 1}));
+  opt.max_point_spacing_m = 0.0;  // no limit
+  EXPECT_EQ(filter_edges(segs, kInner, kOuter, opt).segments.size(), 2u);
+  Segment unknown = segs[0];
+  unknown.first_beam = unknown.last_beam = -1;
+  EXPECT_EQ(mean_point_spacing(unknown), 0.0);
 }
 
 }  // namespace
