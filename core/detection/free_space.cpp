@@ -35,6 +35,7 @@ BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box)
   if (inc < 0.0) std::swap(b0, b1);
   const int i0 = std::max(0, static_cast<int>(std::floor(b0)));
   const int i1 = std::min(scan.size() - 1, static_cast<int>(std::ceil(b1)));
+  if (i0 > i1) return out;  // the box lies outside the field of view (e.g. behind the scanner)
   const Eigen::Vector2d o = box.pose.inverse_transform({0.0, 0.0});
   const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
   const double hx = 0.5 * box.length_m, hy = 0.5 * box.width_m;
