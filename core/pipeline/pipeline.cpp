@@ -27,6 +27,17 @@ bool rescuable(RejectReason r) {
          r != RejectReason::kOverlapsBetter;
 }
 
+// Whether the kept pieces of `h` show a long side: at least kMinSide metres within 20 deg of
+// its axis.
+bool long_side_seen(const VehicleHypothesis& h) {
+  constexpr double kMinSide = 1.5, kTolerance = 0.35;
+  double side = 0.0;
+  for (const Segment& p : h.filtered_pieces) {
+    if (std::abs(axis_diff(p.angle(), h.box.pose.theta)) < kTolerance) side += p.length();
+  }
+  return side >= kMinSide;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const Params& params)
@@ -51,7 +62,10 @@ std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
     ob.noise.setZero();
     ob.noise.topLeftCorner<2, 2>() =
         sxy * sxy * Eigen::Matrix2d::Identity() + sa * sa * r.col(0) * r.col(0).transpose();
-    ob.noise(2, 2) = std::pow(scale * o.obs_sigma_theta_rad, 2);
+    // The axis is measured well along a seen long side, poorly from an end alone (measured
+    // on simulated car parks: 0.5 deg against 1.3-2 deg rms).
+    const double st = long_side_seen(h) ? o.obs_sigma_theta_rad : o.obs_sigma_theta_end_only_rad;
+    ob.noise(2, 2) = std::pow(scale * st, 2);
     ob.support = h.support;
     ob.source = index;
     return ob;

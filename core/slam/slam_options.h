@@ -8,24 +8,26 @@ struct SlamOptions {
   int particles = 100;
   // With odometry, the filter updates once the robot has moved this far or turned this much
   // since the last update (consecutive scans at 75 Hz repeat nearly the same, correlated
-  // detections; counting each would make the filter overconfident). Without odometry: every
-  // scan.
-  double update_distance_m = 0.2;
-  double update_angle_rad = 0.05;
+  // detections; counting each would make the filter overconfident: measured on the simulator
+  // presets, 0.5 m / 0.1 rad gave a third less trajectory error than 0.2 m / 0.05 rad).
+  // Without odometry: every scan.
+  double update_distance_m = 0.5;
+  double update_angle_rad = 0.1;
   bool improved_proposal = true;  // FastSLAM 2.0 proposal (false: FastSLAM 1.0)
   // Odometry noise as stds accumulated over one metre / one radian (variance grows linearly
   // with the motion, motion_model.h).
-  double odom_noise_trans_per_m = 0.02;     // std of translation error over a metre travelled
-  double odom_noise_rot_per_rad = 0.03;     // std of rotation error over a radian turned
-  double odom_noise_rot_per_m = 0.005;      // std of rotation error (rad) over a metre travelled
-  double random_walk_trans_m = 0.05;        // laser-only mode: std per scan of translation
-  double random_walk_rot_rad = 0.02;        // laser-only mode: std per scan of rotation
-  double obs_sigma_xy_m = 0.08;             // observation noise of a vehicle centre
-  double obs_sigma_along_m = 0.18;          // ... plus this along its axis (true lengths vary)
-  double obs_sigma_xy_per_m = 0.005;        // ... growing with the range to the vehicle
-  double obs_sigma_theta_rad = 0.04;        // observation noise of a vehicle axis
-  double association_gate = 11.34;          // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
-  double new_landmark_gate = 30.0;          // a new landmark needs every candidate beyond this
+  double odom_noise_trans_per_m = 0.02;  // std of translation error over a metre travelled
+  double odom_noise_rot_per_rad = 0.03;  // std of rotation error over a radian turned
+  double odom_noise_rot_per_m = 0.005;   // std of rotation error (rad) over a metre travelled
+  double random_walk_trans_m = 0.05;     // laser-only mode: std per scan of translation
+  double random_walk_rot_rad = 0.02;     // laser-only mode: std per scan of rotation
+  double obs_sigma_xy_m = 0.11;          // observation noise of a vehicle centre
+  double obs_sigma_along_m = 0.18;       // ... plus this along its axis (true lengths vary)
+  double obs_sigma_xy_per_m = 0.005;     // ... growing with the range to the vehicle
+  double obs_sigma_theta_rad = 0.012;    // observation noise of a vehicle axis (side seen)
+  double obs_sigma_theta_end_only_rad = 0.035;  // ... when no long side is seen
+  double association_gate = 11.34;              // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
+  double new_landmark_gate = 30.0;              // a new landmark needs every candidate beyond this
   double association_radius_m = 2.5;        // candidates are searched this far from the observation
   double resample_neff_fraction = 0.5;      // resample when Neff < this * N
   double hit_log_odds = 1.0;                // evidence gained when observed
@@ -68,7 +70,9 @@ struct SlamOptions {
     v("obs_sigma_xy_per_m", obs_sigma_xy_per_m,
       FieldSpec{0.0, 0.5, "m/m", "vehicle observation noise, centre, added per metre of range"});
     v("obs_sigma_theta_rad", obs_sigma_theta_rad,
-      FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis"});
+      FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis, with a long side seen"});
+    v("obs_sigma_theta_end_only_rad", obs_sigma_theta_end_only_rad,
+      FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis, with no long side seen"});
     v("association_gate", association_gate,
       FieldSpec{0.1, 100.0, "", "Mahalanobis squared distance gate for association"});
     v("new_landmark_gate", new_landmark_gate,
