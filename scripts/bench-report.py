@@ -256,7 +256,9 @@ def main():
             rows.append([label, f"{fmt(e['bytes_per_second'] / 1e6)} MB/s"])
     for name, e in sorted(b.items()):
         if name.startswith("BM_BytesToScans") and "bytes_per_second" in e:
-            rows.append([f"LMS bytes -> scans ({name.split('/', 1)[1]})",
+            inter, corrupt = name.split("/")[1:3]
+            rows.append([f"LMS bytes -> scans ({'interlaced' if inter != '0' else 'plain'} "
+                         f"0.5 deg, {corrupt} % corrupted frames)",
                          f"{fmt(e['bytes_per_second'] / 1e6)} MB/s"])
     e = get("BM_SimulateScan361Beams200Cars")
     if e:
