@@ -1,5 +1,6 @@
 // parkmap detect / eval-detect on a simulated log with known truth.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,9 @@ std::vector<std::string> split(const std::string& line, char sep) {
 class DetectCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test::binary_dir() + "/detect_cli_test";
+    // One folder per process: ctest runs each test of this suite as its own process, in
+    // parallel, and each sets up (and removes) the suite's folder.
+    dir_ = test::binary_dir() + "/detect_cli_test-" + std::to_string(::getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     ASSERT_EQ(run({"simulate", "--preset", "street", "--seed", "4", "--scans", "400", "--out",
