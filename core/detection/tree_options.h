@@ -20,6 +20,13 @@ struct TreeOptions {
   double sigma_range_per_m = 0.01;  // ... growing with the range
   double sigma_bearing_rad = 0.02;  // observation noise of the centre across the beam
   double footprint_m = 1.0;         // size of a tree for occlusion/visibility and map conflicts
+  // FastSLAM settings used in place of slam.association_radius_m, slam.new_landmark_gate and
+  // slam.missed_detection_log_odds when the landmarks are trees: a trunk seen again after a
+  // long drift must still find its candidates (a wide search); trunks are often hidden by
+  // others or by undergrowth, so a miss weighs less. Tuned on Victoria Park (docs/).
+  double association_radius_m = 6.0;
+  double new_landmark_gate = 30.0;
+  double missed_detection_log_odds = -0.1;
 
   template <class V>
   void visit(V& v) {
@@ -49,6 +56,13 @@ struct TreeOptions {
     v("footprint_m", footprint_m,
       FieldSpec{0.05, 20.0, "m",
                 "square a tree occupies for occlusion, visibility and map conflicts"});
+    v("association_radius_m", association_radius_m,
+      FieldSpec{0.1, 50.0, "m", "trees: search radius for association candidates"});
+    v("new_landmark_gate", new_landmark_gate,
+      FieldSpec{0.1, 1000.0, "",
+                "trees: Mahalanobis squared distance beyond which a trunk starts a landmark"});
+    v("missed_detection_log_odds", missed_detection_log_odds,
+      FieldSpec{-10.0, 0.0, "", "trees: log-odds lost when a trunk in view is not observed"});
   }
 };
 

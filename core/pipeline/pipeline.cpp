@@ -15,6 +15,17 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Trees replace the data-association settings with their own (tree_options.h).
+SlamOptions slam_options(const Params& p) {
+  SlamOptions o = p.slam;
+  if (p.pipeline.landmarks == 1) {
+    o.association_radius_m = p.tree.association_radius_m;
+    o.new_landmark_gate = p.tree.new_landmark_gate;
+    o.missed_detection_log_odds = p.tree.missed_detection_log_odds;
+  }
+  return o;
+}
+
 LandmarkShape landmark_shape(const Params& p) {
   if (p.pipeline.landmarks == 1) return TreeExtractor(p.tree).shape();
   return {LandmarkKind::kVehicles, p.vehicle.length_m, p.vehicle.width_m};
@@ -43,7 +54,7 @@ bool long_side_seen(const VehicleHypothesis& h) {
 Pipeline::Pipeline(const Params& params)
     : params_(params),
       detector_(params.vehicle, params.segmentation, params.histogram, params.gating),
-      slam_(params.slam, landmark_shape(params)) {
+      slam_(slam_options(params), landmark_shape(params)) {
   if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
 }
 

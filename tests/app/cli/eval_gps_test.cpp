@@ -76,7 +76,7 @@ TEST_F(EvalGpsTest, SlamBeatsDeadReckoningAgainstGps) {
   EXPECT_GT(pairs, 50);
   EXPECT_EQ(j["odometry"]["pairs"], pairs);
   const double slam = j["trajectory"]["rmse_m"], odom = j["odometry"]["rmse_m"];
-  // Measured: 0.94 m against 4.81 m for dead reckoning (GPS itself jumps by metres at times).
+  // Measured: 0.95 m against 4.81 m for dead reckoning (GPS itself jumps by metres at times).
   EXPECT_LT(slam, 1.5);
   EXPECT_GT(odom / slam, 3.0);
   EXPECT_LE(j["trajectory"]["median_m"].get<double>(), slam);
