@@ -42,6 +42,7 @@ ExportDialog::ExportDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Export map"));
   auto* form = new QFormLayout(this);
   dir_ = new QLineEdit;
+  dir_->setObjectName("dir");
   dir_->setMinimumWidth(320);
   auto* browse = new QPushButton(tr("Browse..."));
   connect(browse, &QPushButton::clicked, this, [this] {
@@ -66,6 +67,7 @@ ExportDialog::ExportDialog(QWidget* parent) : QDialog(parent) {
   png_px_per_m_->setValue(ExportOptions{}.png_px_per_m);
   form->addRow(tr("PNG resolution"), png_px_per_m_);
   origin_ = new QLineEdit;
+  origin_->setObjectName("origin");
   origin_->setPlaceholderText(tr("LAT,LON,HEADING_DEG (empty: local metres)"));
   form->addRow(tr("GeoJSON origin"), origin_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);

@@ -123,7 +123,7 @@ bool same_beams(const LaserScan& a, const LaserScan& b) {
 TEST(StudioLiveWindow, StreamsFromTheSimulatedScannerAndRecordsAReplayableLog) {
   PARKMAP_REQUIRE_DISPLAY();
   const std::string dir = test::temp_dir("studio_live_window");
-  LmsSimProcess sim({"--variant", "180x1", "--preset", "garage", "--scans", "3000"});
+  LmsSimProcess sim({"--variant", "180x0.5", "--preset", "garage", "--scans", "3000"});
   ASSERT_TRUE(sim.error().isEmpty()) << sim.error().toStdString();
 
   MainWindow window(/*persist_settings=*/false);
@@ -142,7 +142,7 @@ TEST(StudioLiveWindow, StreamsFromTheSimulatedScannerAndRecordsAReplayableLog) {
   SerialSettings s;
   s.port = sim.port();
   s.baud = 500000;
-  s.variant = {180, 100};
+  s.variant = {180, 50};
   window.connect_live(s);  // laser-only: no odometry port
   ASSERT_TRUE(wait_until(
       [&] {
@@ -212,13 +212,15 @@ TEST(StudioLiveWindow, StreamsFromTheSimulatedScannerAndRecordsAReplayableLog) {
   EXPECT_LT(max_dt, 0.05);  // the recorded receive times are the live scans' times
 
   // ... and opens in the window as a log of the same number of scans.
-  int opened_scans = -1;
-  QObject::connect(&window, &MainWindow::log_opened,
-                   [&](const QString&, int scans) { opened_scans = scans; });
   window.open_log(rec);
-  QString error;
-  ASSERT_TRUE(wait_for_frame(window, 0, 20000, &error)) << error.toStdString();
-  EXPECT_EQ(opened_scans, static_cast<int>(replayed.size()));
+  const int n = static_cast<int>(replayed.size());
+  EXPECT_TRUE(wait_until(
+      [&] {
+        const auto f = window.shown_frame();
+        return f && f->index == 0 && f->scan_count == n;
+      },
+      20.0))
+      << "scan " << window.shown_frame()->index << " of " << window.shown_frame()->scan_count;
   EXPECT_TRUE(same_beams(window.shown_frame()->record->scan, replayed.front()));
 }
 
