@@ -48,10 +48,14 @@ void write_zip_file(const std::string& path,
   zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
   if (z == nullptr) throw std::runtime_error("test helper: cannot create zip " + path);
   for (const auto& [name, content] : entries) {
-    // libzip reads the buffer at zip_close: keep a copy alive until then (freep = 1).
-    void* copy = std::malloc(content.size() + 1);
-    std::memcpy(copy, content.data(), content.size());
-    zip_source_t* src = zip_source_buffer(z, copy, content.size(), 1);
+    // libzip reads the buffer at zip_close: keep a copy alive until then (freep = 1). An empty
+    // entry gets no buffer: libzip does not free a zero-length one (LeakSanitizer found it).
+    void* copy = nullptr;
+    if (!content.empty()) {
+      copy = std::malloc(content.size());
+      std::memcpy(copy, content.data(), content.size());
+    }
+    zip_source_t* src = zip_source_buffer(z, copy, content.size(), copy != nullptr ? 1 : 0);
     if (src == nullptr || zip_file_add(z, name.c_str(), src, ZIP_FL_OVERWRITE) < 0) {
       zip_discard(z);
       throw std::runtime_error("test helper: cannot add " + name + " to " + path);
