@@ -20,7 +20,8 @@ inline double normalize_angle(double a_rad) {
 // Wraps an axis direction (an angle defined modulo pi, e.g. a vehicle's long axis) to
 // (-pi/2, pi/2] (DESIGN.md conventions).
 inline double normalize_axis(double a_rad) {
-  if (a_rad > -kPi / 2.0 && a_rad <= kPi / 2.0) return a_rad;  // as in normalize_angle
+  // Fast path, as in normalize_angle.
+  if (a_rad > -kPi / 2.0 && a_rad <= kPi / 2.0) return a_rad;
   double r = std::remainder(a_rad, kPi);  // in [-pi/2, pi/2]
   return r <= -kPi / 2.0 ? r + kPi : r;
 }
