@@ -173,10 +173,15 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
       ++failures;
     }
   }
+  if (failures > 0) {
+    err << "parkmap export: " << failures << " of " << formats.size()
+        << " files not written (the previous versions, if any, are unchanged)\n";
+    return kExitIo;
+  }
   out << "exported " << map.vehicles.size() << " vehicles, " << map.trajectory.size()
       << " trajectory poses, " << scan_points.size() << " scan points"
       << (options.origin ? " (GeoJSON in WGS84)" : "") << "\n";
-  return failures > 0 ? kExitIo : kExitOk;
+  return kExitOk;
 }
 
 }  // namespace parkmap::cli
