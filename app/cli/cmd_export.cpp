@@ -1,6 +1,8 @@
 // parkmap export MAP.json --out DIR [--formats json,csv,svg,png,geojson]
 //   [--origin LAT,LON,HEADING_DEG] [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG]
 //   [--trajectory CSV]
+// A tree map (pipeline.landmarks = trees, issue 10) exports its trees in every format: csv also
+// writes trees.csv, map.svg / map.png draw them as discs, map.geojson has a Point per tree.
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -26,7 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Output file of each format, in the order they are written.
+// Output file of each format, in the order they are written (csv: also trees.csv when the map
+// has trees, core/io/csv_export.h).
 const std::vector<std::pair<std::string, std::string>> kFormats = {{"json", "map.json"},
                                                                    {"csv", "vehicles.csv"},
                                                                    {"svg", "map.svg"},
@@ -154,19 +157,22 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
     throw IoError("cannot create output folder " + dir.string() + ": " +
                   (ec ? ec.message() : "not a folder"));
   }
-  const std::map<std::string, std::function<void(const std::string&)>> writers = {
-      {"json", [&](const std::string& p) { save_map_file(p, map); }},
-      {"csv", [&](const std::string& p) { export_vehicles_csv(p, map); }},
-      {"svg", [&](const std::string& p) { export_svg(p, map, scan_points, options); }},
-      {"png", [&](const std::string& p) { save_png_image(p, png); }},
-      {"geojson", [&](const std::string& p) { export_geojson(p, map, options.origin); }}};
+  // Each writer returns the paths it wrote (csv: trees.csv too on a tree map).
+  using Paths = std::vector<std::string>;
+  const std::map<std::string, std::function<Paths(const std::string&)>> writers = {
+      {"json", [&](const std::string& p) { return save_map_file(p, map), Paths{p}; }},
+      {"csv", [&](const std::string& p) { return export_map_csv(p, map); }},
+      {"svg",
+       [&](const std::string& p) { return export_svg(p, map, scan_points, options), Paths{p}; }},
+      {"png", [&](const std::string& p) { return save_png_image(p, png), Paths{p}; }},
+      {"geojson",
+       [&](const std::string& p) { return export_geojson(p, map, options.origin), Paths{p}; }}};
   int failures = 0;
   for (const auto& [format, name] : kFormats) {
     if (!formats.count(format)) continue;
     const std::string path = (dir / name).string();
     try {
-      writers.at(format)(path);
-      out << "wrote " << path << "\n";
+      for (const std::string& p : writers.at(format)(path)) out << "wrote " << p << "\n";
     } catch (const IoError& e) {
       // Keep going: the other formats may still be writable; the exit code reports the failure.
       err << "parkmap export: " << e.what() << "\n";
@@ -178,8 +184,9 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
         << " files not written (the previous versions, if any, are unchanged)\n";
     return kExitIo;
   }
-  out << "exported " << map.vehicles.size() << " vehicles, " << map.trajectory.size()
-      << " trajectory poses, " << scan_points.size() << " scan points"
+  out << "exported " << map.vehicles.size() << " vehicles, ";
+  if (!map.trees.empty()) out << map.trees.size() << " trees, ";
+  out << map.trajectory.size() << " trajectory poses, " << scan_points.size() << " scan points"
       << (options.origin ? " (GeoJSON in WGS84)" : "") << "\n";
   return kExitOk;
 }

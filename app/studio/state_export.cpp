@@ -84,7 +84,7 @@ StateExportResult export_state(const VehicleMap& map, const std::vector<Eigen::V
     const std::string p = path.toStdString();
     try {
       if (format == "json") save_map_file(p, map);
-      if (format == "csv") export_vehicles_csv(p, map);
+      if (format == "csv") export_map_csv(p, map);  // and trees.csv on a tree map
       if (format == "svg") export_svg(p, map, points, request.options);
       if (format == "png") export_png(p, map, points, request.options);
       if (format == "geojson") export_geojson(p, map, request.options.origin);

@@ -1,7 +1,10 @@
 #include "core/io/csv_export.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <ostream>
 
 #include "core/io/atomic_file.h"
@@ -18,6 +21,8 @@ std::string number(double v) {
   return std::string(buf.data(), res.ptr);
 }
 
+double sigma(double variance) { return std::sqrt(std::max(0.0, variance)); }
+
 }  // namespace
 
 void write_vehicles_csv(std::ostream& out, const VehicleMap& map) {
@@ -33,6 +38,33 @@ void write_vehicles_csv(std::ostream& out, const VehicleMap& map) {
 
 void export_vehicles_csv(const std::string& path, const VehicleMap& map) {
   write_file_atomically(path, [&](std::ostream& out) { write_vehicles_csv(out, map); });
+}
+
+void write_trees_csv(std::ostream& out, const VehicleMap& map) {
+  out << kTreesCsvHeader << "\n";
+  for (const auto& t : map.trees) {
+    out << t.id << ',' << number(t.position.x()) << ',' << number(t.position.y()) << ','
+        << number(t.diameter_m) << ',' << number(sigma(t.cov(0, 0))) << ','
+        << number(sigma(t.cov(1, 1))) << ',' << t.observations << ',' << number(t.first_seen_s)
+        << ',' << number(t.last_seen_s) << "\n";
+  }
+}
+
+void export_trees_csv(const std::string& path, const VehicleMap& map) {
+  write_file_atomically(path, [&](std::ostream& out) { write_trees_csv(out, map); });
+}
+
+std::vector<std::string> export_map_csv(const std::string& vehicles_path, const VehicleMap& map) {
+  std::vector<std::string> written;
+  export_vehicles_csv(vehicles_path, map);
+  written.push_back(vehicles_path);
+  if (!map.trees.empty()) {
+    const std::string trees_path =
+        (std::filesystem::path(vehicles_path).parent_path() / kTreesCsvName).string();
+    export_trees_csv(trees_path, map);
+    written.push_back(trees_path);
+  }
+  return written;
 }
 
 }  // namespace parkmap

@@ -1,6 +1,7 @@
 #pragma once
 // Colours shared by the raster and vector exporters, matching the studio's palette
-// (widgets/palette.h: map_vehicle, mean_trajectory, background) so an export looks like the view.
+// (widgets/palette.h: map_vehicle, trunk, mean_trajectory, background) so an export looks like
+// the view.
 #include <cstdint>
 #include <string>
 
@@ -23,10 +24,16 @@ struct Rgb {
 inline constexpr Rgb kBackground{250, 250, 247};
 inline constexpr Rgb kVehicleFill{153, 201, 165};  // map_vehicle at 40% over white
 inline constexpr Rgb kVehicleStroke{0, 120, 60};   // map_vehicle
+inline constexpr Rgb kTreeFill{217, 186, 171};     // trunk at 40% over white
+inline constexpr Rgb kTreeStroke{160, 82, 45};     // trunk
 inline constexpr Rgb kTrajectory{0, 150, 200};     // mean_trajectory
 inline constexpr Rgb kScanPoints{150, 150, 150};
 inline constexpr Rgb kText{20, 20, 20};
 inline constexpr Rgb kAxisX{200, 30, 30};
 inline constexpr Rgb kAxisY{30, 150, 30};
+
+// A tree is drawn as a disc of its fitted diameter, but never smaller than this radius (in
+// pixels of the SVG or PNG), so a thin trunk at a coarse resolution stays visible.
+inline constexpr double kTreeMinRadiusPx = 2.0;
 
 }  // namespace parkmap::export_style

@@ -94,6 +94,25 @@ ojson vehicle_feature(const MapVehicle& v, Positions& pos, const std::optional<G
       {"properties", props}};
 }
 
+// A tree (point landmark, issue 10): a Point at its centre.
+ojson tree_feature(const MapTree& t, Positions& pos) {
+  return {
+      {"type", "Feature"},
+      {"id", t.id},
+      {"geometry", {{"type", "Point"}, {"coordinates", Positions::json(pos.position(t.position))}}},
+      {"properties",
+       {{"kind", "tree"},
+        {"id", t.id},
+        {"x_m", t.position.x()},
+        {"y_m", t.position.y()},
+        {"diameter_m", t.diameter_m},
+        {"observations", t.observations},
+        {"first_seen_s", t.first_seen_s},
+        {"last_seen_s", t.last_seen_s},
+        {"sigma_x_m", sigma(t.cov(0, 0))},
+        {"sigma_y_m", sigma(t.cov(1, 1))}}}};
+}
+
 ojson trajectory_feature(const Trajectory& t, Positions& pos) {
   ojson line = ojson::array();
   for (const auto& tp : t) line.push_back(Positions::json(pos.position(tp.pose.translation())));
@@ -112,6 +131,7 @@ ojson map_to_geojson(const VehicleMap& map, const std::optional<GeoOrigin>& orig
   Positions pos(origin);
   ojson features = ojson::array();
   for (const auto& v : map.vehicles) features.push_back(vehicle_feature(v, pos, origin));
+  for (const auto& t : map.trees) features.push_back(tree_feature(t, pos));
   if (map.trajectory.size() >= 2) features.push_back(trajectory_feature(map.trajectory, pos));
   ojson fc = {
       {"type", "FeatureCollection"},

@@ -5,6 +5,9 @@
 //   theta_rad (local frame), length_m, width_m, support, observations, first_seen_s,
 //   last_seen_s, sigma_x_m, sigma_y_m, sigma_theta_rad (square roots of the covariance
 //   diagonal) and, in WGS84, axis_bearing_deg (compass bearing of the long axis in [0, 180));
+// - one Point Feature per tree (point landmarks, issue 10), after the vehicles: its centre,
+//   "id" = the tree id, properties: kind "tree", id, x_m, y_m (local frame), diameter_m,
+//   observations, first_seen_s, last_seen_s, sigma_x_m, sigma_y_m;
 // - one LineString Feature for the trajectory when it has >= 2 poses: properties kind
 //   "trajectory", poses, t_start_s, t_end_s.
 // With an origin (ExportOptions::origin) positions are [longitude, latitude] in WGS84 degrees

@@ -23,9 +23,14 @@ MapExtent map_extent(const VehicleMap& map, const std::vector<Eigen::Vector2d>& 
   for (const auto& v : map.vehicles) {
     for (const auto& c : v.box().corners()) add(c);
   }
+  for (const auto& t : map.trees) {
+    const double r = 0.5 * std::max(0.0, t.diameter_m);
+    add(t.position - Eigen::Vector2d(r, r));
+    add(t.position + Eigen::Vector2d(r, r));
+  }
   for (const auto& tp : map.trajectory) add(tp.pose.translation());
   for (const auto& p : scan_points) add(p);
-  if (map.vehicles.empty() && map.trajectory.empty() && scan_points.empty()) {
+  if (map.vehicles.empty() && map.trees.empty() && map.trajectory.empty() && scan_points.empty()) {
     x0 = y0 = -10.0;
     x1 = y1 = 10.0;
   }

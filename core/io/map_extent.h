@@ -15,9 +15,9 @@ struct MapExtent {
   double height_m() const { return max_y_m - min_y_m; }
 };
 
-// Bounding box of the vehicle corners, the trajectory, the scan points and the world origin
-// (the axes are drawn there), grown by margin_m on every side. An empty map gives the 20 m
-// square around the origin grown by the margin.
+// Bounding box of the vehicle corners, the tree discs (centre +- diameter / 2), the trajectory,
+// the scan points and the world origin (the axes are drawn there), grown by margin_m on every
+// side. An empty map gives the 20 m square around the origin grown by the margin.
 MapExtent map_extent(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
                      double margin_m);
 

@@ -74,6 +74,18 @@ void draw_vehicles(cv::Mat& img, const PixelMapping& px, const VehicleMap& map, 
   }
 }
 
+// Trees (issue 10): a filled, outlined disc of the fitted diameter, at least
+// kTreeMinRadiusPx, as in map.svg.
+void draw_trees(cv::Mat& img, const PixelMapping& px, const VehicleMap& map) {
+  for (const auto& t : map.trees) {
+    const cv::Point c = fixed_point(px.to_px(t.position));
+    const double r_px = std::max(style::kTreeMinRadiusPx, 0.5 * t.diameter_m * px.px_per_m);
+    const int r = static_cast<int>(std::lround(r_px * kScale));
+    cv::circle(img, c, r, bgr(style::kTreeFill), cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(img, c, r, bgr(style::kTreeStroke), 1, cv::LINE_AA, kShift);
+  }
+}
+
 void draw_axes_and_scale(cv::Mat& img, const PixelMapping& px) {
   const MapExtent& e = px.extent;
   const double step = nice_length_m(std::max(e.width_m(), e.height_m()) / 6.0);
@@ -114,6 +126,7 @@ cv::Mat render_map_image(const VehicleMap& map, const std::vector<Eigen::Vector2
   draw_scan_points(img, px, scan_points);
   draw_trajectory(img, px, map.trajectory);
   draw_vehicles(img, px, map, options.draw_ids);
+  draw_trees(img, px, map);
   draw_axes_and_scale(img, px);
   return img;
 }

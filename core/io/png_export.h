@@ -3,7 +3,9 @@
 // resolution with OpenCV. Pixel (u, v) covers world x in [min_x + u / s, min_x + (u + 1) / s)
 // and y in (max_y - (v + 1) / s, max_y - v / s] for s = ExportOptions::png_px_per_m and the
 // extent from map_extent(); the PNG's size is ceil(extent * s). Vehicles are filled with
-// export_style::kVehicleFill and outlined, ids drawn when a car is at least 12 px wide.
+// export_style::kVehicleFill and outlined, ids drawn when a car is at least 12 px wide. Trees
+// are discs filled with export_style::kTreeFill and outlined with kTreeStroke, radius
+// diameter_m / 2 but at least kTreeMinRadiusPx (the 2-sigma ellipses are SVG only).
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 #include <string>

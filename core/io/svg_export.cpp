@@ -1,5 +1,6 @@
 #include "core/io/svg_export.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -115,6 +116,41 @@ void write_vehicles(std::ostream& o, const PixelMapping& px, const VehicleMap& m
   o << "</g>\n";
 }
 
+// Trees (point landmarks, issue 10): first, when asked, the 2-sigma ellipses of the position
+// covariance (outlines, behind the discs), then one disc per tree.
+void write_trees(std::ostream& o, const PixelMapping& px, const VehicleMap& map,
+                 bool draw_ellipses) {
+  if (map.trees.empty()) return;
+  if (draw_ellipses) {
+    o << "<g id=\"tree-uncertainty\" fill=\"none\" stroke=\"" << style::kTreeStroke.hex()
+      << "\" stroke-width=\"0.75\" stroke-dasharray=\"3 2\">\n";
+    for (const auto& t : map.trees) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(t.cov);
+      if (eig.info() != Eigen::Success || !(eig.eigenvalues()(1) > 0.0)) continue;
+      // Eigenvalues ascending: column 1 is the major axis. 2 sigma along each principal axis.
+      const double rx = 2.0 * std::sqrt(eig.eigenvalues()(1)) * px.px_per_m;
+      const double ry = 2.0 * std::sqrt(std::max(0.0, eig.eigenvalues()(0))) * px.px_per_m;
+      const Eigen::Vector2d major = eig.eigenvectors().col(1);
+      const Eigen::Vector2d c = px.to_px(t.position);
+      // World angles are counter-clockwise with y up; SVG's rotate() is clockwise on screen.
+      o << "<ellipse id=\"tree-" << t.id << "-2sigma\" cx=\"0\" cy=\"0\" rx=\"" << num(rx)
+        << "\" ry=\"" << num(ry) << "\" transform=\"translate(" << num(c.x()) << ' ' << num(c.y())
+        << ") rotate(" << num(-rad2deg(normalize_axis(std::atan2(major.y(), major.x()))), 3)
+        << ")\"/>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "<g id=\"trees\" fill=\"" << style::kTreeFill.hex() << "\" stroke=\""
+    << style::kTreeStroke.hex() << "\" stroke-width=\"1\">\n";
+  for (const auto& t : map.trees) {
+    const Eigen::Vector2d c = px.to_px(t.position);
+    const double r = std::max(style::kTreeMinRadiusPx, 0.5 * t.diameter_m * px.px_per_m);
+    o << "<circle id=\"tree-" << t.id << "\" cx=\"" << num(c.x()) << "\" cy=\"" << num(c.y())
+      << "\" r=\"" << num(r) << "\"/>\n";
+  }
+  o << "</g>\n";
+}
+
 void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
   const MapExtent& e = px.extent;
   const double w = px.width_px(), h = px.height_px();
@@ -160,6 +196,17 @@ void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
     << "\" stroke=\"none\" text-anchor=\"middle\">" << length_label(bar_m) << " m</text></g>\n";
 }
 
+// "12 vehicles", "505 trees", or both when the map holds both kinds.
+std::string landmark_count(const VehicleMap& map) {
+  std::string s;
+  if (!map.vehicles.empty() || map.trees.empty()) {
+    s = std::to_string(map.vehicles.size()) + " vehicles";
+  }
+  if (!map.trees.empty())
+    s += (s.empty() ? "" : ", ") + std::to_string(map.trees.size()) + " trees";
+  return s;
+}
+
 }  // namespace
 
 std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
@@ -171,7 +218,7 @@ std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << w << "\" height=\""
     << h << "\" viewBox=\"0 0 " << w << ' ' << h << "\">\n"
     << "<title>parkmap map" << (map.source_log.empty() ? "" : " of " + xml_escape(map.source_log))
-    << ": " << map.vehicles.size() << " vehicles</title>\n"
+    << ": " << landmark_count(map) << "</title>\n"
     << "<desc>World frame: origin = pose of the first scan, x right, y up; " << num(px.px_per_m)
     << " px per metre; visible x [" << num(px.extent.min_x_m) << ", " << num(px.extent.max_x_m)
     << "] m, y [" << num(px.extent.min_y_m) << ", " << num(px.extent.max_y_m) << "] m</desc>\n"
@@ -180,6 +227,7 @@ std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>
   write_scan_points(o, px, scan_points);
   write_trajectory(o, px, map.trajectory);
   write_vehicles(o, px, map, options.draw_ids);
+  write_trees(o, px, map, options.draw_tree_ellipses);
   write_axes_and_scale(o, px);
   o << "</svg>\n";
   return o.str();

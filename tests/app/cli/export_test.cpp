@@ -10,7 +10,10 @@
 #include "app/cli/commands.h"
 #include "core/io/carmen_writer.h"
 #include "core/io/csv_export.h"
+#include "core/io/export_style.h"
+#include "core/io/map_extent.h"
 #include "core/io/map_json.h"
+#include "tests/test_paths.h"
 
 namespace parkmap::cli {
 namespace {
@@ -199,6 +202,69 @@ TEST_F(ExportCli, AFailedFormatLeavesTheOldFileAndTheOthersAreWritten) {
   for (const auto& e : fs::directory_iterator(out_dir())) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   }
+}
+
+// Splits CSV text into rows of cells (no quoting in our files).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST_F(ExportCli, TreeMapWritesTreesCsvAndTreeElements) {
+  VehicleMap map;
+  map.params.pipeline.landmarks = 1;
+  map.source_log = "park.log";
+  MapTree a;
+  a.id = 3;
+  a.position = {4.0, 2.5};
+  a.diameter_m = 0.5;
+  a.cov = 0.01 * Eigen::Matrix2d::Identity();
+  a.observations = 7;
+  MapTree b = a;
+  b.id = 9;
+  b.position = {15.0, -3.0};
+  b.diameter_m = 0.8;
+  map.trees = {a, b};
+  save_map_file(map_path(), map);
+  const Result r = run({"export", map_path(), "--out", out_dir().string()});
+  ASSERT_EQ(r.rc, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("exported 0 vehicles, 2 trees, 21 trajectory poses"), std::string::npos)
+      << r.out;
+  for (const char* f :
+       {"map.json", "vehicles.csv", "trees.csv", "map.svg", "map.png", "map.geojson"}) {
+    EXPECT_NE(r.out.find("wrote " + (out_dir() / f).string()), std::string::npos) << f;
+  }
+  EXPECT_EQ(load_map_file((out_dir() / "map.json").string()).trees.size(), 2u);
+  const auto rows = csv_rows(slurp(out_dir() / "trees.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1],
+            (std::vector<std::string>{"3", "4", "2.5", "0.5", "0.1", "0.1", "7", "0", "0"}));
+  EXPECT_EQ(rows[2][0], "9");
+  // Extent x [-3, 23], y [-6.4, 5.75] (the trajectory, tree 9's disc reaches y = -3.4, tree 3's
+  // 2.75; 3 m margin): tree 3 at pixel ((4 + 3) * 10, (5.75 - 2.5) * 10) in map.svg.
+  const std::string svg = slurp(out_dir() / "map.svg");
+  EXPECT_NE(svg.find("<circle id=\"tree-3\" cx=\"70.00\" cy=\"32.50\" r=\"2.50\"/>"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find("park.log: 2 trees</title>"), std::string::npos);
+  const cv::Mat png = cv::imread((out_dir() / "map.png").string());
+  const cv::Vec3b fill(export_style::kTreeFill.b, export_style::kTreeFill.g,
+                       export_style::kTreeFill.r);
+  EXPECT_EQ(png.at<cv::Vec3b>(65, 140), fill);   // tree 3: ((4 + 3) * 20, (5.75 - 2.5) * 20)
+  EXPECT_EQ(png.at<cv::Vec3b>(175, 360), fill);  // tree 9: ((15 + 3) * 20, (5.75 + 3) * 20)
+  const auto geo = nlohmann::json::parse(slurp(out_dir() / "map.geojson"));
+  ASSERT_EQ(geo["features"].size(), 3u);  // two trees and the trajectory
+  EXPECT_EQ(geo["features"][1]["geometry"]["coordinates"], nlohmann::json::parse("[15, -3]"));
+  EXPECT_EQ(geo["features"][1]["properties"]["kind"], "tree");
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "tests/core/io/map_export_helpers.h"
@@ -78,6 +81,62 @@ TEST(VehiclesCsv, ExportIsAtomic) {
   const VehicleMap map = test::sample_map();
   test::expect_atomic_write_failures(
       [&](const std::string& path) { export_vehicles_csv(path, map); }, "vehicles.csv");
+}
+
+TEST(TreesCsv, HeaderAndOneRowPerTreeReadBackExactly) {
+  VehicleMap map = test::sample_tree_map();
+  map.trees[1].position.x() = -2.0 / 3.0;
+  test::ScratchDir dir;
+  export_trees_csv(dir.file("trees.csv"), map);
+  std::istringstream in(test::read_file(dir.file("trees.csv")));
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line,
+            "id,x_m,y_m,diameter_m,sigma_x_m,sigma_y_m,observations,first_seen_s,last_seen_s");
+  for (const auto& t : map.trees) {
+    ASSERT_TRUE(std::getline(in, line));
+    const auto c = split(line, ',');
+    ASSERT_EQ(c.size(), 9u) << line;
+    EXPECT_EQ(std::stoi(c[0]), t.id);
+    EXPECT_EQ(std::stod(c[1]), t.position.x());
+    EXPECT_EQ(std::stod(c[2]), t.position.y());
+    EXPECT_EQ(std::stod(c[3]), t.diameter_m);
+    EXPECT_EQ(std::stod(c[4]), std::sqrt(t.cov(0, 0)));
+    EXPECT_EQ(std::stod(c[5]), std::sqrt(t.cov(1, 1)));
+    EXPECT_EQ(std::stoi(c[6]), t.observations);
+    EXPECT_EQ(std::stod(c[7]), t.first_seen_s);
+    EXPECT_EQ(std::stod(c[8]), t.last_seen_s);
+  }
+  EXPECT_FALSE(std::getline(in, line)) << "unexpected extra line: " << line;
+  // The first row as text: tree 1 at (2, 3), 0.6 m, sigma 0.2 / 0.1 m, 9 observations.
+  std::ostringstream out;
+  write_trees_csv(out, test::sample_tree_map());
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n', out.str().find('\n') + 1) + 1),
+            std::string(kTreesCsvHeader) + "\n1,2,3,0.6,0.2,0.1,9,0.5,2.25\n");
+}
+
+TEST(TreesCsv, MapCsvWritesTreesNextToVehiclesOnlyWhenThereAreTrees) {
+  test::ScratchDir dir;
+  std::filesystem::create_directories(dir.path() / "trees");
+  std::filesystem::create_directories(dir.path() / "vehicles");
+  const std::string trees_dir = (dir.path() / "trees").string();
+  const std::string vehicles_dir = (dir.path() / "vehicles").string();
+  // A tree map: vehicles.csv (just the header: no vehicles) and trees.csv beside it.
+  EXPECT_EQ(export_map_csv(trees_dir + "/vehicles.csv", test::sample_tree_map()),
+            (std::vector<std::string>{trees_dir + "/vehicles.csv", trees_dir + "/trees.csv"}));
+  EXPECT_EQ(test::read_file(trees_dir + "/vehicles.csv"), std::string(kVehiclesCsvHeader) + "\n");
+  const std::string trees = test::read_file(trees_dir + "/trees.csv");
+  EXPECT_EQ(std::count(trees.begin(), trees.end(), '\n'), 4);  // header and three trees
+  // A vehicle map: vehicles.csv alone, as before trees existed.
+  EXPECT_EQ(export_map_csv(vehicles_dir + "/vehicles.csv", test::sample_map()),
+            std::vector<std::string>{vehicles_dir + "/vehicles.csv"});
+  EXPECT_FALSE(std::filesystem::exists(vehicles_dir + "/trees.csv"));
+}
+
+TEST(TreesCsv, ExportIsAtomic) {
+  const VehicleMap map = test::sample_tree_map();
+  test::expect_atomic_write_failures([&](const std::string& path) { export_trees_csv(path, map); },
+                                     "trees.csv");
 }
 
 }  // namespace

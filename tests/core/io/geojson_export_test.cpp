@@ -33,11 +33,16 @@ void expect_valid_feature_collection(const json& fc, size_t features) {
       ASSERT_EQ(ring.size(), 5u);
       EXPECT_EQ(ring.front(), ring.back());     // closed (3.1.6)
       EXPECT_GT(twice_signed_area(ring), 0.0);  // counter-clockwise (right-hand rule)
+    } else if (g["type"] == "Point") {
+      ASSERT_EQ(g["coordinates"].size(), 2u);  // one position
     } else {
       EXPECT_EQ(g["type"], "LineString");
       EXPECT_GE(g["coordinates"].size(), 2u);
     }
-    for (const auto& ring : g["type"] == "Polygon" ? g["coordinates"][0] : g["coordinates"]) {
+    const json positions = g["type"] == "Polygon" ? g["coordinates"][0]
+                           : g["type"] == "Point" ? json::array({g["coordinates"]})
+                                                  : g["coordinates"];
+    for (const auto& ring : positions) {
       ASSERT_EQ(ring.size(), 2u);
       const double x = ring[0], y = ring[1];
       EXPECT_GE(x, fc["bbox"][0].get<double>());
@@ -112,6 +117,60 @@ TEST(GeoJsonExport, ShortTrajectoryIsLeftOut) {
   map.trajectory.resize(1);  // a LineString needs two positions
   EXPECT_EQ(map_to_geojson(map)["features"].size(), 3u);
   EXPECT_FALSE(map_to_geojson(VehicleMap{}).contains("bbox"));
+}
+
+TEST(GeoJsonExport, TreesArePointsWithTheirProperties) {
+  const VehicleMap map = test::sample_tree_map();
+  const json fc = json::parse(map_to_geojson(map).dump());
+  expect_valid_feature_collection(fc, 4);  // three trees, then the trajectory
+  for (size_t k = 0; k < map.trees.size(); ++k) {
+    const MapTree& t = map.trees[k];
+    SCOPED_TRACE(t.id);
+    const auto& f = fc["features"][k];
+    EXPECT_EQ(f["id"], t.id);
+    EXPECT_EQ(f["geometry"]["type"], "Point");
+    EXPECT_EQ(f["geometry"]["coordinates"], json::array({t.position.x(), t.position.y()}));
+    const auto& p = f["properties"];
+    EXPECT_EQ(p["kind"], "tree");
+    EXPECT_EQ(p["id"], t.id);
+    EXPECT_EQ(p["x_m"], t.position.x());
+    EXPECT_EQ(p["y_m"], t.position.y());
+    EXPECT_EQ(p["diameter_m"], t.diameter_m);
+    EXPECT_EQ(p["observations"], t.observations);
+    EXPECT_EQ(p["first_seen_s"], t.first_seen_s);
+    EXPECT_EQ(p["last_seen_s"], t.last_seen_s);
+  }
+  // sigma: square roots of the covariance diagonal (tree 1: 0.04 and 0.01 m^2; tree 4: 0.09).
+  EXPECT_NEAR(fc["features"][0]["properties"]["sigma_x_m"].get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(fc["features"][0]["properties"]["sigma_y_m"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(fc["features"][1]["properties"]["sigma_x_m"].get<double>(), 0.3, 1e-12);
+  EXPECT_EQ(fc["features"][3]["properties"]["kind"], "trajectory");
+  // Tree centres and trajectory: x from -6 (tree 4) to 12.5 (tree 7), y from -2 to 7.
+  EXPECT_EQ(fc["bbox"], json::parse("[-6, -2, 12.5, 7]"));
+}
+
+TEST(GeoJsonExport, TreesInWgs84AreLonLatOfTheirCentres) {
+  const VehicleMap map = test::sample_tree_map();
+  // Victoria Park, Sydney; local +x pointing west (heading 270).
+  const GeoOrigin origin{-33.8863, 151.1950, 270.0};
+  const json fc = json::parse(map_to_geojson(map, origin).dump());
+  expect_valid_feature_collection(fc, 4);
+  for (size_t k = 0; k < map.trees.size(); ++k) {
+    const MapTree& t = map.trees[k];
+    SCOPED_TRACE(t.id);
+    const auto& c = fc["features"][k]["geometry"]["coordinates"];
+    const LatLon ll = local_to_wgs84(origin, t.position);
+    EXPECT_NEAR(c[0].get<double>(), ll.lon_deg, 1e-9);  // longitude first
+    EXPECT_NEAR(c[1].get<double>(), ll.lat_deg, 1e-9);
+    // The local metres stay in the properties.
+    EXPECT_EQ(fc["features"][k]["properties"]["x_m"], t.position.x());
+  }
+  // Heading 270: local +x points west, +y (to its left) south, so tree 7 at local (12.5, 7) lies
+  // 12.5 m west and 7 m south of the origin (WGS84 at 33.886 deg S: 92.51 km per degree of
+  // longitude, 110.92 km per degree of latitude).
+  const auto& c7 = fc["features"][2]["geometry"]["coordinates"];
+  EXPECT_NEAR((c7[0].get<double>() - 151.1950) * 92.51e3, -12.5, 0.05);
+  EXPECT_NEAR((c7[1].get<double>() + 33.8863) * 110.92e3, -7.0, 0.05);
 }
 
 TEST(GeoJsonExport, FileRoundTripAndAtomicity) {

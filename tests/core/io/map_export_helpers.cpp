@@ -38,6 +38,32 @@ VehicleMap sample_map() {
   return map;
 }
 
+VehicleMap sample_tree_map() {
+  VehicleMap map;
+  auto tree = [](int id, double x, double y, double diameter, Eigen::Matrix2d cov) {
+    MapTree t;
+    t.id = id;
+    t.position = {x, y};
+    t.diameter_m = diameter;
+    t.cov = cov;
+    t.observations = id + 8;
+    t.first_seen_s = 0.5 * id;
+    t.last_seen_s = 2.0 * id + 0.25;
+    return t;
+  };
+  Eigen::Matrix2d c1, c4, c7;
+  c1 << 0.04, 0.0, 0.0, 0.01;
+  c4 << 0.09, 0.03, 0.03, 0.05;
+  c7 = 0.0025 * Eigen::Matrix2d::Identity();
+  map.trees = {tree(1, 2.0, 3.0, 0.6, c1), tree(4, -6.0, -2.0, 0.1, c4),
+               tree(7, 12.5, 7.0, 1.2, c7)};
+  for (int i = 0; i <= 10; ++i) map.trajectory.push_back({double(i), Pose2(i, 0.0, 0.0)});
+  map.params.pipeline.landmarks = 1;
+  map.source_log = "park.log";
+  map.source_scans = 11;
+  return map;
+}
+
 ScratchDir::ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string name =

@@ -17,6 +17,14 @@ namespace parkmap::test {
 // With a 3 m margin the drawn extent is x [-8.9, 18], y [-13.25, 11].
 VehicleMap sample_map();
 
+// A tree map (pipeline.landmarks = trees, issue 10): no vehicles, three trees and a straight
+// trajectory (0, 0) -> (10, 0), 11 poses at 1 m, t = index s:
+//  id 1 at (2, 3), diameter 0.6, cov diag(0.04, 0.01) (sigma 0.2, 0.1 m), 9 observations
+//  id 4 at (-6, -2), diameter 0.1 (drawn at the minimum radius), cov [0.09 0.03; 0.03 0.05]
+//  id 7 at (12.5, 7), diameter 1.2, cov 0.0025 I (sigma 0.05 m)
+// With a 3 m margin the drawn extent is x [-9.05, 16.1], y [-5.05, 10.6] (the discs' edges).
+VehicleMap sample_tree_map();
+
 // A fresh empty folder, removed with its content on destruction.
 class ScratchDir {
  public:

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "core/io/diagnostic.h"
 #include "core/io/export_style.h"
+#include "core/io/map_extent.h"
 #include "tests/core/io/map_export_helpers.h"
+#include "tests/core/io/png_export_colours.h"
 
 namespace parkmap {
 namespace {
@@ -46,6 +50,66 @@ TEST(PngExport, DecodesToTheExpectedSizeWithVehiclesWhereTheyAre) {
   EXPECT_EQ(at(img, 7.5, 0.0, 20.0), bgr(style::kTrajectory));
   EXPECT_EQ(at(img, 15.0, 4.5, 20.0), bgr(style::kTrajectory));
   EXPECT_EQ(at(img, 7.5, 2.0, 20.0), bgr(style::kBackground));
+}
+
+TEST(PngExport, TreesAreDiscsOfTheTreeColourWhereTheyAre) {
+  const VehicleMap map = test::sample_tree_map();
+  test::ScratchDir dir;
+  export_png(dir.file("map.png"), map, {});  // 20 px/m
+  const cv::Mat img = cv::imread(dir.file("map.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  // Extent x [-9.05, 16.1] (25.15 m), y [-5.05, 10.6] (15.65 m): about 503 x 313 px.
+  EXPECT_NEAR(img.cols, 503, 1);
+  EXPECT_NEAR(img.rows, 313, 1);
+  const PixelMapping px{map_extent(map, {}, 3.0), 20.0};
+  auto pixel = [&](const Eigen::Vector2d& w) {
+    const Eigen::Vector2d p = px.to_px(w);
+    return img.at<cv::Vec3b>(static_cast<int>(p.y()), static_cast<int>(p.x()));
+  };
+  for (const MapTree& t : map.trees) {
+    SCOPED_TRACE(t.id);
+    // The projected centre is tree-coloured (tree 4, 0.1 m, is drawn at the 2 px minimum
+    // radius: its centre blends fill and outline). One metre away on every side: background.
+    EXPECT_TRUE(test::is_tree_colour(pixel(t.position))) << pixel(t.position);
+    for (const Eigen::Vector2d& d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
+                                     Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
+      EXPECT_EQ(pixel(t.position + d), bgr(style::kBackground)) << d.transpose();
+    }
+  }
+  // Tree 1 (0.6 m, 6 px) and tree 7 (1.2 m, 12 px) are filled with kTreeFill inside: 0.15 and
+  // 0.4 m from the centre; 0.8 m from tree 7's centre is outside. The outline between is darker
+  // than the fill (closer to kTreeStroke).
+  EXPECT_EQ(pixel(map.trees[0].position), bgr(style::kTreeFill));
+  EXPECT_EQ(pixel(map.trees[0].position + Eigen::Vector2d(0.15, 0.0)), bgr(style::kTreeFill));
+  const Eigen::Vector2d c7 = map.trees[2].position;
+  EXPECT_EQ(pixel(c7), bgr(style::kTreeFill));
+  EXPECT_EQ(pixel(c7 + Eigen::Vector2d(0.4, 0.0)), bgr(style::kTreeFill));
+  EXPECT_EQ(pixel(c7 + Eigen::Vector2d(0.0, -0.4)), bgr(style::kTreeFill));
+  EXPECT_EQ(pixel(c7 + Eigen::Vector2d(0.8, 0.0)), bgr(style::kBackground));
+  int darkest = 255;
+  for (double r = 0.45; r <= 0.75; r += 0.01) {
+    darkest = std::min(darkest, int(pixel(c7 + Eigen::Vector2d(r, 0.0))[1]));  // green channel
+  }
+  EXPECT_LT(darkest, (style::kTreeFill.g + style::kTreeStroke.g) / 2);
+  // Tree colours nowhere else: every tree-coloured pixel lies within radius + 2 px of a
+  // centre, and their number is about the discs' area.
+  int tree_pixels = 0, strays = 0;
+  std::ostringstream where;
+  for (int v = 0; v < img.rows; ++v) {
+    for (int u = 0; u < img.cols; ++u) {
+      if (!test::is_tree_colour(img.at<cv::Vec3b>(v, u))) continue;
+      ++tree_pixels;
+      bool near = false;
+      for (const MapTree& t : map.trees) {
+        const double r = std::max(2.0, 10.0 * t.diameter_m) + 2.0;
+        near |= (px.to_px(t.position) - Eigen::Vector2d(u + 0.5, v + 0.5)).squaredNorm() <= r * r;
+      }
+      if (!near && strays++ < 5) where << " (" << u << ", " << v << ") " << img.at<cv::Vec3b>(v, u);
+    }
+  }
+  EXPECT_EQ(strays, 0) << where.str();
+  EXPECT_GE(tree_pixels, kPi * (5 * 5 + 1 * 1 + 11 * 11));
+  EXPECT_LE(tree_pixels, kPi * (8 * 8 + 4 * 4 + 14 * 14));
 }
 
 TEST(PngExport, ResolutionIsChosenByTheCaller) {

@@ -2,161 +2,21 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
-#include <memory>
-#include <sstream>
+#include <algorithm>
+#include <cctype>
+#include <string>
 
+#include "core/io/export_style.h"
 #include "tests/core/io/map_export_helpers.h"
+#include "tests/core/io/svg_export_helpers.h"
 
 namespace parkmap {
 namespace {
 
-// A deliberately small XML reader for the test: elements, attributes, text, the prolog and
-// comments. It rejects what an XML parser rejects in our output: unbalanced or mismatched tags,
-// unquoted or duplicate attributes, bare '&' or '<' in text, more than one root.
-struct Element {
-  std::string name;
-  std::map<std::string, std::string> attrs;
-  std::string text;
-  std::vector<std::unique_ptr<Element>> children;
-  const Element* parent = nullptr;
-
-  std::string attr(const std::string& k) const {
-    auto it = attrs.find(k);
-    return it == attrs.end() ? "" : it->second;
-  }
-  // Depth-first search by id.
-  const Element* find_id(const std::string& id) const {
-    if (attr("id") == id) return this;
-    for (const auto& c : children) {
-      if (const Element* e = c->find_id(id)) return e;
-    }
-    return nullptr;
-  }
-  void collect(const std::string& tag, std::vector<const Element*>& out) const {
-    if (name == tag) out.push_back(this);
-    for (const auto& c : children) c->collect(tag, out);
-  }
-};
-
-class XmlError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-std::string unescape(const std::string& s) {
-  static const std::map<std::string, std::string> entities = {
-      {"amp", "&"}, {"lt", "<"}, {"gt", ">"}, {"quot", "\""}, {"apos", "'"}};
-  std::string r;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '<') throw XmlError("bare '<' in text");
-    if (s[i] != '&') {
-      r += s[i];
-      continue;
-    }
-    const size_t end = s.find(';', i);
-    if (end == std::string::npos) throw XmlError("bare '&'");
-    const auto it = entities.find(s.substr(i + 1, end - i - 1));
-    if (it == entities.end()) throw XmlError("unknown entity " + s.substr(i, end - i + 1));
-    r += it->second;
-    i = end;
-  }
-  return r;
-}
-
-std::unique_ptr<Element> parse_xml(const std::string& doc) {
-  size_t i = 0;
-  if (doc.rfind("<?xml", 0) == 0) i = doc.find("?>") + 2;
-  std::unique_ptr<Element> root;
-  Element* cur = nullptr;
-  auto skip_ws = [&] {
-    while (i < doc.size() && std::isspace(static_cast<unsigned char>(doc[i]))) ++i;
-  };
-  while (true) {
-    const size_t lt = doc.find('<', i);
-    const std::string text = doc.substr(i, lt == std::string::npos ? std::string::npos : lt - i);
-    if (cur) {
-      cur->text += unescape(text);
-    } else if (text.find_first_not_of(" \t\r\n") != std::string::npos) {
-      throw XmlError("text outside the root element");
-    }
-    if (lt == std::string::npos) break;
-    i = lt + 1;
-    if (doc.compare(i, 3, "!--") == 0) {
-      i = doc.find("-->", i) + 3;
-      continue;
-    }
-    if (doc[i] == '/') {
-      const size_t gt = doc.find('>', i);
-      const std::string name = doc.substr(i + 1, gt - i - 1);
-      if (!cur || cur->name != name) throw XmlError("mismatched </" + name + ">");
-      cur = const_cast<Element*>(cur->parent);
-      i = gt + 1;
-      continue;
-    }
-    auto e = std::make_unique<Element>();
-    while (i < doc.size() &&
-           (std::isalnum(static_cast<unsigned char>(doc[i])) || doc[i] == '-' || doc[i] == ':')) {
-      e->name += doc[i++];
-    }
-    if (e->name.empty()) throw XmlError("empty tag name at " + std::to_string(i));
-    bool self_closing = false;
-    while (true) {
-      skip_ws();
-      if (doc.compare(i, 2, "/>") == 0) {
-        self_closing = true;
-        i += 2;
-        break;
-      }
-      if (doc[i] == '>') {
-        ++i;
-        break;
-      }
-      const size_t eq = doc.find('=', i);
-      const std::string key = doc.substr(i, eq - i);
-      if (key.empty() || key.find_first_of(" <>\"") != std::string::npos) {
-        throw XmlError("bad attribute in <" + e->name + ">");
-      }
-      if (doc[eq + 1] != '"') throw XmlError("unquoted attribute " + key);
-      const size_t close = doc.find('"', eq + 2);
-      if (!e->attrs.emplace(key, unescape(doc.substr(eq + 2, close - eq - 2))).second) {
-        throw XmlError("duplicate attribute " + key);
-      }
-      i = close + 1;
-    }
-    Element* raw = e.get();
-    e->parent = cur;
-    if (cur) {
-      cur->children.push_back(std::move(e));
-    } else if (!root) {
-      root = std::move(e);
-    } else {
-      throw XmlError("second root element <" + raw->name + ">");
-    }
-    if (!self_closing) cur = raw;
-  }
-  if (cur) throw XmlError("unclosed <" + cur->name + ">");
-  if (!root) throw XmlError("no root element");
-  return root;
-}
-
-std::vector<double> numbers(const std::string& s) {
-  std::vector<double> r;
-  std::string t = s;
-  for (char& c : t) {
-    if (c == ',' || c == '(' || c == ')') c = ' ';
-  }
-  std::istringstream in(t);
-  std::string w;
-  while (in >> w) {
-    try {
-      r.push_back(std::stod(w));
-    } catch (const std::exception&) {
-      // words such as "translate" and "rotate"
-    }
-  }
-  return r;
-}
+using test::Element;
+using test::numbers;
+using test::parse_xml;
+using test::XmlError;
 
 TEST(SvgExport, TinyXmlReaderRejectsBrokenDocuments) {
   EXPECT_NO_THROW(parse_xml("<a x=\"1\"><b/>t &amp; u</a>"));
@@ -280,6 +140,85 @@ TEST(SvgExport, ResolutionScalesTheDocument) {
   o.svg_px_per_m = 4.0;
   const auto root = parse_xml(map_to_svg(test::sample_map(), {}, o));
   EXPECT_DOUBLE_EQ(std::stod(root->attr("width")), 107.6);
+}
+
+TEST(SvgExport, TreesAreCirclesOfTheirDiameterAtTheirPixels) {
+  const auto root = parse_xml(map_to_svg(test::sample_tree_map(), {}));
+  // Extent x [-9.05, 16.1] (25.15 m), y [-5.05, 10.6] (15.65 m) at 10 px/m.
+  EXPECT_NEAR(std::stod(root->attr("width")), 251.5, 0.01);
+  EXPECT_NEAR(std::stod(root->attr("height")), 156.5, 0.01);
+  std::vector<const Element*> titles;
+  root->collect("title", titles);
+  ASSERT_EQ(titles.size(), 1u);
+  EXPECT_EQ(titles[0]->text, "parkmap map of park.log: 3 trees");
+  const Element* group = root->find_id("trees");
+  ASSERT_NE(group, nullptr);
+  EXPECT_EQ(group->attr("fill"), export_style::kTreeFill.hex());
+  EXPECT_EQ(group->attr("stroke"), export_style::kTreeStroke.hex());
+  std::vector<const Element*> circles;
+  group->collect("circle", circles);
+  ASSERT_EQ(circles.size(), 3u);
+  struct Expect {
+    int id;
+    double cx, cy, r;
+  };
+  // px = ((x + 9.05) * 10, (10.6 - y) * 10); r = diameter / 2 * 10, at least 2 px (tree 4's
+  // 0.1 m trunk would be 0.5 px).
+  const Expect expected[] = {{1, 110.5, 76.0, 3.0}, {4, 30.5, 126.0, 2.0}, {7, 215.5, 36.0, 6.0}};
+  for (size_t k = 0; k < 3; ++k) {
+    const Expect& ex = expected[k];
+    SCOPED_TRACE(ex.id);
+    EXPECT_EQ(circles[k]->attr("id"), "tree-" + std::to_string(ex.id));
+    EXPECT_NEAR(std::stod(circles[k]->attr("cx")), ex.cx, 0.01);
+    EXPECT_NEAR(std::stod(circles[k]->attr("cy")), ex.cy, 0.01);
+    EXPECT_NEAR(std::stod(circles[k]->attr("r")), ex.r, 0.01);
+  }
+  // A vehicle map has no tree elements, a tree map's vehicle group is empty.
+  EXPECT_EQ(parse_xml(map_to_svg(test::sample_map(), {}))->find_id("trees"), nullptr);
+  std::vector<const Element*> rects;
+  root->find_id("vehicles")->collect("rect", rects);
+  EXPECT_TRUE(rects.empty());
+}
+
+TEST(SvgExport, TreeEllipsesAreTwoSigmaAlongThePrincipalAxes) {
+  const VehicleMap map = test::sample_tree_map();
+  const auto root = parse_xml(map_to_svg(map, {}));
+  const Element* group = root->find_id("tree-uncertainty");
+  ASSERT_NE(group, nullptr);
+  std::vector<const Element*> ellipses;
+  group->collect("ellipse", ellipses);
+  ASSERT_EQ(ellipses.size(), 3u);
+  struct Expect {
+    int id;
+    double cx, cy, rx, ry, rot;
+  };
+  // Tree 1: sigma 0.2 m along x, 0.1 m along y -> 4 x 2 px, unrotated. Tree 4: eigenvalues
+  // 0.07 +- sqrt(0.0013) m^2 -> 2 sqrt(0.1060555) * 10 = 6.513 and 2 sqrt(0.0339445) * 10 =
+  // 3.685 px, major axis at atan(2 * 0.03 / (0.09 - 0.05)) / 2 = 28.155 deg counter-clockwise,
+  // i.e. rotate(-28.155) on screen. Tree 7: a 1 px circle (sigma 5 cm), any rotation.
+  const Expect expected[] = {{1, 110.5, 76.0, 4.0, 2.0, 0.0},
+                             {4, 30.5, 126.0, 6.513, 3.685, -28.155},
+                             {7, 215.5, 36.0, 1.0, 1.0, 0.0}};
+  for (size_t k = 0; k < 3; ++k) {
+    const Expect& ex = expected[k];
+    SCOPED_TRACE(ex.id);
+    EXPECT_EQ(ellipses[k]->attr("id"), "tree-" + std::to_string(ex.id) + "-2sigma");
+    const auto t = numbers(ellipses[k]->attr("transform"));
+    ASSERT_EQ(t.size(), 3u) << ellipses[k]->attr("transform");
+    EXPECT_NEAR(t[0], ex.cx, 0.01);
+    EXPECT_NEAR(t[1], ex.cy, 0.01);
+    if (ex.id != 7) {
+      EXPECT_NEAR(t[2], ex.rot, 0.002);
+    }
+    EXPECT_NEAR(std::stod(ellipses[k]->attr("rx")), ex.rx, 0.01);
+    EXPECT_NEAR(std::stod(ellipses[k]->attr("ry")), ex.ry, 0.01);
+  }
+  // The ellipses are optional; the discs stay.
+  ExportOptions o;
+  o.draw_tree_ellipses = false;
+  const auto plain = parse_xml(map_to_svg(map, {}, o));
+  EXPECT_EQ(plain->find_id("tree-uncertainty"), nullptr);
+  EXPECT_NE(plain->find_id("tree-7"), nullptr);
 }
 
 TEST(SvgExport, FileRoundTripAndAtomicity) {
