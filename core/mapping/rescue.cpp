@@ -24,6 +24,13 @@ std::vector<Rescue> rescue_rejected(const Detection& detection,
     if (duplicate) continue;
     Rescue best;
     for (const auto& a : accepted) {
+      // similarity = min(f, g) (eqs. 2, 3) exceeds a threshold >= 0 only if the cheap angle
+      // similarity g does: test it before the polygon clip of f (the same result, profile
+      // note 5 of tests/bench/profile.md).
+      if (threshold >= 0.0 &&
+          angle_similarity(hyps[h].box.pose.theta, a.box.pose.theta) <= threshold) {
+        continue;
+      }
       const double s = similarity(hyps[h].box, a.box);
       if (s > threshold && s > best.similarity) best = {static_cast<int>(h), a.id, s};
     }
