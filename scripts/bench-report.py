@@ -161,8 +161,14 @@ def main():
         v = studio.get("points", {}).get("render_ms", {}).get("p95")
         if v is not None:
             n = studio["points"].get("points", 0)
-            rows.append([f"studio: render after pan/zoom with {fmt(n / 1e6)} M points (Xvfb)",
-                         "interactive (< 50 ms)", f"{fmt(v)} ms p95", verdict(v < 50)])
+            lod = studio["points"].get("lod_points")
+            how = f" (level of detail: {fmt(lod)} points)" if studio["points"].get("lod") else ""
+            rows.append([f"studio: render during pan/zoom with {fmt(n / 1e6)} M points (Xvfb)"
+                         + how, "interactive (< 50 ms)", f"{fmt(v)} ms p95", verdict(v < 50)])
+        v = studio.get("points", {}).get("settled_render_ms", {}).get("median")
+        if v is not None:
+            rows.append(["studio: full-detail render once the camera stops, same points", "-",
+                         f"{fmt(v)} ms median", ""])
     md.append("## Targets (issue 8)\n")
     md.append(table(["what", "target", "measured", ""], rows) + "\n")
 
@@ -334,7 +340,11 @@ def main():
                   "75 Hz).\n")
         rows = []
         for key, label in (("baseline_render_ms", "last replay frame's layers, no extra points"),
-                           ("render_ms", f"+ {fmt(pts.get('points', 0) / 1e6)} M history points")):
+                           ("render_ms", f"+ {fmt(pts.get('points', 0) / 1e6)} M history points"
+                            + (f", while interacting (level of detail, {fmt(pts.get('lod_points'))}"
+                               f" points, {fmt(pts.get('lod_cell_m'))} m cells)"
+                               if pts.get("lod") else "")),
+                           ("settled_render_ms", "the same points at full detail, camera stopped")):
             q = pts.get(key, {})
             rows.append([label, fmt(q.get("median")), fmt(q.get("p95")), fmt(q.get("max"))])
         md.append(f"Render of the scene view ({pts.get('view_px', ['?', '?'])[0]}x"

@@ -95,4 +95,8 @@ void SceneView::set_layer_visible(LayerId id, bool visible) {
 
 bool SceneView::layer_visible(LayerId id) const { return layer(id).visible(); }
 
+void SceneView::prepare_render(bool interactive) {
+  for (auto& l : layers_) l->set_coarse(interactive);
+}
+
 }  // namespace parkmap

@@ -39,6 +39,10 @@ class SceneView : public VtkView {
  signals:
   void layer_visibility_changed(LayerId id, bool visible);
 
+ protected:
+  // While the camera moves, large point layers draw their level of detail (point_lod.h).
+  void prepare_render(bool interactive) override;
+
  private:
   std::array<std::unique_ptr<SceneLayer>, kLayerCount> layers_;  // indexed by LayerId
   std::unique_ptr<SceneLayer> overlay_;

@@ -23,6 +23,8 @@ namespace {
 constexpr double kCameraHeightM = 1000.0;
 // A press that moves less than this (widget pixels) before release counts as a click.
 constexpr double kClickSlopPx = 4.0;
+// Renders within this time of a camera change are interactive (levels of detail allowed).
+constexpr int kDefaultSettleMs = 250;
 }  // namespace
 
 void VtkView::install_default_surface_format() {
@@ -59,6 +61,13 @@ VtkView::VtkView(QWidget* parent)
   const QColor bg = palette::background();
   renderer_->SetBackground(bg.redF(), bg.greenF(), bg.blueF());
   renderer_->SetBackgroundAlpha(1.0);
+  settle_timer_.setSingleShot(true);
+  settle_timer_.setTimerType(Qt::PreciseTimer);
+  settle_timer_.setInterval(kDefaultSettleMs);
+  connect(&settle_timer_, &QTimer::timeout, this, [this] {
+    interacting_ = false;
+    request_render();
+  });
   fit_world_rect({-10.0, -10.0}, {10.0, 10.0});
 }
 
@@ -110,7 +119,17 @@ void VtkView::initializeGL() {
 
 void VtkView::resizeGL(int, int) { sync_render_window_size(); }
 
+void VtkView::set_interaction_settle_ms(int ms) { settle_timer_.setInterval(std::max(0, ms)); }
+
+void VtkView::note_interaction() {
+  interacting_ = settle_timer_.interval() > 0;
+  settle_timer_.start();  // restarted by every change: fires once the camera has stopped
+}
+
+void VtkView::prepare_render(bool) {}
+
 void VtkView::paintGL() {
+  prepare_render(interacting());
   sync_render_window_size();
   renderer_->ResetCameraClippingRange();
   const int* size = window_->GetSize();
@@ -182,6 +201,7 @@ void VtkView::pan_pixels(QPointF delta) {
   cam->GetPosition(pos);
   cam->SetFocalPoint(fp[0] + shift.x(), fp[1] + shift.y(), fp[2]);
   cam->SetPosition(pos[0] + shift.x(), pos[1] + shift.y(), pos[2]);
+  note_interaction();
   request_render();
 }
 
@@ -200,11 +220,13 @@ void VtkView::zoom_at(QPointF anchor, double factor) {
     cam->SetFocalPoint(fp[0] + shift.x(), fp[1] + shift.y(), fp[2]);
     cam->SetPosition(pos[0] + shift.x(), pos[1] + shift.y(), pos[2]);
   }
+  note_interaction();
   request_render();
 }
 
 void VtkView::rotate_view_deg(double degrees) {
   renderer_->GetActiveCamera()->Roll(degrees);
+  note_interaction();
   request_render();
 }
 
@@ -262,6 +284,7 @@ void VtkView::mouseMoveEvent(QMouseEvent* event) {
     cam->Azimuth(-0.4 * d.x());
     cam->Elevation(0.4 * d.y());
     cam->OrthogonalizeViewUp();
+    note_interaction();
     request_render();
   } else if (drag_button_ == Qt::RightButton) {
     rotate_view_deg(0.5 * d.x());

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <QTimer>
 #include <optional>
 
 class vtkGenericOpenGLRenderWindow;
@@ -59,6 +60,14 @@ class VtkView : public QOpenGLWidget {
   // Schedules a redraw. VTK renders only inside paintGL, never synchronously.
   void request_render() { update(); }
 
+  // Interaction (issue 8): a camera change (pan, zoom, rotation, orbit) makes the renders of
+  // the next `settle_ms` interactive; a subclass may draw cheap levels of detail in them
+  // (prepare_render). When the camera has not moved for that long, one more render at full
+  // detail follows by itself.
+  bool interacting() const { return interacting_; }
+  void set_interaction_settle_ms(int ms);
+  int interaction_settle_ms() const { return settle_timer_.interval(); }
+
  signals:
   // The ground-plane point under the mouse (for the status-bar readout).
   void cursor_world_moved(double x_m, double y_m);
@@ -73,8 +82,11 @@ class VtkView : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  // Called at the start of every render, with interacting().
+  virtual void prepare_render(bool interactive);
 
  private:
+  void note_interaction();
   void release_gl();
   void on_vtk_event(vtkObject* caller, unsigned long event_id, void* call_data);
   void sync_render_window_size() const;
@@ -87,6 +99,8 @@ class VtkView : public QOpenGLWidget {
   QPointF last_pos_;
   bool dragged_ = false;
   QMetaObject::Connection context_connection_;
+  bool interacting_ = false;  // a camera change less than the settle time ago
+  QTimer settle_timer_;       // the full-detail render after the camera stops
 };
 
 }  // namespace parkmap

@@ -7,16 +7,24 @@
 
 namespace parkmap {
 
+namespace {
+void configure(vtkPolyDataMapper& m) {
+  // Colours are RGBA bytes per point ("colors"), used as they are.
+  m.SetScalarModeToUsePointData();
+  m.SetColorModeToDirectScalars();
+  m.ScalarVisibilityOn();
+}
+}  // namespace
+
 SceneLayer::SceneLayer(LayerId id)
     : id_(id),
       data_(vtkSmartPointer<vtkPolyData>::New()),
       mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
-      actor_(vtkSmartPointer<vtkActor>::New()) {
+      actor_(vtkSmartPointer<vtkActor>::New()),
+      lod_mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()) {
   mapper_->SetInputData(data_);
-  // Colours are RGBA bytes per point ("colors"), used as they are.
-  mapper_->SetScalarModeToUsePointData();
-  mapper_->SetColorModeToDirectScalars();
-  mapper_->ScalarVisibilityOn();
+  configure(*mapper_);
+  configure(*lod_mapper_);
   actor_->SetMapper(mapper_);
   vtkProperty* prop = actor_->GetProperty();
   prop->SetLighting(false);  // flat 2D colours, identical to the legend
@@ -33,6 +41,20 @@ vtkPolyData* SceneLayer::data() const { return data_; }
 void SceneLayer::set_data(vtkSmartPointer<vtkPolyData> poly) {
   data_ = poly ? poly : vtkSmartPointer<vtkPolyData>::New();
   mapper_->SetInputData(data_);
+  lod_ = decimate_points(*data_, lod_options_.budget_points);
+  lod_mapper_->SetInputData(lod_.poly ? lod_.poly.Get() : data_.Get());
+  set_coarse(coarse_);
+}
+
+void SceneLayer::set_lod_options(const PointLodOptions& options) {
+  lod_options_ = options;
+  set_data(data_);
+}
+
+void SceneLayer::set_coarse(bool coarse) {
+  coarse_ = coarse;
+  vtkPolyDataMapper* want = coarse_ && lod_.poly ? lod_mapper_.Get() : mapper_.Get();
+  if (actor_->GetMapper() != want) actor_->SetMapper(want);
 }
 
 void SceneLayer::set_visible(bool visible) { actor_->SetVisibility(visible); }

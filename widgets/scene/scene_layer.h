@@ -1,10 +1,12 @@
 #pragma once
 // SceneLayer: one toggleable layer of the scene view, an actor drawing a polydata built by
 // PolyBuilder (points as round sprites, lines with a width, colours from the "colors" array).
-// GUI thread only.
+// A point layer larger than its point budget also keeps a decimated copy (point_lod.h), drawn
+// instead of the full data while the camera moves (set_coarse). GUI thread only.
 #include <vtkSmartPointer.h>
 
 #include "widgets/scene/layer_id.h"
+#include "widgets/scene/point_lod.h"
 
 class vtkActor;
 class vtkPolyData;
@@ -25,6 +27,13 @@ class SceneLayer {
   vtkPolyData* data() const;
   void set_data(vtkSmartPointer<vtkPolyData> poly);
 
+  // Level of detail: the decimated copy of the data (null when the data is within budget) and
+  // whether it is drawn instead of the data.
+  void set_lod_options(const PointLodOptions& options);
+  const PointLod& lod() const { return lod_; }
+  void set_coarse(bool coarse);
+  bool coarse() const { return coarse_; }
+
   void set_visible(bool visible);
   bool visible() const;
   void set_point_size(double px);
@@ -35,6 +44,11 @@ class SceneLayer {
   vtkSmartPointer<vtkPolyData> data_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
   vtkSmartPointer<vtkActor> actor_;
+  PointLodOptions lod_options_;
+  PointLod lod_;
+  // A mapper of its own keeps the decimated copy's GPU buffers across switches.
+  vtkSmartPointer<vtkPolyDataMapper> lod_mapper_;
+  bool coarse_ = false;
 };
 
 }  // namespace parkmap

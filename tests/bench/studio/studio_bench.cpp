@@ -8,10 +8,13 @@
 //     5 ms probe timer (how long the event loop was blocked);
 //  2. points: N accumulated scan points (default 1 million) in the history layer; after each
 //     camera change (pan, zoom in, zoom out), the time of a synchronous render of the scene
-//     view (grabFramebuffer: paintGL plus the read-back of its pixels), and the same without the
+//     view (grabFramebuffer: paintGL plus the read-back of its pixels): these renders are
+//     interactive and draw the layer's level of detail (point_lod.h); then the full-detail
+//     render once the camera has stopped (settled), and the interactive renders without the
 //     points (the fixed cost of a render).
 // Usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] [--points N]
-//        [--size WxH]
+//        [--no-lod] [--size WxH]   (--seconds 0 / --points 0 skip a measurement)
+#include <vtkPolyData.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -159,8 +162,11 @@ std::vector<double> renders_after_camera_changes(parkmap::SceneView& view, int n
   return ms;
 }
 
-nlohmann::json measure_points(MainWindow& w, int points) {
+nlohmann::json measure_points(MainWindow& w, int points, bool lod) {
   parkmap::SceneView& view = *w.scene_view();
+  // Without the level of detail (--no-lod) every render is at full detail, as before issue 8's
+  // change: the comparison.
+  if (!lod) view.set_interaction_settle_ms(0);
   // The same renders with the last replayed frame's layers only: the fixed cost of a render.
   const auto baseline = renders_after_camera_changes(view, 12);
   // Points spread uniformly over a 100 m x 60 m car park (the history layer's geometry: one
@@ -181,9 +187,25 @@ nlohmann::json measure_points(MainWindow& w, int points) {
   const QImage first = view.grabFramebuffer();
   const double first_ms = now_ms(c);
   const auto render_ms = renders_after_camera_changes(view, 30);
+  // The full-detail render once the camera has stopped (the view redraws by itself after
+  // interaction_settle_ms; grabbed here synchronously after that time).
+  std::vector<double> settled_ms;
+  for (int k = 0; k < 5; ++k) {
+    view.pan_pixels({11.0, 7.0});
+    run_events_for(view.interaction_settle_ms() + 50);
+    if (view.interacting()) std::cerr << "studio_bench: view still interacting\n";
+    c.start();
+    const QImage img = view.grabFramebuffer();
+    settled_ms.push_back(now_ms(c));
+  }
+  const auto& layer_lod = view.layer(LayerId::kHistory).lod();
   return {{"points", points},
+          {"lod", lod},
           {"first_render_ms", first_ms},
           {"render_ms", summary(render_ms)},
+          {"settled_render_ms", summary(settled_ms)},
+          {"lod_points", layer_lod.poly ? layer_lod.poly->GetNumberOfPoints() : points},
+          {"lod_cell_m", layer_lod.cell_m},
           {"baseline_render_ms", summary(baseline)},
           {"view_px", {view.width(), view.height()}}};
 }
@@ -193,6 +215,7 @@ nlohmann::json measure_points(MainWindow& w, int points) {
 int main(int argc, char** argv) {
   std::string log, out;
   int seconds = 10, points = 1'000'000, width = 1400, height = 900;
+  bool lod = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -210,19 +233,21 @@ int main(int argc, char** argv) {
       seconds = std::stoi(value());
     else if (a == "--points")
       points = std::stoi(value());
+    else if (a == "--no-lod")
+      lod = false;
     else if (a == "--size") {
       const std::string s = value();
       width = std::stoi(s.substr(0, s.find('x')));
       height = std::stoi(s.substr(s.find('x') + 1));
     } else {
       std::cerr << "usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] "
-                   "[--points N] [--size WxH]\n";
+                   "[--points N] [--no-lod] [--size WxH]\n";
       return 1;
     }
   }
   if (log.empty() || out.empty()) {
     std::cerr << "usage: parkmap_studio_bench --log LOG --out RESULT.json [--seconds S] "
-                 "[--points N] [--size WxH]\n";
+                 "[--points N] [--no-lod] [--size WxH]\n";
     return 1;
   }
   parkmap::VtkView::install_default_surface_format();
@@ -240,9 +265,9 @@ int main(int argc, char** argv) {
   nlohmann::json result;
   result["log"] = log;
   result["window_px"] = {width, height};
-  result["replay"] = measure_replay(app, w, seconds);
+  if (seconds > 0) result["replay"] = measure_replay(app, w, seconds);
   run_events_for(500);  // frames still in the mailbox are drawn before the points replace them
-  result["points"] = measure_points(w, points);
+  if (points > 0) result["points"] = measure_points(w, points, lod);
   std::ofstream(out) << result.dump(1) << "\n";
   std::cout << result.dump(1) << "\n";
   return 0;
