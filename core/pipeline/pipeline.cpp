@@ -4,6 +4,7 @@
 
 #include "core/mapping/map_builder.h"
 #include "core/mapping/tree_map.h"
+#include "core/pipeline/vehicle_slam_observation.h"
 #include "core/slam/landmark_index.h"
 
 namespace parkmap {
@@ -38,17 +39,6 @@ bool rescuable(RejectReason r) {
          r != RejectReason::kOverlapsBetter;
 }
 
-// Whether the kept pieces of `h` show a long side: at least kMinSide metres within 20 deg of
-// its axis.
-bool long_side_seen(const VehicleHypothesis& h) {
-  constexpr double kMinSide = 1.5, kTolerance = 0.35;
-  double side = 0.0;
-  for (const Segment& p : h.filtered_pieces) {
-    if (std::abs(axis_diff(p.angle(), h.box.pose.theta)) < kTolerance) side += p.length();
-  }
-  return side >= kMinSide;
-}
-
 }  // namespace
 
 Pipeline::Pipeline(const Params& params)
@@ -60,34 +50,16 @@ Pipeline::Pipeline(const Params& params)
 
 std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
                                                         const std::vector<Rescue>& rescued) const {
-  const SlamOptions& o = params_.slam;
-  auto make = [&](const VehicleHypothesis& h, int index, double scale) {
-    LandmarkObservation ob;
-    ob.z = {h.box.pose.x, h.box.pose.y, normalize_axis(h.box.pose.theta)};
-    // The centre of a partly seen box is less certain the farther it is (beam spacing), and
-    // along its axis (the true length is unknown: the visible corner fixes the centre).
-    const double sxy =
-        scale * (o.obs_sigma_xy_m + o.obs_sigma_xy_per_m * h.box.pose.translation().norm());
-    const double sa = scale * o.obs_sigma_along_m;
-    const Eigen::Matrix2d r = h.box.pose.rotation();
-    ob.noise.setZero();
-    ob.noise.topLeftCorner<2, 2>() =
-        sxy * sxy * Eigen::Matrix2d::Identity() + sa * sa * r.col(0) * r.col(0).transpose();
-    // The axis is measured well along a seen long side, poorly from an end alone (measured
-    // on simulated car parks: 0.5 deg against 1.3-2 deg rms).
-    const double st = long_side_seen(h) ? o.obs_sigma_theta_rad : o.obs_sigma_theta_end_only_rad;
-    ob.noise(2, 2) = std::pow(scale * st, 2);
-    ob.support = h.support;
-    ob.source = index;
-    return ob;
-  };
   std::vector<LandmarkObservation> out;
   for (size_t i = 0; i < d.hypotheses.size(); ++i) {
-    if (d.hypotheses[i].accepted) out.push_back(make(d.hypotheses[i], static_cast<int>(i), 1.0));
+    if (!d.hypotheses[i].accepted) continue;
+    out.push_back(vehicle_slam_observation(d.hypotheses[i], static_cast<int>(i), 1.0, params_.slam,
+                                           params_.vehicle));
   }
   for (const Rescue& r : rescued) {
-    LandmarkObservation ob = make(d.hypotheses[static_cast<size_t>(r.hypothesis)], r.hypothesis,
-                                  params_.mapping.rescue_noise_scale);
+    LandmarkObservation ob =
+        vehicle_slam_observation(d.hypotheses[static_cast<size_t>(r.hypothesis)], r.hypothesis,
+                                 params_.mapping.rescue_noise_scale, params_.slam, params_.vehicle);
     ob.may_create = false;  // evidence for a known vehicle only
     out.push_back(ob);
   }

@@ -23,6 +23,11 @@ struct Landmark {
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;  // time of the latest observation
   double support = 0.0;      // best normalised vehicle support seen (eq. 1); trees: diameter m
+  // Vehicles: mean of the measured lengths / widths (0 samples: unknown), vehicle_size.h.
+  double length_m = 0.0;
+  double width_m = 0.0;
+  int length_samples = 0;
+  int width_samples = 0;
 };
 
 // Where a landmark is stored: the grid cell of its mean (cx major, then cy), then the id. Cells

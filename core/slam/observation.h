@@ -12,6 +12,19 @@ struct LandmarkObservation {
   // Vehicles: normalised support (eq. 1); tree trunks: the fitted diameter in m. The landmark
   // keeps the largest seen.
   double support = 0.0;
+  // Vehicles: what fixed the centre (vehicle_slam_observation.h). The detector puts it half the
+  // box size behind the seen sides; anchor_x = +1 / -1: the seen short side is the box's +x / -x
+  // end (0: none seen), anchor_y likewise for the long side. A size not measured is the model's;
+  // a landmark that knows its own size (from measured views) moves the centre accordingly
+  // (vehicle_size.h), so views of one car from either end agree.
+  int anchor_x = 0;
+  int anchor_y = 0;
+  double length_m = 0.0;  // the box size (measured or model)
+  double width_m = 0.0;
+  bool length_measured = false;
+  bool width_measured = false;
+  // Noise of z once re-centred with the landmark's length (zero: same as `noise`).
+  Eigen::Matrix3d noise_sized = Eigen::Matrix3d::Zero();
   bool may_create = true;  // false: only updates an existing landmark (a rescued one, 4.1)
   int source = -1;         // index of the hypothesis in Detection::hypotheses, for reports
 };

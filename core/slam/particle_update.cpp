@@ -8,6 +8,7 @@
 #include "core/slam/landmark_ekf.h"
 #include "core/slam/landmark_index.h"
 #include "core/slam/landmark_model.h"
+#include "core/slam/vehicle_size.h"
 
 namespace parkmap {
 namespace {
@@ -37,6 +38,7 @@ void update_particle(Particle& p, const MotionPrior& prior,
     size_t obs;
     LandmarkKey key;
     const Landmark* lm;
+    bool sized;  // the observation re-centred with the landmark's size (vehicle_size.h)
   };
   std::vector<Match> matches;
   std::vector<size_t> fresh;
@@ -55,6 +57,7 @@ void update_particle(Particle& p, const MotionPrior& prior,
       Vec nu;
       Mat s_inv;
       PoseJac g;
+      bool sized = false;
     } best;
     double nearest_d2 = std::numeric_limits<double>::infinity();
     for_each_landmark_near(
@@ -62,15 +65,27 @@ void update_particle(Particle& p, const MotionPrior& prior,
         [&](const LandmarkKey& key, const Landmark& lm) {
           const Vec m = lm.mean.head<D>();
           const PoseJac g = Model::pose_jacobian(robot, sensor, m);
-          const Vec nu = Model::residual(z, Model::predict(sensor, m));
+          Vec zc = z;
+          Mat rc = r;
+          bool sized = false;
+          if constexpr (D == 3) {
+            Eigen::Vector3d z3;
+            Eigen::Matrix3d r3;
+            sized = size_corrected(ob, lm, z3, r3);
+            if (sized) {
+              zc = z3;
+              rc = r3;
+            }
+          }
+          const Vec nu = Model::residual(zc, Model::predict(sensor, m));
           const Mat s =
-              h * lm.cov.topLeftCorner<D, D>() * h.transpose() + r + g * sigma * g.transpose();
+              h * lm.cov.topLeftCorner<D, D>() * h.transpose() + rc + g * sigma * g.transpose();
           const Mat s_inv = s.inverse();
           const double d2 = nu.dot(s_inv * nu);
           nearest_d2 = std::min(nearest_d2, d2);
           if (d2 > o.association_gate || contains(used, key)) return;
           const double ll = -0.5 * d2 - 0.5 * std::log(std::pow(2.0 * kPi, D) * s.determinant());
-          if (ll > best.log_likelihood) best = {&lm, key, ll, nu, s_inv, g};
+          if (ll > best.log_likelihood) best = {&lm, key, ll, nu, s_inv, g, sized};
         });
     if (best.lm) {
       p.log_weight += best.log_likelihood;
@@ -80,7 +95,7 @@ void update_particle(Particle& p, const MotionPrior& prior,
       mu.z() = normalize_angle(mu.z());
       const Eigen::Matrix3d s_new = (Eigen::Matrix3d::Identity() - k * best.g) * sigma;
       sigma = 0.5 * (s_new + s_new.transpose());
-      matches.push_back({j, best.key, best.lm});
+      matches.push_back({j, best.key, best.lm, best.sized});
       used.push_back(best.key);
       continue;
     }
@@ -95,9 +110,11 @@ void update_particle(Particle& p, const MotionPrior& prior,
   p.pose = sample_pose(Pose2(mu.x(), mu.y(), mu.z()), sigma, *step.rng);
   const Pose2 sensor = p.pose * step.mount;
   for (const Match& m : matches) {
-    const LandmarkObservation& ob = obs[m.obs];
+    LandmarkObservation ob = obs[m.obs];
     Landmark lm = *m.lm;
+    if (m.sized) size_corrected(obs[m.obs], lm, ob.z, ob.noise);
     ekf_update<Model>(lm, ob, innovation<Model>(lm, sensor, ob));
+    add_measured_size(lm, obs[m.obs]);
     ++lm.observations;
     lm.last_seen_s = step.t_s;
     lm.support = std::max(lm.support, ob.support);
@@ -110,7 +127,8 @@ void update_particle(Particle& p, const MotionPrior& prior,
   for (size_t j : fresh) {
     int& id = (*step.birth_ids)[j];
     if (id < 0) id = (*step.next_id)++;  // shared by every particle starting it: one group
-    const Landmark lm = new_landmark<Model>(sensor, obs[j], id, step.t_s);
+    Landmark lm = new_landmark<Model>(sensor, obs[j], id, step.t_s);
+    add_measured_size(lm, obs[j]);
     p.landmarks.assign(landmark_key(lm.mean, lm.id, o.index_cell_m), lm);
     association[j] = id;
     ++counts.created;

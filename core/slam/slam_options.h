@@ -22,9 +22,22 @@ struct SlamOptions {
   double random_walk_trans_m = 0.05;     // laser-only mode: std per scan of translation
   double random_walk_rot_rad = 0.02;     // laser-only mode: std per scan of rotation
   double obs_sigma_xy_m = 0.11;          // observation noise of a vehicle centre
-  double obs_sigma_along_m = 0.18;       // ... plus this along its axis (true lengths vary)
-  double obs_sigma_xy_per_m = 0.005;     // ... growing with the range to the vehicle
-  double obs_sigma_theta_rad = 0.012;    // observation noise of a vehicle axis (side seen)
+  // ... plus this along its axis: with a short side seen and the model length assumed (true
+  // lengths vary), with the length measured, with no short side seen (vehicle_slam_observation.h).
+  // Defaults: 0.18 for all three (the previous model). Over full laps of the 4 presets x 4
+  // seeds (scripts/study-slam, docs/slam.md) 0.18 / 0.06 / 0.6 m with obs_sigma_xy_per_m 0.01
+  // gave trajectory RMSE 0.304 m against 0.334 m, within the study's seed-to-seed spread, but
+  // made every 600-scan cut of the pipeline test worse (garage_1 centre 0.253 m > 0.25,
+  // angled_1 precision 0.85 < 0.9 with 0.06 / 0.6 alone): not the default yet.
+  double obs_sigma_along_m = 0.18;
+  double obs_sigma_along_measured_m = 0.18;
+  double obs_sigma_along_unseen_m = 0.18;
+  // Landmarks keep the lengths/widths measured in their views and re-centre model-size views
+  // with them (vehicle_size.h). Off: over the same study it made the trajectory worse (0.378
+  // against 0.325 m), see docs/slam.md.
+  bool use_landmark_size = false;
+  double obs_sigma_xy_per_m = 0.005;            // ... growing with the range to the vehicle
+  double obs_sigma_theta_rad = 0.012;           // observation noise of a vehicle axis (side seen)
   double obs_sigma_theta_end_only_rad = 0.035;  // ... when no long side is seen
   double association_gate = 11.34;              // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
   double new_landmark_gate = 30.0;              // a new landmark needs every candidate beyond this
@@ -66,7 +79,15 @@ struct SlamOptions {
     v("obs_sigma_xy_m", obs_sigma_xy_m,
       FieldSpec{0.01, 5.0, "m", "vehicle observation noise, centre"});
     v("obs_sigma_along_m", obs_sigma_along_m,
-      FieldSpec{0.0, 5.0, "m", "vehicle observation noise, centre, added along the vehicle axis"});
+      FieldSpec{0.0, 5.0, "m",
+                "vehicle observation noise, centre, added along the axis (model length assumed)"});
+    v("obs_sigma_along_measured_m", obs_sigma_along_measured_m,
+      FieldSpec{0.0, 5.0, "m", "... added along the axis when the length was measured"});
+    v("obs_sigma_along_unseen_m", obs_sigma_along_unseen_m,
+      FieldSpec{0.0, 5.0, "m", "... added along the axis when no short side was seen"});
+    v("use_landmark_size", use_landmark_size,
+      FieldSpec{0, 1, "",
+                "vehicle landmarks keep their measured size and re-centre model-size views"});
     v("obs_sigma_xy_per_m", obs_sigma_xy_per_m,
       FieldSpec{0.0, 0.5, "m/m", "vehicle observation noise, centre, added per metre of range"});
     v("obs_sigma_theta_rad", obs_sigma_theta_rad,
