@@ -43,6 +43,7 @@ struct VehicleHypothesis {
   double unconnected_m = 0.0;  // 3.2: length of relevant segments the growth did not reach
   int beams_through = -1;      // free-space check: valid beams into the shrunk box (-1: not run)
   int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
+  bool centre_in_view = true;  // the box centre's bearing lies within the scan's field of view
   bool accepted = false;       // passed stage 2
   RejectReason reason = RejectReason::kNone;
 };

@@ -20,6 +20,9 @@ struct GatingOptions {
   double max_overlap = 0.1;              // accepted boxes overlapping more (eq. 2's f) conflict
   int no_return_margin = 2;              // a conflict is decided by this many more no-return beams
   double ambiguity_margin = 0.1;         // ... else by support differing by more than this share
+  bool prefer_centre_in_view = true;     // ... and before support, a box centred within the field
+                                         // of view beats one centred outside it (whose interior
+                                         // the free-space check cannot see)
   bool refine_pose = true;               // measure the vehicle's size and centre from its segments
   double end_jump_m = 0.3;  // a segment ends truly when the next beam is this much farther
   double end_line_tolerance_m = 0.15;  // ... and off the segment's line by more than this
@@ -55,6 +58,9 @@ struct GatingOptions {
     v("ambiguity_margin", ambiguity_margin,
       FieldSpec{0.0, 1.0, "",
                 "overlapping hypotheses with supports closer than this share are both rejected"});
+    v("prefer_centre_in_view", prefer_centre_in_view,
+      FieldSpec{0, 1, "",
+                "overlapping hypotheses: one centred in the field of view beats one centred out"});
     v("refine_pose", refine_pose,
       FieldSpec{0, 1, "",
                 "refine accepted poses from the segments (sizes where the sides' ends are seen)"});

@@ -90,6 +90,8 @@ void reject_overlapping(std::vector<VehicleHypothesis>& hypotheses, const Gating
   for (size_t a = 0; a < n; ++a) {
     for (size_t b : conflicts[a]) {
       out[a] = out[a] || H(a).no_return_beams >= H(b).no_return_beams + options.no_return_margin;
+      out[a] =
+          out[a] || (options.prefer_centre_in_view && !H(a).centre_in_view && H(b).centre_in_view);
     }
   }
   Graph live(n);  // conflicts among the hypotheses still in

@@ -1,5 +1,6 @@
 #include "core/detection/vehicle_support.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/detection/edge_filter.h"
@@ -54,6 +55,13 @@ void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
       h.no_return_beams = through.no_return;
       if (through.valid > options.max_see_through_beams) h.reason = RejectReason::kSeenThrough;
     }
+  }
+  // Whether the (refined) box centre lies within the field of view: a box centred outside it, e.g.
+  // beside and behind the scanner, has an interior that no beam can check (reject_overlapping).
+  if (scan.size() > 0) {
+    const double bearing = std::atan2(h.box.pose.y, h.box.pose.x);
+    const double first = scan.angle(0), last = scan.angle(scan.size() - 1);
+    h.centre_in_view = bearing >= std::min(first, last) && bearing <= std::max(first, last);
   }
   h.accepted = h.reason == RejectReason::kNone;
 }

@@ -55,7 +55,10 @@ TEST_P(DetectionAccuracy, MeetsTheBars) {
   EXPECT_GE(s2.precision(), 0.95) << line;
   EXPECT_GE(s2.recall(), c.min_recall) << line;
   EXPECT_LE(s1.precision(), 0.5 * s2.precision()) << line;  // stage 1 alone: far lower
-  EXPECT_GE(s1.recall(), s2.recall()) << line;              // stage 2 only removes
+  // Stage 2 only removes hypotheses, but it refines the poses it accepts (pose_refinement.h),
+  // which can bring a peak that missed the tolerances within them: angled seed 2 matches 121 of
+  // 127 seen vehicles at stage 2 and 120 at stage 1. At most 2 % of the seen vehicles that way.
+  EXPECT_GE(s1.seen_matched, s2.seen_matched - s2.seen / 50) << line;
   // Pose accuracy of the matches (the tolerances are 0.4 m and 8 deg).
   EXPECT_LT(s2.mean_centre_err_m(), 0.25) << line;
   EXPECT_LT(rad2deg(s2.mean_axis_err_rad()), 2.0) << line;
@@ -65,12 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
     PresetsAndSeeds, DetectionAccuracy,
     ::testing::Values(Case{"surface-lot", 1, 0.85}, Case{"surface-lot", 2, 0.85},
                       Case{"garage", 1, 0.85}, Case{"garage", 2, 0.85}, Case{"street", 1, 0.85},
-                      Case{"street", 2, 0.85},
-                      // Deviation (issue 3 asks 0.85): angled seed 1 reaches 0.817 (94 of 115
-                      // seen). Half of its misses are cars beside the scanner, cut by the 180 deg
-                      // field of view, whose two visible sides read either way with the same
-                      // support (rejected as ambiguous / overlapping); seed 2 reaches 0.874.
-                      Case{"angled", 1, 0.80}, Case{"angled", 2, 0.85}),
+                      Case{"street", 2, 0.85}, Case{"angled", 1, 0.85}, Case{"angled", 2, 0.85}),
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string name = std::string(i.param.preset) + "_seed" + std::to_string(i.param.seed);
       for (char& ch : name) ch = ch == '-' ? '_' : ch;

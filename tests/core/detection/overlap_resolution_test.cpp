@@ -49,6 +49,33 @@ TEST(RejectOverlapping, FreeSpaceDecidesBeforeSupport) {
   EXPECT_FALSE(h[1].accepted);
 }
 
+TEST(RejectOverlapping, ACentreInViewBeatsOneOutOfView) {
+  // The two readings of an L cut by the field of view beside the scanner (angled bays): the one
+  // centred behind the scanner (out of view) loses although it is as well supported.
+  std::vector<VehicleHypothesis> h = {accepted(-0.8, 4.5, -0.52, 0.17),
+                                      accepted(1.0, 4.9, 1.05, 0.165)};
+  h[0].centre_in_view = false;
+  reject_overlapping(h, GatingOptions{});
+  EXPECT_FALSE(h[0].accepted);
+  EXPECT_EQ(h[0].reason, RejectReason::kOverlapsBetter);
+  EXPECT_TRUE(h[1].accepted);
+  // Switched off: within the ambiguity margin, neither is trusted (as before).
+  GatingOptions off;
+  off.prefer_centre_in_view = false;
+  h = {accepted(-0.8, 4.5, -0.52, 0.17), accepted(1.0, 4.9, 1.05, 0.165)};
+  h[0].centre_in_view = false;
+  reject_overlapping(h, off);
+  EXPECT_FALSE(h[0].accepted);
+  EXPECT_EQ(h[0].reason, RejectReason::kAmbiguous);
+  EXPECT_FALSE(h[1].accepted);
+  // Both out of view: support decides.
+  h = {accepted(-0.8, 4.5, -0.52, 0.3), accepted(-1.0, 4.9, 1.05, 0.1)};
+  h[0].centre_in_view = h[1].centre_in_view = false;
+  reject_overlapping(h, GatingOptions{});
+  EXPECT_TRUE(h[0].accepted);
+  EXPECT_FALSE(h[1].accepted);
+}
+
 TEST(RejectOverlapping, MaximumTotalSupportNotGreedy) {
   // B overlaps both A and C, which do not overlap each other: A + C (1.0) beats B (0.7) although
   // B alone is the best supported.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 namespace parkmap {
 namespace {
 
@@ -63,6 +65,21 @@ TEST(GateHypothesis, AcceptsAnLShapeAndNamesEachRejection) {
   gate_hypothesis(h, LaserScan{}, {seg(12, 2.1, 7.75, 2.1), seg(7.75, 2.1, 7.75, 2.4)}, kCar, opt);
   EXPECT_EQ(h.reason, RejectReason::kSupportBelowThreshold);
   EXPECT_NEAR(h.support, 4.25 * 0.3 / (4.5 * 1.8), 1e-9);
+}
+
+TEST(GateHypothesis, SaysWhetherTheBoxCentreIsInTheFieldOfView) {
+  LaserScan scan;  // 181 beams from -90 to +90 deg, no returns
+  scan.angle_min_rad = -0.5 * kPi;
+  scan.angle_increment_rad = kPi / 180.0;
+  scan.ranges_m.assign(181, 30.0f);
+  scan.mark_valid_by_range();
+  for (const auto& [x, y, in_view] : {std::tuple{1.0, 4.9, true}, std::tuple{-0.8, 4.5, false},
+                                      std::tuple{0.0, -5.0, true}, std::tuple{-3.0, 0.0, false}}) {
+    auto h = hypothesis_at(Pose2(x, y, 0.0));
+    h.centre_in_view = !in_view;
+    gate_hypothesis(h, scan, {}, kCar, GatingOptions{});
+    EXPECT_EQ(h.centre_in_view, in_view) << x << ", " << y;
+  }
 }
 
 }  // namespace
