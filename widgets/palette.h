@@ -17,6 +17,8 @@ inline QColor best_trajectory() { return QColor(255, 100, 0); }
 inline QColor landmarks() { return QColor(200, 0, 150); }
 inline QColor map_vehicle() { return QColor(0, 120, 60); }
 inline QColor robot() { return QColor(0, 0, 0); }
+inline QColor trunk() { return QColor(160, 82, 45); }
+inline QColor gps() { return QColor(0, 60, 140); }
 inline QColor background() { return QColor(250, 250, 247); }
 inline QColor measure() { return QColor(230, 0, 230); }
 

@@ -51,7 +51,10 @@ void access(Params& p, int i, F f) {
 }  // namespace
 
 ParamEffect effect_of_group(const std::string& group) {
-  return group == "slam" || group == "mapping" ? ParamEffect::kRerunLog : ParamEffect::kRedetect;
+  // The landmark kind (pipeline) and the tree extractor change what SLAM maps: re-run too.
+  return group == "slam" || group == "mapping" || group == "pipeline" || group == "tree"
+             ? ParamEffect::kRerunLog
+             : ParamEffect::kRedetect;
 }
 
 ParamModel::ParamModel(const Params& params) : params_(params) {

@@ -22,7 +22,8 @@ struct ParamField {
 };
 
 // What a change to a group requires of the pipeline (issue 5): detection parameters re-detect
-// the current scan at once; SLAM and map parameters re-run the log from the start.
+// the current scan at once; SLAM, map, landmark-kind and tree parameters re-run the log from the
+// start.
 enum class ParamEffect { kRedetect, kRerunLog };
 ParamEffect effect_of_group(const std::string& group);
 

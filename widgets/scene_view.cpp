@@ -30,6 +30,8 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent) {
   layer(LayerId::kMeanTrajectory).set_line_width(2.0);
   layer(LayerId::kBestTrajectory).set_line_width(2.0);
   layer(LayerId::kRobot).set_line_width(3.0);
+  layer(LayerId::kTrunks).set_line_width(2.0);
+  layer(LayerId::kGps).set_point_size(4.0);
   overlay_ = std::make_unique<SceneLayer>(LayerId::kRobot);
   overlay_->set_line_width(2.0);
   renderer()->AddActor(overlay_->actor());

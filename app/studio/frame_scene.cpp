@@ -1,8 +1,10 @@
 #include "app/studio/frame_scene.h"
 
+#include "app/studio/gps_overlay.h"
 #include "widgets/palette.h"
 #include "widgets/scene/detection_layers.h"
 #include "widgets/scene/slam_layers.h"
+#include "widgets/scene/tree_layers.h"
 
 namespace parkmap::studio {
 
@@ -37,6 +39,10 @@ void FrameScene::show(SceneView& view, const StudioFrame& frame) {
     b.add_box(OrientedBox{frame.robot_world, 1.2, 0.8}, palette::robot(), z);
   });
   show_slam(view, frame);
+  set_layer(view, LayerId::kTrunks, [&](PolyBuilder& b, double z) {
+    if (frame.pipeline && frame.pipeline->landmarks)
+      add_trunks(b, *frame.pipeline->landmarks, sensor, z);
+  });
   if (!det) return;
   set_layer(view, LayerId::kSegments,
             [&](PolyBuilder& b, double z) { add_segments(b, *det, sensor, z); });
@@ -68,15 +74,31 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
     shown_map_ = f->map.get();
     std::vector<SceneLabel> labels;
     set_layer(view, LayerId::kMap, [&](PolyBuilder& b, double z) {
-      if (f->map) add_map(b, *f->map, z, &labels);
+      if (!f->map) return;
+      add_map(b, *f->map, z, &labels);
+      add_map_trees(b, *f->map, z);
     });
     view.set_layer_labels(LayerId::kMap, labels);
     if (f->map) {
       for (const auto& v : f->map->vehicles) {
         for (const auto& c : v.box().corners()) grow_extent(c, c);
       }
+      for (const auto& t : f->map->trees) grow_extent(t.position, t.position);
     }
+    show_gps(view, frame);
   }
+}
+
+void FrameScene::show_gps(SceneView& view, const StudioFrame& frame) {
+  // Re-aligned with the map (every few scans): the fit over a growing trajectory drifts slowly,
+  // and matching thousands of fixes on every frame would cost more than the frame.
+  GpsOverlay overlay;
+  if (frame.gps && frame.pipeline) {
+    overlay = align_gps(frame.pipeline->mean_trajectory, *frame.gps,
+                        frame.record->scan.sensor_in_robot.translation());
+  }
+  set_layer(view, LayerId::kGps,
+            [&](PolyBuilder& b, double z) { add_gps_fixes(b, overlay.fixes_world, z); });
 }
 
 void FrameScene::grow_extent(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {

@@ -23,6 +23,8 @@ class FrameScene {
 
  private:
   void show_slam(SceneView& view, const StudioFrame& frame);
+  // The log's GPS fixes aligned to the mean trajectory so far (issue 10).
+  void show_gps(SceneView& view, const StudioFrame& frame);
   void grow_extent(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
 
   ScanHistory history_;

@@ -21,7 +21,12 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
   view.set_value(QObject::tr("time"), QObject::tr("%1 s").arg(frame.t_s - frame.t0_s, 0, 'f', 3));
   view.set_value(QObject::tr("rate"),
                  QObject::tr("%1 scans/s").arg(rate_.scans_per_s(), 0, 'f', 1));
-  if (const Detection* d = frame.detection.get()) {
+  const Frame* pf = frame.pipeline.get();
+  if (pf && pf->landmarks && pf->landmarks->kind == LandmarkKind::kTrees) {
+    view.set_value(QObject::tr("detection"), QObject::tr("%1 ms: %2 tree trunks")
+                                                 .arg(frame.detect_ms, 0, 'f', 2)
+                                                 .arg(pf->landmarks->trees.size()));
+  } else if (const Detection* d = frame.detection.get()) {
     view.set_value(QObject::tr("detection"),
                    QObject::tr("%1 ms: %2 clusters, %3 segments, %4 hypotheses, %5 accepted")
                        .arg(frame.detect_ms, 0, 'f', 2)
@@ -61,10 +66,17 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
                      .arg(f->slam.created)
                      .arg(f->slam.associated)
                      .arg(f->slam.removed));
-  view.set_value(QObject::tr("map"), f->map ? QObject::tr("%1 vehicles (merged at scan %2)")
-                                                  .arg(f->map->vehicles.size())
-                                                  .arg(f->map_index)
-                                            : QObject::tr("not merged yet"));
+  if (!f->map) {
+    view.set_value(QObject::tr("map"), QObject::tr("not merged yet"));
+  } else if (!f->map->trees.empty()) {
+    view.set_value(
+        QObject::tr("map"),
+        QObject::tr("%1 trees (merged at scan %2)").arg(f->map->trees.size()).arg(f->map_index));
+  } else {
+    view.set_value(QObject::tr("map"), QObject::tr("%1 vehicles (merged at scan %2)")
+                                           .arg(f->map->vehicles.size())
+                                           .arg(f->map_index));
+  }
   if (!frame.detection_is_current) {
     view.set_value(QObject::tr("note"),
                    QObject::tr("new detection options: re-running the log..."));

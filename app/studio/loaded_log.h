@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "core/io/gps.h"
 #include "core/io/scan_source.h"
 
 namespace parkmap::studio {
@@ -21,6 +22,9 @@ struct LoadedLog {
   // pose, paper section 1): odometry if the log has it, else the reference pose, else the
   // origin.
   std::vector<Pose2> odometry_world;
+  // GPS fixes that came with the log (Victoria Park's GPS.txt), for the scene's overlay; null
+  // when the log has none.
+  std::shared_ptr<const std::vector<GpsFix>> gps;
 
   int size() const { return static_cast<int>(records.size()); }
   double duration_s() const {

@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <exception>
 
+#include "core/io/gps.h"
 #include "core/io/log_open.h"
 
 namespace parkmap::studio {
@@ -48,6 +49,15 @@ void PipelineWorker::open_log(const QString& path) {
       emit failed(QStringLiteral("%1: no scans in this log").arg(path));
       return;
     }
+    // Victoria Park carries GPS fixes (GPS.txt beside LASER.txt): the scene overlays them. A
+    // missing or unreadable GPS file only means no overlay.
+    if (log.suggested_landmarks == LandmarkKind::kTrees) {
+      try {
+        log.gps = std::make_shared<const std::vector<GpsFix>>(read_victoria_gps(log.path));
+      } catch (const std::exception&) {
+        log.gps = nullptr;
+      }
+    }
     log_ = std::move(log);
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
@@ -55,7 +65,7 @@ void PipelineWorker::open_log(const QString& path) {
   }
   live_ = false;
   current_ = -1;
-  runner_.reset(params_);
+  runner_.reset(pipeline_params());
   rerun_pending_ = false;
   QString summary =
       QStringLiteral("%1 scans, %2 s").arg(log_.size()).arg(log_.duration_s(), 0, 'f', 1);
@@ -71,7 +81,7 @@ void PipelineWorker::open_live(const QString& name) {
   log_.name = name.toStdString();
   live_ = true;
   current_ = -1;
-  runner_.reset(params_);
+  runner_.reset(pipeline_params());
   emit log_opened(name, 0, 0.0, QStringLiteral("live"));
 }
 
@@ -131,7 +141,7 @@ void PipelineWorker::flush_params() {
   rerun_timer_->stop();
   if (!rerun_pending_) return;
   rerun_pending_ = false;
-  runner_.reset(params_);
+  runner_.reset(pipeline_params());
   if (current_ >= 0) advance_to(current_);
 }
 
@@ -196,6 +206,13 @@ bool PipelineWorker::advance_to(int index) {
   return true;
 }
 
+Params PipelineWorker::pipeline_params() const {
+  Params p = params_;
+  if (p.pipeline.landmarks < 0)
+    p.pipeline.landmarks = log_.suggested_landmarks == LandmarkKind::kTrees ? 1 : 0;
+  return p;
+}
+
 std::shared_ptr<const Detection> PipelineWorker::inspect(const LaserScan& scan) {
   if (!detector_) {
     detector_ = std::make_unique<VehicleDetector>(params_.vehicle, params_.segmentation,
@@ -216,6 +233,7 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
   f->vehicle = runner_.params().vehicle;
+  f->gps = log_.gps;
   f->robot_world = frame ? frame->mean_pose : log_.odometry_world[i];
   f->sensor_world = frame ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
   f->detection = frame ? frame->detection : nullptr;
@@ -224,7 +242,9 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   // detection as the pipeline's when its options are current: detection is deterministic).
   const bool fast = playing_ && clock_.as_fast_as_possible();
   const double now = wall_s();
-  if (!fast || rerun_pending_ || now - last_inspect_s_ > kInspectPeriodS) {
+  // With tree landmarks the vehicle detector is not part of the pipeline: nothing to inspect.
+  const bool vehicles = runner_.params().pipeline.landmarks != 1;
+  if (vehicles && (!fast || rerun_pending_ || now - last_inspect_s_ > kInspectPeriodS)) {
     last_inspect_s_ = now;
     f->detection = inspect(f->record->scan);
     f->detection_is_current = !rerun_pending_;

@@ -97,6 +97,8 @@ class PipelineWorker : public QObject {
   bool advance_to(int index);
   void publish(int index, std::shared_ptr<const Frame> frame);
   std::shared_ptr<const Detection> inspect(const LaserScan& scan);
+  // params_ with pipeline.landmarks = -1 ("what the source suggests") resolved for log_.
+  Params pipeline_params() const;
   double wall_s() const { return static_cast<double>(wall_.nsecsElapsed()) * 1e-9; }
 
   std::shared_ptr<FrameMailbox> mailbox_;

@@ -86,6 +86,7 @@ int run_single_screenshot(MainWindow& window, const StudioOptions& options) {
       return kExitBadInput;
     }
   }
+  if (options.fit_map) window.fit_to_map();
   const QImage image = grab_widget(window);
   if (!save_png(image, QString::fromStdString(options.screenshot), &error)) {
     std::cerr << "parkmap-studio: " << error.toStdString() << "\n";

@@ -6,6 +6,7 @@
 #include "core/detection/detection.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/geometry/pose2.h"
+#include "core/io/gps.h"
 #include "core/io/scan_record.h"
 #include "core/pipeline/frame.h"
 
@@ -29,6 +30,8 @@ struct StudioFrame {
   double detect_ms = 0.0;                 // time the pipeline's detection took
   std::shared_ptr<const Frame> pipeline;  // the pipeline's frame (SLAM, map); may be null
   VehicleModelOptions vehicle;            // the vehicle size the pipeline assumed
+  // The log's GPS fixes (null without GPS), shared by every frame of the log.
+  std::shared_ptr<const std::vector<GpsFix>> gps;
 };
 
 }  // namespace parkmap::studio

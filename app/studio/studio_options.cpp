@@ -29,7 +29,8 @@ std::string studio_usage() {
   std::ostringstream os;
   os << "usage: parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]]\n"
         "                      [--params FILE] [--play [--loop]]\n"
-        "                      [--frame K --screenshot OUT.png [--size WxH]] [--layers L,...]\n"
+        "                      [--frame K --screenshot OUT.png [--size WxH] [--fit-map]]\n"
+        "                      [--layers L,...]\n"
         "                      [--screenshots DIR]\n"
         "Watch and tune parkmap's vehicle detection and FastSLAM on a log or a live scanner.\n"
         "Without a log or port it opens and plays the bundled demo log.\n"
@@ -44,6 +45,8 @@ std::string studio_usage() {
         "  --loop             play the log again from the start at its end\n"
         "  --screenshot OUT   render the window to OUT.png and exit\n"
         "  --size WxH         window size for screenshots (default 1600x1000)\n"
+        "  --fit-map          --screenshot frames everything shown (the whole map so far)\n"
+        "                     instead of the current scan\n"
         "  --layers L,...     visible scene layers:";
   for (const auto& info : layer_infos()) os << ' ' << info.name;
   os << "\n"
@@ -89,6 +92,8 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
       o.play = true;
     } else if (a == "--loop") {
       o.loop = true;
+    } else if (a == "--fit-map") {
+      o.fit_map = true;
     } else if (a == "--log" || a == "--port" || a == "--params" || a == "--screenshot" ||
                a == "--screenshots" || a == "--frame" || a == "--size" || a == "--layers" ||
                a == "--baud" || a == "--odom-udp") {

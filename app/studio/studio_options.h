@@ -1,7 +1,7 @@
 #pragma once
 // The command line of parkmap-studio (DESIGN.md):
 //   parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]] [--params FILE]
-//                  [--play [--loop]] [--frame K --screenshot OUT.png [--size WxH]]
+//                  [--play [--loop]] [--frame K --screenshot OUT.png [--size WxH] [--fit-map]]
 //                  [--layers a,b,...] [--screenshots DIR]
 #include <QSize>
 #include <optional>
@@ -32,6 +32,7 @@ struct StudioOptions {
   bool loop = false;            // at the end of the log, play it again from the start
   std::string screenshot;       // write one PNG of the window and exit
   QSize size{1600, 1000};       // window size for screenshots
+  bool fit_map = false;         // --screenshot frames the whole map so far, not the scan
   std::string screenshots_dir;  // write the README set and exit
   std::optional<std::vector<LayerId>> layers;  // visible scene layers (default: all)
   bool help = false;

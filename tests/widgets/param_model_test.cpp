@@ -40,6 +40,9 @@ TEST(ParamModel, GroupsMapToTheirEffect) {
   EXPECT_EQ(effect_of_group("gating"), ParamEffect::kRedetect);
   EXPECT_EQ(effect_of_group("slam"), ParamEffect::kRerunLog);
   EXPECT_EQ(effect_of_group("mapping"), ParamEffect::kRerunLog);
+  // The landmark kind and the tree extractor change what SLAM maps.
+  EXPECT_EQ(effect_of_group("pipeline"), ParamEffect::kRerunLog);
+  EXPECT_EQ(effect_of_group("tree"), ParamEffect::kRerunLog);
 }
 
 TEST(ParamSlider, LinearAndLogarithmicScalesRoundTrip) {

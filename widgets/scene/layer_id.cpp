@@ -7,15 +7,17 @@ namespace parkmap {
 const std::array<LayerInfo, kLayerCount>& layer_infos() {
   static const std::array<LayerInfo, kLayerCount> kInfos = {{
       {LayerId::kHistory, "history", "Past scans", 0.00},
-      {LayerId::kMap, "map", "Merged map (vehicles)", 0.01},
+      {LayerId::kMap, "map", "Merged map (vehicles, trees)", 0.01},
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
       {LayerId::kSegments, "segments", "Segments", 0.03},
       {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04},
       {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05},
       {LayerId::kAccepted, "accepted", "Accepted (gating boxes)", 0.06},
+      {LayerId::kTrunks, "trunks", "Tree trunks (this scan)", 0.065},
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
       {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kGps, "gps", "GPS fixes (aligned)", 0.095},
       {LayerId::kParticles, "particles", "Particles", 0.10},
       {LayerId::kRobot, "robot", "Robot", 0.11},
   }};
@@ -62,6 +64,10 @@ QColor layer_color(LayerId id) {
       return palette::map_vehicle();
     case LayerId::kRobot:
       return palette::robot();
+    case LayerId::kTrunks:
+      return palette::trunk();
+    case LayerId::kGps:
+      return palette::gps();
   }
   return palette::scan_points();
 }

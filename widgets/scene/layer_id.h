@@ -21,9 +21,11 @@ enum class LayerId {
   kLandmarks,       // best particle's landmarks with 2-sigma ellipses
   kMap,             // merged map: vehicle rectangles with ids
   kRobot,           // the robot (sensor pose)
+  kTrunks,          // tree trunks extracted from the current scan (point landmarks, issue 10)
+  kGps,             // GPS fixes aligned to the trajectory (Victoria Park)
 };
 
-inline constexpr int kLayerCount = 12;
+inline constexpr int kLayerCount = 14;
 
 struct LayerInfo {
   LayerId id;

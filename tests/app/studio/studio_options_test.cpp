@@ -18,6 +18,18 @@ TEST(StudioOptions, PositionalLogAndScreenshotOptions) {
   EXPECT_FALSE(p.options.layers.has_value());
 }
 
+TEST(StudioOptions, FitMapAndTheTreeLayers) {
+  const auto p = parse_studio_options({"vp.zip", "--frame", "last", "--screenshot", "vp.png",
+                                       "--fit-map", "--layers", "trunks,gps"});
+  ASSERT_EQ(p.error, "");
+  EXPECT_TRUE(p.options.fit_map);
+  ASSERT_TRUE(p.options.layers.has_value());
+  ASSERT_EQ(p.options.layers->size(), 2u);
+  EXPECT_EQ((*p.options.layers)[0], LayerId::kTrunks);
+  EXPECT_EQ((*p.options.layers)[1], LayerId::kGps);
+  EXPECT_FALSE(parse_studio_options({"x.log"}).options.fit_map);
+}
+
 TEST(StudioOptions, NoArgumentsMeansDemoInteractive) {
   const auto p = parse_studio_options({});
   ASSERT_EQ(p.error, "");
