@@ -11,7 +11,8 @@ const std::vector<Command>& commands() {
       {"info", "info LOG [--json]              summary of a log", cmd_info},
       {"simulate",
        "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH "
-       "[--scans N|--duration S] [--resolution-deg 0.5|1] (--list-presets)",
+       "[--scans N|--duration S] [--resolution-deg 0.5|1] [--sim-options FILE] [--noiseless] "
+       "[--perfect-odometry] [--write-layout FILE] | simulate --list-presets",
        cmd_simulate},
       {"detect",
        "detect LOG --scan K [--json] [--params F] | detect LOG --out DIR [--every N] [--params F]",
@@ -22,18 +23,26 @@ const std::vector<Command>& commands() {
        cmd_eval_detect},
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "
-       "[--max-scans K] --out DIR",
+       "[--max-scans K] [--duration S] [--baud B] [--variant V] [--units cm|mm] "
+       "[--odom-udp PORT] [--connect-tries N] --out DIR",
        cmd_run},
       {"eval", "eval OUTDIR TRUTH [--log LOG] [--json]  map and trajectory accuracy", cmd_eval},
-      {"eval-gps", "eval-gps OUTDIR GPS.txt        trajectory against GPS fixes", cmd_eval_gps},
+      {"eval-gps",
+       "eval-gps OUTDIR GPS [--antenna X,Y] [--max-gap S] [--json]  trajectory against GPS fixes",
+       cmd_eval_gps},
       {"export",
        "export MAP.json --out DIR [--formats json,csv,svg,png,geojson] [--origin "
        "LAT,LON,HEADING_DEG]"
        " [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG] [--trajectory CSV]",
        cmd_export},
-      {"record", "record --port P [--baud B] --out FILE [--duration S]", cmd_record},
-      {"convert", "convert NATIVE --out LOG        native LMS recording -> CARMEN log", cmd_convert},
-      {"params", "params --defaults               print the default parameters", cmd_params},
+      {"record",
+       "record --port P [--baud B] [--variant V] [--units cm|mm] [--odom-udp PORT] "
+       "[--connect-tries N] --out FILE [--duration S]",
+       cmd_record},
+      {"convert", "convert NATIVE --out LOG        native LMS recording -> CARMEN log",
+       cmd_convert},
+      {"params", "params --defaults | --table | --check FILE  default parameters, table, check",
+       cmd_params},
   };
   return all;
 }
