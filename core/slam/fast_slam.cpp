@@ -40,14 +40,35 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
   };
   const LandmarkMap before = p.landmarks;  // keeps the pointed-to nodes alive while editing
   std::vector<Near> near;
+  std::vector<std::pair<LandmarkKey, const Landmark*>> far;
+  // Hits are counted out to the scan's range, misses only within evidence_range_m. A landmark
+  // whose centre lies farther than evidence_range_m + half its diagonal has its nearest point
+  // beyond evidence_range_m (triangle inequality), so it sorts after every landmark that can be
+  // missed and never occludes one: it needs no angular extent, only the hit test (profile note 2
+  // in tests/bench/profile.md; the result is the same).
   const double reach = std::max(scan.max_range_m, options_.evidence_range_m) + shape_.length_m;
+  const double miss_reach =
+      options_.evidence_range_m + 0.5 * std::hypot(shape_.length_m, shape_.width_m);
   for_each_landmark_near(
       before, sensor.translation(), reach, options_.index_cell_m,
       [&](const LandmarkKey& k, const Landmark& lm) {
+        if ((lm.mean.head<2>() - sensor.translation()).norm() > miss_reach) {
+          far.emplace_back(k, &lm);
+          return;
+        }
         const Pose2 world(lm.mean.x(), lm.mean.y(), lm.dim == 3 ? lm.mean.z() : 0.0);
         const OrientedBox box{sensor.between(world), shape_.length_m, shape_.width_m};
         near.push_back({k, &lm, angular_extent(box)});
       });
+  for (const auto& [key, lm] : far) {
+    if (lm->last_seen_s <= evidence_t_s_) continue;
+    const double log_odds = std::min(options_.max_log_odds, lm->log_odds + options_.hit_log_odds);
+    if (log_odds != lm->log_odds) {
+      Landmark changed = *lm;
+      changed.log_odds = log_odds;
+      p.landmarks.assign(key, changed);
+    }
+  }
   // Nearest first: each landmark is tested against the extents of those in front of it.
   std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) {
     return a.extent.near_m < b.extent.near_m ||

@@ -130,6 +130,55 @@ TEST(FastSlam, NegativeEvidenceRemovesOneOffPhantomsAndKeepsCars) {
   EXPECT_EQ(keep.landmarks - keep.matched, phantoms);
 }
 
+// Evidence (section 2, "by making more observations ... wrongly made vehicle hypotheses can be
+// removed"): a landmark observed again gains log-odds at any range the scan reaches; a missed one
+// loses log-odds only inside evidence_range_m; one beyond it keeps its evidence.
+TEST(FastSlam, HitsCountToTheScansRangeAndMissesOnlyWithinTheEvidenceRange) {
+  SlamOptions so;
+  so.particles = 1;
+  so.odom_noise_trans_per_m = 0.0;
+  so.odom_noise_rot_per_rad = 0.0;
+  so.odom_noise_rot_per_m = 0.0;
+  so.update_distance_m = 0.0;
+  FastSlam slam(so);
+  // World vehicles (the robot starts at the origin heading +x and drives 1 m per step).
+  const std::vector<Eigen::Vector2d> world = {{25.0, 4.0}, {25.0, -4.0}, {10.0, 3.0}};
+  auto observe = [&](double robot_x, const std::vector<int>& which) {
+    std::vector<LandmarkObservation> obs;
+    for (int i : which) {
+      LandmarkObservation o;
+      o.z = Eigen::Vector3d(world[i].x() - robot_x, world[i].y(), 0.0);
+      o.noise = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();
+      o.support = 0.5;
+      obs.push_back(o);
+    }
+    return obs;
+  };
+  auto log_odds_near = [&](const Eigen::Vector2d& at) {
+    double lo = -1e9;
+    slam.best().landmarks.for_each([&](const LandmarkKey&, const Landmark& lm) {
+      if ((lm.mean.head<2>() - at).norm() < 0.5) lo = lm.log_odds;
+    });
+    return lo;
+  };
+  slam.update(observe(0.0, {0, 1, 2}), test::empty_scan(0.0));
+  const double seen0 = log_odds_near(world[0]), far0 = log_odds_near(world[1]),
+               near0 = log_odds_near(world[2]);
+  ASSERT_GT(seen0, -1e9);
+  ASSERT_GT(far0, -1e9);
+  ASSERT_GT(near0, -1e9);
+  // Two more metres: vehicle 0 is seen again at 23 m, vehicle 1 (23 m away) and vehicle 2
+  // (8 m away, in view, nothing in front of it) are not.
+  for (int k = 1; k <= 2; ++k) {
+    slam.predict(Pose2(1.0, 0.0, 0.0));
+    slam.update(observe(k, {0}), test::empty_scan(k));
+  }
+  EXPECT_DOUBLE_EQ(log_odds_near(world[0]),
+                   std::min(so.max_log_odds, seen0 + 2.0 * so.hit_log_odds));
+  EXPECT_DOUBLE_EQ(log_odds_near(world[1]), far0);
+  EXPECT_DOUBLE_EQ(log_odds_near(world[2]), near0 + 2.0 * so.missed_detection_log_odds);
+}
+
 TEST(FastSlam, SameSeedSameResultOtherSeedOtherResult) {
   SyntheticOptions o;
   const SyntheticWorld w = test::make_synthetic_world(o);
