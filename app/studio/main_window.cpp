@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -113,7 +114,13 @@ void MainWindow::build_docks() {
     return d;
   };
   layers_ = new LayerPanel(scene_, this);
-  dock(tr("Layers"), "dock_layers", layers_, Qt::LeftDockWidgetArea);
+  // In a scroll area: the legend grows with the layers (14 with the tree layers) and must not
+  // set the window's minimum height (screenshots are taken at a requested size).
+  auto* layers_scroll = new QScrollArea(this);
+  layers_scroll->setWidget(layers_);
+  layers_scroll->setWidgetResizable(true);
+  layers_scroll->setFrameShape(QFrame::NoFrame);
+  dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
   stats_ = new StatsView(this);
   dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
   params_ = new ParamPanel(this);
