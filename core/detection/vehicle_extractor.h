@@ -1,20 +1,13 @@
 #pragma once
 // The vehicle detector of section 3 as a landmark extractor (landmark_extractor.h): every
 // stage-2 accepted hypothesis becomes a vehicle observation (x, y, theta mod pi) with the noise
-// of vehicle_observation(). The pipeline adds rescued hypotheses (4.1) itself, since those
-// depend on the map so far.
+// of vehicle_slam_observation() (the same model the pipeline uses). The pipeline adds rescued
+// hypotheses (4.1) itself, since those depend on the map so far.
 #include "core/detection/landmark_extractor.h"
 #include "core/detection/vehicle_detector.h"
 #include "core/pipeline/params.h"
 
 namespace parkmap {
-
-// A detected vehicle as a FastSLAM observation (paper, section 2: the vehicle pose relative to
-// the sensor). Noise: the centre is less certain the farther it is (beam spacing) and along the
-// vehicle's axis (the true length is unknown: the visible corner fixes the centre); every std
-// is multiplied by `scale` (rescued hypotheses, 4.1). `index` is the hypothesis' index.
-LandmarkObservation vehicle_observation(const VehicleHypothesis& h, const SlamOptions& o,
-                                        double scale, int index);
 
 class VehicleExtractor final : public LandmarkExtractor {
  public:

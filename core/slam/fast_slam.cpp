@@ -38,6 +38,9 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
     const Landmark* lm;
     AngularExtent extent;
   };
+  const auto hit = [&](double lo) {
+    return std::min(options_.max_log_odds, lo + options_.hit_log_odds);
+  };
   const LandmarkMap before = p.landmarks;  // keeps the pointed-to nodes alive while editing
   std::vector<Near> near;
   std::vector<std::pair<LandmarkKey, const Landmark*>> far;
@@ -62,7 +65,7 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
       });
   for (const auto& [key, lm] : far) {
     if (lm->last_seen_s <= evidence_t_s_) continue;
-    const double log_odds = std::min(options_.max_log_odds, lm->log_odds + options_.hit_log_odds);
+    const double log_odds = hit(lm->log_odds);
     if (log_odds != lm->log_odds) {
       Landmark changed = *lm;
       changed.log_odds = log_odds;
@@ -80,7 +83,7 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
     const Landmark& lm = *n.lm;
     double log_odds = lm.log_odds;
     if (lm.last_seen_s > evidence_t_s_) {
-      log_odds = std::min(options_.max_log_odds, log_odds + options_.hit_log_odds);
+      log_odds = hit(log_odds);
     } else if (n.extent.centre_range_m <= options_.evidence_range_m &&
                unobstructed_fraction(scan, n.extent, nearer, options_.occlusion_margin_m) >= 0.5) {
       log_odds += options_.missed_detection_log_odds;
