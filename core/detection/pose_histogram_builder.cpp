@@ -3,9 +3,16 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/detection/sensor_model.h"
+
+using parkmap::histogram_fill::add_row;
+using parkmap::histogram_fill::kBlock;
+using parkmap::histogram_fill::SideTerm;
+using parkmap::histogram_fill::term_log;
+using parkmap::histogram_fill::term_rect;
 
 namespace parkmap {
 namespace {
@@ -26,82 +33,6 @@ inline int floor_clamped(double v, int lo, int hi) {
   return static_cast<int>(v);
 }
 
-// One side hypothesis of one segment in one theta slice: the segment lies on the side of kind
-// `length ? kLength : kWidth` at `sign` (the side faces the sensor; sign = sign of the sensor's
-// across coordinate in the vehicle frame). Coordinates are in the slice's vehicle axes
-// w = R(-theta) z: "along" is w.x for a length side and w.y for a width side.
-struct SideTerm {
-  bool length = true;
-  double sign = 1.0;
-  double c0 = 0.0;  // log(P(C) / eps) - dtheta^2 / (2 sigma_theta^2)
-  double half_side = 0.0, half_offset = 0.0;
-  double a_al = 0.0, a_ac = 0.0, b_al = 0.0, b_ac = 0.0;  // endpoints, along / across
-};
-
-// The centres where the term can be positive (sensor_model.h): with the means over the two
-// endpoints, mean(overhang^2) < 2 sigma_o^2 c0 bounds each endpoint's overhang by
-// 2 sigma_o sqrt(c0), and the midpoint's offset is at most sqrt(mean(offset^2)) <
-// sigma_d sqrt(2 c0). The side is visible only when -sign * w_across > half_offset.
-bool term_rect(const SideTerm& t, double sigma_d, double sigma_o, double& al0, double& al1,
-               double& ac0, double& ac1) {
-  const double r_al = 2.0 * sigma_o * std::sqrt(t.c0);
-  const double r_ac = sigma_d * std::sqrt(2.0 * t.c0);
-  al0 = std::max(t.a_al, t.b_al) - t.half_side - r_al;
-  al1 = std::min(t.a_al, t.b_al) + t.half_side + r_al;
-  const double mid_ac = 0.5 * (t.a_ac + t.b_ac) - t.sign * t.half_offset;
-  ac0 = mid_ac - r_ac;
-  ac1 = mid_ac + r_ac;
-  if (t.sign > 0.0) {
-    ac1 = std::min(ac1, -t.half_offset);
-  } else {
-    ac0 = std::max(ac0, t.half_offset);
-  }
-  return al0 <= al1 && ac0 <= ac1;
-}
-
-// log(P(C) G / eps) of the term at vehicle centre w, or -inf when the side is not visible.
-// ko = 1 / (4 sigma_o^2), kf = 1 / (4 sigma_d^2): the 1/2 of the endpoint means folded in.
-inline double term_log(const SideTerm& t, double ko, double kf, double w_al, double w_ac) {
-  if (!(-t.sign * w_ac > t.half_offset)) return -kInf;
-  const double oa = std::max(0.0, std::abs(t.a_al - w_al) - t.half_side);
-  const double ob = std::max(0.0, std::abs(t.b_al - w_al) - t.half_side);
-  const double fa = t.a_ac - w_ac - t.sign * t.half_offset;
-  const double fb = t.b_ac - w_ac - t.sign * t.half_offset;
-  return t.c0 - ko * (oa * oa + ob * ob) - kf * (fa * fa + fb * fb);
-}
-
-// max(x, 0) without a comparison: (x + |x|) / 2 is exact in floating point.
-inline float positive_part(float x) { return 0.5f * (x + std::fabs(x)); }
-
-// The same for a run of cells along a grid row, accumulated into `out` where positive: the hot
-// loop, in float and free of comparisons so that the compiler vectorises it (a comparison there
-// would stop it, floating-point comparisons may trap). kLength picks the along axis.
-template <bool kLength>
-void add_row(const SideTerm& t, float ko, float kf, float* __restrict out, int count, double wx,
-             double wy, double dwx, double dwy) {
-  const float w_al0 = static_cast<float>(kLength ? wx : wy);
-  const float w_ac0 = static_cast<float>(kLength ? wy : wx);
-  const float d_al = static_cast<float>(kLength ? dwx : dwy);
-  const float d_ac = static_cast<float>(kLength ? dwy : dwx);
-  const float sign = static_cast<float>(t.sign), hs = static_cast<float>(t.half_side);
-  const float ho = static_cast<float>(t.half_offset), c0 = static_cast<float>(t.c0);
-  const float a_al = static_cast<float>(t.a_al), b_al = static_cast<float>(t.b_al);
-  const float a_ac = static_cast<float>(t.a_ac - t.sign * t.half_offset);
-  const float b_ac = static_cast<float>(t.b_ac - t.sign * t.half_offset);
-  for (int j = 0; j < count; ++j) {
-    const float w_al = w_al0 + static_cast<float>(j) * d_al;
-    const float w_ac = w_ac0 + static_cast<float>(j) * d_ac;
-    const float oa = positive_part(std::fabs(a_al - w_al) - hs);
-    const float ob = positive_part(std::fabs(b_al - w_al) - hs);
-    const float fa = a_ac - w_ac, fb = b_ac - w_ac;
-    const float v = positive_part(c0 - ko * (oa * oa + ob * ob) - kf * (fa * fa + fb * fb));
-    // Visible (-sign w_across > half_offset) as a factor 1 or 0: q / (q + 1e-30) with q the
-    // positive part of the margin is 1 to float precision for any margin above 1e-22 m.
-    const float q = positive_part(-sign * w_ac - ho);
-    out[j] += v * (q / (q + 1e-30f));
-  }
-}
-
 }  // namespace
 
 PoseHistogramBuilder::PoseHistogramBuilder(const VehicleModelOptions& vehicle,
@@ -109,7 +40,7 @@ PoseHistogramBuilder::PoseHistogramBuilder(const VehicleModelOptions& vehicle,
     : vehicle_(vehicle), options_(options), grid_(HistogramGrid::from(options)) {
   tiles_x_ = (grid_.nx + kTile - 1) / kTile;
   tiles_y_ = (grid_.ny + kTile - 1) / kTile;
-  stride_ = static_cast<size_t>(tiles_x_) * kTile + 2;
+  stride_ = static_cast<size_t>(tiles_x_) * kTile + 2 + kBlock;  // borders, add_row padding
   slice_.assign(stride_ * (static_cast<size_t>(tiles_y_) * kTile + 2), 0.0f);
   tile_marked_.assign(static_cast<size_t>(tiles_x_) * tiles_y_, 0);
   terms_.resize(static_cast<size_t>(grid_.ntheta));
@@ -145,15 +76,17 @@ void PoseHistogramBuilder::bucket_terms(const std::vector<Segment>& segments) {
 }
 
 template <class RowFn>
-void PoseHistogramBuilder::rasterize(const Rect& r, double c, double s, RowFn&& row) {
-  // Cell centres z with w = (z.x c + z.y s, -z.x s + z.y c) inside r: a rotated rectangle. Per
+void PoseHistogramBuilder::rasterize(const Rect& r, RowFn&& row) {
+  // Cell centres z of the buffer (x along its rows, y across them) with w = M z inside r, M =
+  // map_ orthogonal (a rotation, or a rotation after the transposition): a rotated rectangle. Per
   // row (fixed y) each constraint bounds x by a line in y, stepped incrementally; cell indices
-  // are in cell units relative to cell 0.
+  // are in cell units relative to cell 0 (the grid is square, so both layouts share it).
+  const double m0 = map_[0], m1 = map_[1], m2 = map_[2], m3 = map_[3];
   const double inv_res = 1.0 / grid_.xy_resolution_m, x_first = grid_.x(0), y_first = grid_.y(0);
   double ymin = kInf, ymax = -kInf;
   for (double wx : {r.wx0, r.wx1}) {
     for (double wy : {r.wy0, r.wy1}) {
-      const double y = wx * s + wy * c;
+      const double y = wx * m1 + wy * m3;  // z = M^T w
       ymin = std::min(ymin, y);
       ymax = std::max(ymax, y);
     }
@@ -164,19 +97,19 @@ void PoseHistogramBuilder::rasterize(const Rect& r, double c, double s, RowFn&& 
   // x (in cells) at row iy: lo = max(l1, l2), hi = min(h1, h2), each a + k (iy - iy0).
   double l1 = -kInf, h1 = kInf, l2 = -kInf, h2 = kInf, dl1 = 0, dh1 = 0, dl2 = 0, dh2 = 0;
   const double y0 = grid_.y(iy0), dy = grid_.xy_resolution_m;
-  if (std::abs(c) > 1e-9) {  // w.x = x c + y s in [wx0, wx1]
-    double t0 = (r.wx0 - y0 * s) / c, t1 = (r.wx1 - y0 * s) / c;
-    if (c < 0.0) std::swap(t0, t1);
+  if (std::abs(m0) > 1e-9) {  // w.x = x m0 + y m1 in [wx0, wx1]
+    double t0 = (r.wx0 - y0 * m1) / m0, t1 = (r.wx1 - y0 * m1) / m0;
+    if (m0 < 0.0) std::swap(t0, t1);
     l1 = (t0 - x_first) * inv_res;
     h1 = (t1 - x_first) * inv_res;
-    dl1 = dh1 = -dy * s / c * inv_res;
+    dl1 = dh1 = -dy * m1 / m0 * inv_res;
   }  // else the rectangle is axis-aligned and the rows' range is already exact
-  if (std::abs(s) > 1e-9) {  // w.y = -x s + y c in [wy0, wy1]
-    double t0 = (y0 * c - r.wy1) / s, t1 = (y0 * c - r.wy0) / s;
-    if (s < 0.0) std::swap(t0, t1);
+  if (std::abs(m2) > 1e-9) {  // w.y = x m2 + y m3 in [wy0, wy1]
+    double t0 = (r.wy0 - y0 * m3) / m2, t1 = (r.wy1 - y0 * m3) / m2;
+    if (m2 < 0.0) std::swap(t0, t1);
     l2 = (t0 - x_first) * inv_res;
     h2 = (t1 - x_first) * inv_res;
-    dl2 = dh2 = dy * c / s * inv_res;
+    dl2 = dh2 = -dy * m3 / m2 * inv_res;
   }
   const double x_step_w = grid_.xy_resolution_m;
   for (int iy = iy0; iy <= iy1; ++iy) {
@@ -198,8 +131,8 @@ void PoseHistogramBuilder::rasterize(const Rect& r, double c, double s, RowFn&& 
       }
     }
     const double x = grid_.x(ix0), y = grid_.y(iy);
-    row(slice_.data() + index(ix0, iy), ix1 - ix0 + 1, x * c + y * s, -x * s + y * c, x_step_w * c,
-        -x_step_w * s);
+    row(slice_.data() + index(ix0, iy), ix1 - ix0 + 1, x * m0 + y * m1, x * m2 + y * m3,
+        x_step_w * m0, x_step_w * m2);
   }
 }
 
@@ -209,16 +142,20 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
   const double kf = 1.0 / (4.0 * sd * sd), ko = 1.0 / (4.0 * so * so);
   const double hl = 0.5 * vehicle_.length_m, hw = 0.5 * vehicle_.width_m;
   const std::vector<SliceTerm>& list = terms_[static_cast<size_t>(it)];
-  SideTerm terms[4];
-  Rect rects[4];
+  // The slice's regions first: a vehicle's side regions are long and thin, and the cost of a
+  // region is per buffer row (its cells are one vector loop per row), so the slice is laid out
+  // row-major or transposed, whichever crosses the regions in fewer rows.
+  jobs_.clear();
+  double rows_x = 0.0, rows_y = 0.0;  // the regions' extents in z.x and z.y
   for (size_t k = 0; k < list.size();) {
     // The slice's terms of one segment (one or both side kinds), each with both signs.
     const int si = list[k].segment;
     const Segment& seg = segments[static_cast<size_t>(si)];
     const double ax = seg.a.x() * c + seg.a.y() * s, ay = -seg.a.x() * s + seg.a.y() * c;
     const double bx = seg.b.x() * c + seg.b.y() * s, by = -seg.b.x() * s + seg.b.y() * c;
-    int n = 0;
+    Job job;
     bool kinds[2] = {false, false};
+    Rect rects[4];
     for (; k < list.size() && list[k].segment == si; ++k) {
       const bool length = list[k].length;
       for (double sign : {-1.0, 1.0}) {
@@ -229,43 +166,62 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
                    length ? by : bx};
         double al0, al1, ac0, ac1;
         if (!term_rect(t, sd, so, al0, al1, ac0, ac1)) continue;
-        terms[n] = t;
-        rects[n] = length ? Rect{al0, al1, ac0, ac1} : Rect{ac0, ac1, al0, al1};
+        rects[job.n] = length ? Rect{al0, al1, ac0, ac1} : Rect{ac0, ac1, al0, al1};
+        job.terms[job.n++] = t;
         kinds[length ? 1 : 0] = true;
-        ++n;
       }
     }
-    if (n == 0) continue;
+    if (job.n == 0) continue;
     if (!(kinds[0] && kinds[1])) {
       // One side kind: its two signs have disjoint visible regions, so each cell gets at most
       // one term and the sum over C_i is that term (the other kind's orientation is too far
       // off to matter: its c0 <= 0 here).
-      for (int i = 0; i < n; ++i) {
-        const SideTerm& t = terms[i];
-        const float fko = static_cast<float>(ko), fkf = static_cast<float>(kf);
-        rasterize(rects[i], c, s,
-                  [&](float* out, int count, double wx, double wy, double dwx, double dwy) {
-                    if (t.length) {
-                      add_row<true>(t, fko, fkf, out, count, wx, wy, dwx, dwy);
-                    } else {
-                      add_row<false>(t, fko, fkf, out, count, wx, wy, dwx, dwy);
-                    }
-                  });
+      for (int i = 0; i < job.n; ++i) jobs_.push_back({{job.terms[i]}, 1, rects[i], false});
+    } else {
+      // Both kinds compatible at this theta (only with a wide sigma_angle_rad): the sum over C_i
+      // is evaluated exactly on the union of the regions.
+      job.rect = rects[0];
+      for (int i = 1; i < job.n; ++i) {
+        job.rect = {std::min(job.rect.wx0, rects[i].wx0), std::max(job.rect.wx1, rects[i].wx1),
+                    std::min(job.rect.wy0, rects[i].wy0), std::max(job.rect.wy1, rects[i].wy1)};
       }
+      job.exact = true;
+      jobs_.push_back(job);
+    }
+  }
+  // The layout is chosen before the skipping, so that the studio's histogram (which skips
+  // nothing) and the detection add in the same order and find bitwise the same peaks.
+  for (const Job& job : jobs_) {
+    const double ex = job.rect.wx1 - job.rect.wx0, ey = job.rect.wy1 - job.rect.wy0;
+    rows_y += std::abs(s) * ex + std::abs(c) * ey;  // z = R(theta) w
+    rows_x += std::abs(c) * ex + std::abs(s) * ey;
+  }
+  transposed_ = rows_x < rows_y;
+  if (!keep_) skip_below_threshold();
+  if (transposed_) {  // buffer (x, y) = sensor (y, x): w = R(-theta) P z
+    map_[0] = s, map_[1] = c, map_[2] = c, map_[3] = -s;
+  } else {
+    map_[0] = c, map_[1] = s, map_[2] = -s, map_[3] = c;
+  }
+  const float fko = static_cast<float>(ko), fkf = static_cast<float>(kf);
+  for (const Job& job : jobs_) {
+    if (job.skip) continue;
+    if (!job.exact) {
+      const SideTerm& t = job.terms[0];
+      rasterize(job.rect, [&](float* out, int count, double wx, double wy, double dwx, double dwy) {
+        if (t.length) {
+          add_row<true>(t, fko, fkf, out, count, wx, wy, dwx, dwy);
+        } else {
+          add_row<false>(t, fko, fkf, out, count, wx, wy, dwx, dwy);
+        }
+      });
       continue;
     }
-    // Both kinds compatible at this theta (only with a wide sigma_angle_rad): evaluate the sum
-    // over C_i exactly on the union of the regions.
-    Rect u = rects[0];
-    for (int i = 1; i < n; ++i) {
-      u = {std::min(u.wx0, rects[i].wx0), std::max(u.wx1, rects[i].wx1),
-           std::min(u.wy0, rects[i].wy0), std::max(u.wy1, rects[i].wy1)};
-    }
-    rasterize(u, c, s, [&](float* out, int count, double wx, double wy, double dwx, double dwy) {
+    rasterize(job.rect, [&](float* out, int count, double wx, double wy, double dwx, double dwy) {
       for (int j = 0; j < count; ++j, wx += dwx, wy += dwy) {
         double p_over_eps = 0.0;
-        for (int i = 0; i < n; ++i) {
-          const SideTerm& t = terms[i];
+        for (int i = 0; i < job.n; ++i) {
+          const SideTerm& t = job.terms[i];
           p_over_eps +=
               std::exp(t.length ? term_log(t, ko, kf, wx, wy) : term_log(t, ko, kf, wy, wx));
         }
@@ -275,21 +231,69 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
   }
 }
 
+void PoseHistogramBuilder::skip_below_threshold() {
+  // A job's cells hold at most the sum of the largest values of the jobs whose regions meet its
+  // own (all regions of a slice are rectangles in the same vehicle axes). When that bound is not
+  // above peak_threshold, none of its cells can be a peak, and leaving them out changes no peak:
+  // a cell above the threshold gets every term it had (each of its jobs' bounds exceeds its
+  // value), and a neighbour left lower than its value stays below the threshold, hence below
+  // the candidate it is compared with. So the detection's peaks are those of the whole
+  // histogram; only the kept histogram (the studio's view) needs every job.
+  const double thr = options_.peak_threshold;
+  for (Job& job : jobs_) {
+    double top = 0.0;
+    for (int i = 0; i < job.n; ++i) top += std::exp(job.terms[i].c0);
+    job.top = job.exact ? std::log(top) : job.terms[0].c0;
+  }
+  for (Job& a : jobs_) {
+    double bound = a.top;
+    for (const Job& b : jobs_) {
+      if (&a == &b) continue;
+      const bool meet = a.rect.wx0 <= b.rect.wx1 && b.rect.wx0 <= a.rect.wx1 &&
+                        a.rect.wy0 <= b.rect.wy1 && b.rect.wy0 <= a.rect.wy1;
+      if (meet) bound += b.top;
+    }
+    a.skip = !(bound > thr);
+  }
+}
+
 void PoseHistogramBuilder::collect_peaks(int it) {
   const float thr = static_cast<float>(std::max(0.0, options_.peak_threshold));
   const long st = static_cast<long>(stride_);
+  // Neighbour offsets in the buffer of the sensor cells (ix -+ 1, iy) and (ix, iy -+ 1).
+  const long left = transposed_ ? -st : -1, right = -left;
+  const long below = transposed_ ? -1 : -st, above = -below;
   for (const Span& sp : spans_) {
     const float* row = slice_.data() + index(0, sp.iy);
-    for (int ix = sp.ix0; ix <= sp.ix1; ++ix) {
-      const float* p = row + ix;
-      const float v = *p;
-      if (!(v > thr)) continue;
-      // Plateau ties go to the first cell in row-major order. (Overlapping spans may report a
-      // cell twice; build() drops the duplicates.)
-      if (p[-1] >= v || p[1] > v) continue;
-      if (p[-st - 1] >= v || p[-st] >= v || p[-st + 1] >= v) continue;
-      if (p[st - 1] > v || p[st] > v || p[st + 1] > v) continue;
-      candidates_.push_back({v, ix, sp.iy, it});
+    // Blocks of kBlock cells, each comparison of each cell computed and combined without
+    // branches, so that a block is straight vector code (a branch per cell mispredicts wherever
+    // the values cross the threshold, and a loop over ~9 cells would not vectorise). A block may
+    // reach past the span (into the slice's padding): a cell it reports is a local maximum of
+    // the slice all the same, and outside the grid the slice is 0. Plateau ties go to the first
+    // cell in the sensor grid's row-major order, in either layout.
+    for (int ix0 = sp.ix0; ix0 <= sp.ix1; ix0 += kBlock) {
+      const float* p = row + ix0;
+      uint8_t is_peak[kBlock];
+      for (int j = 0; j < kBlock; ++j) {
+        const float v = p[j];
+        is_peak[j] = (v > thr) & (p[j + left] < v) & (p[j + right] <= v) &
+                     (p[j + below + left] < v) & (p[j + below] < v) & (p[j + below + right] < v) &
+                     (p[j + above + left] <= v) & (p[j + above] <= v) & (p[j + above + right] <= v);
+      }
+      uint64_t any;
+      static_assert(sizeof(any) == sizeof(is_peak));
+      std::memcpy(&any, is_peak, sizeof(any));
+      if (!any) continue;
+      // (Overlapping spans may report a cell twice; build() drops the duplicates.)
+      for (int j = 0; j < kBlock; ++j) {
+        if (!is_peak[j]) continue;
+        const int ix = ix0 + j;
+        if (transposed_) {
+          candidates_.push_back({p[j], sp.iy, ix, it});
+        } else {
+          candidates_.push_back({p[j], ix, sp.iy, it});
+        }
+      }
     }
   }
 }
@@ -297,13 +301,15 @@ void PoseHistogramBuilder::collect_peaks(int it) {
 void PoseHistogramBuilder::store_tiles(int it, PoseHistogram& keep) {
   float tile[kTile * kTile];
   for (int t : touched_) {
-    const int tx = t % tiles_x_, ty = t / tiles_x_;
+    const int bx = t % tiles_x_, by = t / tiles_x_;  // the tile in the buffer
+    const int tx = transposed_ ? by : bx, ty = transposed_ ? bx : by;
     bool any = false;
     for (int r = 0; r < kTile; ++r) {
-      const float* row = slice_.data() + index(tx * kTile, ty * kTile + r);
       for (int cc = 0; cc < kTile; ++cc) {
-        tile[r * kTile + cc] = row[cc];
-        any = any || row[cc] != 0.0f;
+        const int ix = tx * kTile + cc, iy = ty * kTile + r;
+        const float v = transposed_ ? slice_[index(iy, ix)] : slice_[index(ix, iy)];
+        tile[r * kTile + cc] = v;
+        any = any || v != 0.0f;
       }
     }
     if (any) keep.add_tile(it, tx, ty, tile);
@@ -314,8 +320,11 @@ void PoseHistogramBuilder::store_tiles(int it, PoseHistogram& keep) {
 
 void PoseHistogramBuilder::clear_slice() {
   for (const Span& sp : spans_) {
-    float* row = slice_.data() + index(0, sp.iy);
-    std::fill(row + sp.ix0, row + sp.ix1 + 1, 0.0f);
+    // Runs are short: whole blocks (the slice is padded for add_row) beat a memset call each.
+    float* row = slice_.data() + index(sp.ix0, sp.iy);
+    for (int j0 = 0; j0 <= sp.ix1 - sp.ix0; j0 += kBlock) {
+      std::memset(row + j0, 0, sizeof(float) * kBlock);  // a constant size: two vector stores
+    }
   }
   spans_.clear();
 }
@@ -333,20 +342,26 @@ std::vector<HistogramPeak> PoseHistogramBuilder::build(const std::vector<Segment
     if (hist) store_tiles(it, *hist);
     clear_slice();
   }
-  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.value != b.value) return a.value > b.value;
-    if (a.it != b.it) return a.it < b.it;
-    return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix;
-  });
-  candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
-                                [](const Candidate& a, const Candidate& b) {
-                                  return a.it == b.it && a.iy == b.iy && a.ix == b.ix;
-                                }),
-                    candidates_.end());
+  // Best first (value, then theta, y, x cell) until max_hypotheses survive the separation: a
+  // heap, because only the first few hundred of the ~1000 local maxima of a busy scan are looked
+  // at. Equal candidates (a cell reported twice) come out one after the other.
+  const auto worse = [](const Candidate& a, const Candidate& b) {
+    if (a.value != b.value) return a.value < b.value;
+    if (a.it != b.it) return a.it > b.it;
+    return a.iy != b.iy ? a.iy > b.iy : a.ix > b.ix;
+  };
+  std::make_heap(candidates_.begin(), candidates_.end(), worse);
   std::vector<HistogramPeak> peaks;
   const double sep2 = options_.peak_separation_m * options_.peak_separation_m;
-  for (const Candidate& cand : candidates_) {
+  const Candidate* previous = nullptr;
+  for (auto end = candidates_.end(); end != candidates_.begin(); --end) {
     if (static_cast<int>(peaks.size()) >= options_.max_hypotheses) break;
+    std::pop_heap(candidates_.begin(), end, worse);
+    const Candidate& cand = *(end - 1);
+    const bool repeated =
+        previous && previous->it == cand.it && previous->iy == cand.iy && previous->ix == cand.ix;
+    previous = &cand;
+    if (repeated) continue;
     const double x = grid_.x(cand.ix), y = grid_.y(cand.iy);
     bool suppressed = false;
     for (const auto& p : peaks) {

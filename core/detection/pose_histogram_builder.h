@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/detection/histogram_options.h"
+#include "core/detection/histogram_side_term.h"
 #include "core/detection/pose_histogram.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/geometry/pose2.h"
@@ -44,6 +45,14 @@ class PoseHistogramBuilder {
     float value;
     int ix, iy, it;
   };
+  struct Job {  // one region of a slice: one term, or (exact) the union of a segment's terms
+    histogram_fill::SideTerm terms[4];
+    int n = 0;
+    Rect rect{};
+    bool exact = false;
+    double top = 0.0;   // the largest value its terms can add to a cell (log units)
+    bool skip = false;  // no cell of it can be a peak (skip_below_threshold)
+  };
   struct SliceTerm {  // a segment compatible with one side kind in one theta slice
     int segment;
     bool length;
@@ -53,7 +62,8 @@ class PoseHistogramBuilder {
   void bucket_terms(const std::vector<Segment>& segments);
   void fill_slice(int it, const std::vector<Segment>& segments);
   template <class RowFn>
-  void rasterize(const Rect& r, double cos_t, double sin_t, RowFn&& row);
+  void rasterize(const Rect& r, RowFn&& row);
+  void skip_below_threshold();
   void collect_peaks(int it);
   void store_tiles(int it, PoseHistogram& keep);
   void clear_slice();
@@ -77,6 +87,11 @@ class PoseHistogramBuilder {
   std::vector<int> touched_;                   // tiles written in the current slice (when keep_)
   std::vector<std::vector<SliceTerm>> terms_;  // per theta slice, grouped by segment
   std::vector<Candidate> candidates_;
+  std::vector<Job> jobs_;  // the current slice's regions
+  // The current slice's layout: row-major (buffer x, y = sensor x, y) or transposed (buffer
+  // x, y = sensor y, x), and map_ = M with w = M (buffer x, y), w in the slice's vehicle axes.
+  bool transposed_ = false;
+  double map_[4] = {1.0, 0.0, 0.0, 1.0};
 };
 
 }  // namespace parkmap

@@ -81,8 +81,12 @@ TEST(PoseHistogramBuilder, LShapedCarPeaksAtItsPose) {
 TEST(PoseHistogramBuilder, FilledCellsEqualTheBayesianProgramEverywhere) {
   // The fast slice-by-slice filling must equal sum_i log(max(P_i, eps)/eps) computed by the
   // reference sensor model, both where it filled cells and (sampled) where it did not.
+  // Cars near 0 and near 90 degrees, so that slices are filled in both layouts (row-major and
+  // transposed, whichever crosses the slice's regions in fewer rows).
   const OrientedBox car{Pose2(6.0, -4.0, 0.3), 4.5, 1.8};
+  const OrientedBox upright{Pose2(-5.0, 6.0, 1.4), 4.5, 1.8};
   auto segs = l_shape(car, 0.6);
+  for (const auto& s : l_shape(upright, 0.8)) segs.push_back(s);
   segs.push_back(seg({2.0, 5.0}, {5.0, 5.5}));  // a wall piece
   HistogramOptions o = options();
   o.range_m = 12.0;
@@ -101,15 +105,62 @@ TEST(PoseHistogramBuilder, FilledCellsEqualTheBayesianProgramEverywhere) {
   std::mt19937 rng(3);
   int nonzero = 0;
   for (int k = 0; k < 200000; ++k) {
-    // Half the samples near the objects, half anywhere.
-    const int ix = k % 2 ? static_cast<int>(rng() % g.nx) : g.ix_of(2.0 + (rng() % 1000) * 0.008);
-    const int iy = k % 2 ? static_cast<int>(rng() % g.ny) : g.iy_of(-8.0 + (rng() % 1000) * 0.015);
+    // Half the samples near the objects (either car, or the wall), half anywhere.
+    const bool near_upright = k % 4 == 0;
+    const int ix = k % 2          ? static_cast<int>(rng() % g.nx)
+                   : near_upright ? g.ix_of(-8.0 + (rng() % 1000) * 0.006)
+                                  : g.ix_of(2.0 + (rng() % 1000) * 0.008);
+    const int iy = k % 2          ? static_cast<int>(rng() % g.ny)
+                   : near_upright ? g.iy_of(3.0 + (rng() % 1000) * 0.006)
+                                  : g.iy_of(-8.0 + (rng() % 1000) * 0.015);
     const int it = static_cast<int>(rng() % g.ntheta);
     const double ref = reference(ix, iy, it);
     ASSERT_NEAR(h->value(ix, iy, it), ref, 1e-4) << ix << " " << iy << " " << it;
     nonzero += ref > 0.0;
   }
   EXPECT_GT(nonzero, 200);  // the check did meet filled cells
+}
+
+TEST(PoseHistogramBuilder, DetectionFindsTheSamePeaksAsTheWholeHistogram) {
+  // Without a kept histogram the builder leaves out the regions whose cells cannot exceed the
+  // peak threshold (skip_below_threshold); the peaks must be exactly those of the full fill.
+  // A row of parked cars at several headings, with their neighbours' regions overlapping.
+  std::vector<Segment> segs;
+  for (int i = 0; i < 8; ++i) {
+    const double theta = 1.35 + 0.04 * i, x = -9.0 + 2.6 * i;
+    const OrientedBox car{Pose2(x, 5.0 + 0.1 * i, theta), 4.3 + 0.1 * (i % 3), 1.8};
+    for (const auto& s : l_shape(car, 0.5 + 0.06 * i)) segs.push_back(s);
+  }
+  for (int i = 0; i < 5; ++i) {
+    const OrientedBox car{Pose2(-6.0 + 5.0 * i, -4.5, 0.05 * i), 4.5, 1.8};
+    for (const auto& s : l_shape(car, 0.7)) segs.push_back(s);
+  }
+  segs.push_back(seg({-12.0, -8.0}, {12.0, -8.2}));  // a wall
+  // Every local maximum above the threshold, not only the best separated ones.
+  HistogramOptions o = options();
+  o.peak_separation_m = 0.0;
+  o.max_hypotheses = 1000000;
+  PoseHistogramBuilder fast(VehicleModelOptions{}, o), full(VehicleModelOptions{}, o);
+  std::shared_ptr<const PoseHistogram> h;
+  const auto a = fast.build(segs);
+  const auto b = full.build(segs, &h);
+  ASSERT_GE(a.size(), 200u);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].ix, b[i].ix) << i;
+    EXPECT_EQ(a[i].iy, b[i].iy) << i;
+    EXPECT_EQ(a[i].it, b[i].it) << i;
+    EXPECT_EQ(a[i].log_value, b[i].log_value) << i;
+    // And each peak is a local maximum of the full histogram above the threshold.
+    const float v = h->value(a[i].ix, a[i].iy, a[i].it);
+    EXPECT_EQ(v, static_cast<float>(a[i].log_value)) << i;
+    EXPECT_GT(v, o.peak_threshold) << i;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        EXPECT_LE(h->value(a[i].ix + dx, a[i].iy + dy, a[i].it), v) << i;
+      }
+    }
+  }
 }
 
 TEST(PoseHistogramBuilder, LongWallHasNoCompatiblePoseAndShortWallOnlyOneSided) {
