@@ -39,10 +39,9 @@ BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box)
   const Eigen::Vector2d o = box.pose.inverse_transform({0.0, 0.0});
   const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
   const double hx = 0.5 * box.length_m, hy = 0.5 * box.width_m;
-  // Distance along beam i at which its ray enters the box (infinity when it never does).
-  auto entry = [&](int i) {
-    const double a = scan.angle(i);
-    const double ux = std::cos(a) * c + std::sin(a) * s, uy = -std::cos(a) * s + std::sin(a) * c;
+  // Distance along the beam of box-frame direction (ux, uy) at which its ray enters the box
+  // (infinity when it never does).
+  auto entry = [&](double ux, double uy) {
     double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 2; ++k) {
       const double oo = k == 0 ? o.x() : o.y(), u = k == 0 ? ux : uy, h = k == 0 ? hx : hy;
@@ -62,9 +61,18 @@ BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box)
   constexpr int kNear = 2;
   const int j0 = std::max(0, i0 - kNear), j1 = std::min(scan.size() - 1, i1 + kNear);
   std::vector<uint8_t> blocked(static_cast<size_t>(j1 - j0 + 1), 0);
+  // Beam directions in the box frame, R(-theta) (cos a, sin a), stepped by the beam increment
+  // (a rotation) rather than one sin/cos per beam: beams are visited in order.
+  const double a0 = scan.angle(j0), ci = std::cos(inc), si = std::sin(inc);
+  double ux = std::cos(a0) * c + std::sin(a0) * s, uy = -std::cos(a0) * s + std::sin(a0) * c;
   for (int i = j0; i <= j1; ++i) {
+    if (i > j0) {
+      const double rx = ux * ci - uy * si;
+      uy = ux * si + uy * ci;
+      ux = rx;
+    }
     if (!scan.is_valid(i)) continue;
-    const double t = entry(i);
+    const double t = entry(ux, uy);
     const double r = scan.ranges_m[static_cast<size_t>(i)];
     if (!(t < r) && std::isfinite(t)) blocked[static_cast<size_t>(i - j0)] = 1;
     if (i >= i0 && i <= i1 && t < r) ++out.valid;
