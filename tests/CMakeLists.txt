@@ -46,3 +46,4 @@ endif()
 
 add_subdirectory(bench)
 add_subdirectory(packaging)
+add_subdirectory(scripts)
