@@ -28,6 +28,10 @@ struct Landmark {
   double width_m = 0.0;
   int length_samples = 0;
   int width_samples = 0;
+  // The view (bearing from the landmark to the sensor, world frame, and range) of the last
+  // observation the filter used (landmark_decorrelation.h).
+  double view_bearing_rad = 0.0;
+  double view_range_m = 0.0;
 };
 
 // Where a landmark is stored: the grid cell of its mean (cx major, then cy), then the id. Cells

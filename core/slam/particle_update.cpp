@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/slam/landmark_decorrelation.h"
 #include "core/slam/landmark_ekf.h"
 #include "core/slam/landmark_index.h"
 #include "core/slam/landmark_model.h"
@@ -38,7 +39,8 @@ void update_particle(Particle& p, const MotionPrior& prior,
     size_t obs;
     LandmarkKey key;
     const Landmark* lm;
-    bool sized;  // the observation re-centred with the landmark's size (vehicle_size.h)
+    bool sized;    // the observation re-centred with the landmark's size (vehicle_size.h)
+    bool skipped;  // its view changed too little since the last update used: a hit only
   };
   std::vector<Match> matches;
   std::vector<size_t> fresh;
@@ -87,6 +89,14 @@ void update_particle(Particle& p, const MotionPrior& prior,
           const double ll = -0.5 * d2 - 0.5 * std::log(std::pow(2.0 * kPi, D) * s.determinant());
           if (ll > best.log_likelihood) best = {&lm, key, ll, nu, s_inv, g, sized};
         });
+    if (best.lm && o.min_view_change_rad > 0.0 &&
+        view_change_rad(view_of(*best.lm, sensor.translation()),
+                        {best.lm->view_bearing_rad, best.lm->view_range_m}) <
+            o.min_view_change_rad) {
+      matches.push_back({j, best.key, best.lm, best.sized, true});
+      used.push_back(best.key);
+      continue;
+    }
     if (best.lm) {
       p.log_weight += best.log_likelihood;
       // FastSLAM 2.0: condition the pose on this observation before sampling.
@@ -95,7 +105,7 @@ void update_particle(Particle& p, const MotionPrior& prior,
       mu.z() = normalize_angle(mu.z());
       const Eigen::Matrix3d s_new = (Eigen::Matrix3d::Identity() - k * best.g) * sigma;
       sigma = 0.5 * (s_new + s_new.transpose());
-      matches.push_back({j, best.key, best.lm, best.sized});
+      matches.push_back({j, best.key, best.lm, best.sized, false});
       used.push_back(best.key);
       continue;
     }
@@ -112,9 +122,16 @@ void update_particle(Particle& p, const MotionPrior& prior,
   for (const Match& m : matches) {
     LandmarkObservation ob = obs[m.obs];
     Landmark lm = *m.lm;
-    if (m.sized) size_corrected(obs[m.obs], lm, ob.z, ob.noise);
-    ekf_update<Model>(lm, ob, innovation<Model>(lm, sensor, ob));
-    add_measured_size(lm, obs[m.obs]);
+    if (!m.skipped) {
+      if (m.sized) size_corrected(obs[m.obs], lm, ob.z, ob.noise);
+      ekf_update<Model>(lm, ob, innovation<Model>(lm, sensor, ob));
+      apply_covariance_floor(lm, o.landmark_floor_along_m, o.landmark_floor_across_m,
+                             o.landmark_floor_theta_rad);
+      const LandmarkView view = view_of(lm, sensor.translation());
+      lm.view_bearing_rad = view.bearing_rad;
+      lm.view_range_m = view.range_m;
+      add_measured_size(lm, obs[m.obs]);
+    }
     ++lm.observations;
     lm.last_seen_s = step.t_s;
     lm.support = std::max(lm.support, ob.support);
@@ -128,6 +145,11 @@ void update_particle(Particle& p, const MotionPrior& prior,
     int& id = (*step.birth_ids)[j];
     if (id < 0) id = (*step.next_id)++;  // shared by every particle starting it: one group
     Landmark lm = new_landmark<Model>(sensor, obs[j], id, step.t_s);
+    apply_covariance_floor(lm, o.landmark_floor_along_m, o.landmark_floor_across_m,
+                           o.landmark_floor_theta_rad);
+    const LandmarkView view = view_of(lm, sensor.translation());
+    lm.view_bearing_rad = view.bearing_rad;
+    lm.view_range_m = view.range_m;
     add_measured_size(lm, obs[j]);
     p.landmarks.assign(landmark_key(lm.mean, lm.id, o.index_cell_m), lm);
     association[j] = id;

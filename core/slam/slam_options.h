@@ -36,7 +36,17 @@ struct SlamOptions {
   // with them (vehicle_size.h). Off: over the same study it made the trajectory worse (0.378
   // against 0.325 m), see docs/slam.md.
   bool use_landmark_size = false;
-  double obs_sigma_xy_per_m = 0.005;            // ... growing with the range to the vehicle
+  double obs_sigma_xy_per_m = 0.005;  // ... growing with the range to the vehicle
+  // Correlated observation errors (landmark_decorrelation.h); 0: off. Floors under a vehicle
+  // landmark's std along / across its axis and of its angle, and the view change (rad, bearing
+  // and log range) a landmark needs between two updates the filter uses. Off: over the 16-run
+  // full-lap study (docs/slam.md, session 4) every setting tried made the trajectory worse
+  // (theta floor 0.015 rad: 0.687 m, floors 0.1 / 0.07 m / 0.015 rad: 0.538 m, view change
+  // 0.1 / 0.2 rad: 0.534 / 0.467 m, against 0.334 m), with exact odometry too.
+  double landmark_floor_along_m = 0.0;
+  double landmark_floor_across_m = 0.0;
+  double landmark_floor_theta_rad = 0.0;
+  double min_view_change_rad = 0.0;
   double obs_sigma_theta_rad = 0.012;           // observation noise of a vehicle axis (side seen)
   double obs_sigma_theta_end_only_rad = 0.035;  // ... when no long side is seen
   double association_gate = 11.34;              // Mahalanobis^2 gate (chi2, 3 dof, 99 %)
@@ -90,6 +100,16 @@ struct SlamOptions {
                 "vehicle landmarks keep their measured size and re-centre model-size views"});
     v("obs_sigma_xy_per_m", obs_sigma_xy_per_m,
       FieldSpec{0.0, 0.5, "m/m", "vehicle observation noise, centre, added per metre of range"});
+    v("landmark_floor_along_m", landmark_floor_along_m,
+      FieldSpec{0.0, 5.0, "m", "vehicle landmark std along its axis is kept above this (0: off)"});
+    v("landmark_floor_across_m", landmark_floor_across_m,
+      FieldSpec{0.0, 5.0, "m", "... across its axis (0: off)"});
+    v("landmark_floor_theta_rad", landmark_floor_theta_rad,
+      FieldSpec{0.0, 1.0, "rad", "... of its axis angle (0: off)"});
+    v("min_view_change_rad", min_view_change_rad,
+      FieldSpec{0.0, 3.2, "rad",
+                "a landmark is updated only once its view (bearing, log range) changed this much "
+                "(0: every time)"});
     v("obs_sigma_theta_rad", obs_sigma_theta_rad,
       FieldSpec{0.001, 1.0, "rad", "vehicle observation noise, axis, with a long side seen"});
     v("obs_sigma_theta_end_only_rad", obs_sigma_theta_end_only_rad,
