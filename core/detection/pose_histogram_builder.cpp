@@ -146,7 +146,6 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
   // region is per buffer row (its cells are one vector loop per row), so the slice is laid out
   // row-major or transposed, whichever crosses the regions in fewer rows.
   jobs_.clear();
-  double rows_x = 0.0, rows_y = 0.0;  // the regions' extents in z.x and z.y
   for (size_t k = 0; k < list.size();) {
     // The slice's terms of one segment (one or both side kinds), each with both signs.
     const int si = list[k].segment;
@@ -176,7 +175,9 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
       // One side kind: its two signs have disjoint visible regions, so each cell gets at most
       // one term and the sum over C_i is that term (the other kind's orientation is too far
       // off to matter: its c0 <= 0 here).
-      for (int i = 0; i < job.n; ++i) jobs_.push_back({{job.terms[i]}, 1, rects[i], false});
+      for (int i = 0; i < job.n; ++i) {
+        jobs_.push_back({{job.terms[i]}, 1, rects[i], false, job.terms[i].c0});
+      }
     } else {
       // Both kinds compatible at this theta (only with a wide sigma_angle_rad): the sum over C_i
       // is evaluated exactly on the union of the regions.
@@ -186,11 +187,15 @@ void PoseHistogramBuilder::fill_slice(int it, const std::vector<Segment>& segmen
                     std::min(job.rect.wy0, rects[i].wy0), std::max(job.rect.wy1, rects[i].wy1)};
       }
       job.exact = true;
+      double sum = 0.0;
+      for (int i = 0; i < job.n; ++i) sum += std::exp(job.terms[i].c0);
+      job.top = std::log(sum);
       jobs_.push_back(job);
     }
   }
   // The layout is chosen before the skipping, so that the studio's histogram (which skips
   // nothing) and the detection add in the same order and find bitwise the same peaks.
+  double rows_x = 0.0, rows_y = 0.0;  // the regions' extents in z.x and z.y
   for (const Job& job : jobs_) {
     const double ex = job.rect.wx1 - job.rect.wx0, ey = job.rect.wy1 - job.rect.wy0;
     rows_y += std::abs(s) * ex + std::abs(c) * ey;  // z = R(theta) w
@@ -240,11 +245,6 @@ void PoseHistogramBuilder::skip_below_threshold() {
   // the candidate it is compared with. So the detection's peaks are those of the whole
   // histogram; only the kept histogram (the studio's view) needs every job.
   const double thr = options_.peak_threshold;
-  for (Job& job : jobs_) {
-    double top = 0.0;
-    for (int i = 0; i < job.n; ++i) top += std::exp(job.terms[i].c0);
-    job.top = job.exact ? std::log(top) : job.terms[0].c0;
-  }
   for (Job& a : jobs_) {
     double bound = a.top;
     for (const Job& b : jobs_) {

@@ -50,7 +50,8 @@ class PoseHistogramBuilder {
     int n = 0;
     Rect rect{};
     bool exact = false;
-    double top = 0.0;   // the largest value its terms can add to a cell (log units)
+    double top = 0.0;   // the largest value its terms can add to a cell: c0, or for exact
+                        // jobs log(sum exp c0) (log units)
     bool skip = false;  // no cell of it can be a peak (skip_below_threshold)
   };
   struct SliceTerm {  // a segment compatible with one side kind in one theta slice

@@ -7,9 +7,9 @@ soak=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail=0
-# make FILE LEAK_MB_PER_HOUR: samples every 10 s for an hour; RSS climbs from 30 to 400 MB in
+# make_csv FILE LEAK_MB_PER_HOUR: samples every 10 s for an hour; RSS climbs from 30 to 400 MB in
 # the first 120 s, then swings +-30 MB with a 44 s lap (the demo's), plus the leak.
-make() {
+make_csv() {
   awk -v leak="$2" 'BEGIN {
     print "elapsed_s,rss_kb,cpu_s"
     for (t = 0; t <= 3600; t += 10) {
@@ -32,9 +32,9 @@ expect() {  # WANT_RC DESCRIPTION ARGS...
     echo "ok: $what (exit $rc)"
   fi
 }
-make "$dir/flat.csv" 0
-make "$dir/leak.csv" 30
-make "$dir/small.csv" 10
+make_csv "$dir/flat.csv" 0
+make_csv "$dir/leak.csv" 30
+make_csv "$dir/small.csv" 10
 expect 0 "flat RSS in a 60 MB band" --analyse "$dir/flat.csv"
 expect 2 "a 30 MB/hour leak under the band" --analyse "$dir/leak.csv"
 expect 0 "a 10 MB/hour growth is within the 20 MB bound" --analyse "$dir/small.csv"
