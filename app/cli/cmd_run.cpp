@@ -93,7 +93,8 @@ void resolve_landmarks(const Args& args, const ScanSource& source, Params& param
 // Returns the number of map landmarks (vehicles or trees).
 size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::string& name,
                      const RunStats& stats, double wall_s, const ReadStats& read) {
-  const VehicleMap map = pipeline.build_map(name);
+  MapRefinement refinement;
+  const VehicleMap map = pipeline.build_map(name, &refinement);
   save_map_file((dir / "map.json").string(), map);
   save_trajectory_csv((dir / "trajectory.csv").string(), map.trajectory);
   save_trajectory_csv((dir / "trajectory_best.csv").string(),
@@ -106,6 +107,15 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
   if (!map.trees.empty()) j["map_trees"] = map.trees.size();
   j["source"] = {{"log", name}, {"records", read.records}, {"skipped", read.skipped}};
   j["seed"] = pipeline.params().slam.seed;
+  if (refinement.steps > 0) {
+    j["refinement"] = {{"steps", refinement.steps},
+                       {"observations", refinement.observations},
+                       {"associated", refinement.associated},
+                       {"iterations", refinement.iterations},
+                       {"cost_before", refinement.cost_before},
+                       {"cost_after", refinement.cost_after},
+                       {"ms", refinement.elapsed_ms}};
+  }
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });
   return map.vehicles.size() + map.trees.size();

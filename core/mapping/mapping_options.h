@@ -11,6 +11,11 @@ struct MappingOptions {
   double min_group_weight = 0.3;      // a landmark's group (its particles) must weigh this much
   double conflict_overlap = 0.3;      // groups whose boxes overlap more (f, eq. 2) conflict
   int merge_every_scans = 25;         // the pipeline re-merges the map this often (and at the end)
+  // Least-squares refinement of the final map and path (map_refinement.h); 0 passes: off.
+  int refine_passes = 3;           // data association passes (re-associating in between)
+  int refine_iterations = 4;       // Gauss-Newton iterations per pass
+  double refine_gate_chi2 = 16.0;  // Mahalanobis squared distance of an association, 3 dof
+  double refine_huber = 2.0;       // whitened residual beyond which a factor's weight falls
 
   template <class V>
   void visit(V& v) {
@@ -27,6 +32,14 @@ struct MappingOptions {
                 "overlap f (eq. 2) above which two merged landmarks are one vehicle"});
     v("merge_every_scans", merge_every_scans,
       FieldSpec{1, 100000, "scans", "how often the pipeline rebuilds the merged map"});
+    v("refine_passes", refine_passes,
+      FieldSpec{0, 20, "", "least-squares refinement of the final map and path: passes (0: off)"});
+    v("refine_iterations", refine_iterations,
+      FieldSpec{1, 50, "", "Gauss-Newton iterations per refinement pass"});
+    v("refine_gate_chi2", refine_gate_chi2,
+      FieldSpec{1.0, 1000.0, "", "refinement: Mahalanobis squared distance of an association"});
+    v("refine_huber", refine_huber,
+      FieldSpec{0.1, 100.0, "", "refinement: whitened residual beyond which weights fall (Huber)"});
   }
 };
 

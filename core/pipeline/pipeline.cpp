@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/mapping/map_builder.h"
+#include "core/mapping/map_refinement.h"
 #include "core/mapping/tree_map.h"
 #include "core/pipeline/vehicle_slam_observation.h"
 #include "core/slam/landmark_index.h"
@@ -185,6 +186,8 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   }
   // A gap in the odometry restarts its deltas (no motion can be taken across it).
   if (!odometry) previous_odometry_.reset();
+  if (update && !points && params_.mapping.refine_passes > 0) record_step(scan, odometry, obs);
+  if (!odometry) odometry_unbroken_ = false;
   ++scans_;
 
   // 4. Map construction (section 4), every merge_every_scans scans.
@@ -251,10 +254,50 @@ Trajectory Pipeline::smoothed_trajectory() const {
   return t;
 }
 
-VehicleMap Pipeline::build_map(const std::string& source_log) const {
+void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
+                           const std::vector<LandmarkObservation>& obs) {
+  RefinementStep s;
+  s.scan = scans_;
+  if (odometry) s.odometry = odometry_trajectory_.back().pose;
+  s.linked = odometry.has_value() && odometry_unbroken_ && !steps_.empty();
+  s.sensor_in_robot = scan.sensor_in_robot;
+  s.observations.reserve(obs.size());
+  for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
+  steps_.push_back(std::move(s));
+  odometry_unbroken_ = odometry.has_value();
+}
+
+MapRefinement Pipeline::refine(VehicleMap& map) const {
+  if (steps_.size() < 2 || map.vehicles.empty() ||
+      map.trajectory.size() != static_cast<size_t>(scans_))
+    return {};
+  std::vector<Pose2> poses, vehicles;
+  poses.reserve(steps_.size());
+  for (const RefinementStep& s : steps_)
+    poses.push_back(map.trajectory[static_cast<size_t>(s.scan)].pose);
+  for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
+  const MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping);
+  for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
+  // Scans between two steps move with the step before them (the correction is rigid).
+  size_t i = 0;
+  for (size_t k = 0; k < map.trajectory.size(); ++k) {
+    while (i + 1 < steps_.size() && static_cast<size_t>(steps_[i + 1].scan) <= k) ++i;
+    const Pose2 correction = r.step_poses[i] * poses[i].inverse();
+    map.trajectory[k].pose = correction * map.trajectory[k].pose;
+  }
+  return r;
+}
+
+VehicleMap Pipeline::build_map(const std::string& source_log, MapRefinement* refinement) const {
   VehicleMap map = *merge_map();
   map.source_log = source_log;
   map.trajectory = smoothed_trajectory();
+  if (!trees_ && params_.mapping.refine_passes > 0) {
+    const auto t0 = Clock::now();
+    MapRefinement r = refine(map);
+    r.elapsed_ms = ms_since(t0);
+    if (refinement) *refinement = std::move(r);
+  }
   return map;
 }
 

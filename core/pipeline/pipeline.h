@@ -18,6 +18,7 @@
 
 #include "core/detection/tree_extractor.h"
 #include "core/detection/vehicle_detector.h"
+#include "core/mapping/map_refinement.h"
 #include "core/pipeline/frame.h"
 #include "core/pipeline/params.h"
 #include "core/slam/fast_slam.h"
@@ -37,8 +38,11 @@ class Pipeline {
                                     std::shared_ptr<const Detection> detection);
 
   // The merged map now (section 4) with the weighted-mean trajectory, the params and the
-  // number of scans; `source_log` names the log in map.json.
-  VehicleMap build_map(const std::string& source_log = "") const;
+  // number of scans; `source_log` names the log in map.json. With mapping.refine_passes > 0
+  // (vehicles) the map and the trajectory are then refined by least squares over every update
+  // step's observations (map_refinement.h); `refinement` (optional) receives its report.
+  VehicleMap build_map(const std::string& source_log = "",
+                       MapRefinement* refinement = nullptr) const;
 
   const Params& params() const { return params_; }
   const FastSlam& slam() const { return slam_; }
@@ -67,6 +71,9 @@ class Pipeline {
                                                 const std::vector<Rescue>& rescued) const;
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
+  void record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
+                   const std::vector<LandmarkObservation>& obs);
+  MapRefinement refine(VehicleMap& map) const;
 
   Params params_;
   VehicleDetector detector_;
@@ -82,6 +89,9 @@ class Pipeline {
   std::shared_ptr<const VehicleMap> map_;
   int64_t map_index_ = -1;
   std::shared_ptr<const Frame> last_;
+  // Every update step's observations, for the refinement of the final map (map_refinement.h).
+  std::vector<RefinementStep> steps_;
+  bool odometry_unbroken_ = false;  // every scan since the last step had odometry
 };
 
 }  // namespace parkmap

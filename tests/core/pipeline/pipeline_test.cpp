@@ -154,6 +154,44 @@ TEST_P(PipelineAccuracy, MeetsTheBarsOnAShortRun) {
   EXPECT_LE(t.rmse_m, 0.20);
 }
 
+// A whole lap (garage seed 1: 5000 scans, one loop) is where FastSLAM alone falls short of the
+// bars: its path is one particle lineage that drifted while exploring, and closing the loop
+// corrects only the current pose (docs/slam.md; 0.52 m trajectory RMSE on this lap). The
+// least-squares refinement of the final map (map_refinement.h) closes it over the whole path.
+TEST(PipelineLap, TheRefinedMapAndPathMeetTheBarsWhereTheFilterAloneDoesNot) {
+  const SimulatedRun run = simulate(preset_layout("garage"), SimOptions{}, 1);
+  ASSERT_GT(run.records.size(), 3000u);
+  std::vector<int> seen(run.truth.vehicles.size(), 0);
+  for (size_t i = 0; i < run.records.size(); ++i) {
+    count_seen(run.records[i].scan, run.truth.trajectory[i].pose, run.truth.vehicles, seen);
+  }
+  std::vector<bool> considered;
+  for (int n : seen) considered.push_back(n >= 2);
+  Params filter_only;
+  filter_only.mapping.refine_passes = 0;
+  for (const Params& params : {Params{}, filter_only}) {
+    const bool refined = params.mapping.refine_passes > 0;
+    const Result r = run_pipeline(run, params);
+    const MapEval m = evaluate_map(r.map.vehicles, run.truth.vehicles, considered);
+    const TrajectoryEval t = evaluate_trajectory(r.map.trajectory, run.truth.trajectory);
+    const TrajectoryEval odo = evaluate_trajectory(r.odometry, run.truth.trajectory);
+    SCOPED_TRACE(std::string(refined ? "refined" : "filter only") + ": P " +
+                 std::to_string(m.precision()) + " R " + std::to_string(m.recall()) + " centre " +
+                 std::to_string(m.centre_rmse_m) + " traj " + std::to_string(t.rmse_m) +
+                 " odometry " + std::to_string(odo.rmse_m));
+    if (refined) {
+      EXPECT_GE(m.precision(), 0.95);
+      EXPECT_GE(m.recall(), 0.90);
+      EXPECT_LE(m.centre_rmse_m, 0.25);
+      EXPECT_LE(rad2deg(m.axis_rmse_rad), 3.0);
+      EXPECT_LE(t.rmse_m, 0.20);
+      EXPECT_GE(odo.rmse_m, 3.0 * t.rmse_m);
+    } else {
+      EXPECT_GT(t.rmse_m, 0.30) << "the lap no longer shows what the refinement is for";
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Presets, PipelineAccuracy,
                          ::testing::Values(Case{"surface-lot", 1}, Case{"surface-lot", 2},
                                            Case{"garage", 1}, Case{"garage", 2}, Case{"street", 1},

@@ -1,0 +1,249 @@
+#include "core/mapping/map_refinement.h"
+
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <cmath>
+
+#include "core/geometry/angle.h"
+#include "core/slam/motion_model.h"
+
+namespace parkmap {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+Pose2 plus(const Pose2& p, const Vec3& d) { return {p.x + d.x(), p.y + d.y(), p.theta + d.z()}; }
+
+// Odometry factor: the relative motion between two steps against the odometry's.
+Vec3 motion_residual(const Pose2& a, const Pose2& b, const Pose2& measured) {
+  const Pose2 d = a.between(b);
+  return {d.x - measured.x, d.y - measured.y, angle_diff(d.theta, measured.theta)};
+}
+
+// Observation factor: where the vehicle appears from the step's sensor against the detection.
+// The axis is compared modulo pi (a vehicle's axis has no direction).
+Vec3 observation_residual(const Pose2& robot, const Pose2& sensor_in_robot, const Pose2& vehicle,
+                          const Vec3& z) {
+  const Pose2 local = (robot * sensor_in_robot).between(vehicle);
+  return {local.x - z.x(), local.y - z.y(), axis_diff(local.theta, z.z())};
+}
+
+// One factor linearised: residual r and its Jacobians over the two 3-blocks it touches
+// (central differences: the residuals are smooth away from the angle wrap, which the
+// residuals' own wrapping handles).
+struct Linearised {
+  Vec3 r;
+  Mat3 ja, jb;
+};
+
+template <class F>
+Linearised linearise(const Pose2& a, const Pose2& b, F residual) {
+  constexpr double kStep = 1e-6;
+  Linearised l;
+  l.r = residual(a, b);
+  for (int k = 0; k < 3; ++k) {
+    Vec3 e = Vec3::Zero();
+    e(k) = kStep;
+    l.ja.col(k) = (residual(plus(a, e), b) - residual(plus(a, -e), b)) / (2.0 * kStep);
+    l.jb.col(k) = (residual(a, plus(b, e)) - residual(a, plus(b, -e))) / (2.0 * kStep);
+  }
+  return l;
+}
+
+// Huber weight of a whitened residual norm (chi = sqrt(r' W r)).
+double huber_weight(double chi, double k) { return chi <= k ? 1.0 : k / chi; }
+double huber_cost(double chi, double k) { return chi <= k ? chi * chi : 2.0 * k * chi - k * k; }
+
+struct Association {
+  int step = 0, observation = 0, vehicle = 0;
+  Mat3 information;
+};
+
+class Problem {
+ public:
+  Problem(const std::vector<RefinementStep>& steps, const SlamOptions& slam,
+          const MappingOptions& o, std::vector<Pose2> poses, std::vector<Pose2> vehicles)
+      : steps_(steps),
+        slam_(slam),
+        o_(o),
+        poses_(std::move(poses)),
+        vehicles_(std::move(vehicles)) {
+    motion_info_.resize(steps_.size());
+    motion_.resize(steps_.size());
+    for (size_t i = 1; i < steps_.size(); ++i) {
+      Mat3 cov;
+      if (steps_[i].linked && steps_[i].odometry && steps_[i - 1].odometry) {
+        motion_[i] = steps_[i - 1].odometry->between(*steps_[i].odometry);
+        cov = odometry_motion_prior(Pose2(), motion_[i], slam_).cov;
+      } else {
+        // No odometry between the two: the laser-only random walk over the scans between them,
+        // centred on the filter's own relative motion.
+        motion_[i] = poses_[i - 1].between(poses_[i]);
+        const double n =
+            static_cast<double>(std::max<int64_t>(1, steps_[i].scan - steps_[i - 1].scan));
+        cov = random_walk_prior(Pose2(), slam_).cov * n;
+      }
+      // A floor keeps a standstill's zero-variance motion invertible (1 mm, 0.1 mrad).
+      cov += Vec3(1e-6, 1e-6, 1e-8).asDiagonal();
+      motion_info_[i] = cov.inverse();
+    }
+  }
+
+  // Data association against the current vehicles: the nearest in the Mahalanobis sense of
+  // the observation noise, within the gate.
+  void associate() {
+    associations_.clear();
+    for (size_t i = 0; i < steps_.size(); ++i) {
+      const Pose2 sensor = poses_[i] * steps_[i].sensor_in_robot;
+      for (size_t k = 0; k < steps_[i].observations.size(); ++k) {
+        const RefinementObservation& ob = steps_[i].observations[k];
+        const Mat3 info = ob.noise.inverse();
+        const Eigen::Vector2d w = sensor.transform(ob.z.head<2>());
+        double best = o_.refine_gate_chi2;
+        int best_j = -1;
+        for (size_t j = 0; j < vehicles_.size(); ++j) {
+          if ((vehicles_[j].translation() - w).squaredNorm() > 9.0) continue;  // 3 m
+          const Vec3 r =
+              observation_residual(poses_[i], steps_[i].sensor_in_robot, vehicles_[j], ob.z);
+          const double d2 = r.dot(info * r);
+          if (d2 < best) best = d2, best_j = static_cast<int>(j);
+        }
+        if (best_j >= 0)
+          associations_.push_back({static_cast<int>(i), static_cast<int>(k), best_j, info});
+      }
+    }
+  }
+
+  double cost() const {
+    double c = 0.0;
+    for (size_t i = 1; i < steps_.size(); ++i) {
+      const Vec3 r = motion_residual(poses_[i - 1], poses_[i], motion_[i]);
+      c += r.dot(motion_info_[i] * r);
+    }
+    for (const Association& a : associations_) {
+      const Vec3 r = observation_residual(poses_[a.step], steps_[a.step].sensor_in_robot,
+                                          vehicles_[a.vehicle], observation(a).z);
+      c += huber_cost(std::sqrt(r.dot(a.information * r)), o_.refine_huber);
+    }
+    return c;
+  }
+
+  // One Gauss-Newton step over all poses (but the first, which anchors the frame) and vehicles;
+  // false (and nothing changed) when the step would raise the cost (the linearisation no longer
+  // holds: the pass has converged or the association changed too much).
+  bool iterate() {
+    const double before = cost();
+    const std::vector<Pose2> poses = poses_, vehicles = vehicles_;
+    if (!step()) return false;
+    if (cost() <= before) return true;
+    poses_ = poses;
+    vehicles_ = vehicles;
+    return false;
+  }
+
+ private:
+  bool step() {
+    const int np = static_cast<int>(poses_.size()), nv = static_cast<int>(vehicles_.size());
+    const int n = 3 * (np + nv);
+    std::vector<Eigen::Triplet<double>> h;
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+    auto add = [&](int ia, int ib, const Linearised& l, const Mat3& w) {
+      const int blocks[2] = {ia, ib};
+      const Mat3* js[2] = {&l.ja, &l.jb};
+      for (int u = 0; u < 2; ++u) {
+        g.segment<3>(3 * blocks[u]) += js[u]->transpose() * w * l.r;
+        for (int v = 0; v < 2; ++v) {
+          const Mat3 hb = js[u]->transpose() * w * *js[v];
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+              h.emplace_back(3 * blocks[u] + r, 3 * blocks[v] + c, hb(r, c));
+        }
+      }
+    };
+    for (int i = 1; i < np; ++i) {
+      const Pose2 m = motion_[static_cast<size_t>(i)];
+      add(i - 1, i,
+          linearise(poses_[static_cast<size_t>(i - 1)], poses_[static_cast<size_t>(i)],
+                    [&](const Pose2& a, const Pose2& b) { return motion_residual(a, b, m); }),
+          motion_info_[static_cast<size_t>(i)]);
+    }
+    for (const Association& a : associations_) {
+      const Pose2& s = steps_[static_cast<size_t>(a.step)].sensor_in_robot;
+      const Vec3& z = observation(a).z;
+      const Linearised l = linearise(
+          poses_[static_cast<size_t>(a.step)], vehicles_[static_cast<size_t>(a.vehicle)],
+          [&](const Pose2& p, const Pose2& v) { return observation_residual(p, s, v, z); });
+      const double w = huber_weight(std::sqrt(l.r.dot(a.information * l.r)), o_.refine_huber);
+      add(a.step, np + a.vehicle, l, w * a.information);
+    }
+    // The first pose is held: a stiff prior on its correction.
+    for (int k = 0; k < 3; ++k) h.emplace_back(k, k, 1e12);
+    // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
+    for (int j = 0; j < nv; ++j)
+      for (int k = 0; k < 3; ++k) h.emplace_back(3 * (np + j) + k, 3 * (np + j) + k, 1e-6);
+    Eigen::SparseMatrix<double> hm(n, n);
+    hm.setFromTriplets(h.begin(), h.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(hm);
+    if (solver.info() != Eigen::Success) return false;
+    const Eigen::VectorXd dx = solver.solve(-g);
+    if (solver.info() != Eigen::Success || !dx.allFinite()) return false;
+    for (int i = 1; i < np; ++i)
+      poses_[static_cast<size_t>(i)] = plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * i));
+    for (int j = 0; j < nv; ++j) {
+      Pose2& v = vehicles_[static_cast<size_t>(j)];
+      v = plus(v, dx.segment<3>(3 * (np + j)));
+    }
+    return true;
+  }
+
+ public:
+  const std::vector<Pose2>& poses() const { return poses_; }
+  const std::vector<Pose2>& vehicles() const { return vehicles_; }
+  int associated() const { return static_cast<int>(associations_.size()); }
+
+ private:
+  const RefinementObservation& observation(const Association& a) const {
+    return steps_[static_cast<size_t>(a.step)].observations[static_cast<size_t>(a.observation)];
+  }
+
+  const std::vector<RefinementStep>& steps_;
+  const SlamOptions& slam_;
+  const MappingOptions& o_;
+  std::vector<Pose2> poses_;
+  std::vector<Pose2> vehicles_;
+  std::vector<Pose2> motion_;
+  std::vector<Mat3> motion_info_;
+  std::vector<Association> associations_;
+};
+
+}  // namespace
+
+MapRefinement refine_map(const std::vector<RefinementStep>& steps,
+                         const std::vector<Pose2>& initial_poses,
+                         const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
+                         const MappingOptions& options) {
+  MapRefinement out;
+  out.step_poses = initial_poses;
+  out.vehicles = initial_vehicles;
+  out.steps = static_cast<int>(steps.size());
+  for (const RefinementStep& s : steps) out.observations += static_cast<int>(s.observations.size());
+  if (steps.size() < 2 || steps.size() != initial_poses.size() || initial_vehicles.empty() ||
+      options.refine_passes <= 0)
+    return out;
+  Problem problem(steps, slam, options, initial_poses, initial_vehicles);
+  for (int pass = 0; pass < options.refine_passes; ++pass) {
+    problem.associate();
+    if (pass == 0) out.cost_before = problem.cost();
+    for (int it = 0; it < options.refine_iterations && problem.iterate(); ++it) ++out.iterations;
+  }
+  out.cost_after = problem.cost();
+  out.associated = problem.associated();
+  out.step_poses = problem.poses();
+  out.vehicles = problem.vehicles();
+  for (Pose2& v : out.vehicles) v.theta = normalize_axis(v.theta);
+  return out;
+}
+
+}  // namespace parkmap

@@ -1,0 +1,68 @@
+#pragma once
+// Least-squares refinement of the trajectory and the vehicle map once FastSLAM has built them
+// (an addition to the paper; issue 4, docs/slam.md "Refinement").
+//
+// Why: FastSLAM's estimate of the path is, after resampling, one particle lineage for most of a
+// lap, i.e. one draw from the posterior, and the map's vehicles were placed from that lineage's
+// poses while it explored. Closing a loop corrects the particles' current poses but not where
+// their early landmarks sit. Given the map (section 4) and the data association it implies,
+// the maximum a posteriori path and map are a small sparse least-squares problem: every FastSLAM
+// update step is a pose, every map vehicle a landmark, the odometry between consecutive steps
+// and every observation of a map vehicle are factors with the same noise models the filter
+// uses (motion_model.h, vehicle_slam_observation.h). It is solved by Gauss-Newton on the sparse
+// normal equations, with Huber weights against wrong associations, re-associating the
+// observations to the refined map between passes.
+//
+// Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
+// anchors the frame, as in FastSLAM); observations in each step's sensor frame.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/mapping/mapping_options.h"
+#include "core/slam/slam_options.h"
+
+namespace parkmap {
+
+// One vehicle observation: pose (x, y, theta modulo pi) in the sensor frame and its noise
+// covariance (LandmarkObservation's z and noise, vehicle_slam_observation.h).
+struct RefinementObservation {
+  Eigen::Vector3d z = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d noise = Eigen::Matrix3d::Identity();
+};
+
+// What the refinement keeps of one FastSLAM update step.
+struct RefinementStep {
+  int64_t scan = 0;  // index of the scan in the log
+  // Dead-reckoned pose at this scan (world frame) when the odometry links this step to the
+  // previous one without a gap; nullopt: no odometry link (laser-only, or after a gap).
+  std::optional<Pose2> odometry;
+  bool linked = false;  // `odometry` continues the previous step's (same odometry run)
+  Pose2 sensor_in_robot;
+  std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
+};
+
+struct MapRefinement {
+  std::vector<Pose2> step_poses;  // refined robot pose per step
+  std::vector<Pose2> vehicles;    // refined vehicle poses, theta in (-pi/2, pi/2]
+  int observations = 0;           // observations of the steps
+  int associated = 0;             // ... used in the last pass (associated to a map vehicle)
+  double cost_before = 0.0;       // robust cost at the start and at the end (chi2 units)
+  double cost_after = 0.0;
+  int steps = 0;            // poses refined
+  double elapsed_ms = 0.0;  // set by the caller that timed it (Pipeline::build_map)
+  int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)
+};
+
+// Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
+// `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the
+// previous one by the laser-only random walk over the scans between them. Cost O(passes x
+// iterations x (observations x vehicles in reach + steps)). Pure function.
+MapRefinement refine_map(const std::vector<RefinementStep>& steps,
+                         const std::vector<Pose2>& initial_poses,
+                         const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
+                         const MappingOptions& options);
+
+}  // namespace parkmap

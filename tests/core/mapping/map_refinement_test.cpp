@@ -1,0 +1,187 @@
+// Least-squares refinement of the map and path (core/mapping/map_refinement.h) on a synthetic
+// loop with known truth: a drifted path and the map placed from it are pulled back to the truth.
+#include "core/mapping/map_refinement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/geometry/angle.h"
+
+namespace parkmap {
+namespace {
+
+// A 40 m x 20 m rectangular loop driven twice around a block of cars, one step per metre.
+std::vector<Pose2> truth_path() {
+  std::vector<Pose2> path;
+  const double w = 40.0, h = 20.0;
+  for (int lap = 0; lap < 2; ++lap) {
+    for (int i = 0; i < 40; ++i) path.push_back({double(i), 0.0, 0.0});
+    for (int i = 0; i < 20; ++i) path.push_back({w, double(i), kPi / 2});
+    for (int i = 0; i < 40; ++i) path.push_back({w - i, h, kPi});
+    for (int i = 0; i < 20; ++i) path.push_back({0.0, h - i, -kPi / 2});
+  }
+  return path;
+}
+
+// Cars parked on both sides of the loop's edges, axes across the aisle or along it.
+std::vector<Pose2> truth_cars() {
+  std::vector<Pose2> cars;
+  for (int i = 0; i < 7; ++i) {
+    cars.push_back({3.0 + 5.0 * i, 4.0, kPi / 2});
+    cars.push_back({3.0 + 5.0 * i, -4.0, kPi / 2});
+    cars.push_back({3.0 + 5.0 * i, 16.0, kPi / 2});
+  }
+  for (int i = 0; i < 3; ++i) cars.push_back({44.0, 3.0 + 6.0 * i, kPi / 2 - 0.3});
+  return cars;
+}
+
+struct World {
+  std::vector<RefinementStep> steps;
+  std::vector<Pose2> truth, drifted, cars, drifted_cars;
+};
+
+// Odometry with a heading bias of `bias_rad` per metre (and no other error) and exact
+// observations of every car within 12 m. The initial guess is what FastSLAM hands over: a path
+// off the truth by a slowly varying error (up to 0.3 m and 0.6 deg, the opposite way on the
+// second lap than on the first, as after a loop closure that moved the current pose only) and
+// each car placed from the pose that first saw it.
+World make_world(double bias_rad, bool link_odometry = true) {
+  World w;
+  w.truth = truth_path();
+  w.cars = truth_cars();
+  const Pose2 sensor_in_robot(0.5, 0.0, 0.0);
+  Pose2 dr = w.truth[0];
+  w.drifted_cars.assign(w.cars.size(), Pose2());
+  std::vector<bool> placed(w.cars.size(), false);
+  const double n = static_cast<double>(w.truth.size());
+  for (size_t i = 0; i < w.truth.size(); ++i) {
+    if (i > 0) {
+      Pose2 d = w.truth[i - 1].between(w.truth[i]);
+      d.theta += bias_rad * std::hypot(d.x, d.y);
+      dr = dr * d;
+    }
+    const double a = 4.0 * kPi * static_cast<double>(i) / n;
+    w.drifted.push_back(w.truth[i] * Pose2(0.15 * std::sin(a), 0.15 * (std::cos(a) - 1.0),
+                                           deg2rad(0.3) * std::sin(a)));
+    RefinementStep s;
+    s.scan = static_cast<int64_t>(3 * i);
+    s.odometry = dr;
+    s.linked = link_odometry && i > 0;
+    if (!link_odometry) s.odometry.reset();
+    s.sensor_in_robot = sensor_in_robot;
+    const Pose2 sensor = w.truth[i] * sensor_in_robot;
+    for (size_t j = 0; j < w.cars.size(); ++j) {
+      if ((w.cars[j].translation() - sensor.translation()).norm() > 12.0) continue;
+      const Pose2 local = sensor.between(w.cars[j]);
+      RefinementObservation ob;
+      ob.z = {local.x, local.y, normalize_axis(local.theta)};
+      ob.noise = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.01 * 0.01).asDiagonal();
+      s.observations.push_back(ob);
+      if (!placed[j]) {
+        w.drifted_cars[j] = (w.drifted[i] * sensor_in_robot) * local;
+        w.drifted_cars[j].theta = normalize_axis(w.drifted_cars[j].theta);
+        placed[j] = true;
+      }
+    }
+    w.steps.push_back(std::move(s));
+  }
+  return w;
+}
+
+double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  double s = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    s += (a[i].translation() - b[i].translation()).squaredNorm();
+  return std::sqrt(s / static_cast<double>(a.size()));
+}
+
+double worst_axis_error(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  double e = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    e = std::max(e, std::abs(axis_diff(a[i].theta, b[i].theta)));
+  return e;
+}
+
+SlamOptions slam_options() {
+  SlamOptions o;
+  o.odom_noise_trans_per_m = 0.02;
+  o.odom_noise_rot_per_rad = 0.03;
+  o.odom_noise_rot_per_m = 0.005;
+  return o;
+}
+
+// Dead reckoning alone would be tens of metres off after two laps.
+constexpr double kBias = 0.003;  // rad per metre: 41 deg over the two laps
+
+TEST(MapRefinement, PullsADriftedPathAndItsMapBackToTheTruth) {
+  const World w = make_world(kBias);
+  const double before_path = rmse(w.drifted, w.truth), before_map = rmse(w.drifted_cars, w.cars);
+  ASSERT_GT(before_path, 0.1);
+  ASSERT_GT(before_map, 0.1);
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  EXPECT_EQ(r.steps, static_cast<int>(w.steps.size()));
+  EXPECT_EQ(r.associated, r.observations) << "every exact observation finds its car";
+  EXPECT_LT(r.cost_after, 0.01 * r.cost_before);
+  EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
+  EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
+  EXPECT_LT(worst_axis_error(r.vehicles, w.cars), deg2rad(0.5));
+  // The first pose anchors the frame.
+  EXPECT_EQ(r.step_poses[0].x, w.drifted[0].x);
+  EXPECT_EQ(r.step_poses[0].theta, w.drifted[0].theta);
+}
+
+TEST(MapRefinement, AnAxisSeenTheOtherWayRoundIsTheSameAxis) {
+  World w = make_world(kBias);
+  for (RefinementStep& s : w.steps)
+    for (RefinementObservation& ob : s.observations) ob.z.z() = normalize_angle(ob.z.z() + kPi);
+  for (Pose2& c : w.drifted_cars) c.theta = normalize_angle(c.theta + kPi);
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
+  EXPECT_LT(worst_axis_error(r.vehicles, w.cars), deg2rad(0.5));
+  for (const Pose2& v : r.vehicles) {
+    EXPECT_GT(v.theta, -kPi / 2 - 1e-12);
+    EXPECT_LE(v.theta, kPi / 2 + 1e-12);
+  }
+}
+
+TEST(MapRefinement, WrongDetectionsAreLeftOutOrDownWeighted) {
+  World w = make_world(kBias);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  // A phantom beside every tenth step: some far from any car (not associated), some within a
+  // metre of one (associated, then down-weighted by the Huber loss).
+  for (size_t i = 0; i < w.steps.size(); i += 10) {
+    RefinementObservation ob;
+    ob.z = {u(rng), u(rng), 0.3};
+    ob.noise = Eigen::Vector3d(0.01, 0.01, 1e-4).asDiagonal();
+    w.steps[i].observations.push_back(ob);
+  }
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  EXPECT_LT(r.associated, r.observations);
+  EXPECT_LT(rmse(r.step_poses, w.truth), 0.08);
+  EXPECT_LT(rmse(r.vehicles, w.cars), 0.08);
+}
+
+TEST(MapRefinement, WorksWithoutOdometryFromTheObservationsAlone) {
+  const World w = make_world(kBias, false);
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
+  EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
+}
+
+TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
+  const World w = make_world(kBias);
+  MappingOptions off;
+  off.refine_passes = 0;
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), off);
+  EXPECT_EQ(rmse(r.step_poses, w.drifted), 0.0);
+  EXPECT_EQ(rmse(r.vehicles, w.drifted_cars), 0.0);
+  const MapRefinement empty = refine_map(w.steps, w.drifted, {}, slam_options(), {});
+  EXPECT_EQ(rmse(empty.step_poses, w.drifted), 0.0);
+  EXPECT_TRUE(empty.vehicles.empty());
+}
+
+}  // namespace
+}  // namespace parkmap
