@@ -3,15 +3,19 @@
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
+#include <QOpenGLFunctions>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "widgets/palette.h"
 
@@ -29,7 +33,7 @@ constexpr int kDefaultSettleMs = 250;
 
 void VtkView::install_default_surface_format() {
   // PLATFORM.md: VTK 9.1 needs a 3.2 core profile with a depth buffer, set before QApplication
-  // so every QOpenGLWidget context gets it.
+  // so every view's context gets it.
   QSurfaceFormat fmt;
   fmt.setRenderableType(QSurfaceFormat::OpenGL);
   fmt.setVersion(3, 2);
@@ -43,13 +47,16 @@ void VtkView::install_default_surface_format() {
 }
 
 VtkView::VtkView(QWidget* parent)
-    : QOpenGLWidget(parent),
+    : QWidget(parent),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       renderer_(vtkSmartPointer<vtkRenderer>::New()) {
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
-  // The steps VTK's own Qt widget takes: Qt owns the context; VTK renders into its own
-  // framebuffer which paintGL blits into the widget's.
+  // paintEvent covers every pixel with the rendered image.
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setAttribute(Qt::WA_NoSystemBackground);
+  // The steps VTK's own Qt widget takes: the view owns the context; VTK renders into its own
+  // framebuffer, which is read back after each render.
   window_->SetOwnContext(false);
   window_->SetReadyForRendering(false);
   window_->SetFrameBlitModeToNoBlit();
@@ -72,18 +79,41 @@ VtkView::VtkView(QWidget* parent)
 }
 
 VtkView::~VtkView() {
-  // The context outlives this destructor (QOpenGLWidget's destroys it): stop it calling back.
-  disconnect(context_connection_);
   release_gl();
   window_->RemoveAllObservers();
 }
 
 void VtkView::release_gl() {
-  if (!window_->GetReadyForRendering() || context() == nullptr) return;
-  makeCurrent();
-  window_->Finalize();
+  if (!context_) return;
+  if (window_->GetReadyForRendering() && context_->makeCurrent(surface_.get())) {
+    window_->Finalize();
+    context_->doneCurrent();
+  }
   window_->SetReadyForRendering(false);
-  doneCurrent();
+  context_.reset();
+  surface_.reset();
+}
+
+bool VtkView::ensure_gl() {
+  if (context_) return window_->GetReadyForRendering();
+  surface_ = std::make_unique<QOffscreenSurface>();
+  surface_->setFormat(QSurfaceFormat::defaultFormat());
+  surface_->create();
+  context_ = std::make_unique<QOpenGLContext>();
+  context_->setFormat(QSurfaceFormat::defaultFormat());
+  if (!context_->create() || !context_->makeCurrent(surface_.get())) {
+    std::cerr << "VtkView: no OpenGL context\n";
+    return false;
+  }
+  window_->GetState()->Reset();
+  window_->SetReadyForRendering(true);
+  window_->OpenGLInitContext();
+  return true;
+}
+
+void VtkView::request_render() {
+  image_stale_ = true;
+  update();
 }
 
 vtkRenderer* VtkView::renderer() const { return renderer_; }
@@ -91,12 +121,9 @@ vtkGenericOpenGLRenderWindow* VtkView::render_window() const { return window_; }
 
 void VtkView::on_vtk_event(vtkObject*, unsigned long event_id, void* call_data) {
   if (event_id == vtkCommand::WindowMakeCurrentEvent) {
-    // PLATFORM.md: not QOpenGLWidget::makeCurrent(), which rebinds the widget's framebuffer
-    // behind VTK's state cache (everything then renders black).
-    if (context() != nullptr) context()->makeCurrent(context()->surface());
+    if (context_) context_->makeCurrent(surface_.get());
   } else if (event_id == vtkCommand::WindowIsCurrentEvent) {
-    *static_cast<bool*>(call_data) =
-        context() != nullptr && QOpenGLContext::currentContext() == context();
+    *static_cast<bool*>(call_data) = context_ && QOpenGLContext::currentContext() == context_.get();
   }
 }
 
@@ -108,16 +135,10 @@ void VtkView::sync_render_window_size() const {
   if (cur[0] != w || cur[1] != h) window_->SetSize(w, h);
 }
 
-void VtkView::initializeGL() {
-  disconnect(context_connection_);
-  context_connection_ =
-      connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkView::release_gl);
-  window_->GetState()->Reset();
-  window_->SetReadyForRendering(true);
-  window_->OpenGLInitContext();
+void VtkView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  image_stale_ = true;
 }
-
-void VtkView::resizeGL(int, int) { sync_render_window_size(); }
 
 void VtkView::set_interaction_settle_ms(int ms) { settle_timer_.setInterval(std::max(0, ms)); }
 
@@ -128,30 +149,54 @@ void VtkView::note_interaction() {
 
 void VtkView::prepare_render(bool) {}
 
-void VtkView::paintGL() {
+void VtkView::render_image() {
+  image_stale_ = false;
+  if (!ensure_gl() || !context_->makeCurrent(surface_.get())) return;
   prepare_render(interacting());
   sync_render_window_size();
   renderer_->ResetCameraClippingRange();
   const int* size = window_->GetSize();
+  const int w = size[0], h = size[1];
   vtkOpenGLState* state = window_->GetState();
   state->Reset();
   state->Push();
   window_->Render();
-  // Copy VTK's display framebuffer into the widget's framebuffer (the recipe's last step).
-  QOpenGLExtraFunctions* f = context()->extraFunctions();
-  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
-  f->glDrawBuffers(1, &draw_buffer);
-  window_->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1],
-                                  GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  // An opaque alpha channel, so grabFramebuffer() and compositors never see through the view.
-  GLboolean mask[4];
-  f->glGetBooleanv(GL_COLOR_WRITEMASK, mask);
-  f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  f->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  f->glClear(GL_COLOR_BUFFER_BIT);
-  f->glColorMask(mask[0], mask[1], mask[2], mask[3]);
+  // Read VTK's display framebuffer back: BGRA bytes are QImage's 32-bit 0xAARRGGBB on this
+  // little-endian machine; OpenGL's rows run bottom up.
+  if (image_.width() != w || image_.height() != h) image_ = QImage(w, h, QImage::Format_RGB32);
+  state->PushReadFramebufferBinding();
+  vtkOpenGLFramebufferObject* fbo = window_->GetDisplayFramebuffer();
+  fbo->Bind(GL_READ_FRAMEBUFFER);
+  fbo->ActivateReadBuffer(0);
+  QOpenGLFunctions* f = context_->functions();
+  f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  f->glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, image_.bits());
+  state->PopReadFramebufferBinding();
   state->Pop();
+  image_.mirror();
+  // Opaque, whatever the translucent layers left in the alpha channel.
+  for (int y = 0; y < h; ++y) {
+    auto* row = reinterpret_cast<QRgb*>(image_.scanLine(y));
+    for (int x = 0; x < w; ++x) row[x] |= 0xff000000u;
+  }
+  image_.setDevicePixelRatio(devicePixelRatioF());
+}
+
+void VtkView::paintEvent(QPaintEvent*) {
+  if (image_stale_) render_image();
+  QPainter p(this);
+  if (image_.isNull()) {
+    p.fillRect(rect(), palette::background());
+    return;
+  }
+  p.drawImage(QPointF(0.0, 0.0), image_);
+}
+
+QImage VtkView::grabFramebuffer() {
+  render_image();
+  QImage out = image_;
+  out.setDevicePixelRatio(1.0);
+  return out;
 }
 
 void VtkView::fit_world_rect(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double margin) {

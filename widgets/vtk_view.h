@@ -1,7 +1,12 @@
 #pragma once
-// VtkView: a Qt 6 QOpenGLWidget that hosts a VTK 9 render window (the recipe of PLATFORM.md:
-// vtkGenericOpenGLRenderWindow drawing into Qt's context, blitted into the widget's
-// framebuffer). VTK's own Qt module is built against Qt 5 here and must never be linked.
+// VtkView: a Qt 6 widget that hosts a VTK 9 render window. VTK's own Qt module is built against
+// Qt 5 here and must never be linked. A vtkGenericOpenGLRenderWindow renders into its own
+// framebuffer in an OpenGL context of the view's own (on an offscreen surface); the pixels are
+// read back into an image that paintEvent draws. The view is a plain raster widget on purpose
+// (issue 8): a QOpenGLWidget makes Qt compose the whole top-level window through OpenGL on every
+// update of any widget in it (the window's backing store copied twice and uploaded as a
+// texture, the composition drawn and swapped), which under Xvfb's software OpenGL cost more
+// than the VTK render itself; a raster window flushes only the dirty regions.
 //
 // Camera: top-down 2D by default (world x right, y up, z towards the viewer; parallel
 // projection). Left drag pans, the wheel zooms about the cursor, right drag rotates the view
@@ -9,18 +14,22 @@
 // GUI thread only.
 #include <vtkSmartPointer.h>
 #include <Eigen/Core>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPointF>
 #include <QTimer>
+#include <QWidget>
+#include <memory>
 #include <optional>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 class vtkObject;
+class QOffscreenSurface;
+class QOpenGLContext;
 
 namespace parkmap {
 
-class VtkView : public QOpenGLWidget {
+class VtkView : public QWidget {
   Q_OBJECT
 
  public:
@@ -57,8 +66,10 @@ class VtkView : public QOpenGLWidget {
   // Where the world point (x, y, z) projects, in widget logical pixels (origin top left).
   QPointF widget_pos_of(const Eigen::Vector2d& world, double z = 0.0) const;
 
-  // Schedules a redraw. VTK renders only inside paintGL, never synchronously.
-  void request_render() { update(); }
+  // Schedules a redraw: VTK renders at the next paint, never synchronously.
+  void request_render();
+  // Renders now and returns the view's pixels (device pixels, opaque).
+  QImage grabFramebuffer();
 
   // Interaction (issue 8): a camera change (pan, zoom, rotation, orbit) makes the renders of
   // the next `settle_ms` interactive; a subclass may draw cheap levels of detail in them
@@ -75,9 +86,8 @@ class VtkView : public QOpenGLWidget {
   void world_clicked(double x_m, double y_m, Qt::KeyboardModifiers modifiers);
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -87,6 +97,8 @@ class VtkView : public QOpenGLWidget {
 
  private:
   void note_interaction();
+  bool ensure_gl();
+  void render_image();
   void release_gl();
   void on_vtk_event(vtkObject* caller, unsigned long event_id, void* call_data);
   void sync_render_window_size() const;
@@ -98,7 +110,10 @@ class VtkView : public QOpenGLWidget {
   QPointF press_pos_;
   QPointF last_pos_;
   bool dragged_ = false;
-  QMetaObject::Connection context_connection_;
+  std::unique_ptr<QOpenGLContext> context_;
+  std::unique_ptr<QOffscreenSurface> surface_;
+  QImage image_;              // the last render (device pixels)
+  bool image_stale_ = true;   // the scene or the size changed since image_ was rendered
   bool interacting_ = false;  // a camera change less than the settle time ago
   QTimer settle_timer_;       // the full-detail render after the camera stops
 };

@@ -40,7 +40,7 @@ bool wait_for_frame(MainWindow& window, int index, int timeout_ms, QString* erro
 }
 
 QImage grab_widget(QWidget& widget) {
-  // Let pending paints (VTK renders inside paintGL) run before grabbing.
+  // Let pending paints (VTK renders inside the views' paint events) run before grabbing.
   for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
   return widget.grab().toImage();
 }

@@ -2,13 +2,13 @@
 // and reports, it asserts nothing about speed). Two measurements on the real main window:
 //  1. replay: a log replayed at 1x (75 Hz for a 1-degree LMS log) with every scene layer on;
 //     per displayed frame, the UI thread's busy time from the redraw that picked up the frame to
-//     the next one (layer rebuild, the scene view's paintGL, the window's composition and
+//     the next one (layer rebuild, the scene view's render, the window's flush and
 //     every other event in between), measured around each top-level event in
 //     QApplication::notify; also the interval between displayed frames and the lateness of a
 //     5 ms probe timer (how long the event loop was blocked);
 //  2. points: N accumulated scan points (default 1 million) in the history layer; after each
 //     camera change (pan, zoom in, zoom out), the time of a synchronous render of the scene
-//     view (grabFramebuffer: paintGL plus the read-back of its pixels): these renders are
+//     view (grabFramebuffer: the VTK render plus the read-back of its pixels): these renders are
 //     interactive and draw the layer's level of detail (point_lod.h); then the full-detail
 //     render once the camera has stopped (settled), and the interactive renders without the
 //     points (the fixed cost of a render).
@@ -20,19 +20,23 @@
 #include <QEventLoop>
 #include <QFile>
 #include <QImage>
+#include <QOpenGLWidget>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
 #include "app/studio/screenshot.h"
+#include "widgets/histogram_volume_view.h"
 #include "widgets/playback_bar.h"
 #include "widgets/scene/layer_id.h"
 #include "widgets/scene/poly_builder.h"
@@ -58,33 +62,104 @@ nlohmann::json summary(std::vector<double> v) {
 }
 
 // Times every top-level event delivered on the GUI thread (nested deliveries are part of their
-// parent's time).
+// parent's time). Also splits each top-level event's time by kind (the per-frame breakdown):
+// "build" = timers and queued calls (the redraw timer builds the layers), "paint" = window
+// update requests (widget painting and the window's composition), within them "gl:<name>" =
+// the paint of each OpenGL view (the VTK render and the read-back) and "raster" = the
+// paint of every other widget; the rest of "paint" is the composition and the buffer swap.
 class TimedApplication : public QApplication {
  public:
   using QApplication::QApplication;
   bool notify(QObject* receiver, QEvent* event) override {
-    if (depth_ > 0) return QApplication::notify(receiver, event);
+    if (depth_ > 0) {
+      if (event->type() != QEvent::Paint || depth_ > 1)
+        return QApplication::notify(receiver, event);
+      ++depth_;
+      const double t0 = now_ms(clock_);
+      const bool r = QApplication::notify(receiver, event);
+      const double dt = now_ms(clock_) - t0;
+      --depth_;
+      // The VTK views (parkmap::VtkView, a QOpenGLWidget before issue 8's change).
+      QWidget* gl = qobject_cast<parkmap::VtkView*>(receiver);
+      if (!gl) gl = qobject_cast<QOpenGLWidget*>(receiver);
+      if (gl) {
+        parts_["gl:" + gl->objectName().toStdString()] += dt;
+        ++counts_["gl:" + gl->objectName().toStdString()];
+      } else {
+        parts_["raster"] += dt;
+      }
+      return r;
+    }
     ++depth_;
     const double t0 = now_ms(clock_);
     const bool r = QApplication::notify(receiver, event);
-    busy_ms_ += now_ms(clock_) - t0;
+    const double dt = now_ms(clock_) - t0;
+    busy_ms_ += dt;
     --depth_;
+    switch (event->type()) {
+      case QEvent::UpdateRequest:
+        parts_["paint"] += dt;
+        ++counts_["paint"];
+        break;
+      case QEvent::Timer:
+      case QEvent::MetaCall:
+        parts_["build"] += dt;
+        break;
+      default:
+        parts_["other"] += dt;
+        break;
+    }
     return r;
   }
   double busy_ms() const { return busy_ms_; }
   const QElapsedTimer& clock() const { return clock_; }
   void start_clock() { clock_.start(); }
+  // The breakdown since the last call (ms by kind, and the number of paints by kind).
+  std::map<std::string, double> take_parts() { return std::exchange(parts_, {}); }
+  std::map<std::string, int> take_counts() { return std::exchange(counts_, {}); }
 
  private:
   int depth_ = 0;
   double busy_ms_ = 0.0;
   QElapsedTimer clock_;
+  std::map<std::string, double> parts_;
+  std::map<std::string, int> counts_;
 };
 
 void run_events_for(int ms) {
   QEventLoop loop;
   QTimer::singleShot(ms, &loop, &QEventLoop::quit);
   loop.exec();
+}
+
+// Mean breakdown (ms by kind, paints by kind per frame) of all frames and of the slowest 10 %
+// (frame_ms[i] is the frame ending at the (i + 1)-th breakdown: the build of frame i + 1 runs
+// before its own frame_shown, so the breakdown of the events completed after frame i's signal
+// is frame i + 1's paint and frame i + 1's build).
+nlohmann::json breakdown(const std::vector<double>& frame_ms,
+                         const std::vector<std::map<std::string, double>>& parts,
+                         const std::vector<std::map<std::string, int>>& counts) {
+  const size_t n = std::min(frame_ms.size(), parts.size());
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return frame_ms[a] < frame_ms[b]; });
+  auto mean_of = [&](size_t from) {
+    std::map<std::string, double> ms, paints;
+    double frame = 0.0;
+    for (size_t k = from; k < n; ++k) {
+      const size_t i = order[k];
+      frame += frame_ms[i];
+      for (const auto& [key, v] : parts[i]) ms[key] += v;
+      for (const auto& [key, v] : counts[i]) paints[key] += v;
+    }
+    const double m = std::max<size_t>(1, n - from);
+    for (auto& [key, v] : ms) v /= m;
+    for (auto& [key, v] : paints) v /= m;
+    return nlohmann::json{
+        {"frames", n - from}, {"frame_ms", frame / m}, {"ms", ms}, {"paints", paints}};
+  };
+  return {{"all", mean_of(0)}, {"slowest_10pct", mean_of(n - n / 10)}};
 }
 
 nlohmann::json measure_replay(TimedApplication& app, MainWindow& w, int seconds) {
@@ -97,12 +172,19 @@ nlohmann::json measure_replay(TimedApplication& app, MainWindow& w, int seconds)
   run_events_for(1500);  // warm-up: shader compilation under llvmpipe
 
   std::vector<double> frame_busy_ms, frame_interval_ms, late_ms;
+  // Per frame: the breakdown of the top-level events completed since the previous frame.
+  std::vector<std::map<std::string, double>> frame_parts;
+  std::vector<std::map<std::string, int>> frame_counts;
   double last_busy = app.busy_ms(), last_t = now_ms(app.clock());
+  app.take_parts();
+  app.take_counts();
   const int scans_before = w.worker()->scans_stepped();
   const auto c = QObject::connect(&w, &MainWindow::frame_shown, &w, [&](int) {
     const double busy = app.busy_ms(), t = now_ms(app.clock());
     frame_busy_ms.push_back(busy - last_busy);
     frame_interval_ms.push_back(t - last_t);
+    frame_parts.push_back(app.take_parts());
+    frame_counts.push_back(app.take_counts());
     last_busy = busy;
     last_t = t;
   });
@@ -127,6 +209,8 @@ nlohmann::json measure_replay(TimedApplication& app, MainWindow& w, int seconds)
   // The first sample spans the warm-up boundary.
   if (!frame_busy_ms.empty()) frame_busy_ms.erase(frame_busy_ms.begin());
   if (!frame_interval_ms.empty()) frame_interval_ms.erase(frame_interval_ms.begin());
+  if (!frame_parts.empty()) frame_parts.erase(frame_parts.begin());
+  if (!frame_counts.empty()) frame_counts.erase(frame_counts.begin());
   return {{"seconds", elapsed_s},
           {"frames_shown", frame_busy_ms.size()},
           {"frames_per_s", static_cast<double>(frame_busy_ms.size()) / elapsed_s},
@@ -134,7 +218,8 @@ nlohmann::json measure_replay(TimedApplication& app, MainWindow& w, int seconds)
           {"scans_per_s", scans / elapsed_s},
           {"frame_ms", summary(frame_busy_ms)},
           {"frame_interval_ms", summary(frame_interval_ms)},
-          {"event_loop_late_ms", summary(late_ms)}};
+          {"event_loop_late_ms", summary(late_ms)},
+          {"breakdown", breakdown(frame_busy_ms, frame_parts, frame_counts)}};
 }
 
 // Synchronous renders of the scene view after `n` camera changes (pan, zoom in, zoom out).
@@ -254,6 +339,8 @@ int main(int argc, char** argv) {
   TimedApplication app(argc, argv);
   app.start_clock();
   MainWindow w(/*persist_settings=*/false);
+  if (w.histogram_volume_view()->objectName().isEmpty())
+    w.histogram_volume_view()->setObjectName("volume");
   w.resize(width, height);
   w.show();
   w.open_log(QString::fromStdString(log));
