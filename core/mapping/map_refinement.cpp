@@ -3,7 +3,9 @@
 #include <Eigen/LU>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "core/geometry/angle.h"
 #include "core/slam/motion_model.h"
@@ -147,20 +149,24 @@ class Problem {
   bool step() {
     const int np = static_cast<int>(poses_.size()), nv = static_cast<int>(vehicles_.size());
     const int n = 3 * (np + nv);
-    std::vector<Eigen::Triplet<double>> h;
+    // The normal equations by 3x3 blocks: one per variable on the diagonal, one per pair of
+    // variables a factor joins (each odometry link, each step-vehicle pair observed), so that
+    // memory grows with the pairs, not with the observations.
+    std::vector<Mat3> diagonal(static_cast<size_t>(np + nv), Mat3::Zero());
+    std::unordered_map<int64_t, Mat3> off_diagonal;  // key: row block * (np + nv) + column block
+    off_diagonal.reserve(2 * static_cast<size_t>(np) + associations_.size());
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
     auto add = [&](int ia, int ib, const Linearised& l, const Mat3& w) {
-      const int blocks[2] = {ia, ib};
-      const Mat3* js[2] = {&l.ja, &l.jb};
-      for (int u = 0; u < 2; ++u) {
-        g.segment<3>(3 * blocks[u]) += js[u]->transpose() * w * l.r;
-        for (int v = 0; v < 2; ++v) {
-          const Mat3 hb = js[u]->transpose() * w * *js[v];
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-              h.emplace_back(3 * blocks[u] + r, 3 * blocks[v] + c, hb(r, c));
-        }
-      }
+      const Mat3 wja = w * l.ja, wjb = w * l.jb;
+      g.segment<3>(3 * ia) += wja.transpose() * l.r;
+      g.segment<3>(3 * ib) += wjb.transpose() * l.r;
+      diagonal[static_cast<size_t>(ia)] += l.ja.transpose() * wja;
+      diagonal[static_cast<size_t>(ib)] += l.jb.transpose() * wjb;
+      // Lower triangle only (the solver reads that): row block > column block.
+      const Mat3 cross = ib > ia ? Mat3(l.jb.transpose() * wja) : Mat3(l.ja.transpose() * wjb);
+      const int64_t key = int64_t(std::max(ia, ib)) * (np + nv) + std::min(ia, ib);
+      auto [it, fresh] = off_diagonal.try_emplace(key, cross);
+      if (!fresh) it->second += cross;
     };
     for (int i = 1; i < np; ++i) {
       const Pose2 m = motion_[static_cast<size_t>(i)];
@@ -179,10 +185,20 @@ class Problem {
       add(a.step, np + a.vehicle, l, w * a.information);
     }
     // The first pose is held: a stiff prior on its correction.
-    for (int k = 0; k < 3; ++k) h.emplace_back(k, k, 1e12);
+    diagonal[0] += 1e12 * Mat3::Identity();
     // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
-    for (int j = 0; j < nv; ++j)
-      for (int k = 0; k < 3; ++k) h.emplace_back(3 * (np + j) + k, 3 * (np + j) + k, 1e-6);
+    for (int j = 0; j < nv; ++j) diagonal[static_cast<size_t>(np + j)] += 1e-6 * Mat3::Identity();
+    std::vector<Eigen::Triplet<double>> h;
+    h.reserve(6 * diagonal.size() + 9 * off_diagonal.size());
+    for (size_t b = 0; b < diagonal.size(); ++b)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c <= r; ++c)
+          h.emplace_back(3 * int(b) + r, 3 * int(b) + c, diagonal[b](r, c));
+    for (const auto& [key, m] : off_diagonal) {
+      const int rb = int(key / (np + nv)), cb = int(key % (np + nv));
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) h.emplace_back(3 * rb + r, 3 * cb + c, m(r, c));
+    }
     Eigen::SparseMatrix<double> hm(n, n);
     hm.setFromTriplets(h.begin(), h.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(hm);
