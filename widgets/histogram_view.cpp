@@ -129,7 +129,10 @@ void HistogramView::rebuild() {
   }
   dirty_ = false;
   const HistogramSlice max_slice = histogram_->max_over_theta();
-  const HistogramSlice slice = theta_ ? histogram_->at_theta(*theta_) : max_slice;
+  // A reference, not a copy of the maximum slice (a full grid per frame while playing).
+  HistogramSlice theta_slice;
+  if (theta_) theta_slice = histogram_->at_theta(*theta_);
+  const HistogramSlice& slice = theta_ ? theta_slice : max_slice;
   // The same cells and normalisation (the volume's maximum) for every slice, so slices
   // compare with each other.
   const QRect cells = filled_cell_rect(max_slice);

@@ -1,9 +1,11 @@
 #include "widgets/scene/scene_layer.h"
 
 #include <vtkActor.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 namespace parkmap {
 
@@ -13,6 +15,18 @@ void configure(vtkPolyDataMapper& m) {
   m.SetScalarModeToUsePointData();
   m.SetColorModeToDirectScalars();
   m.ScalarVisibilityOn();
+}
+
+// Whether any point colour of `poly` ("colors", RGBA bytes) is translucent.
+bool has_translucent_colors(vtkPolyData& poly) {
+  auto* c = vtkUnsignedCharArray::SafeDownCast(poly.GetPointData()->GetScalars());
+  if (c == nullptr || c->GetNumberOfComponents() != 4) return false;
+  const unsigned char* rgba = c->GetPointer(0);
+  const vtkIdType n = c->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i) {
+    if (rgba[4 * i + 3] < 255) return true;
+  }
+  return false;
 }
 }  // namespace
 
@@ -43,6 +57,13 @@ void SceneLayer::set_data(vtkSmartPointer<vtkPolyData> poly) {
   mapper_->SetInputData(data_);
   lod_ = decimate_points(*data_, lod_options_.budget_points);
   lod_mapper_->SetInputData(lod_.poly ? lod_.poly.Get() : data_.Get());
+  // Told instead of asked: otherwise VTK asks every render, several times per actor, whether
+  // the colours are opaque (vtkScalarsToColors::IsOpaque: the range of the alpha component of
+  // each new array through vtkSMPTools, with a thread-pool dispatch and a sysfs read of the CPU
+  // count per call; issue 8's profile). The decimated copy keeps colours of the data.
+  const bool translucent = has_translucent_colors(*data_);
+  actor_->SetForceOpaque(!translucent);
+  actor_->SetForceTranslucent(translucent);
   set_coarse(coarse_);
 }
 
