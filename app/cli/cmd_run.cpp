@@ -108,13 +108,17 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
   j["source"] = {{"log", name}, {"records", read.records}, {"skipped", read.skipped}};
   j["seed"] = pipeline.params().slam.seed;
   if (refinement.steps > 0) {
-    j["refinement"] = {{"steps", refinement.steps},
-                       {"observations", refinement.observations},
-                       {"associated", refinement.associated},
-                       {"iterations", refinement.iterations},
-                       {"cost_before", refinement.cost_before},
-                       {"cost_after", refinement.cost_after},
-                       {"ms", refinement.elapsed_ms}};
+    j["refinement"] = {
+        {"steps", refinement.steps},
+        {"observations", refinement.observations},
+        {"associated", refinement.associated},
+        {"iterations", refinement.iterations},
+        {"cost_before", refinement.cost_before},
+        {"cost_after", refinement.cost_after},
+        {"odometry_scale_error", refinement.odometry_scale_error},
+        {"odometry_rotation_scale_error", refinement.odometry_rotation_scale_error},
+        {"odometry_heading_drift_rad_per_m", refinement.odometry_heading_drift_rad_per_m},
+        {"ms", refinement.elapsed_ms}};
   }
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });

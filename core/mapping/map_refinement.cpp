@@ -18,10 +18,17 @@ using Mat3 = Eigen::Matrix3d;
 
 Pose2 plus(const Pose2& p, const Vec3& d) { return {p.x + d.x(), p.y + d.y(), p.theta + d.z()}; }
 
-// Odometry factor: the relative motion between two steps against the odometry's.
-Vec3 motion_residual(const Pose2& a, const Pose2& b, const Pose2& measured) {
+// Odometry factor: the relative motion between two steps against the odometry's, the latter
+// corrected by the odometry's calibration c = (translation scale error, rotation scale error,
+// heading drift in rad per metre): measured distance = true x (1 + c0), measured turn =
+// true x (1 + c1) + c2 x distance. Those are the systematic errors of wheel odometry (a wheel
+// radius, a track width, a misaligned wheel) that the filter's random-walk model cannot
+// represent: over a lap they are metres, not the model's decimetres.
+Vec3 motion_residual(const Pose2& a, const Pose2& b, const Pose2& measured, const Vec3& c) {
   const Pose2 d = a.between(b);
-  return {d.x - measured.x, d.y - measured.y, angle_diff(d.theta, measured.theta)};
+  const double s = 1.0 + c(0);
+  const double turn = (measured.theta - c(2) * std::hypot(measured.x, measured.y)) / (1.0 + c(1));
+  return {d.x - measured.x / s, d.y - measured.y / s, angle_diff(d.theta, turn)};
 }
 
 // Observation factor: where the vehicle appears from the step's sensor against the detection.
@@ -38,6 +45,7 @@ Vec3 observation_residual(const Pose2& robot, const Pose2& sensor_in_robot, cons
 struct Linearised {
   Vec3 r;
   Mat3 ja, jb;
+  Mat3 jc = Mat3::Zero();  // over the odometry calibration (motion factors only)
 };
 
 template <class F>
@@ -76,7 +84,7 @@ class Problem {
     motion_.resize(steps_.size());
     for (size_t i = 1; i < steps_.size(); ++i) {
       Mat3 cov;
-      if (steps_[i].linked && steps_[i].odometry && steps_[i - 1].odometry) {
+      if (linked(i)) {
         motion_[i] = steps_[i - 1].odometry->between(*steps_[i].odometry);
         cov = odometry_motion_prior(Pose2(), motion_[i], slam_).cov;
       } else {
@@ -121,9 +129,10 @@ class Problem {
   double cost() const {
     double c = 0.0;
     for (size_t i = 1; i < steps_.size(); ++i) {
-      const Vec3 r = motion_residual(poses_[i - 1], poses_[i], motion_[i]);
+      const Vec3 r = motion_residual(poses_[i - 1], poses_[i], motion_[i], calibration(i));
       c += r.dot(motion_info_[i] * r);
     }
+    c += calibration_.dot(calibration_information() * calibration_);
     for (const Association& a : associations_) {
       const Vec3 r = observation_residual(poses_[a.step], steps_[a.step].sensor_in_robot,
                                           vehicles_[a.vehicle], observation(a).z);
@@ -148,32 +157,56 @@ class Problem {
  private:
   bool step() {
     const int np = static_cast<int>(poses_.size()), nv = static_cast<int>(vehicles_.size());
-    const int n = 3 * (np + nv);
+    const int nb = np + nv + 1;  // blocks: poses, vehicles, the odometry calibration
+    const int n = 3 * nb;
     // The normal equations by 3x3 blocks: one per variable on the diagonal, one per pair of
     // variables a factor joins (each odometry link, each step-vehicle pair observed), so that
     // memory grows with the pairs, not with the observations.
-    std::vector<Mat3> diagonal(static_cast<size_t>(np + nv), Mat3::Zero());
+    std::vector<Mat3> diagonal(static_cast<size_t>(nb), Mat3::Zero());
     std::unordered_map<int64_t, Mat3> off_diagonal;  // key: row block * (np + nv) + column block
     off_diagonal.reserve(2 * static_cast<size_t>(np) + associations_.size());
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-    auto add = [&](int ia, int ib, const Linearised& l, const Mat3& w) {
-      const Mat3 wja = w * l.ja, wjb = w * l.jb;
-      g.segment<3>(3 * ia) += wja.transpose() * l.r;
-      g.segment<3>(3 * ib) += wjb.transpose() * l.r;
-      diagonal[static_cast<size_t>(ia)] += l.ja.transpose() * wja;
-      diagonal[static_cast<size_t>(ib)] += l.jb.transpose() * wjb;
-      // Lower triangle only (the solver reads that): row block > column block.
-      const Mat3 cross = ib > ia ? Mat3(l.jb.transpose() * wja) : Mat3(l.ja.transpose() * wjb);
-      const int64_t key = int64_t(std::max(ia, ib)) * (np + nv) + std::min(ia, ib);
-      auto [it, fresh] = off_diagonal.try_emplace(key, cross);
-      if (!fresh) it->second += cross;
+    // A factor over blocks (index, Jacobian): J' W r into g, J' W J into the blocks; only the
+    // lower triangle (row block > column block), which is what the solver reads.
+    auto add = [&](std::initializer_list<std::pair<int, const Mat3*>> blocks, const Vec3& r,
+                   const Mat3& w) {
+      for (const auto& [bu, ju] : blocks) {
+        const Mat3 wju = w * *ju;
+        g.segment<3>(3 * bu) += wju.transpose() * r;
+        for (const auto& [bv, jv] : blocks) {
+          if (bv > bu) continue;
+          const Mat3 m = jv->transpose() * wju;  // block (bu, bv) = Ju' W Jv, transposed here
+          if (bv == bu) {
+            diagonal[static_cast<size_t>(bu)] += m;
+            continue;
+          }
+          const Mat3 lower = m.transpose();
+          auto [it, fresh] = off_diagonal.try_emplace(int64_t(bu) * nb + bv, lower);
+          if (!fresh) it->second += lower;
+        }
+      }
     };
+    const int calibration_block = np + nv;
     for (int i = 1; i < np; ++i) {
-      const Pose2 m = motion_[static_cast<size_t>(i)];
-      add(i - 1, i,
-          linearise(poses_[static_cast<size_t>(i - 1)], poses_[static_cast<size_t>(i)],
-                    [&](const Pose2& a, const Pose2& b) { return motion_residual(a, b, m); }),
-          motion_info_[static_cast<size_t>(i)]);
+      const size_t k = static_cast<size_t>(i);
+      const Pose2 m = motion_[k];
+      const Vec3 c = calibration(k);
+      Linearised l = linearise(poses_[k - 1], poses_[k], [&](const Pose2& a, const Pose2& b) {
+        return motion_residual(a, b, m, c);
+      });
+      if (linked(k) && o_.refine_odometry_calibration) {
+        constexpr double kStep = 1e-6;
+        for (int j = 0; j < 3; ++j) {
+          Vec3 e = Vec3::Zero();
+          e(j) = kStep;
+          l.jc.col(j) = (motion_residual(poses_[k - 1], poses_[k], m, c + e) -
+                         motion_residual(poses_[k - 1], poses_[k], m, c - e)) /
+                        (2.0 * kStep);
+        }
+        add({{i - 1, &l.ja}, {i, &l.jb}, {calibration_block, &l.jc}}, l.r, motion_info_[k]);
+      } else {
+        add({{i - 1, &l.ja}, {i, &l.jb}}, l.r, motion_info_[k]);
+      }
     }
     for (const Association& a : associations_) {
       const Pose2& s = steps_[static_cast<size_t>(a.step)].sensor_in_robot;
@@ -182,12 +215,15 @@ class Problem {
           poses_[static_cast<size_t>(a.step)], vehicles_[static_cast<size_t>(a.vehicle)],
           [&](const Pose2& p, const Pose2& v) { return observation_residual(p, s, v, z); });
       const double w = huber_weight(std::sqrt(l.r.dot(a.information * l.r)), o_.refine_huber);
-      add(a.step, np + a.vehicle, l, w * a.information);
+      add({{a.step, &l.ja}, {np + a.vehicle, &l.jb}}, l.r, w * a.information);
     }
     // The first pose is held: a stiff prior on its correction.
     diagonal[0] += 1e12 * Mat3::Identity();
     // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
     for (int j = 0; j < nv; ++j) diagonal[static_cast<size_t>(np + j)] += 1e-6 * Mat3::Identity();
+    // The calibration's prior: zero, within a few per cent (or held at zero when off).
+    diagonal[static_cast<size_t>(calibration_block)] += calibration_information();
+    g.segment<3>(3 * calibration_block) += calibration_information() * calibration_;
     std::vector<Eigen::Triplet<double>> h;
     h.reserve(6 * diagonal.size() + 9 * off_diagonal.size());
     for (size_t b = 0; b < diagonal.size(); ++b)
@@ -195,7 +231,7 @@ class Problem {
         for (int c = 0; c <= r; ++c)
           h.emplace_back(3 * int(b) + r, 3 * int(b) + c, diagonal[b](r, c));
     for (const auto& [key, m] : off_diagonal) {
-      const int rb = int(key / (np + nv)), cb = int(key % (np + nv));
+      const int rb = int(key / nb), cb = int(key % nb);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) h.emplace_back(3 * rb + r, 3 * cb + c, m(r, c));
     }
@@ -211,6 +247,7 @@ class Problem {
       Pose2& v = vehicles_[static_cast<size_t>(j)];
       v = plus(v, dx.segment<3>(3 * (np + j)));
     }
+    calibration_ += dx.segment<3>(3 * calibration_block);
     return true;
   }
 
@@ -218,8 +255,20 @@ class Problem {
   const std::vector<Pose2>& poses() const { return poses_; }
   const std::vector<Pose2>& vehicles() const { return vehicles_; }
   int associated() const { return static_cast<int>(associations_.size()); }
+  const Vec3& calibration() const { return calibration_; }
 
  private:
+  bool linked(size_t i) const {
+    return steps_[i].linked && steps_[i].odometry && steps_[i - 1].odometry;
+  }
+  // The calibration applies to odometry links only (a random-walk link has no odometry).
+  Vec3 calibration(size_t i) const { return linked(i) ? calibration_ : Vec3::Zero(); }
+  Mat3 calibration_information() const {
+    // Off: the block is in no factor, so it stays exactly zero.
+    if (!o_.refine_odometry_calibration) return Mat3::Identity();
+    return Vec3(1.0 / (0.05 * 0.05), 1.0 / (0.05 * 0.05), 1.0 / (0.01 * 0.01)).asDiagonal();
+  }
+
   const RefinementObservation& observation(const Association& a) const {
     return steps_[static_cast<size_t>(a.step)].observations[static_cast<size_t>(a.observation)];
   }
@@ -232,6 +281,7 @@ class Problem {
   std::vector<Pose2> motion_;
   std::vector<Mat3> motion_info_;
   std::vector<Association> associations_;
+  Vec3 calibration_ = Vec3::Zero();
 };
 
 }  // namespace
@@ -257,6 +307,9 @@ MapRefinement refine_map(const std::vector<RefinementStep>& steps,
   out.cost_after = problem.cost();
   out.associated = problem.associated();
   out.step_poses = problem.poses();
+  out.odometry_scale_error = problem.calibration()(0);
+  out.odometry_rotation_scale_error = problem.calibration()(1);
+  out.odometry_heading_drift_rad_per_m = problem.calibration()(2);
   out.vehicles = problem.vehicles();
   for (Pose2& v : out.vehicles) v.theta = normalize_axis(v.theta);
   return out;

@@ -51,6 +51,11 @@ struct MapRefinement {
   int associated = 0;             // ... used in the last pass (associated to a map vehicle)
   double cost_before = 0.0;       // robust cost at the start and at the end (chi2 units)
   double cost_after = 0.0;
+  // The odometry's calibration estimated with them (zero when off): measured distance = true x
+  // (1 + scale error), measured turn = true x (1 + rotation scale error) + drift x distance.
+  double odometry_scale_error = 0.0;
+  double odometry_rotation_scale_error = 0.0;
+  double odometry_heading_drift_rad_per_m = 0.0;
   int steps = 0;            // poses refined
   double elapsed_ms = 0.0;  // set by the caller that timed it (Pipeline::build_map)
   int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)

@@ -47,7 +47,7 @@ struct World {
 // off the truth by a slowly varying error (up to 0.3 m and 0.6 deg, the opposite way on the
 // second lap than on the first, as after a loop closure that moved the current pose only) and
 // each car placed from the pose that first saw it.
-World make_world(double bias_rad, bool link_odometry = true) {
+World make_world(double bias_rad, bool link_odometry = true, double scale_error = 0.0) {
   World w;
   w.truth = truth_path();
   w.cars = truth_cars();
@@ -60,6 +60,8 @@ World make_world(double bias_rad, bool link_odometry = true) {
     if (i > 0) {
       Pose2 d = w.truth[i - 1].between(w.truth[i]);
       d.theta += bias_rad * std::hypot(d.x, d.y);
+      d.x *= 1.0 + scale_error;
+      d.y *= 1.0 + scale_error;
       dr = dr * d;
     }
     const double a = 4.0 * kPi * static_cast<double>(i) / n;
@@ -169,6 +171,20 @@ TEST(MapRefinement, WorksWithoutOdometryFromTheObservationsAlone) {
   const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
   EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
+}
+
+TEST(MapRefinement, EstimatesTheOdometrysScaleErrorAndHeadingDriftWhenAsked) {
+  const World w = make_world(kBias, true, 0.03);
+  MappingOptions o;
+  const MapRefinement off = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), o);
+  EXPECT_EQ(off.odometry_scale_error, 0.0);
+  o.refine_odometry_calibration = true;
+  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), o);
+  EXPECT_NEAR(r.odometry_scale_error, 0.03, 0.003);
+  EXPECT_NEAR(r.odometry_heading_drift_rad_per_m, kBias, 0.0003);
+  EXPECT_NEAR(r.odometry_rotation_scale_error, 0.0, 0.01);
+  EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
+  EXPECT_LT(rmse(r.step_poses, w.truth), rmse(off.step_poses, w.truth));
 }
 
 TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
