@@ -2,6 +2,7 @@
 
 #include <vtkCoordinate.h>
 #include <vtkPolyData.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -13,6 +14,12 @@ size_t slot(LayerId id) { return static_cast<size_t>(id); }
 }  // namespace
 
 SceneView::SceneView(QWidget* parent) : VtkView(parent) {
+  // Translucent layers (faded history, particles) blended in draw order (vtkRenderStepsPass:
+  // its translucent step is vtkTranslucentPass) instead of VTK 9.1's default order-independent
+  // pass, which adds full-viewport float buffers, a depth copy and a composite to every render
+  // (issue 8). The layers are drawn in layer_infos() order anyway, the top-down view has one
+  // depth order, and the translucent layers are points that hardly overlap each other.
+  renderer()->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
   // Actors are added in draw order; with equal depth VTK keeps insertion order, and the
   // small per-layer z of layer_infos() makes the order hold in the top-down view too.
   for (const auto& info : layer_infos()) {
