@@ -54,6 +54,36 @@ TEST(VtkView, DrawsPointsWhereWidgetPosOfProjectsThem) {
   EXPECT_EQ(img.pixelColor(20, 20).alpha(), 255);
 }
 
+// The widget paints the last render and renders again only when told the scene changed (issue 8:
+// a raster widget painting a read-back image): a grab of the widget shows the new data after
+// request_render, and a paint without a change repeats the same pixels.
+TEST(VtkView, PaintsTheNewSceneAfterRequestRender) {
+  PARKMAP_REQUIRE_DISPLAY();
+  VtkView view;
+  view.resize(200, 160);
+  SceneLayer layer(LayerId::kScan);
+  layer.set_point_size(10.0);
+  const QColor red(230, 20, 20), blue(20, 20, 230);
+  PolyBuilder b;
+  b.add_point({2.0, 1.0}, red);
+  layer.set_data(b.build());
+  view.renderer()->AddActor(layer.actor());
+  view.fit_world_rect({-10.0, -10.0}, {10.0, 10.0}, 0.0);
+  view.show();
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  const QPointF at = view.widget_pos_of({2.0, 1.0});
+  const QImage first = view.grab().toImage();
+  EXPECT_GT(test::count_color_near(first, at, 3, red), 10);
+  EXPECT_EQ(view.grab().toImage(), first);
+  b.clear();
+  b.add_point({2.0, 1.0}, blue);
+  layer.set_data(b.build());
+  view.request_render();
+  const QImage second = view.grab().toImage();
+  EXPECT_GT(test::count_color_near(second, at, 3, blue), 10);
+  EXPECT_EQ(test::count_color_near(second, at, 3, red), 0);
+}
+
 TEST(VtkView, WorldAtInvertsWidgetPosOf) {
   PARKMAP_REQUIRE_DISPLAY();
   VtkView view;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QImage>
+#include <QOpenGLWidget>
 #include <optional>
 
 #include "app/studio/screenshot.h"
@@ -87,6 +88,20 @@ TEST_F(MainWindowTest, HiddenLayersAreNotDrawn) {
   window_->apply_layers({LayerId::kScan});
   const QImage img2 = grab_widget(*window_->scene_view()).convertToFormat(QImage::Format_RGB32);
   EXPECT_GT(scan_points_on_screen(*window_, img2), 0.95);
+}
+
+// Issue 8: no QOpenGLWidget anywhere in the window. One would make Qt compose the whole window
+// through OpenGL on every update of any widget (under Xvfb's software OpenGL that cost more
+// than the scene's render); the VTK views are raster widgets painting their read-back image,
+// and the window's own grab shows the scene.
+TEST_F(MainWindowTest, ComposesWithoutOpenGLWidgets) {
+  EXPECT_TRUE(window_->findChildren<QOpenGLWidget*>().isEmpty());
+  window_->seek(12);
+  QString error;
+  ASSERT_TRUE(wait_for_frame(*window_, 12, 20000, &error)) << error.toStdString();
+  const QImage img = grab_widget(*window_).convertToFormat(QImage::Format_RGB32);
+  const QPointF offset = window_->scene_view()->mapTo(window_.get(), QPoint(0, 0));
+  EXPECT_GT(scan_points_on_screen(*window_, img, {}, offset), 0.95);
 }
 
 TEST_F(MainWindowTest, PlaysAsFastAsPossibleToTheEnd) {
