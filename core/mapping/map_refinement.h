@@ -61,6 +61,14 @@ struct MapRefinement {
   int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)
 };
 
+// Appends `step` to `steps`, or folds its observations into the last step (a keyframe) when
+// the odometry links the two and the robot moved less than options.refine_keyframe_m (and
+// turned less than 20 deg) in between: the observations are moved into the keyframe's sensor
+// frame by the odometry's motion and their noise grows by that motion's (motion_model.h). Fewer
+// poses make the refinement's solve faster and smaller; 0 m keeps every step.
+void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep step,
+                            const SlamOptions& slam, const MappingOptions& options);
+
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
 // `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the
 // previous one by the laser-only random walk over the scans between them. Cost O(passes x

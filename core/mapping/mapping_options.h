@@ -16,6 +16,7 @@ struct MappingOptions {
   int refine_iterations = 4;       // Gauss-Newton iterations per pass
   double refine_gate_chi2 = 16.0;  // Mahalanobis squared distance of an association, 3 dof
   double refine_huber = 2.0;       // whitened residual beyond which a factor's weight falls
+  double refine_keyframe_m = 0.0;  // update steps closer than this along the odometry share a pose
   bool refine_odometry_calibration = false;  // also estimate the odometry's scale errors and drift
 
   template <class V>
@@ -41,6 +42,9 @@ struct MappingOptions {
       FieldSpec{1.0, 1000.0, "", "refinement: Mahalanobis squared distance of an association"});
     v("refine_huber", refine_huber,
       FieldSpec{0.1, 100.0, "", "refinement: whitened residual beyond which weights fall (Huber)"});
+    v("refine_keyframe_m", refine_keyframe_m,
+      FieldSpec{0.0, 50.0, "m",
+                "refinement: one pose per this much travel (0: every update step)"});
     v("refine_odometry_calibration", refine_odometry_calibration,
       FieldSpec{0, 1, "",
                 "refinement: estimate the odometry's scale errors and heading drift too"});

@@ -263,7 +263,7 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   s.sensor_in_robot = scan.sensor_in_robot;
   s.observations.reserve(obs.size());
   for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
-  steps_.push_back(std::move(s));
+  append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
   odometry_unbroken_ = odometry.has_value();
 }
 

@@ -187,6 +187,34 @@ TEST(MapRefinement, EstimatesTheOdometrysScaleErrorAndHeadingDriftWhenAsked) {
   EXPECT_LT(rmse(r.step_poses, w.truth), rmse(off.step_poses, w.truth));
 }
 
+TEST(MapRefinement, KeyframesCarryTheStepsBetweenThemAndGiveTheSameMap) {
+  // The simulator's heading drift (0.0003 rad/m): over a keyframe's 3 m the odometry that moves
+  // the observations is then good to a few centimetres, within the noise it adds.
+  const World w = make_world(0.0003);
+  MappingOptions o;
+  o.refine_keyframe_m = 3.5;  // the steps are 1 m apart: every fourth is a keyframe on straights
+  std::vector<RefinementStep> folded;
+  std::vector<Pose2> initial, truth;
+  for (size_t i = 0; i < w.steps.size(); ++i) {
+    const size_t before = folded.size();
+    append_refinement_step(folded, w.steps[i], slam_options(), o);
+    if (folded.size() > before) {
+      initial.push_back(w.drifted[i]);
+      truth.push_back(w.truth[i]);
+    }
+  }
+  size_t observations = 0;
+  for (const RefinementStep& s : folded) observations += s.observations.size();
+  size_t all = 0;
+  for (const RefinementStep& s : w.steps) all += s.observations.size();
+  EXPECT_EQ(observations, all) << "folding keeps every observation";
+  EXPECT_LT(folded.size(), w.steps.size() / 3);
+  EXPECT_GT(folded.size(), w.steps.size() / 5);
+  const MapRefinement r = refine_map(folded, initial, w.drifted_cars, slam_options(), o);
+  EXPECT_LT(rmse(r.step_poses, truth), 0.05);
+  EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
+}
+
 TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
   const World w = make_world(kBias);
   MappingOptions off;
