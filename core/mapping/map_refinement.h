@@ -1,6 +1,6 @@
 #pragma once
 // Least-squares refinement of the trajectory and the vehicle map once FastSLAM has built them
-// (an addition to the paper; issue 4, docs/slam.md "Refinement").
+// (an addition to the paper; issue 4, docs/slam.md "Session 5").
 //
 // Why: FastSLAM's estimate of the path is, after resampling, one particle lineage for most of a
 // lap, i.e. one draw from the posterior, and the map's vehicles were placed from that lineage's
@@ -15,34 +15,14 @@
 //
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
-#include <Eigen/Core>
-#include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "core/geometry/pose2.h"
 #include "core/mapping/mapping_options.h"
+#include "core/mapping/refinement_step.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {
-
-// One vehicle observation: pose (x, y, theta modulo pi) in the sensor frame and its noise
-// covariance (LandmarkObservation's z and noise, vehicle_slam_observation.h).
-struct RefinementObservation {
-  Eigen::Vector3d z = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d noise = Eigen::Matrix3d::Identity();
-};
-
-// What the refinement keeps of one FastSLAM update step.
-struct RefinementStep {
-  int64_t scan = 0;  // index of the scan in the log
-  // Dead-reckoned pose at this scan (world frame) when the odometry links this step to the
-  // previous one without a gap; nullopt: no odometry link (laser-only, or after a gap).
-  std::optional<Pose2> odometry;
-  bool linked = false;  // `odometry` continues the previous step's (same odometry run)
-  Pose2 sensor_in_robot;
-  std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
-};
 
 struct MapRefinement {
   std::vector<Pose2> step_poses;  // refined robot pose per step
@@ -60,14 +40,6 @@ struct MapRefinement {
   double elapsed_ms = 0.0;  // set by the caller that timed it (Pipeline::build_map)
   int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)
 };
-
-// Appends `step` to `steps`, or folds its observations into the last step (a keyframe) when
-// the odometry links the two and the robot moved less than options.refine_keyframe_m (and
-// turned less than 20 deg) in between: the observations are moved into the keyframe's sensor
-// frame by the odometry's motion and their noise grows by that motion's (motion_model.h). Fewer
-// poses make the refinement's solve faster and smaller; 0 m keeps every step.
-void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep step,
-                            const SlamOptions& slam, const MappingOptions& options);
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
 // `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the

@@ -1,0 +1,41 @@
+#pragma once
+// What the least-squares refinement (map_refinement.h) keeps of each FastSLAM update step, and
+// how steps are recorded: one pose per step, or per keyframe when steps are folded together.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/mapping/mapping_options.h"
+#include "core/slam/slam_options.h"
+
+namespace parkmap {
+
+// One vehicle observation: pose (x, y, theta modulo pi) in the sensor frame and its noise
+// covariance (LandmarkObservation's z and noise, vehicle_slam_observation.h).
+struct RefinementObservation {
+  Eigen::Vector3d z = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d noise = Eigen::Matrix3d::Identity();
+};
+
+// What the refinement keeps of one FastSLAM update step.
+struct RefinementStep {
+  int64_t scan = 0;  // index of the scan in the log
+  // Dead-reckoned pose at this scan (world frame) when the odometry links this step to the
+  // previous one without a gap; nullopt: no odometry link (laser-only, or after a gap).
+  std::optional<Pose2> odometry;
+  bool linked = false;  // `odometry` continues the previous step's (same odometry run)
+  Pose2 sensor_in_robot;
+  std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
+};
+
+// Appends `step` to `steps`, or folds its observations into the last step (a keyframe) when
+// the odometry links the two and the robot moved less than options.refine_keyframe_m (and
+// turned less than 20 deg) in between: the observations are moved into the keyframe's sensor
+// frame by the odometry's motion and their noise grows by that motion's (motion_model.h). Fewer
+// poses make the refinement's solve faster and smaller; 0 m keeps every step.
+void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep step,
+                            const SlamOptions& slam, const MappingOptions& options);
+
+}  // namespace parkmap
