@@ -304,7 +304,14 @@ def main():
                       f"from {mem[0]['scans']} to {mem[-1]['scans']} scans, about "
                       f"{per_scan:.0f} bytes per scan: the per-scan records the outputs need "
                       "(the weighted-mean, best-particle and odometry trajectories, one pose each, "
-                      "and the per-scan stage times behind the quantiles of stats.json); scans, "
+                      "and the per-scan stage times behind the quantiles of stats.json) and, for "
+                      "the final least-squares refinement (core/mapping/map_refinement.h), every "
+                      "update step's observations and the sparse solve at the end, which grow with "
+                      "the distance driven (" + ", ".join(
+                          f"{r['stats'].get('refinement', {}).get('steps', 0)} steps, "
+                          f"{fmt(r['stats'].get('refinement', {}).get('ms', 0.0))} ms"
+                          for r in mem) + f" at {', '.join(str(r['scans']) for r in mem)} scans; "
+                      "`mapping.refine_passes` 0 leaves only the per-scan records); scans, "
                       "detections and frames are not kept, and the landmark maps grow with the number of "
                       "landmarks (see the landmarks column), not of scans.\n")
         md.append("Map and trajectory accuracy of these runs (`parkmap eval`), for reference:\n")
