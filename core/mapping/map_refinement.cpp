@@ -73,8 +73,8 @@ struct Association {
 
 class Problem {
  public:
-  Problem(const std::vector<RefinementStep>& steps, const SlamOptions& slam,
-          const MappingOptions& o, std::vector<Pose2> poses, std::vector<Pose2> vehicles)
+  Problem(const RefinementSteps& steps, const SlamOptions& slam, const MappingOptions& o,
+          std::vector<Pose2> poses, std::vector<Pose2> vehicles)
       : steps_(steps),
         slam_(slam),
         o_(o),
@@ -85,14 +85,14 @@ class Problem {
     for (size_t i = 1; i < steps_.size(); ++i) {
       Mat3 cov;
       if (linked(i)) {
-        motion_[i] = steps_[i - 1].odometry->between(*steps_[i].odometry);
+        motion_[i] = steps_[i - 1]->odometry->between(*steps_[i]->odometry);
         cov = odometry_motion_prior(Pose2(), motion_[i], slam_).cov;
       } else {
         // No odometry between the two: the laser-only random walk over the scans between them,
         // centred on the filter's own relative motion.
         motion_[i] = poses_[i - 1].between(poses_[i]);
         const double n =
-            static_cast<double>(std::max<int64_t>(1, steps_[i].scan - steps_[i - 1].scan));
+            static_cast<double>(std::max<int64_t>(1, steps_[i]->scan - steps_[i - 1]->scan));
         cov = random_walk_prior(Pose2(), slam_).cov * n;
       }
       // A floor keeps a standstill's zero-variance motion invertible (1 mm, 0.1 mrad).
@@ -106,9 +106,9 @@ class Problem {
   void associate() {
     associations_.clear();
     for (size_t i = 0; i < steps_.size(); ++i) {
-      const Pose2 sensor = poses_[i] * steps_[i].sensor_in_robot;
-      for (size_t k = 0; k < steps_[i].observations.size(); ++k) {
-        const RefinementObservation& ob = steps_[i].observations[k];
+      const Pose2 sensor = poses_[i] * steps_[i]->sensor_in_robot;
+      for (size_t k = 0; k < steps_[i]->observations.size(); ++k) {
+        const RefinementObservation& ob = steps_[i]->observations[k];
         const Mat3 info = ob.noise.inverse();
         const Eigen::Vector2d w = sensor.transform(ob.z.head<2>());
         double best = o_.refine_gate_chi2;
@@ -116,7 +116,7 @@ class Problem {
         for (size_t j = 0; j < vehicles_.size(); ++j) {
           if ((vehicles_[j].translation() - w).squaredNorm() > 9.0) continue;  // 3 m
           const Vec3 r =
-              observation_residual(poses_[i], steps_[i].sensor_in_robot, vehicles_[j], ob.z);
+              observation_residual(poses_[i], steps_[i]->sensor_in_robot, vehicles_[j], ob.z);
           const double d2 = r.dot(info * r);
           if (d2 < best) best = d2, best_j = static_cast<int>(j);
         }
@@ -134,7 +134,7 @@ class Problem {
     }
     c += calibration_.dot(calibration_information() * calibration_);
     for (const Association& a : associations_) {
-      const Vec3 r = observation_residual(poses_[a.step], steps_[a.step].sensor_in_robot,
+      const Vec3 r = observation_residual(poses_[a.step], steps_[a.step]->sensor_in_robot,
                                           vehicles_[a.vehicle], observation(a).z);
       c += huber_cost(std::sqrt(r.dot(a.information * r)), o_.refine_huber);
     }
@@ -209,7 +209,7 @@ class Problem {
       }
     }
     for (const Association& a : associations_) {
-      const Pose2& s = steps_[static_cast<size_t>(a.step)].sensor_in_robot;
+      const Pose2& s = steps_[static_cast<size_t>(a.step)]->sensor_in_robot;
       const Vec3& z = observation(a).z;
       const Linearised l = linearise(
           poses_[static_cast<size_t>(a.step)], vehicles_[static_cast<size_t>(a.vehicle)],
@@ -259,7 +259,7 @@ class Problem {
 
  private:
   bool linked(size_t i) const {
-    return steps_[i].linked && steps_[i].odometry && steps_[i - 1].odometry;
+    return steps_[i]->linked && steps_[i]->odometry && steps_[i - 1]->odometry;
   }
   // The calibration applies to odometry links only (a random-walk link has no odometry).
   Vec3 calibration(size_t i) const { return linked(i) ? calibration_ : Vec3::Zero(); }
@@ -270,10 +270,10 @@ class Problem {
   }
 
   const RefinementObservation& observation(const Association& a) const {
-    return steps_[static_cast<size_t>(a.step)].observations[static_cast<size_t>(a.observation)];
+    return steps_[static_cast<size_t>(a.step)]->observations[static_cast<size_t>(a.observation)];
   }
 
-  const std::vector<RefinementStep>& steps_;
+  const RefinementSteps& steps_;
   const SlamOptions& slam_;
   const MappingOptions& o_;
   std::vector<Pose2> poses_;
@@ -286,15 +286,14 @@ class Problem {
 
 }  // namespace
 
-MapRefinement refine_map(const std::vector<RefinementStep>& steps,
-                         const std::vector<Pose2>& initial_poses,
+MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
   out.steps = static_cast<int>(steps.size());
-  for (const RefinementStep& s : steps) out.observations += static_cast<int>(s.observations.size());
+  for (const auto& s : steps) out.observations += static_cast<int>(s->observations.size());
   if (steps.size() < 2 || steps.size() != initial_poses.size() || initial_vehicles.empty() ||
       options.refine_passes <= 0)
     return out;

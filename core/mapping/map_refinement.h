@@ -45,8 +45,7 @@ struct MapRefinement {
 // `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the
 // previous one by the laser-only random walk over the scans between them. Cost O(passes x
 // iterations x (observations x vehicles in reach + steps)). Pure function.
-MapRefinement refine_map(const std::vector<RefinementStep>& steps,
-                         const std::vector<Pose2>& initial_poses,
+MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options);
 

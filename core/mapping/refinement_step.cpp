@@ -7,17 +7,18 @@
 
 namespace parkmap {
 
-void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep step,
-                            const SlamOptions& slam, const MappingOptions& options) {
+void append_refinement_step(RefinementSteps& steps, RefinementStep step, const SlamOptions& slam,
+                            const MappingOptions& options) {
   constexpr double kMaxTurn = 0.35;  // rad
   const bool foldable = options.refine_keyframe_m > 0.0 && !steps.empty() && step.linked &&
-                        step.odometry && steps.back().odometry;
-  const Pose2 motion = foldable ? steps.back().odometry->between(*step.odometry) : Pose2();
+                        step.odometry && steps.back()->odometry;
+  const Pose2 motion = foldable ? steps.back()->odometry->between(*step.odometry) : Pose2();
   if (!foldable || std::hypot(motion.x, motion.y) >= options.refine_keyframe_m ||
       std::abs(motion.theta) >= kMaxTurn) {
-    steps.push_back(std::move(step));
+    steps.push_back(std::make_shared<const RefinementStep>(std::move(step)));
     return;
   }
+  auto keyframe = std::make_shared<RefinementStep>(*steps.back());
   // In the keyframe's sensor frame: S^-1 * motion * S * z.
   const Pose2& sensor = step.sensor_in_robot;
   const Pose2 to_keyframe = sensor.inverse() * motion * sensor;
@@ -34,9 +35,9 @@ void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep s
     noise.topLeftCorner<2, 2>() +=
         motion_cov.topLeftCorner<2, 2>() + motion_cov(2, 2) * range2 * Eigen::Matrix2d::Identity();
     noise(2, 2) += motion_cov(2, 2);
-    steps.back().observations.push_back(
-        {Eigen::Vector3d(z.x, z.y, normalize_axis(z.theta)), noise});
+    keyframe->observations.push_back({Eigen::Vector3d(z.x, z.y, normalize_axis(z.theta)), noise});
   }
+  steps.back() = std::move(keyframe);
 }
 
 }  // namespace parkmap

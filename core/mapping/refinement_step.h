@@ -3,6 +3,7 @@
 // how steps are recorded: one pose per step, or per keyframe when steps are folded together.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -30,12 +31,17 @@ struct RefinementStep {
   std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
 };
 
+// A run's steps. Shared, immutable steps: copying a pipeline (the studio keeps a checkpoint copy
+// every 200 scans) copies one pointer per step, not its observations.
+using RefinementSteps = std::vector<std::shared_ptr<const RefinementStep>>;
+
 // Appends `step` to `steps`, or folds its observations into the last step (a keyframe) when
 // the odometry links the two and the robot moved less than options.refine_keyframe_m (and
 // turned less than 20 deg) in between: the observations are moved into the keyframe's sensor
 // frame by the odometry's motion and their noise grows by that motion's (motion_model.h). Fewer
-// poses make the refinement's solve faster and smaller; 0 m keeps every step.
-void append_refinement_step(std::vector<RefinementStep>& steps, RefinementStep step,
-                            const SlamOptions& slam, const MappingOptions& options);
+// poses make the refinement's solve faster and smaller; 0 m keeps every step. A folded keyframe
+// is replaced by a new one (the old may be shared).
+void append_refinement_step(RefinementSteps& steps, RefinementStep step, const SlamOptions& slam,
+                            const MappingOptions& options);
 
 }  // namespace parkmap

@@ -273,15 +273,14 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     return {};
   std::vector<Pose2> poses, vehicles;
   poses.reserve(steps_.size());
-  for (const RefinementStep& s : steps_)
-    poses.push_back(map.trajectory[static_cast<size_t>(s.scan)].pose);
+  for (const auto& s : steps_) poses.push_back(map.trajectory[static_cast<size_t>(s->scan)].pose);
   for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
   const MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping);
   for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
   // Scans between two steps move with the step before them (the correction is rigid).
   size_t i = 0;
   for (size_t k = 0; k < map.trajectory.size(); ++k) {
-    while (i + 1 < steps_.size() && static_cast<size_t>(steps_[i + 1].scan) <= k) ++i;
+    while (i + 1 < steps_.size() && static_cast<size_t>(steps_[i + 1]->scan) <= k) ++i;
     const Pose2 correction = r.step_poses[i] * poses[i].inverse();
     map.trajectory[k].pose = correction * map.trajectory[k].pose;
   }

@@ -90,7 +90,7 @@ class Pipeline {
   int64_t map_index_ = -1;
   std::shared_ptr<const Frame> last_;
   // Every update step's observations, for the refinement of the final map (map_refinement.h).
-  std::vector<RefinementStep> steps_;
+  RefinementSteps steps_;
   bool odometry_unbroken_ = false;  // every scan since the last step had odometry
 };
 

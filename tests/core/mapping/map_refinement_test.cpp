@@ -92,6 +92,13 @@ World make_world(double bias_rad, bool link_odometry = true, double scale_error 
   return w;
 }
 
+// The refinement reads shared, immutable steps (what a Pipeline keeps).
+RefinementSteps shared(const std::vector<RefinementStep>& steps) {
+  RefinementSteps out;
+  for (const RefinementStep& s : steps) out.push_back(std::make_shared<const RefinementStep>(s));
+  return out;
+}
+
 double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
   double s = 0.0;
   for (size_t i = 0; i < a.size(); ++i)
@@ -122,7 +129,8 @@ TEST(MapRefinement, PullsADriftedPathAndItsMapBackToTheTruth) {
   const double before_path = rmse(w.drifted, w.truth), before_map = rmse(w.drifted_cars, w.cars);
   ASSERT_GT(before_path, 0.1);
   ASSERT_GT(before_map, 0.1);
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  const MapRefinement r =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_EQ(r.steps, static_cast<int>(w.steps.size()));
   EXPECT_EQ(r.associated, r.observations) << "every exact observation finds its car";
   EXPECT_LT(r.cost_after, 0.01 * r.cost_before);
@@ -139,7 +147,8 @@ TEST(MapRefinement, AnAxisSeenTheOtherWayRoundIsTheSameAxis) {
   for (RefinementStep& s : w.steps)
     for (RefinementObservation& ob : s.observations) ob.z.z() = normalize_angle(ob.z.z() + kPi);
   for (Pose2& c : w.drifted_cars) c.theta = normalize_angle(c.theta + kPi);
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  const MapRefinement r =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
   EXPECT_LT(worst_axis_error(r.vehicles, w.cars), deg2rad(0.5));
   for (const Pose2& v : r.vehicles) {
@@ -160,7 +169,8 @@ TEST(MapRefinement, WrongDetectionsAreLeftOutOrDownWeighted) {
     ob.noise = Eigen::Vector3d(0.01, 0.01, 1e-4).asDiagonal();
     w.steps[i].observations.push_back(ob);
   }
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  const MapRefinement r =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_LT(r.associated, r.observations);
   EXPECT_LT(rmse(r.step_poses, w.truth), 0.08);
   EXPECT_LT(rmse(r.vehicles, w.cars), 0.08);
@@ -168,7 +178,8 @@ TEST(MapRefinement, WrongDetectionsAreLeftOutOrDownWeighted) {
 
 TEST(MapRefinement, WorksWithoutOdometryFromTheObservationsAlone) {
   const World w = make_world(kBias, false);
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), {});
+  const MapRefinement r =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_LT(rmse(r.step_poses, w.truth), 0.05);
   EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
 }
@@ -176,10 +187,11 @@ TEST(MapRefinement, WorksWithoutOdometryFromTheObservationsAlone) {
 TEST(MapRefinement, EstimatesTheOdometrysScaleErrorAndHeadingDriftWhenAsked) {
   const World w = make_world(kBias, true, 0.03);
   MappingOptions o;
-  const MapRefinement off = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), o);
+  const MapRefinement off =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), o);
   EXPECT_EQ(off.odometry_scale_error, 0.0);
   o.refine_odometry_calibration = true;
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), o);
+  const MapRefinement r = refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), o);
   EXPECT_NEAR(r.odometry_scale_error, 0.03, 0.003);
   EXPECT_NEAR(r.odometry_heading_drift_rad_per_m, kBias, 0.0003);
   EXPECT_NEAR(r.odometry_rotation_scale_error, 0.0, 0.01);
@@ -193,7 +205,7 @@ TEST(MapRefinement, KeyframesCarryTheStepsBetweenThemAndGiveTheSameMap) {
   const World w = make_world(0.0003);
   MappingOptions o;
   o.refine_keyframe_m = 3.5;  // the steps are 1 m apart: every fourth is a keyframe on straights
-  std::vector<RefinementStep> folded;
+  RefinementSteps folded;
   std::vector<Pose2> initial, truth;
   for (size_t i = 0; i < w.steps.size(); ++i) {
     const size_t before = folded.size();
@@ -204,7 +216,7 @@ TEST(MapRefinement, KeyframesCarryTheStepsBetweenThemAndGiveTheSameMap) {
     }
   }
   size_t observations = 0;
-  for (const RefinementStep& s : folded) observations += s.observations.size();
+  for (const auto& s : folded) observations += s->observations.size();
   size_t all = 0;
   for (const RefinementStep& s : w.steps) all += s.observations.size();
   EXPECT_EQ(observations, all) << "folding keeps every observation";
@@ -219,10 +231,11 @@ TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
   const World w = make_world(kBias);
   MappingOptions off;
   off.refine_passes = 0;
-  const MapRefinement r = refine_map(w.steps, w.drifted, w.drifted_cars, slam_options(), off);
+  const MapRefinement r =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), off);
   EXPECT_EQ(rmse(r.step_poses, w.drifted), 0.0);
   EXPECT_EQ(rmse(r.vehicles, w.drifted_cars), 0.0);
-  const MapRefinement empty = refine_map(w.steps, w.drifted, {}, slam_options(), {});
+  const MapRefinement empty = refine_map(shared(w.steps), w.drifted, {}, slam_options(), {});
   EXPECT_EQ(rmse(empty.step_poses, w.drifted), 0.0);
   EXPECT_TRUE(empty.vehicles.empty());
 }
