@@ -327,8 +327,9 @@ def main():
                   f"window {win[0]}x{win[1]} with all docks, log "
                   f"`{os.path.basename(studio.get('log', ''))}` (big-garage, 1-degree scans, 75 Hz) "
                   "replayed at 1x with every scene layer on. Frame time = the GUI thread's busy "
-                  "time from one displayed frame to the next (layer rebuild, paintGL of the scene "
-                  "view, window composition, every other event), timed around each event in "
+                  "time from one displayed frame to the next (layer rebuild, the scene view's VTK "
+                  "render into its offscreen context and the read-back it paints, the window's "
+                  "raster composition, every other event), timed around each event in "
                   "QApplication::notify. These are wall-clock times and on this loaded machine "
                   "llvmpipe's render threads compete with the other jobs for the 2 cores.\n")
         rows = []
@@ -341,7 +342,12 @@ def main():
         if fm and fi and fm > 0.9 * fi:
             md.append("The UI frame time equals the frame interval: the GUI thread was busy all "
                       "the time, i.e. the display rate is set by how fast one frame renders "
-                      "(see the profile notes: software OpenGL dominates).\n")
+                      "(software OpenGL and the window's composition).\n")
+        bd = r.get("breakdown")
+        if bd:
+            md.append("Per-frame breakdown of the GUI thread's time (`replay.breakdown`, ms per "
+                      "frame by event kind, all frames / the slowest 10 %): `"
+                      + json.dumps(bd, sort_keys=True)[:600] + "`\n")
         md.append(f"Frames displayed: {fmt(r.get('frames_per_s'))}/s while the worker stepped "
                   f"{fmt(r.get('scans_per_s'))} scans/s (all of them: the pipeline keeps up with "
                   "75 Hz).\n")
@@ -356,7 +362,7 @@ def main():
             rows.append([label, fmt(q.get("median")), fmt(q.get("p95")), fmt(q.get("max"))])
         md.append(f"Render of the scene view ({pts.get('view_px', ['?', '?'])[0]}x"
                   f"{pts.get('view_px', ['?', '?'])[1]} px) right after a camera change (pan, zoom "
-                  "in, zoom out; `grabFramebuffer`, i.e. paintGL and the read-back); the first "
+                  "in, zoom out; `grabFramebuffer`, i.e. the VTK render and the read-back); the first "
                   f"render with the points (upload) took {fmt(pts.get('first_render_ms'))} ms.\n")
         md.append(table(["scene", "median ms", "p95 ms", "max ms"], rows) + "\n")
 
