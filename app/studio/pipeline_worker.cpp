@@ -201,6 +201,17 @@ bool PipelineWorker::advance_to(int index) {
   stepped_ = runner_.steps_total();
   if (long_run) emit progress(1, 1);
   if (!frame) return false;  // interrupted by a newer command
+  // The log's last scan shows the final map: the merge refined by least squares over the whole
+  // run (Pipeline::build_map, the map File > Export writes), not the live merge. A live log
+  // has no last scan.
+  if (!live_ && index == log_.size() - 1 && runner_.position() == log_.size()) {
+    auto last = std::make_shared<Frame>(*frame);
+    VehicleMap map = runner_.build_map(log_.name);
+    map.trajectory.clear();  // a Frame's map carries no trajectory (frame.h)
+    last->map = std::make_shared<const VehicleMap>(std::move(map));
+    last->map_index = index;
+    frame = std::move(last);
+  }
   current_ = index;
   publish(index, std::move(frame));
   return true;

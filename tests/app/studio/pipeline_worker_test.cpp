@@ -6,6 +6,8 @@
 
 #include <QSignalSpy>
 
+#include "core/sim/presets.h"
+#include "core/sim/simulated_log.h"
 #include "tests/app/studio/studio_test_helpers.h"
 
 namespace parkmap::studio {
@@ -53,6 +55,40 @@ TEST_F(PipelineWorkerTest, SeekAndStepPublishThatScan) {
   w.seek(1000);  // clamped
   EXPECT_EQ(latest()->index, 29);
   EXPECT_EQ(w.current_index(), 29);
+}
+
+// The last scan of a log shows the final map, refined over the whole run (what File > Export
+// writes); every other scan the live merge.
+TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
+  const std::string dir = test::temp_dir("final_map");
+  SimOptions o;
+  o.scans = 300;
+  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
+  auto mailbox = std::make_shared<FrameMailbox>();
+  PipelineWorker w(mailbox);
+  w.open_log(QString::fromStdString(dir + "/garage.log"));
+  w.seek(298);
+  const auto before = mailbox->latest().first;
+  ASSERT_TRUE(before && before->pipeline && before->pipeline->map);
+  w.seek(299);
+  const auto last = mailbox->latest().first;
+  ASSERT_TRUE(last && last->pipeline && last->pipeline->map);
+  EXPECT_EQ(last->index, 299);
+  const VehicleMap exported = w.build_map();
+  const VehicleMap& shown = *last->pipeline->map;
+  ASSERT_FALSE(shown.vehicles.empty());
+  ASSERT_EQ(shown.vehicles.size(), exported.vehicles.size());
+  for (size_t i = 0; i < shown.vehicles.size(); ++i) {
+    EXPECT_EQ(shown.vehicles[i].pose.x, exported.vehicles[i].pose.x);
+    EXPECT_EQ(shown.vehicles[i].pose.y, exported.vehicles[i].pose.y);
+  }
+  // The live merge of the same scan differs: the refinement moved the vehicles.
+  double moved = 0.0;
+  for (size_t i = 0; i < shown.vehicles.size() && i < before->pipeline->map->vehicles.size(); ++i)
+    moved = std::max(moved, (shown.vehicles[i].pose.translation() -
+                             before->pipeline->map->vehicles[i].pose.translation())
+                                .norm());
+  EXPECT_GT(moved, 1e-4);
 }
 
 TEST_F(PipelineWorkerTest, NewParamsRedetectTheCurrentScan) {
