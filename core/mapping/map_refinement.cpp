@@ -48,17 +48,25 @@ struct Linearised {
   Mat3 jc = Mat3::Zero();  // over the odometry calibration (motion factors only)
 };
 
+// Central differences of f(e) at e = 0 over the three components of a perturbation e.
 template <class F>
-Linearised linearise(const Pose2& a, const Pose2& b, F residual) {
+Mat3 numeric_jacobian(F f) {
   constexpr double kStep = 1e-6;
-  Linearised l;
-  l.r = residual(a, b);
+  Mat3 j;
   for (int k = 0; k < 3; ++k) {
     Vec3 e = Vec3::Zero();
     e(k) = kStep;
-    l.ja.col(k) = (residual(plus(a, e), b) - residual(plus(a, -e), b)) / (2.0 * kStep);
-    l.jb.col(k) = (residual(a, plus(b, e)) - residual(a, plus(b, -e))) / (2.0 * kStep);
+    j.col(k) = (f(e) - f(-e)) / (2.0 * kStep);
   }
+  return j;
+}
+
+template <class F>
+Linearised linearise(const Pose2& a, const Pose2& b, F residual) {
+  Linearised l;
+  l.r = residual(a, b);
+  l.ja = numeric_jacobian([&](const Vec3& e) { return residual(plus(a, e), b); });
+  l.jb = numeric_jacobian([&](const Vec3& e) { return residual(a, plus(b, e)); });
   return l;
 }
 
@@ -124,8 +132,10 @@ class Problem {
           associations_.push_back({static_cast<int>(i), static_cast<int>(k), best_j, info});
       }
     }
+    cost_ = cost();
   }
 
+  // The robust cost with the current associations (kept in cost_ after each change).
   double cost() const {
     double c = 0.0;
     for (size_t i = 1; i < steps_.size(); ++i) {
@@ -145,10 +155,13 @@ class Problem {
   // false (and nothing changed) when the step would raise the cost (the linearisation no longer
   // holds: the pass has converged or the association changed too much).
   bool iterate() {
-    const double before = cost();
     const std::vector<Pose2> poses = poses_, vehicles = vehicles_;
     if (!step()) return false;
-    if (cost() <= before) return true;
+    const double after = cost();
+    if (after <= cost_) {
+      cost_ = after;
+      return true;
+    }
     poses_ = poses;
     vehicles_ = vehicles;
     return false;
@@ -163,7 +176,7 @@ class Problem {
     // variables a factor joins (each odometry link, each step-vehicle pair observed), so that
     // memory grows with the pairs, not with the observations.
     std::vector<Mat3> diagonal(static_cast<size_t>(nb), Mat3::Zero());
-    std::unordered_map<int64_t, Mat3> off_diagonal;  // key: row block * (np + nv) + column block
+    std::unordered_map<int64_t, Mat3> off_diagonal;  // key: row block * nb + column block
     off_diagonal.reserve(2 * static_cast<size_t>(np) + associations_.size());
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
     // A factor over blocks (index, Jacobian): J' W r into g, J' W J into the blocks; only the
@@ -195,14 +208,8 @@ class Problem {
         return motion_residual(a, b, m, c);
       });
       if (linked(k) && o_.refine_odometry_calibration) {
-        constexpr double kStep = 1e-6;
-        for (int j = 0; j < 3; ++j) {
-          Vec3 e = Vec3::Zero();
-          e(j) = kStep;
-          l.jc.col(j) = (motion_residual(poses_[k - 1], poses_[k], m, c + e) -
-                         motion_residual(poses_[k - 1], poses_[k], m, c - e)) /
-                        (2.0 * kStep);
-        }
+        l.jc = numeric_jacobian(
+            [&](const Vec3& e) { return motion_residual(poses_[k - 1], poses_[k], m, c + e); });
         add({{i - 1, &l.ja}, {i, &l.jb}, {calibration_block, &l.jc}}, l.r, motion_info_[k]);
       } else {
         add({{i - 1, &l.ja}, {i, &l.jb}}, l.r, motion_info_[k]);
@@ -256,6 +263,7 @@ class Problem {
   const std::vector<Pose2>& vehicles() const { return vehicles_; }
   int associated() const { return static_cast<int>(associations_.size()); }
   const Vec3& calibration() const { return calibration_; }
+  double current_cost() const { return cost_; }
 
  private:
   bool linked(size_t i) const {
@@ -282,6 +290,7 @@ class Problem {
   std::vector<Mat3> motion_info_;
   std::vector<Association> associations_;
   Vec3 calibration_ = Vec3::Zero();
+  double cost_ = 0.0;  // cost() of the current state
 };
 
 }  // namespace
@@ -300,10 +309,10 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   Problem problem(steps, slam, options, initial_poses, initial_vehicles);
   for (int pass = 0; pass < options.refine_passes; ++pass) {
     problem.associate();
-    if (pass == 0) out.cost_before = problem.cost();
+    if (pass == 0) out.cost_before = problem.current_cost();
     for (int it = 0; it < options.refine_iterations && problem.iterate(); ++it) ++out.iterations;
   }
-  out.cost_after = problem.cost();
+  out.cost_after = problem.current_cost();
   out.associated = problem.associated();
   out.step_poses = problem.poses();
   out.odometry_scale_error = problem.calibration()(0);

@@ -23,10 +23,11 @@ struct RefinementObservation {
 // What the refinement keeps of one FastSLAM update step.
 struct RefinementStep {
   int64_t scan = 0;  // index of the scan in the log
-  // Dead-reckoned pose at this scan (world frame) when the odometry links this step to the
-  // previous one without a gap; nullopt: no odometry link (laser-only, or after a gap).
+  // Dead-reckoned pose at this scan (world frame); nullopt: the scan had no odometry.
   std::optional<Pose2> odometry;
-  bool linked = false;  // `odometry` continues the previous step's (same odometry run)
+  // The odometry ran without a gap from the previous step to this one (both have `odometry`),
+  // so their relative motion is odometry.between(odometry).
+  bool linked = false;
   Pose2 sensor_in_robot;
   std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
 };

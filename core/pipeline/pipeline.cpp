@@ -136,10 +136,12 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
 
   // 2-3. Rescue (4.1) against the map so far, then FastSLAM (2, 4).
   t0 = Clock::now();
+  // The odometry links this scan to the previous one (no gap between them).
+  const bool odometry_linked = odometry && previous_odometry_;
   // The rescue compares with where the known vehicles will be seen from the predicted pose:
   // the best particle's pose moved by the motion since its last update and this scan's.
   Pose2 predicted_robot = slam_.best().pose * slam_.pending_motion();
-  if (odometry && previous_odometry_)
+  if (odometry_linked)
     predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
   const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
   if (!points) {
@@ -152,7 +154,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   const std::vector<LandmarkObservation> obs =
       points ? points->observations : observations(*detection, frame->rescued);
   if (scans_ > 0) {
-    if (odometry && previous_odometry_) {
+    if (odometry_linked) {
       slam_.predict(odometry->delta_from(*previous_odometry_));
     } else {
       slam_.predict(std::nullopt);
@@ -160,7 +162,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   }
   // Update once the robot has moved enough since the last update (always without odometry).
   const Pose2& moved = slam_.pending_motion();
-  const bool update = scans_ == 0 || !odometry || !previous_odometry_ ||
+  const bool update = scans_ == 0 || !odometry_linked ||
                       std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
                       std::abs(moved.theta) >= params_.slam.update_angle_rad;
   if (update) {
@@ -186,8 +188,8 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   }
   // A gap in the odometry restarts its deltas (no motion can be taken across it).
   if (!odometry) previous_odometry_.reset();
-  if (update && !points && params_.mapping.refine_passes > 0) record_step(scan, odometry, obs);
-  if (!odometry) odometry_unbroken_ = false;
+  if (update && !points && params_.mapping.refine_passes > 0)
+    record_step(scan, odometry, odometry_linked, obs);
   ++scans_;
 
   // 4. Map construction (section 4), every merge_every_scans scans.
@@ -255,16 +257,17 @@ Trajectory Pipeline::smoothed_trajectory() const {
 }
 
 void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
-                           const std::vector<LandmarkObservation>& obs) {
+                           bool odometry_linked, const std::vector<LandmarkObservation>& obs) {
   RefinementStep s;
   s.scan = scans_;
   if (odometry) s.odometry = odometry_trajectory_.back().pose;
-  s.linked = odometry.has_value() && odometry_unbroken_ && !steps_.empty();
+  // A scan without odometry, or after a gap, is always an update step (run_step), so a link to
+  // the previous scan is a link to the previous step.
+  s.linked = odometry_linked && !steps_.empty();
   s.sensor_in_robot = scan.sensor_in_robot;
   s.observations.reserve(obs.size());
   for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
-  odometry_unbroken_ = odometry.has_value();
 }
 
 MapRefinement Pipeline::refine(VehicleMap& map) const {

@@ -72,7 +72,7 @@ class Pipeline {
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
   void record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
-                   const std::vector<LandmarkObservation>& obs);
+                   bool odometry_linked, const std::vector<LandmarkObservation>& obs);
   MapRefinement refine(VehicleMap& map) const;
 
   Params params_;
@@ -91,7 +91,6 @@ class Pipeline {
   std::shared_ptr<const Frame> last_;
   // Every update step's observations, for the refinement of the final map (map_refinement.h).
   RefinementSteps steps_;
-  bool odometry_unbroken_ = false;  // every scan since the last step had odometry
 };
 
 }  // namespace parkmap
