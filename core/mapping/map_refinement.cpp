@@ -1,13 +1,11 @@
 #include "core/mapping/map_refinement.h"
 
 #include <Eigen/LU>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/geometry/angle.h"
+#include "core/mapping/chain_schur_solver.h"
 #include "core/slam/motion_model.h"
 
 namespace parkmap {
@@ -74,9 +72,11 @@ Linearised linearise(const Pose2& a, const Pose2& b, F residual) {
 double huber_weight(double chi, double k) { return chi <= k ? 1.0 : k / chi; }
 double huber_cost(double chi, double k) { return chi <= k ? chi * chi : 2.0 * k * chi - k * k; }
 
+// An observation (step, index in the step) associated to a map vehicle. Its information is
+// recomputed from the step's noise where it is needed: kept here it tripled the association's
+// size, and there is one per observation of the log.
 struct Association {
   int step = 0, observation = 0, vehicle = 0;
-  Mat3 information;
 };
 
 class Problem {
@@ -88,6 +88,7 @@ class Problem {
         o_(o),
         poses_(std::move(poses)),
         vehicles_(std::move(vehicles)) {
+    for (const auto& s : steps_) observations_ += s->observations.size();
     motion_info_.resize(steps_.size());
     motion_.resize(steps_.size());
     for (size_t i = 1; i < steps_.size(); ++i) {
@@ -113,6 +114,7 @@ class Problem {
   // the observation noise, within the gate.
   void associate() {
     associations_.clear();
+    associations_.reserve(observations_);
     for (size_t i = 0; i < steps_.size(); ++i) {
       const Pose2 sensor = poses_[i] * steps_[i]->sensor_in_robot;
       for (size_t k = 0; k < steps_[i]->observations.size(); ++k) {
@@ -129,7 +131,7 @@ class Problem {
           if (d2 < best) best = d2, best_j = static_cast<int>(j);
         }
         if (best_j >= 0)
-          associations_.push_back({static_cast<int>(i), static_cast<int>(k), best_j, info});
+          associations_.push_back({static_cast<int>(i), static_cast<int>(k), best_j});
       }
     }
     cost_ = cost();
@@ -146,7 +148,7 @@ class Problem {
     for (const Association& a : associations_) {
       const Vec3 r = observation_residual(poses_[a.step], steps_[a.step]->sensor_in_robot,
                                           vehicles_[a.vehicle], observation(a).z);
-      c += huber_cost(std::sqrt(r.dot(a.information * r)), o_.refine_huber);
+      c += huber_cost(std::sqrt(r.dot(information(a) * r)), o_.refine_huber);
     }
     return c;
   }
@@ -170,33 +172,19 @@ class Problem {
  private:
   bool step() {
     const int np = static_cast<int>(poses_.size()), nv = static_cast<int>(vehicles_.size());
-    const int nb = np + nv + 1;  // blocks: poses, vehicles, the odometry calibration
-    const int n = 3 * nb;
-    // The normal equations by 3x3 blocks: one per variable on the diagonal, one per pair of
-    // variables a factor joins (each odometry link, each step-vehicle pair observed), so that
-    // memory grows with the pairs, not with the observations.
-    std::vector<Mat3> diagonal(static_cast<size_t>(nb), Mat3::Zero());
-    std::unordered_map<int64_t, Mat3> off_diagonal;  // key: row block * nb + column block
-    off_diagonal.reserve(2 * static_cast<size_t>(np) + associations_.size());
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-    // A factor over blocks (index, Jacobian): J' W r into g, J' W J into the blocks; only the
-    // lower triangle (row block > column block), which is what the solver reads.
+    // Blocks as numbered here: pose i, vehicle np + j, the odometry calibration np + nv. The
+    // first pose anchors the frame and is not a variable: the solver's blocks are these minus
+    // one (the poses 1 .. np-1 form its chain; the vehicles and the calibration its dense part).
+    ChainSchurSolver solver(np - 1, nv + 1);
+    // A factor over blocks (index, Jacobian): J' W r into g, J' W J into H's lower triangle.
     auto add = [&](std::initializer_list<std::pair<int, const Mat3*>> blocks, const Vec3& r,
                    const Mat3& w) {
       for (const auto& [bu, ju] : blocks) {
+        if (bu == 0) continue;
         const Mat3 wju = w * *ju;
-        g.segment<3>(3 * bu) += wju.transpose() * r;
-        for (const auto& [bv, jv] : blocks) {
-          if (bv > bu) continue;
-          const Mat3 m = jv->transpose() * wju;  // block (bu, bv) = Ju' W Jv, transposed here
-          if (bv == bu) {
-            diagonal[static_cast<size_t>(bu)] += m;
-            continue;
-          }
-          const Mat3 lower = m.transpose();
-          auto [it, fresh] = off_diagonal.try_emplace(int64_t(bu) * nb + bv, lower);
-          if (!fresh) it->second += lower;
-        }
+        solver.add_gradient(bu - 1, wju.transpose() * r);
+        for (const auto& [bv, jv] : blocks)
+          if (bv != 0 && bv <= bu) solver.add_hessian(bu - 1, bv - 1, ju->transpose() * w * *jv);
       }
     };
     const int calibration_block = np + nv;
@@ -221,40 +209,26 @@ class Problem {
       const Linearised l = linearise(
           poses_[static_cast<size_t>(a.step)], vehicles_[static_cast<size_t>(a.vehicle)],
           [&](const Pose2& p, const Pose2& v) { return observation_residual(p, s, v, z); });
-      const double w = huber_weight(std::sqrt(l.r.dot(a.information * l.r)), o_.refine_huber);
-      add({{a.step, &l.ja}, {np + a.vehicle, &l.jb}}, l.r, w * a.information);
+      const Mat3 info = information(a);
+      const double w = huber_weight(std::sqrt(l.r.dot(info * l.r)), o_.refine_huber);
+      add({{a.step, &l.ja}, {np + a.vehicle, &l.jb}}, l.r, w * info);
     }
-    // The first pose is held: a stiff prior on its correction.
-    diagonal[0] += 1e12 * Mat3::Identity();
     // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
-    for (int j = 0; j < nv; ++j) diagonal[static_cast<size_t>(np + j)] += 1e-6 * Mat3::Identity();
+    for (int j = 0; j < nv; ++j)
+      solver.add_hessian(np + j - 1, np + j - 1, 1e-6 * Mat3::Identity());
     // The calibration's prior: zero, within a few per cent (or held at zero when off).
-    diagonal[static_cast<size_t>(calibration_block)] += calibration_information();
-    g.segment<3>(3 * calibration_block) += calibration_information() * calibration_;
-    std::vector<Eigen::Triplet<double>> h;
-    h.reserve(6 * diagonal.size() + 9 * off_diagonal.size());
-    for (size_t b = 0; b < diagonal.size(); ++b)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c <= r; ++c)
-          h.emplace_back(3 * int(b) + r, 3 * int(b) + c, diagonal[b](r, c));
-    for (const auto& [key, m] : off_diagonal) {
-      const int rb = int(key / nb), cb = int(key % nb);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) h.emplace_back(3 * rb + r, 3 * cb + c, m(r, c));
-    }
-    Eigen::SparseMatrix<double> hm(n, n);
-    hm.setFromTriplets(h.begin(), h.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(hm);
-    if (solver.info() != Eigen::Success) return false;
-    const Eigen::VectorXd dx = solver.solve(-g);
-    if (solver.info() != Eigen::Success || !dx.allFinite()) return false;
+    solver.add_hessian(calibration_block - 1, calibration_block - 1, calibration_information());
+    solver.add_gradient(calibration_block - 1, calibration_information() * calibration_);
+    Eigen::VectorXd dx;
+    if (!solver.solve(dx)) return false;
     for (int i = 1; i < np; ++i)
-      poses_[static_cast<size_t>(i)] = plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * i));
+      poses_[static_cast<size_t>(i)] =
+          plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * (i - 1)));
     for (int j = 0; j < nv; ++j) {
       Pose2& v = vehicles_[static_cast<size_t>(j)];
-      v = plus(v, dx.segment<3>(3 * (np + j)));
+      v = plus(v, dx.segment<3>(3 * (np + j - 1)));
     }
-    calibration_ += dx.segment<3>(3 * calibration_block);
+    calibration_ += dx.segment<3>(3 * (calibration_block - 1));
     return true;
   }
 
@@ -280,6 +254,7 @@ class Problem {
   const RefinementObservation& observation(const Association& a) const {
     return steps_[static_cast<size_t>(a.step)]->observations[static_cast<size_t>(a.observation)];
   }
+  Mat3 information(const Association& a) const { return observation(a).noise.inverse(); }
 
   const RefinementSteps& steps_;
   const SlamOptions& slam_;
@@ -289,6 +264,7 @@ class Problem {
   std::vector<Pose2> motion_;
   std::vector<Mat3> motion_info_;
   std::vector<Association> associations_;
+  size_t observations_ = 0;  // of all steps
   Vec3 calibration_ = Vec3::Zero();
   double cost_ = 0.0;  // cost() of the current state
 };
