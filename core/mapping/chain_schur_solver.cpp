@@ -63,78 +63,89 @@ bool ChainSchurSolver::factor_chain(std::vector<Mat3>& w, std::vector<Mat3>& d_i
   return true;
 }
 
-template <int K>
 void ChainSchurSolver::chain_solve(const std::vector<Mat3>& w, const std::vector<Mat3>& d_inv,
-                                   std::vector<Eigen::Matrix<double, 3, K>>& b, int first) const {
-  const size_t n = static_cast<size_t>(poses_);
+                                   RowMatrix& b, int first) const {
+  const Eigen::Index n = poses_;
   if (n == 0) return;
   // Forward sweep (L z = b, L unit lower bidiagonal with blocks W_i); z is zero before `first`.
-  for (size_t i = static_cast<size_t>(first) + 1; i < n; ++i) b[i] -= w[i] * b[i - 1];
+  for (Eigen::Index i = first + 1; i < n; ++i)
+    b.middleRows<3>(3 * i).noalias() -=
+        w[static_cast<size_t>(i)].lazyProduct(b.middleRows<3>(3 * i - 3));
   // Backward sweep (U x = z, U upper bidiagonal with D_i and A_i,i+1 = A_i+1,i').
-  b[n - 1] = d_inv[n - 1] * b[n - 1];
-  for (size_t i = n - 1; i-- > 0;) b[i] = d_inv[i] * (b[i] - sub_[i + 1].transpose() * b[i + 1]);
+  RowMatrix t = b.middleRows<3>(3 * n - 3);
+  b.middleRows<3>(3 * n - 3).noalias() = d_inv[static_cast<size_t>(n - 1)].lazyProduct(t);
+  for (Eigen::Index i = n - 1; i-- > 0;) {
+    t = b.middleRows<3>(3 * i);
+    t.noalias() -=
+        sub_[static_cast<size_t>(i + 1)].transpose().lazyProduct(b.middleRows<3>(3 * i + 3));
+    b.middleRows<3>(3 * i).noalias() = d_inv[static_cast<size_t>(i)].lazyProduct(t);
+  }
 }
 
 bool ChainSchurSolver::solve(Eigen::VectorXd& dx) const {
   std::vector<Mat3> w, d_inv;
   if (!factor_chain(w, d_inv)) return false;
   const int m = 3 * landmarks_;
-  const auto gp = [&](size_t i) { return g_.segment<3>(3 * static_cast<Eigen::Index>(i)); };
   const Eigen::VectorXd gl = g_.tail(m);
 
-  // Each landmark's column block of the pose-landmark coupling B, by pose (in pose order).
-  std::vector<std::vector<std::pair<size_t, const Mat3*>>> column(static_cast<size_t>(landmarks_));
-  for (size_t i = 0; i < links_.size(); ++i)
-    for (const Link& l : links_[i]) column[static_cast<size_t>(l.landmark)].push_back({i, &l.h});
-
-  // S = H_ll - B' A^-1 B, one landmark column block at a time: Y = A^-1 B_c (O(poses) memory),
-  // then S(c', c) -= B(:, c')' Y over the lower triangle c' >= c.
+  // S = H_ll - B' A^-1 B, a chunk of landmark columns at a time: Y = A^-1 B_chunk (O(poses)
+  // memory), then S(c', chunk) -= B(:, c')' Y over the lower triangle (c' from the chunk on).
+  // Chunks of several landmarks make the sweeps and the products 3 x 3k instead of 3 x 3.
+  constexpr int kChunk = 8;
   Eigen::MatrixXd s = Eigen::MatrixXd::Zero(m, m);
   for (int c = 0; c < landmarks_; ++c)
     s.block<3, 3>(3 * c, 3 * c) = diagonal_[static_cast<size_t>(poses_ + c)];
   for (const auto& [key, h] : landmark_pairs_) s.block<3, 3>(3 * key.first, 3 * key.second) = h;
-  std::vector<Mat3> y(static_cast<size_t>(poses_));
-  for (int c = 0; c < landmarks_; ++c) {
-    const auto& col = column[static_cast<size_t>(c)];
-    if (col.empty()) continue;  // B_c = 0: S's column is H_ll's
-    std::fill(y.begin(), y.end(), Mat3::Zero());
-    for (const auto& [i, h] : col) y[i] = *h;
-    chain_solve<3>(w, d_inv, y, static_cast<int>(col.front().first));
+  RowMatrix y(3 * poses_, 3 * kChunk);
+  for (int c0 = 0; c0 < landmarks_; c0 += kChunk) {
+    const int k = std::min(kChunk, landmarks_ - c0);
+    y.setZero();
+    int first = poses_;
     for (size_t i = 0; i < links_.size(); ++i)
       for (const Link& l : links_[i])
-        if (l.landmark >= c) s.block<3, 3>(3 * l.landmark, 3 * c) -= l.h.transpose() * y[i];
+        if (l.landmark >= c0 && l.landmark < c0 + k) {
+          y.block<3, 3>(3 * static_cast<Eigen::Index>(i), 3 * (l.landmark - c0)) = l.h;
+          first = std::min(first, static_cast<int>(i));
+        }
+    if (first == poses_) continue;  // B_chunk = 0: S's columns are H_ll's
+    chain_solve(w, d_inv, y, first);
+    for (size_t i = 0; i < links_.size(); ++i)
+      for (const Link& l : links_[i])
+        if (l.landmark >= c0)
+          s.block(3 * l.landmark, 3 * c0, 3, 3 * k).noalias() -=
+              l.h.transpose().lazyProduct(y.block(3 * static_cast<Eigen::Index>(i), 0, 3, 3 * k));
   }
 
   // The reduced right-hand side: S x_l = -(g_l - B' A^-1 g_p).
-  std::vector<Vec3> yg(static_cast<size_t>(poses_));
-  for (size_t i = 0; i < yg.size(); ++i) yg[i] = gp(i);
-  chain_solve<1>(w, d_inv, yg, 0);
+  RowMatrix yg = g_.head(3 * poses_);
+  chain_solve(w, d_inv, yg, 0);
   Eigen::VectorXd rl = gl;
   for (size_t i = 0; i < links_.size(); ++i)
-    for (const Link& l : links_[i]) rl.segment<3>(3 * l.landmark) -= l.h.transpose() * yg[i];
+    for (const Link& l : links_[i])
+      rl.segment<3>(3 * l.landmark) -=
+          l.h.transpose() * yg.middleRows<3>(3 * static_cast<Eigen::Index>(i));
   Eigen::VectorXd xl = Eigen::VectorXd::Zero(m);
   if (m > 0) {
-    // In place: S is the one O(landmarks^2) matrix.
-    const Eigen::LDLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> ldlt(s);
-    // Positive definite: every pivot positive, and not lost in round-off against the largest
-    // (a singular S passes LDL' with a zero, or a 1e-17, pivot, and its solve would be a
-    // pseudo-inverse; the refinement's weakest genuine pivot, an unobserved vehicle's 1e-6
-    // prior, is ~1e-11 of the largest).
-    if (ldlt.info() != Eigen::Success) return false;
-    const Eigen::VectorXd d = ldlt.vectorD();
-    if (!(d.minCoeff() > 1e-14 * d.cwiseAbs().maxCoeff())) return false;
-    xl = ldlt.solve(-rl);
+    // In place: S is the one O(landmarks^2) matrix. Cholesky (blocked in Eigen, unlike its
+    // LDL', which was 4x slower at 600 vehicles), since S is positive definite when H is.
+    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(s);
+    if (llt.info() != Eigen::Success) return false;
+    // Positive definite: every pivot positive, and not lost in round-off against the largest (a
+    // singular S can pass with a 1e-17 pivot, and its solve would be noise; the refinement's
+    // weakest genuine pivot, an unobserved vehicle's 1e-6 prior, is ~1e-11 of the largest).
+    const Eigen::VectorXd pivots = s.diagonal().cwiseAbs2();
+    if (!(pivots.minCoeff() > 1e-14 * pivots.maxCoeff())) return false;
+    xl = llt.solve(-rl);
   }
 
   // Back to the poses: A x_p = -g_p - B x_l.
-  std::vector<Vec3> xp(static_cast<size_t>(poses_));
-  for (size_t i = 0; i < xp.size(); ++i) {
-    xp[i] = -gp(i);
-    for (const Link& l : links_[i]) xp[i] -= l.h * xl.segment<3>(3 * l.landmark);
-  }
-  chain_solve<1>(w, d_inv, xp, 0);
+  RowMatrix xp = -g_.head(3 * poses_);
+  for (size_t i = 0; i < links_.size(); ++i)
+    for (const Link& l : links_[i])
+      xp.middleRows<3>(3 * static_cast<Eigen::Index>(i)) += -l.h * xl.segment<3>(3 * l.landmark);
+  chain_solve(w, d_inv, xp, 0);
   Eigen::VectorXd out(g_.size());
-  for (size_t i = 0; i < xp.size(); ++i) out.segment<3>(3 * static_cast<Eigen::Index>(i)) = xp[i];
+  out.head(3 * poses_) = xp.col(0);
   out.tail(m) = xl;
   if (!out.allFinite()) return false;
   dx = std::move(out);

@@ -47,11 +47,12 @@ class ChainSchurSolver {
   // The chain's block-tridiagonal factorisation (Thomas algorithm by blocks): D_i = A_ii -
   // W_i A_i,i-1', W_i = A_i,i-1 D_i-1^-1.
   bool factor_chain(std::vector<Mat3>& w, std::vector<Mat3>& d_inv) const;
-  // b := A^-1 b for the chain, b one 3 x k block per pose, given the factorisation; `first`:
-  // b is zero before that pose (the forward sweep starts there).
-  template <int K>
-  void chain_solve(const std::vector<Mat3>& w, const std::vector<Mat3>& d_inv,
-                   std::vector<Eigen::Matrix<double, 3, K>>& b, int first) const;
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // b := A^-1 b for the chain, b 3 x poses rows (a pose's 3 rows contiguous) and any number of
+  // columns, given the factorisation; `first`: b is zero before that pose (the forward sweep
+  // starts there).
+  void chain_solve(const std::vector<Mat3>& w, const std::vector<Mat3>& d_inv, RowMatrix& b,
+                   int first) const;
 
   int poses_ = 0, landmarks_ = 0;
   std::vector<Mat3> diagonal_;            // A_ii, then H_ll's diagonal blocks

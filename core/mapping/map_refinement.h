@@ -9,9 +9,10 @@
 // the maximum a posteriori path and map are a small sparse least-squares problem: every FastSLAM
 // update step is a pose, every map vehicle a landmark, the odometry between consecutive steps
 // and every observation of a map vehicle are factors with the same noise models the filter
-// uses (motion_model.h, vehicle_slam_observation.h). It is solved by Gauss-Newton on the sparse
-// normal equations, with Huber weights against wrong associations, re-associating the
-// observations to the refined map between passes.
+// uses (motion_model.h, vehicle_slam_observation.h). It is solved by Gauss-Newton, the normal
+// equations by eliminating the path onto the vehicles (chain_schur_solver.h: memory O(steps)
+// with a small constant plus O(vehicles^2)), with Huber weights against wrong associations,
+// re-associating the observations to the refined map between passes.
 //
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
@@ -44,7 +45,8 @@ struct MapRefinement {
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
 // `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the
 // previous one by the laser-only random walk over the scans between them. Cost O(passes x
-// iterations x (observations x vehicles in reach + steps)). Pure function.
+// iterations x (observations x vehicles + vehicles x (steps + observations) + vehicles^3)).
+// Pure function.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options);
