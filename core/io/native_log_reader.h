@@ -61,7 +61,7 @@ class NativeLogReader final : public ScanSource {
   NativeSession session_;
   lms::LmsScanDecoder decoder_;
   std::optional<Odometry> odometry_;
-  RecordClock clock_{kSynthesizedPeriodS};
+  RecordClock clock_{kSynthesizedPeriodS, EqualTimes::kBatchedReceiveTimes};
 };
 
 }  // namespace parkmap

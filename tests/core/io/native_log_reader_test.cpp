@@ -95,6 +95,33 @@ TEST_F(NativeLogReaderTest, ReplaysTheRecordedScansAndOdometry) {
   }
 }
 
+// Live recordings stamp telegrams with the time of the serial read that brought them, so the
+// scans of one read share a time. That is not a log without times: the recorded times are used
+// again from the next read on (before the fix, every later scan got a made-up 75 Hz time and
+// drifted from its receive time: 0.1-0.7 s in the studio's live test under load).
+TEST_F(NativeLogReaderTest, ScansReceivedInOneReadKeepTheLaterReceiveTimes) {
+  const lms::LmsVariant v{180, 50};
+  lms::LmsDevice dev;
+  dev.receive(lms::encode_telegram(lms::kAddressToDevice, lms::request_variant(v)));
+  std::ostringstream out;
+  NativeLogWriter w(out);
+  w.session(0.0, NativeSession{v, lms::LmsUnits::kCm, 0, 500000, "/dev/pts/9"});
+  // Scans 2, 3 and 4 arrive in one read at 0.41 s; the others 0.2 s apart.
+  const std::vector<double> received = {0.01, 0.21, 0.41, 0.41, 0.41, 1.01, 1.21, 1.41};
+  for (size_t k = 0; k < received.size(); ++k)
+    for (const auto& f : dev.scan_telegrams(grid_scan(v, static_cast<int>(k)), false))
+      w.telegram(received[k], f);
+  w.close();
+  NativeLogReader r(file("batched.lms", out.str()));
+  std::vector<double> t;
+  while (const auto rec = r.next()) t.push_back(rec->scan.t_s);
+  ASSERT_EQ(t.size(), received.size());
+  const double p = NativeLogReader::kSynthesizedPeriodS;
+  const std::vector<double> expected = {0.01, 0.21, 0.41, 0.41 + p, 0.41 + 2 * p, 1.01, 1.21, 1.41};
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], expected[k], 1e-9) << k;
+  EXPECT_EQ(r.stats().synthesized_timestamps, 2);
+}
+
 TEST_F(NativeLogReaderTest, EntriesAreTheRecordedBytes) {
   lms::LmsDevice dev;
   const auto frames = dev.scan_telegrams(grid_scan({180, 50}, 0), false);
