@@ -149,10 +149,16 @@ def main():
     if len(mem) >= 2:
         mem.sort(key=lambda r: r["scans"])
         growth = mem[-1]["peak_rss_mb"] / mem[0]["peak_rss_mb"]
+        per_scan = ((mem[-1]["peak_rss_mb"] - mem[0]["peak_rss_mb"]) * 1024 * 1024 /
+                    max(1, mem[-1]["scans"] - mem[0]["scans"]))
+        # "Flat": what grows is the per-scan and per-step records the outputs need (the
+        # trajectories), under 1 KB a scan; the RSS floor (~50 MB of libraries) is not counted
+        # as the map's, so the ratio alone would flatter a leak.
         rows.append([f"memory bounded by the map: peak RSS {mem[0]['scans']} -> {mem[-1]['scans']} "
                      "scans", "~ flat", f"{fmt(mem[0]['peak_rss_mb'])} -> "
                      f"{fmt(mem[-1]['peak_rss_mb'])} MB (x{growth:.2f} for "
-                     f"x{mem[-1]['scans'] / mem[0]['scans']:.0f} scans)", verdict(growth < 1.5)])
+                     f"x{mem[-1]['scans'] / mem[0]['scans']:.0f} scans, {per_scan:.0f} bytes per "
+                     "scan: trajectories, refinement steps)", verdict(growth < 1.5 and per_scan < 1024)])
     if studio:
         v = studio.get("replay", {}).get("frame_ms", {}).get("p95")
         if v is not None:
@@ -238,6 +244,31 @@ def main():
                   "does this every `mapping.merge_every_scans` scans.\n")
         md.append(table(["particles", "landmarks", "CPU time", "map vehicles"], rows) + "\n")
 
+    # ---- refinement
+    rows = []
+    for name, e in sorted(b.items()):
+        if name.startswith("BM_RefineMap/"):
+            parts = dict(kv.split(":") for kv in name.split("/")[1:])
+            rows.append([int(e.get("vehicles", 0)), parts["laps"], int(e.get("steps", 0)),
+                         int(e.get("observations", 0)), f"{fmt(cpu_us(e) / 1000.0)} ms",
+                         f"{fmt(e.get('schur_mb', 0.0))} MB"])
+    if rows:
+        rows.sort(key=lambda r: (int(r[1]), r[0]))
+        md.append("## Final map refinement (`refinement_bench.cpp`)\n")
+        md.append("The least-squares refinement of the map and path at the end of a run "
+                  "(`core/mapping/map_refinement.h`; 3 passes x 4 Gauss-Newton iterations) on a "
+                  "synthetic car park: a loop with cars on both sides every 2.5 m, driven 1 or 4 "
+                  "times, one step per 0.5 m. The normal equations are solved by eliminating the "
+                  "path onto the vehicles (`chain_schur_solver.h`): memory O(steps) with a small "
+                  "constant plus the dense reduced system over the vehicles (last column), time "
+                  "O(vehicles x (steps + observations) + vehicles^3) per iteration. The general "
+                  "sparse Cholesky it replaced (session 5) took, on the same problems, 99 / 264 / "
+                  "546 / 1,115 ms (1 lap) and 321 / 1,178 / 2,379 / 4,729 ms (4 laps) for 50 / "
+                  "150 / 300 / 600 vehicles, and its fill grew with every loop closed (8 KB per "
+                  "step on the 20,000-scan run below).\n")
+        md.append(table(["vehicles", "laps", "steps", "observations", "CPU time",
+                         "reduced system"], rows) + "\n")
+
     # ---- pipeline
     rows = []
     for p in (10, 100, 1000):
@@ -306,12 +337,13 @@ def main():
                       "(the weighted-mean, best-particle and odometry trajectories, one pose each, "
                       "and the per-scan stage times behind the quantiles of stats.json) and, for "
                       "the final least-squares refinement (core/mapping/map_refinement.h), every "
-                      "update step's observations and the sparse solve at the end, which grow with "
-                      "the distance driven (" + ", ".join(
+                      "update step's observations and the solve's O(steps) part at the end, which "
+                      "grow with the distance driven (" + ", ".join(
                           f"{r['stats'].get('refinement', {}).get('steps', 0)} steps, "
                           f"{fmt(r['stats'].get('refinement', {}).get('ms', 0.0))} ms"
                           for r in mem) + f" at {', '.join(str(r['scans']) for r in mem)} scans; "
-                      "`mapping.refine_passes` 0 leaves only the per-scan records); scans, "
+                      "`mapping.refine_passes` 0 leaves only the per-scan records; the solve's "
+                      "reduced system over the vehicles is bounded by the map); scans, "
                       "detections and frames are not kept, and the landmark maps grow with the number of "
                       "landmarks (see the landmarks column), not of scans.\n")
         md.append("Map and trajectory accuracy of these runs (`parkmap eval`), for reference:\n")
