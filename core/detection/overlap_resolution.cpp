@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/geometry/polygon.h"
+#include "core/geometry/box_intersection.h"
 
 namespace parkmap {
 
@@ -12,7 +12,7 @@ double box_overlap(const OrientedBox& p, const OrientedBox& q) {
   const double reach =
       0.5 * (std::hypot(p.length_m, p.width_m) + std::hypot(q.length_m, q.width_m));
   if ((p.pose.translation() - q.pose.translation()).norm() >= reach) return 0.0;
-  const double inter = area(convex_intersection(p.polygon(), q.polygon()));
+  const double inter = box_intersection_area(p, q);
   return 2.0 * inter / (p.area() + q.area());
 }
 

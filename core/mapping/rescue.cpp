@@ -1,6 +1,7 @@
 #include "core/mapping/rescue.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/mapping/similarity.h"
 
@@ -11,27 +12,40 @@ std::vector<Rescue> rescue_rejected(const Detection& detection,
                                     double threshold) {
   std::vector<Rescue> candidates;
   const auto& hyps = detection.hypotheses;
+  // Each box's diagonal once, for the cheap overlap rejection (may_overlap) of every pair below.
+  std::vector<double> accepted_diag(accepted.size());
+  for (size_t a = 0; a < accepted.size(); ++a) {
+    accepted_diag[a] = std::hypot(accepted[a].box.length_m, accepted[a].box.width_m);
+  }
+  std::vector<size_t> accepted_here;  // the hypotheses this scan accepted
+  for (size_t h = 0; h < hyps.size(); ++h) {
+    if (hyps[h].accepted) accepted_here.push_back(h);
+  }
   for (size_t h = 0; h < hyps.size(); ++h) {
     if (hyps[h].accepted) continue;
+    const OrientedBox& box = hyps[h].box;
+    const double diag = std::hypot(box.length_m, box.width_m);
     // A rejected peak on a vehicle this scan already accepted is a duplicate, not a rescue.
-    bool duplicate = false;
-    for (const auto& other : hyps) {
-      if (other.accepted && overlap_similarity(other.box, hyps[h].box) > 0.0) {
-        duplicate = true;
-        break;
-      }
-    }
+    const bool duplicate = std::any_of(accepted_here.begin(), accepted_here.end(), [&](size_t o) {
+      return overlap_similarity(hyps[o].box, box) > 0.0;
+    });
     if (duplicate) continue;
     Rescue best;
-    for (const auto& a : accepted) {
-      // similarity = min(f, g) (eqs. 2, 3) exceeds a threshold >= 0 only if the cheap angle
-      // similarity g does: test it before the polygon clip of f (the same result, profile
-      // note 5 of tests/bench/profile.md).
-      if (threshold >= 0.0 &&
-          angle_similarity(hyps[h].box.pose.theta, a.box.pose.theta) <= threshold) {
-        continue;
+    for (size_t k = 0; k < accepted.size(); ++k) {
+      const AcceptedVehicle& a = accepted[k];
+      double s = 0.0;
+      if (threshold >= 0.0) {
+        // similarity = min(f, g) (eqs. 2, 3) exceeds a threshold >= 0 only if both f and g do:
+        // f > 0 needs the boxes within reach (no libm call), then the angle similarity g (one
+        // sin), and only then the polygon clip of f. The same value as similarity(), in the
+        // order of cost (profile note 5 and the session 6 section of tests/bench/profile.md).
+        if (!may_overlap(box, diag, a.box, accepted_diag[k])) continue;
+        const double g = angle_similarity(box.pose.theta, a.box.pose.theta);
+        if (g <= threshold) continue;
+        s = std::min(overlap_similarity(box, a.box), g);
+      } else {
+        s = similarity(box, a.box);
       }
-      const double s = similarity(hyps[h].box, a.box);
       if (s > threshold && s > best.similarity) best = {static_cast<int>(h), a.id, s};
     }
     if (best.id >= 0) candidates.push_back(best);

@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/box_intersection.h"
+
 namespace parkmap {
 
 double overlap_similarity(const OrientedBox& p, const OrientedBox& q) {
   const double total = p.area() + q.area();
   if (total <= 0.0) return 0.0;
-  // Cheap rejection: boxes farther apart than their half diagonals cannot overlap.
-  const double reach =
-      0.5 * (std::hypot(p.length_m, p.width_m) + std::hypot(q.length_m, q.width_m));
-  if ((p.pose.translation() - q.pose.translation()).squaredNorm() >= reach * reach) return 0.0;
-  return std::clamp(2.0 * area(convex_intersection(p.polygon(), q.polygon())) / total, 0.0, 1.0);
+  if (!may_overlap(p, std::hypot(p.length_m, p.width_m), q, std::hypot(q.length_m, q.width_m))) {
+    return 0.0;
+  }
+  return std::clamp(2.0 * box_intersection_area(p, q) / total, 0.0, 1.0);
 }
 
 double angle_similarity(double theta_p_rad, double theta_q_rad) {
