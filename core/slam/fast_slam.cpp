@@ -42,8 +42,15 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
     return std::min(options_.max_log_odds, lo + options_.hit_log_odds);
   };
   const LandmarkMap before = p.landmarks;  // keeps the pointed-to nodes alive while editing
-  std::vector<Near> near;
-  std::vector<std::pair<LandmarkKey, const Landmark*>> far;
+  // Scratch lists kept from call to call (per thread): this runs for every particle at every
+  // evidence step, and growing fresh vectors was a tenth of the run's allocations (session 6 of
+  // tests/bench/profile.md).
+  thread_local std::vector<Near> near;
+  thread_local std::vector<std::pair<LandmarkKey, const Landmark*>> far;
+  thread_local std::vector<AngularExtent> nearer;
+  near.clear();
+  far.clear();
+  nearer.clear();
   // Hits are counted out to the scan's range, misses only within evidence_range_m. A landmark
   // whose centre lies farther than evidence_range_m + half its diagonal has its nearest point
   // beyond evidence_range_m (triangle inequality), so it sorts after every landmark that can be
@@ -52,17 +59,26 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
   const double reach = std::max(scan.max_range_m, options_.evidence_range_m) + shape_.length_m;
   const double miss_reach =
       options_.evidence_range_m + 0.5 * std::hypot(shape_.length_m, shape_.width_m);
-  for_each_landmark_near(
-      before, sensor.translation(), reach, options_.index_cell_m,
-      [&](const LandmarkKey& k, const Landmark& lm) {
-        if ((lm.mean.head<2>() - sensor.translation()).norm() > miss_reach) {
-          far.emplace_back(k, &lm);
-          return;
-        }
-        const Pose2 world(lm.mean.x(), lm.mean.y(), lm.dim == 3 ? lm.mean.z() : 0.0);
-        const OrientedBox box{sensor.between(world), shape_.length_m, shape_.width_m};
-        near.push_back({k, &lm, angular_extent(box)});
-      });
+  const Pose2 inverse = sensor.inverse();
+  const double inverse_c = std::cos(inverse.theta), inverse_s = std::sin(inverse.theta);
+  for_each_landmark_near(before, sensor.translation(), reach, options_.index_cell_m,
+                         [&](const LandmarkKey& k, const Landmark& lm) {
+                           if ((lm.mean.head<2>() - sensor.translation()).norm() > miss_reach) {
+                             far.emplace_back(k, &lm);
+                             return;
+                           }
+                           const Pose2 world(lm.mean.x(), lm.mean.y(),
+                                             lm.dim == 3 ? lm.mean.z() : 0.0);
+                           // sensor.between(world) = inverse * world, written out with the
+                           // inverse's sin/cos computed once per particle instead of twice per
+                           // landmark (the same arithmetic, so the same bits; two of the three
+                           // sincos per landmark in the profile of session 6).
+                           const Pose2 local(inverse.x + inverse_c * world.x - inverse_s * world.y,
+                                             inverse.y + inverse_s * world.x + inverse_c * world.y,
+                                             inverse.theta + world.theta);
+                           const OrientedBox box{local, shape_.length_m, shape_.width_m};
+                           near.push_back({k, &lm, angular_extent(box)});
+                         });
   for (const auto& [key, lm] : far) {
     if (lm->last_seen_s <= evidence_t_s_) continue;
     const double log_odds = hit(lm->log_odds);
@@ -77,8 +93,6 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
     return a.extent.near_m < b.extent.near_m ||
            (a.extent.near_m == b.extent.near_m && a.key < b.key);
   });
-  std::vector<AngularExtent> nearer;
-  nearer.reserve(near.size());
   for (const Near& n : near) {
     const Landmark& lm = *n.lm;
     double log_odds = lm.log_odds;

@@ -24,14 +24,24 @@ AngularExtent angular_extent(const OrientedBox& box) {
   // Corner bearings relative to the centre's bearing cannot wrap (the box does not contain the
   // sensor, so it spans less than pi).
   const double centre_bearing = std::atan2(c.y(), c.x());
-  double lo = 0.0, hi = 0.0;
-  for (const auto& corner : box.corners()) {
-    const double d = angle_diff(std::atan2(corner.y(), corner.x()), centre_bearing);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
+  // Only the two extreme corners need a bearing (atan2 was 4 of every 5 calls here in the
+  // profile of session 6): within a span below pi, corner j lies clockwise of corner i exactly
+  // when cross(i, j) < 0, a total order, so one pass finds the most clockwise and the most
+  // anticlockwise corner.
+  const auto corners = box.corners();
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
+  size_t lo_corner = 0, hi_corner = 0;
+  for (size_t j = 1; j < corners.size(); ++j) {
+    if (cross(corners[lo_corner], corners[j]) < 0.0) lo_corner = j;
+    if (cross(corners[hi_corner], corners[j]) > 0.0) hi_corner = j;
   }
-  e.bearing_lo_rad = centre_bearing + lo;
-  e.bearing_hi_rad = centre_bearing + hi;
+  const auto bearing_from_centre = [&](const Eigen::Vector2d& corner) {
+    return angle_diff(std::atan2(corner.y(), corner.x()), centre_bearing);
+  };
+  e.bearing_lo_rad = centre_bearing + std::min(0.0, bearing_from_centre(corners[lo_corner]));
+  e.bearing_hi_rad = centre_bearing + std::max(0.0, bearing_from_centre(corners[hi_corner]));
   return e;
 }
 
@@ -59,13 +69,25 @@ double unobstructed_fraction(const LaserScan& scan, const AngularExtent& e,
   const int first = static_cast<int>(std::ceil(i_lo)), last = static_cast<int>(std::floor(i_hi));
   if (first > last) return 0.0;
   const double blocking_range = e.near_m - margin_m;
+  // The nearer extents that can cover a beam of [first, last]: the beams' bearings a0 + inc i -
+  // shift are monotonic in i (each operation rounds monotonically), so they all lie between
+  // those of the end beams, and an extent outside that interval covers none of them. The same
+  // result as testing every extent at every beam, which was most of this function's time.
+  const double b_first = scan.angle(first) - shift, b_last = scan.angle(last) - shift;
+  const double b_min = std::min(b_first, b_last), b_max = std::max(b_first, b_last);
+  thread_local std::vector<const AngularExtent*> covering;
+  covering.clear();
+  for (const AngularExtent& n : nearer) {
+    if (n.near_m < e.near_m && n.bearing_hi_rad >= b_min && n.bearing_lo_rad <= b_max) {
+      covering.push_back(&n);
+    }
+  }
   int open = 0;
   for (int i = first; i <= last; ++i) {
     bool blocked = scan.is_valid(i) && scan.ranges_m[static_cast<size_t>(i)] < blocking_range;
     const double bearing = scan.angle(i) - shift;  // back to the extents' turn
-    for (size_t k = 0; k < nearer.size() && !blocked; ++k) {
-      blocked = nearer[k].near_m < e.near_m && bearing >= nearer[k].bearing_lo_rad &&
-                bearing <= nearer[k].bearing_hi_rad;
+    for (size_t k = 0; k < covering.size() && !blocked; ++k) {
+      blocked = bearing >= covering[k]->bearing_lo_rad && bearing <= covering[k]->bearing_hi_rad;
     }
     open += blocked ? 0 : 1;
   }
