@@ -1,6 +1,8 @@
 #include "core/detection/edge_filter.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 
 namespace parkmap {
@@ -29,28 +31,42 @@ bool clip_interval(const Eigen::Vector2d& p, const Eigen::Vector2d& d, double hx
   return t0 < t1;
 }
 
-}  // namespace
+// The outer box's pose as a frame: its cos/sin once per hypothesis instead of once per segment
+// (clip_between_boxes was the largest single caller of sincos in the profile of session 6). The
+// arithmetic of Pose2::inverse_transform, so the same bits.
+struct BoxFrame {
+  double c, s, x, y;
+  explicit BoxFrame(const Pose2& p) : c(std::cos(p.theta)), s(std::sin(p.theta)), x(p.x), y(p.y) {}
+  Eigen::Vector2d to_local(const Eigen::Vector2d& p) const {
+    const double dx = p.x() - x, dy = p.y() - y;
+    return {c * dx + s * dy, -s * dx + c * dy};
+  }
+};
 
-double mean_point_spacing(const Segment& s) {
-  if (s.first_beam < 0 || s.last_beam < 0) return 0.0;
-  return s.length() / std::max(1, s.last_beam - s.first_beam);
-}
+// 0, 1 or 2 pieces, held in place (no allocation per segment and hypothesis).
+struct Pieces {
+  std::array<Segment, 2> piece;
+  int n = 0;
+  const Segment* begin() const { return piece.data(); }
+  const Segment* end() const { return piece.data() + n; }
+  bool empty() const { return n == 0; }
+};
 
-std::vector<Segment> clip_between_boxes(const Segment& s, const OrientedBox& inner,
-                                        const OrientedBox& outer) {
-  std::vector<Segment> out;
-  const Eigen::Vector2d p = outer.pose.inverse_transform(s.a);
-  const Eigen::Vector2d d = outer.pose.inverse_transform(s.b) - p;
+Pieces clip_pieces(const Segment& s, const BoxFrame& frame, const OrientedBox& inner,
+                   const OrientedBox& outer) {
+  Pieces out;
+  const Eigen::Vector2d p = frame.to_local(s.a);
+  const Eigen::Vector2d d = frame.to_local(s.b) - p;
   double t0, t1;
   if (!clip_interval(p, d, 0.5 * outer.length_m, 0.5 * outer.width_m, t0, t1)) return out;
   double u0, u1;
   const bool crosses_inner = clip_interval(p, d, 0.5 * inner.length_m, 0.5 * inner.width_m, u0, u1);
   auto emit = [&](double from, double to) {
     if (to - from <= 1e-9) return;
-    Segment piece = s;
+    Segment& piece = out.piece[static_cast<size_t>(out.n++)];
+    piece = s;
     piece.a = s.a + from * (s.b - s.a);
     piece.b = s.a + to * (s.b - s.a);
-    out.push_back(piece);
   };
   if (!crosses_inner) {
     emit(t0, t1);
@@ -61,13 +77,27 @@ std::vector<Segment> clip_between_boxes(const Segment& s, const OrientedBox& inn
   return out;
 }
 
+}  // namespace
+
+double mean_point_spacing(const Segment& s) {
+  if (s.first_beam < 0 || s.last_beam < 0) return 0.0;
+  return s.length() / std::max(1, s.last_beam - s.first_beam);
+}
+
+std::vector<Segment> clip_between_boxes(const Segment& s, const OrientedBox& inner,
+                                        const OrientedBox& outer) {
+  const Pieces pieces = clip_pieces(s, BoxFrame(outer.pose), inner, outer);
+  return {pieces.begin(), pieces.end()};
+}
+
 FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedBox& inner,
                            const OrientedBox& outer, const GatingOptions& options) {
   struct Candidate {
     int segment;
-    std::vector<Segment> pieces;
+    Pieces pieces;
     bool kept = false;
   };
+  const BoxFrame frame(outer.pose);
   std::vector<Candidate> cands;
   int seed = -1;
   double seed_range = std::numeric_limits<double>::infinity();
@@ -78,7 +108,7 @@ FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedB
         mean_point_spacing(segments[i]) > options.max_point_spacing_m) {
       continue;
     }
-    auto pieces = clip_between_boxes(segments[i], inner, outer);
+    const Pieces pieces = clip_pieces(segments[i], frame, inner, outer);
     if (pieces.empty()) continue;
     // A segment mostly outside the valid area belongs to something else (a wall running past,
     // the long side of a car hypothesised the other way round): it is not an edge of this
@@ -93,7 +123,7 @@ FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedB
         seed = static_cast<int>(cands.size());
       }
     }
-    cands.push_back({static_cast<int>(i), std::move(pieces)});
+    cands.push_back({static_cast<int>(i), pieces});
   }
   FilteredEdges out;
   if (seed < 0) return out;

@@ -66,8 +66,9 @@ void PoseHistogramBuilder::bucket_terms(const std::vector<Segment>& segments) {
       for (int d = -reach; d <= reach; ++d) {
         const int it = ((centre + d) % n + n) % n;
         const double theta = grid_.theta(it);
+        // The segment's direction alpha once per segment, not an atan2 per slice.
         const double da =
-            side_angle_diff(segments[i], theta, k == 1 ? SideKind::kLength : SideKind::kWidth);
+            side_angle_diff(alpha, theta, k == 1 ? SideKind::kLength : SideKind::kWidth);
         const double c0 = log_prior_[k] - ka * da * da;
         if (c0 > 0.0) terms_[static_cast<size_t>(it)].push_back({static_cast<int>(i), k == 1, c0});
       }

@@ -37,9 +37,13 @@ SideMismatch side_mismatch(const Segment& s, const Pose2& pose, SideKind kind,
   return m;
 }
 
-double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind) {
+double side_angle_diff(double segment_angle_rad, double pose_theta_rad, SideKind kind) {
   const double side_dir = kind == SideKind::kLength ? pose_theta_rad : pose_theta_rad + 0.5 * kPi;
-  return axis_diff(s.angle(), side_dir);
+  return axis_diff(segment_angle_rad, side_dir);
+}
+
+double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind) {
+  return side_angle_diff(s.angle(), pose_theta_rad, kind);
 }
 
 double pseudo_gaussian(const Segment& s, const Pose2& pose, SideKind kind,

@@ -38,6 +38,9 @@ SideMismatch side_mismatch(const Segment& s, const Pose2& pose, SideKind kind,
 
 // Orientation difference between s_i and the side S_c (modulo pi), radians in (-pi/2, pi/2].
 double side_angle_diff(const Segment& s, double pose_theta_rad, SideKind kind);
+// The same from the segment's direction s.angle(), for callers that test one segment against
+// many poses (the histogram's slices).
+double side_angle_diff(double segment_angle_rad, double pose_theta_rad, SideKind kind);
 
 // G(S_c, s_i) = exp(-offset^2 / (2 sigma_d^2) - overhang^2 / (2 sigma_o^2)
 //                   - dtheta^2 / (2 sigma_theta^2)), 0 when the side is not visible. The offset

@@ -19,10 +19,11 @@ Detection VehicleDetector::detect(const LaserScan& scan) {
   Detection d;
   d.t_s = scan.t_s;
   // Stage 1.1: clusters by the distance criterion, then split-and-merge segments.
-  BeamClusters clusters = cluster_beams(scan, segmentation_);
+  const std::vector<Eigen::Vector2d>& points = endpoints_.of(scan);
+  BeamClusters clusters = cluster_beams(scan, points, segmentation_);
   d.clusters = std::move(clusters.clusters);
   d.beam_cluster = std::move(clusters.beam_cluster);
-  d.segments = split_and_merge(scan, d.clusters, segmentation_);
+  d.segments = split_and_merge(scan, points, d.clusters, segmentation_);
   // Stage 1.2: the Bayesian pose histogram; its peaks are the hypotheses (3.1).
   const auto peaks = histogram_.build(d.segments, keep_histogram_ ? &d.histogram : nullptr);
   d.hypotheses.reserve(peaks.size());

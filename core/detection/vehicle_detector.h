@@ -7,6 +7,7 @@
 #include "core/detection/histogram_options.h"
 #include "core/detection/pose_histogram_builder.h"
 #include "core/detection/vehicle_model_options.h"
+#include "core/scan/beam_endpoints.h"
 #include "core/scan/laser_scan.h"
 #include "core/scan/segmentation_options.h"
 
@@ -33,6 +34,7 @@ class VehicleDetector {
   SegmentationOptions segmentation_;
   GatingOptions gating_;
   PoseHistogramBuilder histogram_;
+  BeamEndpoints endpoints_;  // the beam directions' table, kept from scan to scan
   bool keep_histogram_ = false;
 };
 

@@ -24,13 +24,23 @@ MergedLandmark combine(const std::vector<Member>& group) {
   m.first_seen_s = first.first_seen_s;
   m.last_seen_s = first.last_seen_s;
   double w_total = 0.0, x = 0.0, y = 0.0, s2 = 0.0, c2 = 0.0, best_w = -1.0;
+  // Map versions share unchanged landmarks (the same node), and consecutive versions mostly
+  // hold the same one: its doubled angle's sin/cos is computed once per run of members (this
+  // sincos was the largest caller of sincos in a long run, session 6 of tests/bench/profile.md).
+  const Landmark* trig_of = nullptr;
+  double sin2 = 0.0, cos2 = 0.0;
   for (const Member& e : group) {
     w_total += e.weight;
     x += e.weight * e.lm->mean.x();
     y += e.weight * e.lm->mean.y();
     // Axes are directions modulo pi: average the doubled angle on the circle.
-    s2 += e.weight * std::sin(2.0 * e.lm->mean.z());
-    c2 += e.weight * std::cos(2.0 * e.lm->mean.z());
+    if (e.lm != trig_of) {
+      trig_of = e.lm;
+      sin2 = std::sin(2.0 * e.lm->mean.z());
+      cos2 = std::cos(2.0 * e.lm->mean.z());
+    }
+    s2 += e.weight * sin2;
+    c2 += e.weight * cos2;
     m.support = std::max(m.support, e.lm->support);
     m.first_seen_s = std::min(m.first_seen_s, e.lm->first_seen_s);
     m.last_seen_s = std::max(m.last_seen_s, e.lm->last_seen_s);

@@ -2,9 +2,17 @@
 
 #include <algorithm>
 
+#include "core/scan/beam_endpoints.h"
+
 namespace parkmap {
 
 BeamClusters cluster_beams(const LaserScan& scan, const SegmentationOptions& options) {
+  BeamEndpoints endpoints;
+  return cluster_beams(scan, endpoints.of(scan), options);
+}
+
+BeamClusters cluster_beams(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
+                           const SegmentationOptions& options) {
   BeamClusters out;
   const int n = scan.size();
   out.beam_cluster.assign(static_cast<size_t>(n), -1);
@@ -12,7 +20,7 @@ BeamClusters cluster_beams(const LaserScan& scan, const SegmentationOptions& opt
   Eigen::Vector2d prev_point;
   for (int i = 0; i < n; ++i) {
     if (!scan.is_valid(i)) continue;
-    const Eigen::Vector2d p = scan.point(i);
+    const Eigen::Vector2d& p = points[static_cast<size_t>(i)];
     bool join = false;
     if (prev >= 0) {
       const double r =

@@ -19,5 +19,8 @@ struct BeamClusters {
 // dropout inside a car keeps the car in one cluster when its neighbours are close. The gap uses
 // the smaller range of the two beams. Pure function.
 BeamClusters cluster_beams(const LaserScan& scan, const SegmentationOptions& options);
+// The same with the beams' endpoints given (points[i] == scan.point(i), see BeamEndpoints).
+BeamClusters cluster_beams(const LaserScan& scan, const std::vector<Eigen::Vector2d>& points,
+                           const SegmentationOptions& options);
 
 }  // namespace parkmap

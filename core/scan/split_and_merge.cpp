@@ -3,6 +3,7 @@
 #include <span>
 
 #include "core/geometry/angle.h"
+#include "core/scan/beam_endpoints.h"
 #include "core/scan/line_fit.h"
 
 namespace parkmap {
@@ -65,6 +66,14 @@ void merge(const std::vector<Eigen::Vector2d>& pts, const SegmentationOptions& o
 
 std::vector<Segment> split_and_merge(const LaserScan& scan, const std::vector<Cluster>& clusters,
                                      const SegmentationOptions& options) {
+  BeamEndpoints endpoints;
+  return split_and_merge(scan, endpoints.of(scan), clusters, options);
+}
+
+std::vector<Segment> split_and_merge(const LaserScan& scan,
+                                     const std::vector<Eigen::Vector2d>& points,
+                                     const std::vector<Cluster>& clusters,
+                                     const SegmentationOptions& options) {
   std::vector<Segment> segments;
   std::vector<Eigen::Vector2d> pts;
   std::vector<int> beams;
@@ -74,7 +83,7 @@ std::vector<Segment> split_and_merge(const LaserScan& scan, const std::vector<Cl
     beams.clear();
     for (int i = clusters[c].first_beam; i <= clusters[c].last_beam; ++i) {
       if (!scan.is_valid(i)) continue;
-      pts.push_back(scan.point(i));
+      pts.push_back(points[static_cast<size_t>(i)]);
       beams.push_back(i);
     }
     if (static_cast<int>(pts.size()) < std::max(2, options.min_points)) continue;

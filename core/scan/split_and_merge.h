@@ -21,5 +21,10 @@ namespace parkmap {
 // in beam order, with beam range and cluster index set. Pure function.
 std::vector<Segment> split_and_merge(const LaserScan& scan, const std::vector<Cluster>& clusters,
                                      const SegmentationOptions& options);
+// The same with the beams' endpoints given (points[i] == scan.point(i), see BeamEndpoints).
+std::vector<Segment> split_and_merge(const LaserScan& scan,
+                                     const std::vector<Eigen::Vector2d>& points,
+                                     const std::vector<Cluster>& clusters,
+                                     const SegmentationOptions& options);
 
 }  // namespace parkmap
