@@ -38,7 +38,9 @@ class RecordsSource : public ScanSource {
 
 QString StateExportResult::summary() const {
   QString dir = written.isEmpty() ? QString() : QFileInfo(written.front()).absolutePath();
-  QString s = QStringLiteral("exported %1 vehicles, %2 poses").arg(vehicles).arg(poses);
+  QString s = trees > 0 && vehicles == 0
+                  ? QStringLiteral("exported %1 trees, %2 poses").arg(trees).arg(poses)
+                  : QStringLiteral("exported %1 vehicles, %2 poses").arg(vehicles).arg(poses);
   if (points > 0) s += QStringLiteral(", %1 scan points").arg(points);
   s += QStringLiteral(" to %1 (%2 files)").arg(dir).arg(written.size());
   if (!errors.isEmpty()) s += QStringLiteral("; %1 failed").arg(errors.size());
@@ -65,6 +67,7 @@ StateExportResult export_state(const VehicleMap& map, const std::vector<Eigen::V
                                const StateExportRequest& request) {
   StateExportResult result;
   result.vehicles = static_cast<int>(map.vehicles.size());
+  result.trees = static_cast<int>(map.trees.size());
   result.poses = static_cast<int>(map.trajectory.size());
   result.points = static_cast<int>(points.size());
   for (const QString& f : request.formats) {
@@ -83,8 +86,13 @@ StateExportResult export_state(const VehicleMap& map, const std::vector<Eigen::V
     const QString path = dir.filePath(name);
     const std::string p = path.toStdString();
     try {
+      if (format == "csv") {
+        // vehicles.csv, and trees.csv on a tree map: every file written is listed.
+        for (const std::string& w : export_map_csv(p, map))
+          result.written << QString::fromStdString(w);
+        continue;
+      }
       if (format == "json") save_map_file(p, map);
-      if (format == "csv") export_map_csv(p, map);  // and trees.csv on a tree map
       if (format == "svg") export_svg(p, map, points, request.options);
       if (format == "png") export_png(p, map, points, request.options);
       if (format == "geojson") export_geojson(p, map, request.options.origin);

@@ -28,11 +28,13 @@ struct StateExportResult {
   QStringList written;  // paths written, in format order
   QStringList errors;   // one message per format that failed (file and reason)
   int vehicles = 0;
+  int trees = 0;  // a tree map's (pipeline.landmarks = trees; then vehicles is 0)
   int poses = 0;
   int points = 0;
 
   bool ok() const { return errors.isEmpty(); }
-  // One line for the status bar, e.g. "exported 12 vehicles, 300 poses to /tmp/x (5 files)".
+  // One line for the status bar, e.g. "exported 12 vehicles, 300 poses to /tmp/x (5 files)"
+  // ("... 40 trees ..." for a tree map).
   QString summary() const;
 };
 

@@ -99,6 +99,36 @@ TEST(StateExport, DemoRunExportsTheMapThePipelineBuildsAndReadsItBack) {
   EXPECT_GT(png.width(), 100);
 }
 
+// A tree map (pipeline.landmarks = trees): csv writes trees.csv beside vehicles.csv, and the
+// result lists both and counts the trees.
+TEST(StateExport, ATreeMapListsTreesCsvAndCountsTheTrees) {
+  const QString dir = QString::fromStdString(test::temp_dir("state_export_trees"));
+  VehicleMap map;
+  for (int i = 0; i < 3; ++i) {
+    MapTree t;
+    t.id = i + 1;
+    t.position = Eigen::Vector2d(2.0 * i, 1.0);
+    t.diameter_m = 0.3;
+    t.cov = 0.01 * Eigen::Matrix2d::Identity();
+    t.observations = 4;
+    map.trees.push_back(t);
+  }
+  map.trajectory.push_back({0.0, Pose2()});
+  StateExportRequest request;
+  request.dir = dir;
+  request.formats = {"json", "csv"};
+  const StateExportResult result = export_state(map, {}, request);
+  ASSERT_TRUE(result.ok()) << result.errors.join("; ").toStdString();
+  EXPECT_EQ(result.written,
+            QStringList({QDir(dir).filePath("map.json"), QDir(dir).filePath("vehicles.csv"),
+                         QDir(dir).filePath("trees.csv")}));
+  EXPECT_EQ(count_lines(dir + "/trees.csv"), 4);  // header + 3 trees
+  EXPECT_EQ(result.trees, 3);
+  EXPECT_TRUE(result.summary().startsWith("exported 3 trees, 1 poses to "))
+      << result.summary().toStdString();
+  EXPECT_TRUE(result.summary().endsWith("(3 files)")) << result.summary().toStdString();
+}
+
 TEST(StateExport, WindowReportsAFailureAndStillWritesTheOtherFormats) {
   PARKMAP_REQUIRE_DISPLAY();
   const std::string tmp = test::temp_dir("state_export_window");
