@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <unordered_map>
 
 #include "core/geometry/angle.h"
@@ -16,7 +17,7 @@ struct Member {
 };
 
 // Step 2: one landmark out of the group's estimates.
-MergedLandmark combine(const std::vector<Member>& group) {
+MergedLandmark combine(std::span<const Member> group) {
   MergedLandmark m;
   const Landmark& first = *group.front().lm;
   m.id = first.id;
@@ -82,19 +83,39 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
     if (inserted) ordered.push_back({0.0, &p.landmarks});
     ordered[it->second].first += std::exp(p.log_weight);
   }
-  // Step 1: group by landmark id.
-  std::unordered_map<int, std::vector<Member>> groups;
+  // Step 1: group by landmark id, each group's members in version order (the order of its
+  // sums). A stable counting sort by id instead of a hash map of vectors: the same groups
+  // without an allocation per group (session 6 of tests/bench/profile.md); the order of the
+  // groups does not matter, the candidates are sorted by a total order below.
+  // Scratch kept per thread: a fresh ~0.5 MB list per merge is mmap'd and page-faulted anew.
+  thread_local std::vector<std::pair<int, Member>> visited;
+  thread_local std::vector<Member> members;
+  thread_local std::vector<size_t> start, next;
+  visited.clear();
   for (const auto& [w, map] : ordered) {
     map->for_each([&](const LandmarkKey&, const Landmark& lm) {
-      groups[lm.id].push_back({w, &lm});
+      visited.push_back({lm.id, {w, &lm}});
     });
   }
   std::vector<MergedLandmark> candidates;
-  candidates.reserve(groups.size());
-  for (const auto& [id, group] : groups) {
-    MergedLandmark m = combine(group);
-    if (m.weight >= options.min_group_weight && m.observations >= options.min_observations) {
-      candidates.push_back(m);
+  if (!visited.empty()) {
+    const auto [lo, hi] =
+        std::minmax_element(visited.begin(), visited.end(),
+                            [](const auto& a, const auto& b) { return a.first < b.first; });
+    const int id0 = lo->first;
+    start.assign(static_cast<size_t>(hi->first - id0) + 2, 0);
+    for (const auto& v : visited) ++start[static_cast<size_t>(v.first - id0) + 1];
+    for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    members.resize(visited.size());
+    next.assign(start.begin(), start.end() - 1);
+    for (const auto& v : visited) members[next[static_cast<size_t>(v.first - id0)]++] = v.second;
+    for (size_t g = 0; g + 1 < start.size(); ++g) {
+      if (start[g + 1] == start[g]) continue;
+      MergedLandmark m =
+          combine(std::span<const Member>(members).subspan(start[g], start[g + 1] - start[g]));
+      if (m.weight >= options.min_group_weight && m.observations >= options.min_observations) {
+        candidates.push_back(m);
+      }
     }
   }
   // Step 3: the most likely of conflicting groups wins.
@@ -106,10 +127,14 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
             });
   std::vector<MergedLandmark> kept;
   std::vector<OrientedBox> kept_boxes;
+  // Every box has the landmark shape: its diagonal once for the cheap reach test (may_overlap),
+  // which decides most pairs of this quadratic loop (f = 0 cannot exceed a threshold >= 0).
+  const double diag = std::hypot(shape.length_m, shape.width_m);
   for (const MergedLandmark& m : candidates) {
     const OrientedBox box = box_of(m, shape);
     bool conflict = false;
     for (size_t k = 0; k < kept.size() && !conflict; ++k) {
+      if (options.conflict_overlap >= 0.0 && !may_overlap(box, diag, kept_boxes[k], diag)) continue;
       conflict = overlap_similarity(box, kept_boxes[k]) > options.conflict_overlap;
     }
     if (conflict) continue;
