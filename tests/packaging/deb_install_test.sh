@@ -84,8 +84,14 @@ for exe in "$root"/usr/bin/*; do
   fi
   ldd "$exe" >"$tmp/ldd"
   ! grep -q "not found" "$tmp/ldd" || fail "$(basename "$exe"): $(grep "not found" "$tmp/ldd")"
+  # The program interpreter (the dynamic loader) is named NEEDED too when the code calls into
+  # it (__tls_get_addr, for thread_local in position-independent code); ldd lists it by path.
+  interp=$(readelf -l "$exe" | sed -n 's/.*Requesting program interpreter: \(.*\)\]/\1/p')
   for lib in $(readelf -d "$exe" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p'); do
     path=$(awk -v l="$lib" '$1 == l && $2 == "=>" {print $3}' "$tmp/ldd")
+    if [ -z "$path" ] && [ -n "$interp" ] && [ "$lib" = "$(basename "$interp")" ]; then
+      path=$interp
+    fi
     [ -n "$path" ] || fail "$(basename "$exe") needs $lib, which the loader does not resolve"
     owner=$(owner_of "$path")
     [ -n "$owner" ] || fail "$(basename "$exe") needs $path, which no installed package provides"
