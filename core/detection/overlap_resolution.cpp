@@ -9,9 +9,8 @@
 namespace parkmap {
 
 double box_overlap(const OrientedBox& p, const OrientedBox& q) {
-  const double reach =
-      0.5 * (std::hypot(p.length_m, p.width_m) + std::hypot(q.length_m, q.width_m));
-  if ((p.pose.translation() - q.pose.translation()).norm() >= reach) return 0.0;
+  if (!may_overlap(p, std::hypot(p.length_m, p.width_m), q, std::hypot(q.length_m, q.width_m)))
+    return 0.0;
   const double inter = box_intersection_area(p, q);
   return 2.0 * inter / (p.area() + q.area());
 }

@@ -12,4 +12,13 @@ namespace parkmap {
 
 double box_intersection_area(const OrientedBox& p, const OrientedBox& q);
 
+// The cheap rejection before the clip: boxes whose centres are at least the sum of their half
+// diagonals apart cannot overlap. diag_*: each box's diagonal, std::hypot(length, width),
+// passed in so that a caller testing many pairs computes it once per box.
+inline bool may_overlap(const OrientedBox& p, double diag_p_m, const OrientedBox& q,
+                        double diag_q_m) {
+  const double reach = 0.5 * (diag_p_m + diag_q_m);
+  return (p.pose.translation() - q.pose.translation()).squaredNorm() < reach * reach;
+}
+
 }  // namespace parkmap

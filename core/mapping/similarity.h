@@ -3,18 +3,10 @@
 //   f = 2 Area(P n Q) / (Area(P) + Area(Q))   (eq. 2, exact intersection of the rectangles)
 //   g = 1 - |sin(theta_P - theta_Q)|         (eq. 3)
 // and the two are similar when min(f, g) > threshold.
+#include "core/geometry/box_intersection.h"  // may_overlap
 #include "core/geometry/oriented_box.h"
 
 namespace parkmap {
-
-// The cheap rejection of eq. 2: boxes whose centres are at least the sum of their half
-// diagonals apart cannot overlap (f = 0). diag_*: each box's diagonal, std::hypot(length, width),
-// passed in so that a caller testing many pairs computes it once per box.
-inline bool may_overlap(const OrientedBox& p, double diag_p_m, const OrientedBox& q,
-                        double diag_q_m) {
-  const double reach = 0.5 * (diag_p_m + diag_q_m);
-  return (p.pose.translation() - q.pose.translation()).squaredNorm() < reach * reach;
-}
 
 // Eq. 2: 1 for identical boxes, 0 for disjoint ones. Both boxes in the same frame.
 double overlap_similarity(const OrientedBox& p, const OrientedBox& q);
