@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/geometry/bearing_span.h"
+
 namespace parkmap {
 
 BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box) {
@@ -15,15 +17,8 @@ BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box)
     for (int i = 0; i < scan.size(); ++i) out.valid += scan.is_valid(i) ? 1 : 0;
     return out;
   }
-  // Angular extent of the box seen from the sensor: it does not contain the sensor, so its
-  // corners span less than pi around the bearing of its centre.
-  const double centre_bearing = std::atan2(box.pose.y, box.pose.x);
-  double lo = 0.0, hi = 0.0;
-  for (const auto& c : box.corners()) {
-    const double d = angle_diff(std::atan2(c.y(), c.x()), centre_bearing);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  }
+  // Angular extent of the box seen from the sensor (it does not contain the sensor).
+  const BearingSpan span = bearing_span(box);
   const double inc = scan.angle_increment_rad;
   auto beam_of = [&](double bearing) {
     // Beam index at a bearing, unwrapped into the scan's angular range where possible.
@@ -31,7 +26,7 @@ BeamsThroughBox beams_through_box(const LaserScan& scan, const OrientedBox& box)
         normalize_angle(bearing - scan.angle_min_rad - 0.5 * scan.field_of_view_rad());
     return (rel + 0.5 * scan.field_of_view_rad()) / inc;
   };
-  double b0 = beam_of(centre_bearing + lo), b1 = beam_of(centre_bearing + hi);
+  double b0 = beam_of(span.centre_rad + span.lo_rad), b1 = beam_of(span.centre_rad + span.hi_rad);
   if (inc < 0.0) std::swap(b0, b1);
   const int i0 = std::max(0, static_cast<int>(std::floor(b0)));
   const int i1 = std::min(scan.size() - 1, static_cast<int>(std::ceil(b1)));

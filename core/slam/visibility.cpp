@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/geometry/angle.h"
+#include "core/geometry/bearing_span.h"
 
 namespace parkmap {
 
@@ -21,27 +22,10 @@ AngularExtent angular_extent(const OrientedBox& box) {
     e.bearing_hi_rad = kPi;
     return e;
   }
-  // Corner bearings relative to the centre's bearing cannot wrap (the box does not contain the
-  // sensor, so it spans less than pi).
-  const double centre_bearing = std::atan2(c.y(), c.x());
-  // Only the two extreme corners need a bearing (atan2 was 4 of every 5 calls here in the
-  // profile of session 6): within a span below pi, corner j lies clockwise of corner i exactly
-  // when cross(i, j) < 0, a total order, so one pass finds the most clockwise and the most
-  // anticlockwise corner.
-  const auto corners = box.corners();
-  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() * b.y() - a.y() * b.x();
-  };
-  size_t lo_corner = 0, hi_corner = 0;
-  for (size_t j = 1; j < corners.size(); ++j) {
-    if (cross(corners[lo_corner], corners[j]) < 0.0) lo_corner = j;
-    if (cross(corners[hi_corner], corners[j]) > 0.0) hi_corner = j;
-  }
-  const auto bearing_from_centre = [&](const Eigen::Vector2d& corner) {
-    return angle_diff(std::atan2(corner.y(), corner.x()), centre_bearing);
-  };
-  e.bearing_lo_rad = centre_bearing + std::min(0.0, bearing_from_centre(corners[lo_corner]));
-  e.bearing_hi_rad = centre_bearing + std::max(0.0, bearing_from_centre(corners[hi_corner]));
+  // The box does not contain the sensor: its corners' bearings do not wrap.
+  const BearingSpan span = bearing_span(box);
+  e.bearing_lo_rad = span.centre_rad + span.lo_rad;
+  e.bearing_hi_rad = span.centre_rad + span.hi_rad;
   return e;
 }
 
