@@ -31,18 +31,6 @@ bool clip_interval(const Eigen::Vector2d& p, const Eigen::Vector2d& d, double hx
   return t0 < t1;
 }
 
-// The outer box's pose as a frame: its cos/sin once per hypothesis instead of once per segment
-// (clip_between_boxes was the largest single caller of sincos in the profile of session 6). The
-// arithmetic of Pose2::inverse_transform, so the same bits.
-struct BoxFrame {
-  double c, s, x, y;
-  explicit BoxFrame(const Pose2& p) : c(std::cos(p.theta)), s(std::sin(p.theta)), x(p.x), y(p.y) {}
-  Eigen::Vector2d to_local(const Eigen::Vector2d& p) const {
-    const double dx = p.x() - x, dy = p.y() - y;
-    return {c * dx + s * dy, -s * dx + c * dy};
-  }
-};
-
 // 0, 1 or 2 pieces, held in place (no allocation per segment and hypothesis).
 struct Pieces {
   std::array<Segment, 2> piece;
@@ -52,11 +40,11 @@ struct Pieces {
   bool empty() const { return n == 0; }
 };
 
-Pieces clip_pieces(const Segment& s, const BoxFrame& frame, const OrientedBox& inner,
+Pieces clip_pieces(const Segment& s, const PoseFrame& frame, const OrientedBox& inner,
                    const OrientedBox& outer) {
   Pieces out;
-  const Eigen::Vector2d p = frame.to_local(s.a);
-  const Eigen::Vector2d d = frame.to_local(s.b) - p;
+  const Eigen::Vector2d p = frame.inverse_transform(s.a);
+  const Eigen::Vector2d d = frame.inverse_transform(s.b) - p;
   double t0, t1;
   if (!clip_interval(p, d, 0.5 * outer.length_m, 0.5 * outer.width_m, t0, t1)) return out;
   double u0, u1;
@@ -86,7 +74,7 @@ double mean_point_spacing(const Segment& s) {
 
 std::vector<Segment> clip_between_boxes(const Segment& s, const OrientedBox& inner,
                                         const OrientedBox& outer) {
-  const Pieces pieces = clip_pieces(s, BoxFrame(outer.pose), inner, outer);
+  const Pieces pieces = clip_pieces(s, PoseFrame(outer.pose), inner, outer);
   return {pieces.begin(), pieces.end()};
 }
 
@@ -97,7 +85,9 @@ FilteredEdges filter_edges(const std::vector<Segment>& segments, const OrientedB
     Pieces pieces;
     bool kept = false;
   };
-  const BoxFrame frame(outer.pose);
+  // The outer box's cos/sin once per hypothesis, not once per segment (clip_between_boxes was
+  // the largest single caller of sincos in the profile of session 6).
+  const PoseFrame frame(outer.pose);
   std::vector<Candidate> cands;
   int seed = -1;
   double seed_range = std::numeric_limits<double>::infinity();

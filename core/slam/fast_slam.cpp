@@ -59,8 +59,10 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
   const double reach = std::max(scan.max_range_m, options_.evidence_range_m) + shape_.length_m;
   const double miss_reach =
       options_.evidence_range_m + 0.5 * std::hypot(shape_.length_m, shape_.width_m);
-  const Pose2 inverse = sensor.inverse();
-  const double inverse_c = std::cos(inverse.theta), inverse_s = std::sin(inverse.theta);
+  // sensor.between(world) = inverse * world, with the inverse's sin/cos once per particle
+  // instead of twice per landmark (two of the three sincos per landmark in the profile of
+  // session 6).
+  const PoseFrame inverse(sensor.inverse());
   for_each_landmark_near(before, sensor.translation(), reach, options_.index_cell_m,
                          [&](const LandmarkKey& k, const Landmark& lm) {
                            if ((lm.mean.head<2>() - sensor.translation()).norm() > miss_reach) {
@@ -69,13 +71,7 @@ void FastSlam::count_evidence(Particle& p, const Pose2& sensor, const LaserScan&
                            }
                            const Pose2 world(lm.mean.x(), lm.mean.y(),
                                              lm.dim == 3 ? lm.mean.z() : 0.0);
-                           // sensor.between(world) = inverse * world, written out with the
-                           // inverse's sin/cos computed once per particle instead of twice per
-                           // landmark (the same arithmetic, so the same bits; two of the three
-                           // sincos per landmark in the profile of session 6).
-                           const Pose2 local(inverse.x + inverse_c * world.x - inverse_s * world.y,
-                                             inverse.y + inverse_s * world.x + inverse_c * world.y,
-                                             inverse.theta + world.theta);
+                           const Pose2 local = inverse * world;
                            const OrientedBox box{local, shape_.length_m, shape_.width_m};
                            near.push_back({k, &lm, angular_extent(box)});
                          });
