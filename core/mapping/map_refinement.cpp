@@ -176,15 +176,17 @@ class Problem {
     // first pose anchors the frame and is not a variable: the solver's blocks are these minus
     // one (the poses 1 .. np-1 form its chain; the vehicles and the calibration its dense part).
     ChainSchurSolver solver(np - 1, nv + 1);
+    const auto var = [](int block) { return block - 1; };  // the solver's block; -1: the anchor
     // A factor over blocks (index, Jacobian): J' W r into g, J' W J into H's lower triangle.
     auto add = [&](std::initializer_list<std::pair<int, const Mat3*>> blocks, const Vec3& r,
                    const Mat3& w) {
       for (const auto& [bu, ju] : blocks) {
-        if (bu == 0) continue;
+        if (var(bu) < 0) continue;
         const Mat3 wju = w * *ju;
-        solver.add_gradient(bu - 1, wju.transpose() * r);
+        solver.add_gradient(var(bu), wju.transpose() * r);
         for (const auto& [bv, jv] : blocks)
-          if (bv != 0 && bv <= bu) solver.add_hessian(bu - 1, bv - 1, ju->transpose() * w * *jv);
+          if (var(bv) >= 0 && bv <= bu)
+            solver.add_hessian(var(bu), var(bv), ju->transpose() * w * *jv);
       }
     };
     const int calibration_block = np + nv;
@@ -215,20 +217,20 @@ class Problem {
     }
     // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
     for (int j = 0; j < nv; ++j)
-      solver.add_hessian(np + j - 1, np + j - 1, 1e-6 * Mat3::Identity());
+      solver.add_hessian(var(np + j), var(np + j), 1e-6 * Mat3::Identity());
     // The calibration's prior: zero, within a few per cent (or held at zero when off).
-    solver.add_hessian(calibration_block - 1, calibration_block - 1, calibration_information());
-    solver.add_gradient(calibration_block - 1, calibration_information() * calibration_);
+    solver.add_hessian(var(calibration_block), var(calibration_block), calibration_information());
+    solver.add_gradient(var(calibration_block), calibration_information() * calibration_);
     Eigen::VectorXd dx;
     if (!solver.solve(dx)) return false;
     for (int i = 1; i < np; ++i)
       poses_[static_cast<size_t>(i)] =
-          plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * (i - 1)));
+          plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * var(i)));
     for (int j = 0; j < nv; ++j) {
       Pose2& v = vehicles_[static_cast<size_t>(j)];
-      v = plus(v, dx.segment<3>(3 * (np + j - 1)));
+      v = plus(v, dx.segment<3>(3 * var(np + j)));
     }
-    calibration_ += dx.segment<3>(3 * (calibration_block - 1));
+    calibration_ += dx.segment<3>(3 * var(calibration_block));
     return true;
   }
 
