@@ -3,10 +3,10 @@
 namespace parkmap {
 
 struct FieldSpec {
-  double min = 0.0;          // inclusive valid range
+  double min = 0.0;  // inclusive valid range
   double max = 0.0;
-  const char* unit = "";     // "m", "rad", "", ...
-  const char* doc = "";      // one-line meaning
+  const char* unit = "";  // "m", "rad", "", ...
+  const char* doc = "";   // one-line meaning
 };
 
 // Each options struct has `template <class V> void visit(V& v)` calling, per field,

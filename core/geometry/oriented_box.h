@@ -8,7 +8,7 @@
 namespace parkmap {
 
 struct OrientedBox {
-  Pose2 pose;            // centre and long-axis direction, in the frame of use
+  Pose2 pose;             // centre and long-axis direction, in the frame of use
   double length_m = 0.0;  // extent along the axis
   double width_m = 0.0;   // extent across the axis
 

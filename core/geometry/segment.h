@@ -10,7 +10,7 @@ struct Segment {
   Eigen::Vector2d b{0.0, 0.0};  // second endpoint
   int first_beam = -1;          // beam indices of the supporting points, inclusive
   int last_beam = -1;
-  int cluster = -1;             // index of the cluster the segment came from
+  int cluster = -1;  // index of the cluster the segment came from
 
   Eigen::Vector2d vector() const { return b - a; }
   double length() const { return (b - a).norm(); }

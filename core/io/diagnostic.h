@@ -9,9 +9,9 @@ namespace parkmap {
 
 struct Diagnostic {
   std::string file;
-  int64_t line = 0;         // 1-based line number, 0 when not line-oriented
-  int64_t byte_offset = -1; // byte offset when the input is binary, -1 otherwise
-  std::string message;      // what was found and what was expected
+  int64_t line = 0;          // 1-based line number, 0 when not line-oriented
+  int64_t byte_offset = -1;  // byte offset when the input is binary, -1 otherwise
+  std::string message;       // what was found and what was expected
 
   std::string to_string() const {
     std::string s = file;

@@ -21,7 +21,8 @@ struct LaserScan {
   int size() const { return static_cast<int>(ranges_m.size()); }
   double angle(int i) const { return angle_min_rad + angle_increment_rad * i; }
   double field_of_view_rad() const {
-    return ranges_m.empty() ? 0.0 : angle_increment_rad * (static_cast<double>(ranges_m.size()) - 1);
+    return ranges_m.empty() ? 0.0
+                            : angle_increment_rad * (static_cast<double>(ranges_m.size()) - 1);
   }
   bool is_valid(int i) const { return valid[static_cast<size_t>(i)] != 0; }
   // Beam endpoint in the sensor frame.

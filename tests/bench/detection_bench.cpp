@@ -24,7 +24,8 @@ const LaserScan& car_park_scan() {
     size_t most = 0;
     while (auto s = sim.next()) {
       const auto clusters = cluster_beams(s->record.scan, params.segmentation);
-      const size_t n = split_and_merge(s->record.scan, clusters.clusters, params.segmentation).size();
+      const size_t n =
+          split_and_merge(s->record.scan, clusters.clusters, params.segmentation).size();
       if (n > most) {
         most = n;
         best = s->record.scan;
@@ -52,7 +53,10 @@ void BM_DetectCarParkScan(benchmark::State& state) {
   state.counters["hypotheses"] = static_cast<double>(hypotheses);
   state.counters["accepted"] = static_cast<double>(accepted);
 }
-BENCHMARK(BM_DetectCarParkScan)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DetectCarParkScan)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 void BM_SegmentCarParkScan(benchmark::State& state) {
   const LaserScan& scan = car_park_scan();

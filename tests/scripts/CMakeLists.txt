@@ -3,3 +3,7 @@ add_test(NAME scripts.soak_criterion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_criterion_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/soak-studio)
 set_tests_properties(scripts.soak_criterion PROPERTIES LABELS scripts TIMEOUT 60)
+
+# Every tracked C++ source is formatted with the root .clang-format (the brief's style rule).
+add_test(NAME scripts.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(scripts.format PROPERTIES LABELS scripts TIMEOUT 120)
