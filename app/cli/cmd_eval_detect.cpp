@@ -8,6 +8,9 @@
 // --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
 // --max-hit-spacing changes what "hit" means for a side (default 0.3 m: neighbouring hits
 // farther apart leave the stretch between them unobserved; a large value counts the extent).
+// It also checks the SLAM observation model (core/pipeline/observation_noise.h): the rms errors
+// of the matched stage-2 observations by kind of view, next to the stds the filter gives them
+// with the --params in force, to calibrate slam.obs_sigma_* on a log with truth.
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -20,6 +23,7 @@
 #include "core/io/log_open.h"
 #include "core/io/params_json.h"
 #include "core/io/scan_points_export.h"
+#include "core/pipeline/observation_noise.h"
 #include "core/sim/truth.h"
 
 namespace parkmap::cli {
@@ -95,6 +99,37 @@ nlohmann::json stage_json(const StageStats& s) {
           {"seen_matched", s.seen_matched}};
 }
 
+// Angles in degrees, lengths in metres.
+bool is_angle(NoiseKind k) { return k == NoiseKind::kAxisLongSide || k == NoiseKind::kAxisEndOnly; }
+
+nlohmann::json noise_json(const ObservationNoise& noise) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int i = 0; i < kNoiseKinds; ++i) {
+    const auto k = static_cast<NoiseKind>(i);
+    const NoiseGroup& g = noise[k];
+    j[to_string(k)] = {{"n", g.n},
+                       {"rms", g.rms_error()},
+                       {"model_std", g.model_rms_std()},
+                       {"unit", is_angle(k) ? "rad" : "m"},
+                       {"parameter", model_parameter(k)}};
+  }
+  return j;
+}
+
+void print_noise(const ObservationNoise& noise, std::ostream& out) {
+  out << "observation noise of the matched stage-2 observations (rms) and the SLAM model's std:\n";
+  for (int i = 0; i < kNoiseKinds; ++i) {
+    const auto k = static_cast<NoiseKind>(i);
+    const NoiseGroup& g = noise[k];
+    const bool deg = is_angle(k);
+    const double f = deg ? rad2deg(1.0) : 1.0;
+    const char* unit = deg ? " deg" : " m";
+    out << "noise " << to_string(k) << " n=" << g.n << " rms=" << num(f * g.rms_error(), 3) << unit
+        << " model=" << num(f * g.model_rms_std(), 3) << unit << " (" << model_parameter(k)
+        << ")\n";
+  }
+}
+
 void print_stage(const char* name, const StageStats& s, std::ostream& out) {
   out << name << " precision=" << num(s.precision(), 3) << " recall=" << num(s.recall(), 3)
       << " centre_err_m=" << num(s.mean_centre_err_m(), 3)
@@ -124,6 +159,7 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
   match.max_hit_spacing_m = args.number("max-hit-spacing", match.max_hit_spacing_m);
   if (!(match.max_hit_spacing_m > 0.0)) throw UsageError("--max-hit-spacing: expected metres > 0");
   DetectionEval eval;
+  ObservationNoise noise;
   int64_t index = 0;
   for (; auto r = source->next(); ++index) {
     if (index % every != 0) continue;
@@ -136,6 +172,10 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
     const auto vehicles = vehicles_in_sensor_frame(truth.vehicles, *robot, r->scan.sensor_in_robot);
     DetectionErrors errors;
     accumulate_detection(r->scan, d, vehicles, match, eval, &errors);
+    for (const auto& [h, v] : errors.matched) {
+      add_observation_error(d.hypotheses[static_cast<size_t>(h)], vehicles[static_cast<size_t>(v)],
+                            params.slam, params.vehicle, noise);
+    }
     if (args.flag("errors")) print_errors(index, d, vehicles, errors, out);
   }
   if (eval.scans == 0) throw InputError(source->name() + ": no scans to evaluate");
@@ -152,7 +192,8 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
                               {"max_hit_spacing_m", match.max_hit_spacing_m},
                               {"truth_vehicles", truth.vehicles.size()},
                               {"stage1", stage_json(eval.stage1)},
-                              {"stage2", stage_json(eval.stage2)}};
+                              {"stage2", stage_json(eval.stage2)},
+                              {"observation_noise", noise_json(noise)}};
     out << j.dump(2) << "\n";
     return kExitOk;
   }
@@ -160,6 +201,7 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
       << truth.vehicles.size() << " truth vehicles\n";
   print_stage("stage1", eval.stage1, out);
   print_stage("stage2", eval.stage2, out);
+  print_noise(noise, out);
   return kExitOk;
 }
 

@@ -136,6 +136,7 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
   for (const Pair& p : pairs) {
     veh_matched[static_cast<size_t>(p.veh)] = true;
     hyp_matched[static_cast<size_t>(p.hyp)] = true;
+    errors->matched.emplace_back(accepted_index[static_cast<size_t>(p.hyp)], p.veh);
   }
   for (size_t v = 0; v < vehicles.size(); ++v) {
     if (seen[v] && !veh_matched[v]) errors->missed.push_back(static_cast<int>(v));

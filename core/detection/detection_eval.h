@@ -11,6 +11,7 @@
 //   - Stage 1 = every histogram peak (its cell pose); stage 2 = the accepted hypotheses (their
 //     refined boxes).
 // Everything here is plain computation on values: reusable by the CLI, the tests, the studio.
+#include <utility>
 #include <vector>
 
 #include "core/detection/detection.h"
@@ -62,6 +63,8 @@ std::vector<bool> seen_vehicles(const LaserScan& scan, const std::vector<Oriente
 struct DetectionErrors {
   std::vector<int> missed;          // seen truth vehicles (indices) no accepted hypothesis matches
   std::vector<int> false_accepted;  // accepted hypotheses (indices) matching no truth vehicle
+  // Stage 2's one-to-one matches: (hypothesis index in the Detection, truth vehicle index).
+  std::vector<std::pair<int, int>> matched;
 };
 
 // Adds one scan's detection to `eval`; `vehicles` and the detection in the sensor frame. When

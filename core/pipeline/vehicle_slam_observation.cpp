@@ -32,10 +32,9 @@ VisibleSides visible_sides(const VehicleHypothesis& h, const VehicleModelOptions
 LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int source, double scale,
                                              const SlamOptions& o,
                                              const VehicleModelOptions& vehicle) {
-  constexpr double kMinLongSide = 1.5, kMinShortSide = 0.5;
   const VisibleSides seen = visible_sides(h, vehicle);
-  const bool long_side = seen.long_side_m >= kMinLongSide;
-  const bool short_side = seen.short_side_m >= kMinShortSide;
+  const bool long_side = seen.long_side_m >= kMinLongSideSeenM;
+  const bool short_side = seen.short_side_m >= kMinShortSideSeenM;
   LandmarkObservation ob;
   ob.z = {h.box.pose.x, h.box.pose.y, normalize_axis(h.box.pose.theta)};
   // The centre of a partly seen box is less certain the farther it is (beam spacing).

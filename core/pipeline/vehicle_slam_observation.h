@@ -33,6 +33,11 @@ struct VisibleSides {
 
 VisibleSides visible_sides(const VehicleHypothesis& h, const VehicleModelOptions& vehicle);
 
+// How much of a side must be seen for the observation to count it: a long side fixes the axis
+// and the centre across it, a short side the centre along it.
+constexpr double kMinLongSideSeenM = 1.5;
+constexpr double kMinShortSideSeenM = 0.5;
+
 // The observation of `h` (sensor frame) with its noise; `scale` multiplies every std (rescued
 // hypotheses, 4.1). `source` is the hypothesis' index in its Detection.
 LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int source, double scale,

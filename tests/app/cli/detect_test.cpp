@@ -197,6 +197,49 @@ TEST_F(DetectCli, CsvOfTheWholeLogHasTheSeenVehiclesAndMatchesEvalDetect) {
   EXPECT_EQ(j["stage2"]["seen_matched"], found);
   EXPECT_GE(j["stage2"]["precision"].get<double>(), 0.9);
   EXPECT_LT(j["stage1"]["precision"].get<double>(), 0.5);  // the figs. 6-7 effect
+
+  // The observation noise covers every stage-2 match once for the axis, once across and once
+  // along; on the simulator the errors are of the order the model assumes (within x3 of it).
+  const auto& noise = j["observation_noise"];
+  const long matched = j["stage2"]["matched"].get<long>();
+  EXPECT_EQ(noise["axis_long_side"]["n"].get<long>() + noise["axis_end_only"]["n"].get<long>(),
+            matched);
+  EXPECT_EQ(noise["across"]["n"].get<long>(), matched);
+  EXPECT_EQ(noise["along_length_measured"]["n"].get<long>() +
+                noise["along_model_length"]["n"].get<long>() +
+                noise["along_no_short_side"]["n"].get<long>(),
+            matched);
+  EXPECT_EQ(noise["axis_end_only"]["parameter"], "slam.obs_sigma_theta_end_only_rad");
+  for (const char* k : {"axis_long_side", "across", "along_model_length"}) {
+    const double rms = noise[k]["rms"].get<double>(), model = noise[k]["model_std"].get<double>();
+    EXPECT_GT(noise[k]["n"].get<long>(), 0) << k;
+    EXPECT_GT(rms, model / 3) << k;
+    EXPECT_LT(rms, model * 3) << k;
+  }
+}
+
+TEST_F(DetectCli, EvalDetectNoiseModelFollowsTheParams) {
+  std::string out, doubled;
+  ASSERT_EQ(run({"eval-detect", log(), truth(), "--every", "50"}, &out), kExitOk);
+  std::ofstream(path("wide.json")) << R"({"slam": {"obs_sigma_theta_rad": 0.024}})";
+  ASSERT_EQ(run({"eval-detect", log(), truth(), "--every", "50", "--params", path("wide.json")},
+                &doubled),
+            kExitOk);
+  auto line = [](const std::string& text, const std::string& key) {
+    const size_t at = text.find("\nnoise " + key + " ");
+    return at == std::string::npos ? std::string()
+                                   : text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+  };
+  const std::string a = line(out, "axis_long_side"), b = line(doubled, "axis_long_side");
+  ASSERT_FALSE(a.empty()) << out;
+  // The same errors, the model std as configured: 0.012 rad = 0.688 deg, 0.024 rad = 1.375 deg.
+  EXPECT_NE(a.find("model=0.688 deg (slam.obs_sigma_theta_rad)"), std::string::npos) << a;
+  EXPECT_NE(b.find("model=1.375 deg"), std::string::npos) << b;
+  EXPECT_EQ(a.substr(0, a.find(" model=")), b.substr(0, b.find(" model=")));
+  for (const char* k : {"axis_end_only", "across", "along_length_measured", "along_model_length",
+                        "along_no_short_side"}) {
+    EXPECT_FALSE(line(out, k).empty()) << k << "\n" << out;
+  }
 }
 
 TEST_F(DetectCli, EvalDetectTextHasOneLinePerStage) {

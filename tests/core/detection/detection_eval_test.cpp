@@ -81,6 +81,8 @@ TEST(AccumulateDetection, CountsPerStageOneToOneWithinTolerances) {
   EXPECT_NEAR(e.stage2.mean_axis_err_rad(), 0.0, 1e-9);
   EXPECT_TRUE(errors.missed.empty());
   EXPECT_EQ(errors.false_accepted, (std::vector<int>{0, 2}));
+  // The one match, by the hypothesis' index in the Detection and the vehicle's.
+  EXPECT_EQ(errors.matched, (std::vector<std::pair<int, int>>{{1, 0}}));
   // Without hypotheses the seen car is a miss.
   DetectionEval none;
   DetectionErrors missed;
