@@ -99,9 +99,6 @@ nlohmann::json stage_json(const StageStats& s) {
           {"seen_matched", s.seen_matched}};
 }
 
-// Angles in degrees, lengths in metres.
-bool is_angle(NoiseKind k) { return k == NoiseKind::kAxisLongSide || k == NoiseKind::kAxisEndOnly; }
-
 nlohmann::json noise_json(const ObservationNoise& noise) {
   nlohmann::json j = nlohmann::json::object();
   for (int i = 0; i < kNoiseKinds; ++i) {
@@ -121,7 +118,7 @@ void print_noise(const ObservationNoise& noise, std::ostream& out) {
   for (int i = 0; i < kNoiseKinds; ++i) {
     const auto k = static_cast<NoiseKind>(i);
     const NoiseGroup& g = noise[k];
-    const bool deg = is_angle(k);
+    const bool deg = is_angle(k);  // angles in degrees, lengths in metres
     const double f = deg ? rad2deg(1.0) : 1.0;
     const char* unit = deg ? " deg" : " m";
     out << "noise " << to_string(k) << " n=" << g.n << " rms=" << num(f * g.rms_error(), 3) << unit

@@ -11,7 +11,6 @@
 // axis within 8 deg), so gross errors are left out: the rms is that of the inliers the filter's
 // association gate would accept. Plain computation on values.
 #include <array>
-#include <string>
 
 #include "core/detection/detection.h"
 #include "core/detection/vehicle_model_options.h"
@@ -45,9 +44,11 @@ struct ObservationNoise {
   const NoiseGroup& operator[](NoiseKind k) const { return groups[static_cast<size_t>(k)]; }
 };
 
-// Short name ("axis_long_side", ...) and the parameter the group's model std comes from.
+// Short name ("axis_long_side", ...), the parameter the group's model std comes from, and
+// whether the group's errors are angles (rad) rather than lengths (m).
 const char* to_string(NoiseKind k);
 const char* model_parameter(NoiseKind k);
+bool is_angle(NoiseKind k);
 
 // Adds the errors of the observation of `h` (a stage-2 hypothesis, sensor frame) against the
 // truth vehicle `truth` (the same frame) to `noise`, with the model's variances from `slam`.

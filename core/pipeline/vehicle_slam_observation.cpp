@@ -29,24 +29,34 @@ VisibleSides visible_sides(const VehicleHypothesis& h, const VehicleModelOptions
   return v;
 }
 
+ObservationView observation_view(const VisibleSides& seen) {
+  constexpr double kMinLongSide = 1.5, kMinShortSide = 0.5;
+  ObservationView v;
+  v.long_side = seen.long_side_m >= kMinLongSide;
+  v.short_side = seen.short_side_m >= kMinShortSide;
+  v.along = !v.short_side          ? AlongFix::kNoShortSide
+            : seen.length_measured ? AlongFix::kLengthMeasured
+                                   : AlongFix::kModelLength;
+  return v;
+}
+
 LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int source, double scale,
                                              const SlamOptions& o,
                                              const VehicleModelOptions& vehicle) {
   const VisibleSides seen = visible_sides(h, vehicle);
-  const bool long_side = seen.long_side_m >= kMinLongSideSeenM;
-  const bool short_side = seen.short_side_m >= kMinShortSideSeenM;
+  const ObservationView view = observation_view(seen);
   LandmarkObservation ob;
   ob.z = {h.box.pose.x, h.box.pose.y, normalize_axis(h.box.pose.theta)};
   // The centre of a partly seen box is less certain the farther it is (beam spacing).
   const double sxy =
       scale * (o.obs_sigma_xy_m + o.obs_sigma_xy_per_m * h.box.pose.translation().norm());
-  const double along = !short_side            ? o.obs_sigma_along_unseen_m
-                       : seen.length_measured ? o.obs_sigma_along_measured_m
-                                              : o.obs_sigma_along_m;
+  const double along = view.along == AlongFix::kNoShortSide      ? o.obs_sigma_along_unseen_m
+                       : view.along == AlongFix::kLengthMeasured ? o.obs_sigma_along_measured_m
+                                                                 : o.obs_sigma_along_m;
   const Eigen::Matrix2d r = h.box.pose.rotation();
   // The axis is measured well along a seen long side, poorly from an end alone (measured on
   // simulated car parks: 0.5 deg against 1.3-2 deg rms).
-  const double st = long_side ? o.obs_sigma_theta_rad : o.obs_sigma_theta_end_only_rad;
+  const double st = view.long_side ? o.obs_sigma_theta_rad : o.obs_sigma_theta_end_only_rad;
   auto noise = [&](double along_m) {
     const double sa = scale * along_m;
     Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
@@ -57,13 +67,13 @@ LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int sou
   };
   ob.noise = noise(along);
   if (o.use_landmark_size) {
-    ob.anchor_x = short_side ? seen.anchor_x : 0;
-    ob.anchor_y = long_side ? seen.anchor_y : 0;
+    ob.anchor_x = view.short_side ? seen.anchor_x : 0;
+    ob.anchor_y = view.long_side ? seen.anchor_y : 0;
     ob.length_m = h.box.length_m;
     ob.width_m = h.box.width_m;
     ob.length_measured = seen.length_measured;
     ob.width_measured = seen.width_measured;
-    if (short_side && !seen.length_measured) ob.noise_sized = noise(o.obs_sigma_along_measured_m);
+    if (view.along == AlongFix::kModelLength) ob.noise_sized = noise(o.obs_sigma_along_measured_m);
   }
   ob.support = h.support;
   ob.source = source;

@@ -33,10 +33,23 @@ struct VisibleSides {
 
 VisibleSides visible_sides(const VehicleHypothesis& h, const VehicleModelOptions& vehicle);
 
-// How much of a side must be seen for the observation to count it: a long side fixes the axis
-// and the centre across it, a short side the centre along it.
-constexpr double kMinLongSideSeenM = 1.5;
-constexpr double kMinShortSideSeenM = 0.5;
+// What fixed the centre along the vehicle's axis in a view.
+enum class AlongFix {
+  kLengthMeasured,  // a short side seen and the length measured (obs_sigma_along_measured_m)
+  kModelLength,     // a short side seen, the model length assumed (obs_sigma_along_m)
+  kNoShortSide,     // no short side seen: the centre slides along the long side (..._unseen_m)
+};
+
+// The noise model's classification of a view: the axis std follows whether a long side was
+// seen (>= 1.5 m of it: obs_sigma_theta_rad, else obs_sigma_theta_end_only_rad), the std along
+// the axis what fixed the length (a short side counts from 0.5 m). The one place both
+// vehicle_slam_observation() and the model's check against truth (observation_noise.h) take it.
+struct ObservationView {
+  bool long_side = false;
+  bool short_side = false;
+  AlongFix along = AlongFix::kNoShortSide;
+};
+ObservationView observation_view(const VisibleSides& seen);
 
 // The observation of `h` (sensor frame) with its noise; `scale` multiplies every std (rescued
 // hypotheses, 4.1). `source` is the hypothesis' index in its Detection.

@@ -12,20 +12,13 @@
 namespace parkmap {
 namespace {
 
-Segment piece(double ax, double ay, double bx, double by) {
-  Segment s;
-  s.a = {ax, ay};
-  s.b = {bx, by};
-  return s;
-}
-
 // A 4.5 x 1.8 box near (10, 0) with its axis along x: optionally a 3 m long side at y = -0.9
 // and the short side at the +x end (pieces in the sensor frame, like the detector's).
 VehicleHypothesis hypothesis(const Pose2& pose, bool long_side, bool short_side) {
   VehicleHypothesis h;
   h.box = {pose, 4.5, 1.8};
-  if (long_side) h.filtered_pieces.push_back(piece(8.5, -0.9, 11.5, -0.9));
-  if (short_side) h.filtered_pieces.push_back(piece(12.25, -0.8, 12.25, 0.7));
+  if (long_side) h.filtered_pieces.push_back(Segment{{8.5, -0.9}, {11.5, -0.9}});
+  if (short_side) h.filtered_pieces.push_back(Segment{{12.25, -0.8}, {12.25, 0.7}});
   return h;
 }
 

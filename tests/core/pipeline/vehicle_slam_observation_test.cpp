@@ -67,6 +67,23 @@ TEST(VehicleSlamObservation, AxisNoiseIsLargerWithoutALongSide) {
   EXPECT_NEAR(rescued.noise(1, 1), 4.0 * side.noise(1, 1), 1e-12);
 }
 
+TEST(VehicleSlamObservation, TheViewClassFollowsTheSeenLengthsAndTheMeasuredLength) {
+  VisibleSides seen;
+  seen.long_side_m = 1.49;
+  seen.short_side_m = 0.5;
+  ObservationView v = observation_view(seen);
+  EXPECT_FALSE(v.long_side);
+  EXPECT_TRUE(v.short_side);
+  EXPECT_EQ(v.along, AlongFix::kModelLength);
+  seen.long_side_m = 1.5;
+  seen.length_measured = true;
+  v = observation_view(seen);
+  EXPECT_TRUE(v.long_side);
+  EXPECT_EQ(v.along, AlongFix::kLengthMeasured);
+  seen.short_side_m = 0.49;
+  EXPECT_EQ(observation_view(seen).along, AlongFix::kNoShortSide);
+}
+
 TEST(VehicleSlamObservation, SaysWhichSidesAnchoredTheCentre) {
   const VehicleModelOptions model;
   const VisibleSides v = visible_sides(hypothesis(4.5, true), model);
