@@ -6,6 +6,11 @@ option(PARKMAP_BUILD_STUDIO "Build the Qt 6 / VTK studio and widgets" ON)
 option(PARKMAP_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 option(PARKMAP_WERROR "Treat warnings as errors" OFF)
 option(PARKMAP_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz)" OFF)
+option(PARKMAP_PCH "Precompile the heavy third-party headers (Eigen, OpenCV, JSON, GoogleTest, Qt)" ON)
+# Which test executables to build (tests/CMakeLists.txt): core, cli, widgets, app, serial, and
+# threads (the threaded CLI tests alone, for the TSan tree). scripts/test splits them between
+# its Release and ASan trees so that no test is compiled twice.
+set(PARKMAP_TEST_GROUPS "core;cli;widgets;app;serial" CACHE STRING "Test executables to build")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +37,20 @@ endif()
 if(PARKMAP_WERROR)
   target_compile_options(parkmap_warnings INTERFACE -Werror)
 endif()
+
+# Precompiled headers (issue 23, docs/ci-time.md): the third-party headers that most of a
+# target's translation units include, parsed once per target instead of once per file. Only
+# system headers go in, so a file still has to include what it uses to build with PARKMAP_PCH
+# off (CMAKE_DISABLE_PRECOMPILE_HEADERS does the same).
+set(PARKMAP_CORE_PCH <algorithm> <cmath> <memory> <optional> <string> <vector> <Eigen/Core>
+    <Eigen/Dense> <nlohmann/json.hpp> <opencv2/core.hpp>)
+set(PARKMAP_QT_PCH <QObject> <QString> <QWidget> <QImage> <QPainter> <QTimer> <QLabel>
+    <QHBoxLayout> <QVBoxLayout>)
+function(parkmap_precompile target)
+  if(PARKMAP_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
 
 # Tests and benchmarks find the third-party logs at ../shared/data next to the project root.
 set(PARKMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared real-data logs")

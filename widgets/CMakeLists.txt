@@ -3,6 +3,7 @@
 file(GLOB_RECURSE PARKMAP_WIDGETS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(parkmap_widgets STATIC ${PARKMAP_WIDGETS_SOURCES})
+parkmap_precompile(parkmap_widgets ${PARKMAP_CORE_PCH} ${PARKMAP_QT_PCH})
 set_target_properties(parkmap_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(parkmap_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_widgets

@@ -3,6 +3,7 @@ file(GLOB PARKMAP_APP_QT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(FILTER PARKMAP_APP_QT_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(parkmap_app_qt STATIC ${PARKMAP_APP_QT_SOURCES})
+parkmap_precompile(parkmap_app_qt ${PARKMAP_CORE_PCH} ${PARKMAP_QT_PCH})
 set_target_properties(parkmap_app_qt PROPERTIES AUTOMOC ON)
 target_include_directories(parkmap_app_qt PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_app_qt PUBLIC parkmap_widgets Qt6::SerialPort Qt6::Network Qt6::Svg

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -14,8 +15,11 @@
 namespace parkmap {
 namespace {
 
+// $PARKMAP_DATA overrides the build's default data folder, as for the tests (README).
 std::string data_file(const std::string& rel) {
-  return std::string(PARKMAP_TEST_DATA_DIR) + "/" + rel;
+  const char* env = std::getenv("PARKMAP_DATA");
+  return (env != nullptr && *env != '\0' ? std::string(env) : std::string(PARKMAP_TEST_DATA_DIR)) +
+         "/" + rel;
 }
 
 const std::string kFreiburgGz = "carmen/freiburg-079-corrected.log.gz";

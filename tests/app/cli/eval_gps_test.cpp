@@ -33,6 +33,7 @@ class EvalGpsTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("parkmap-eval-gps-test-" + std::to_string(::getpid()));
     fs::create_directories(dir_);
+    if (!fs::exists(victoria_park())) return;  // SetUp skips (or fails) each test
     // The first 1500 scans (~320 s, 100 particles): the source suggests trees.
     std::string out, err;
     run_rc_ =
@@ -40,6 +41,7 @@ class EvalGpsTest : public ::testing::Test {
     run_out_ = out + err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
+  void SetUp() override { PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip"); }
   static fs::path dir_;
   static int run_rc_;
   static std::string run_out_;

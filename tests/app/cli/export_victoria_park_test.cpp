@@ -51,6 +51,7 @@ class ExportVictoriaPark : public ::testing::Test {
     fs::create_directories(dir_);
     // The first 600 scans (about 130 s of the drive); the source suggests trees.
     const std::string log = test::data_file("victoria_park/victoria_park_ascii.zip");
+    if (!fs::exists(log)) return;  // SetUp skips (or fails) each test, naming the file
     std::string text;
     rc_ = run({"run", log, "--max-scans", "600", "--out", (dir_ / "run").string()}, &text);
     log_ = text;
@@ -63,6 +64,7 @@ class ExportVictoriaPark : public ::testing::Test {
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
   void SetUp() override {
+    PARKMAP_REAL_DATA(log, "victoria_park/victoria_park_ascii.zip");
     ASSERT_EQ(rc_, kExitOk) << log_;
     map_ = load_map_file((dir_ / "run" / "map.json").string());
     map_.trajectory = load_trajectory_csv((dir_ / "run" / "trajectory.csv").string());

@@ -46,8 +46,9 @@ std::string flaser(int n, double t) {
 }
 
 TEST_F(InfoTest, SummarisesTheIntelLog) {
+  PARKMAP_REAL_DATA(log, "carmen/intel-corrected.log.gz");
   std::string out;
-  ASSERT_EQ(run({"info", test::data_file("carmen/intel-corrected.log.gz")}, &out), kExitOk);
+  ASSERT_EQ(run({"info", log}, &out), kExitOk);
   EXPECT_NE(out.find("format:                 CARMEN\n"), std::string::npos) << out;
   EXPECT_NE(out.find("scans:                  910\n"), std::string::npos) << out;
   EXPECT_NE(out.find("beams:                  180 (constant)\n"), std::string::npos) << out;
@@ -89,9 +90,9 @@ TEST_F(InfoTest, JsonOutput) {
 }
 
 TEST_F(InfoTest, VictoriaParkSuggestsTrees) {
+  PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip");
   std::string out;
-  ASSERT_EQ(run({"info", test::data_file("victoria_park/victoria_park_ascii.zip"), "--json"}, &out),
-            kExitOk);
+  ASSERT_EQ(run({"info", zip, "--json"}, &out), kExitOk);
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["scans"], 7230);
   EXPECT_EQ(j["beams"]["max"], 361);

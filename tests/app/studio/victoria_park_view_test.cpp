@@ -21,11 +21,11 @@ class VictoriaParkView : public ::testing::Test {
  protected:
   void SetUp() override {
     PARKMAP_REQUIRE_DISPLAY();
+    PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip");
     window_ = std::make_unique<MainWindow>(/*persist_settings=*/false);
     window_->resize(1200, 800);
     window_->show();
-    window_->open_log(
-        QString::fromStdString(test::data_file("victoria_park/victoria_park_ascii.zip")));
+    window_->open_log(QString::fromStdString(zip));
     QString error;
     ASSERT_TRUE(wait_for_frame(*window_, 0, 120000, &error)) << error.toStdString();
     window_->seek(kScan);

@@ -23,7 +23,8 @@ class RealCarmenLog : public ::testing::TestWithParam<LogCount> {};
 
 TEST_P(RealCarmenLog, EveryScanIsRead) {
   const LogCount c = GetParam();
-  auto src = open_log(test::data_file(std::string("carmen/") + c.file));
+  PARKMAP_REAL_DATA(path, std::string("carmen/") + c.file);
+  auto src = open_log(path);
   int64_t n = 0;
   double prev_t = -1e300;
   while (auto rec = src->next()) {
@@ -61,7 +62,8 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(RealLogs, FreiburgGeometryComesFromItsParams) {
-  auto src = open_log(test::data_file("carmen/freiburg-079-corrected.log.gz"));
+  PARKMAP_REAL_DATA(path, "carmen/freiburg-079-corrected.log.gz");
+  auto src = open_log(path);
   auto rec = src->next();
   ASSERT_TRUE(rec);
   EXPECT_DOUBLE_EQ(rec->scan.max_range_m, 80.99);  // PARAM robot_front_laser_max
@@ -70,7 +72,8 @@ TEST(RealLogs, FreiburgGeometryComesFromItsParams) {
 }
 
 TEST(RealLogs, DpslamLoop5) {
-  auto src = open_log(test::data_file("dpslam/loop5.log"));
+  PARKMAP_REAL_DATA(path, "dpslam/loop5.log");
+  auto src = open_log(path);
   int64_t n = 0;
   while (auto rec = src->next()) {
     ++n;
@@ -84,7 +87,7 @@ TEST(RealLogs, DpslamLoop5) {
 }
 
 TEST(RealLogs, VictoriaParkFromTheZip) {
-  const std::string zip = test::data_file("victoria_park/victoria_park_ascii.zip");
+  PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip");
   auto src = open_log(zip);
   EXPECT_EQ(src->suggested_landmarks(), LandmarkKind::kTrees);
   int64_t n = 0;
@@ -109,9 +112,9 @@ TEST(RealLogs, VictoriaParkFromTheZip) {
 }
 
 TEST(RealLogs, VictoriaParkGps) {
+  PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip");
   ReadStats st;
-  const auto fixes =
-      read_victoria_gps(test::data_file("victoria_park/victoria_park_ascii.zip"), &st);
+  const auto fixes = read_victoria_gps(zip, &st);
   EXPECT_EQ(fixes.size(), 948u);
   EXPECT_EQ(st.skipped, 0);
   ASSERT_FALSE(fixes.empty());

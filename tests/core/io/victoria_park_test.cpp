@@ -164,7 +164,7 @@ TEST(VictoriaParkReader, MissingFolderFileIsAnIoError) {
 // mirror) over the first 300 s leaves 2.6 m RMS. A wrong GPS column order (a mirror image), a
 // wrong steering sign or encoder side all give > 9 m.
 TEST(VictoriaParkReader, DeadReckoningMatchesTheGpsShapeOverTheFirstFiveMinutes) {
-  const std::string zip = test::data_file("victoria_park/victoria_park_ascii.zip");
+  PARKMAP_REAL_DATA(zip, "victoria_park/victoria_park_ascii.zip");
   const auto gps = read_victoria_gps(zip);
   VictoriaParkReader r(zip);
   std::vector<Eigen::Vector2d> p, q;

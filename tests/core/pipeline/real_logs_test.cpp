@@ -16,8 +16,7 @@ namespace {
 class RealLog : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RealLog, RunsEndToEndOnTheFirst200Scans) {
-  const std::string path = test::data_file(GetParam());
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  PARKMAP_REAL_DATA(path, GetParam());
   auto source = open_log(path);
   Params params;
   params.slam.particles = 30;
