@@ -30,9 +30,14 @@ endif()
 add_library(parkmap_warnings INTERFACE)
 target_compile_options(parkmap_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict/-Wstringop-overflow in libstdc++'s std::string operator+ at -O3
-# (GCC bug 105329); they are not about our code.
+# (GCC bug 105329), and with precompiled headers also a false -Warray-bounds in
+# std::string::insert's memcpy (the same family: GCC bugs 105651, 107852; 12 files of core at
+# -O3); they are not about our code, and ASan checks the bounds at run time.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(parkmap_warnings INTERFACE -Wno-restrict -Wno-stringop-overflow)
+  if(PARKMAP_PCH)
+    target_compile_options(parkmap_warnings INTERFACE -Wno-array-bounds)
+  endif()
 endif()
 if(PARKMAP_WERROR)
   target_compile_options(parkmap_warnings INTERFACE -Werror)
