@@ -1,0 +1,147 @@
+#include "core/scanmatch/correlative_search.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace parkmap {
+
+namespace {
+
+struct Node {
+  int angle = 0;     // index into the heading list
+  int dx = 0;        // lowest fine-cell offset of the node's translation block
+  int dy = 0;
+  float bound = 0;  // optimistic mean score of every lattice pose in the block
+};
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+class Search {
+ public:
+  Search(const DistanceGrid& grid, const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
+         const ScanMatchOptions& o)
+      : grid_(grid), guess_(guess), n_(static_cast<int>(points.size())) {
+    const double res = grid.resolution_m();
+    w_ = static_cast<int>(std::floor(o.linear_search_window_m / res + 1e-9));
+    const int na = o.angular_search_step_rad > 0.0
+                       ? static_cast<int>(std::floor(
+                             o.angular_search_window_rad / o.angular_search_step_rad + 1e-9))
+                       : 0;
+    const double inv2s2 = 1.0 / (2.0 * o.kernel_sigma_m * o.kernel_sigma_m);
+    for (int q = 0; q < 255; ++q) {
+      const double d = q * grid.max_distance_m() / 254.0;
+      lut_[static_cast<size_t>(q)] = static_cast<float>(std::exp(-d * d * inv2s2));
+    }
+    lut_[DistanceGrid::kFar] = 0.0f;
+    // Ties are broken by a penalty far below any score difference that matters (1e-3 of a point
+    // per window); it never raises a score, so the bounds stay bounds.
+    tie_linear_ = 1e-3 / std::max(1, w_ * w_);
+    tie_angular_ = 1e-3 / std::max(1, na * na);
+    const Eigen::Vector2d o0 = grid.origin_m();
+    for (int k = -na; k <= na; ++k) {
+      const double th = guess.theta + k * o.angular_search_step_rad;
+      angles_.push_back(k);
+      thetas_.push_back(th);
+      const double c = std::cos(th), s = std::sin(th);
+      std::vector<Eigen::Vector2i>& cells = cells_.emplace_back();
+      cells.reserve(points.size());
+      for (const Eigen::Vector2d& p : points) {
+        const double x = guess.x + c * p.x() - s * p.y() - o0.x();
+        const double y = guess.y + s * p.x() + c * p.y() - o0.y();
+        cells.emplace_back(static_cast<int>(std::floor(x / res)),
+                           static_cast<int>(std::floor(y / res)));
+      }
+    }
+  }
+
+  SearchResult run() {
+    SearchResult out;
+    out.pose = guess_;
+    if (n_ == 0 || grid_.empty()) return out;
+    const int top = grid_.levels() - 1;
+    std::vector<Node> roots;
+    const int f = grid_.level_factor(top);
+    for (int a = 0; a < static_cast<int>(angles_.size()); ++a)
+      for (int dy = -w_; dy <= w_; dy += f)
+        for (int dx = -w_; dx <= w_; dx += f) roots.push_back(scored(a, dx, dy, top));
+    descend(roots, top);
+    if (best_angle_ >= 0) {
+      const double res = grid_.resolution_m();
+      out.pose = Pose2(guess_.x + best_dx_ * res, guess_.y + best_dy_ * res, thetas_[best_angle_]);
+      out.score = best_raw_;
+    }
+    out.nodes = nodes_;
+    return out;
+  }
+
+ private:
+  Node scored(int a, int dx, int dy, int level) {
+    ++nodes_;
+    const std::vector<Eigen::Vector2i>& cells = cells_[static_cast<size_t>(a)];
+    float sum = 0.0f;
+    if (level == 0) {
+      for (const Eigen::Vector2i& c : cells) sum += lut_[grid_.value(c.x() + dx, c.y() + dy)];
+    } else {
+      const int f = grid_.level_factor(level);
+      for (const Eigen::Vector2i& c : cells)
+        sum += lut_[grid_.level_value(level, floor_div(c.x() + dx, f), floor_div(c.y() + dy, f))];
+    }
+    return {a, dx, dy, sum / static_cast<float>(n_)};
+  }
+
+  double penalty(const Node& n) const {
+    const double k = angles_[static_cast<size_t>(n.angle)];
+    return tie_linear_ * (n.dx * n.dx + n.dy * n.dy) + tie_angular_ * k * k;
+  }
+
+  // Depth-first, best child first, so a good solution is found early and prunes the rest.
+  void descend(std::vector<Node>& nodes, int level) {
+    std::sort(nodes.begin(), nodes.end(),
+              [](const Node& a, const Node& b) { return a.bound > b.bound; });
+    for (const Node& n : nodes) {
+      if (n.bound <= best_) return;
+      if (level == 0) {
+        const double v = n.bound - penalty(n);
+        if (v > best_) {
+          best_ = v;
+          best_raw_ = n.bound;
+          best_angle_ = n.angle;
+          best_dx_ = n.dx;
+          best_dy_ = n.dy;
+        }
+        continue;
+      }
+      const int f = grid_.level_factor(level - 1);
+      const int span = grid_.level_factor(level);
+      std::vector<Node> children;
+      for (int dy = n.dy; dy < n.dy + span && dy <= w_; dy += f)
+        for (int dx = n.dx; dx < n.dx + span && dx <= w_; dx += f)
+          children.push_back(scored(n.angle, dx, dy, level - 1));
+      descend(children, level - 1);
+    }
+  }
+
+  const DistanceGrid& grid_;
+  Pose2 guess_;
+  int n_;
+  int w_ = 0;
+  std::array<float, 256> lut_{};
+  double tie_linear_ = 0.0, tie_angular_ = 0.0;
+  std::vector<int> angles_;
+  std::vector<double> thetas_;
+  std::vector<std::vector<Eigen::Vector2i>> cells_;
+  double best_ = -1.0, best_raw_ = 0.0;
+  int best_angle_ = -1, best_dx_ = 0, best_dy_ = 0;
+  int nodes_ = 0;
+};
+
+}  // namespace
+
+SearchResult correlative_search(const DistanceGrid& grid,
+                                const std::vector<Eigen::Vector2d>& points_robot,
+                                const Pose2& guess, const ScanMatchOptions& options) {
+  return Search(grid, points_robot, guess, options).run();
+}
+
+}  // namespace parkmap

@@ -1,0 +1,204 @@
+#include "core/scanmatch/distance_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace parkmap {
+
+namespace {
+
+int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Slack added on each side when the grid grows, so a moving robot reallocates rarely.
+constexpr double kGrowSlackM = 4.0;
+
+}  // namespace
+
+DistanceGrid::DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor,
+                           int coarse_levels)
+    : resolution_m_(resolution_m),
+      max_distance_m_(max_distance_m),
+      scale_(254.0 / max_distance_m),
+      coarse_(static_cast<size_t>(coarse_levels)) {
+  factors_.push_back(1);
+  for (int l = 0; l < coarse_levels; ++l) factors_.push_back(factors_.back() * coarse_factor);
+}
+
+void DistanceGrid::clear() {
+  width_ = height_ = 0;
+  fine_.clear();
+  nearest_.clear();
+  for (Level& l : coarse_) l = Level{};
+  segments_.clear();
+}
+
+Eigen::Vector2i DistanceGrid::cell_of(const Eigen::Vector2d& p) const {
+  return {static_cast<int>(std::floor(p.x() / resolution_m_) - static_cast<double>(ox_)),
+          static_cast<int>(std::floor(p.y() / resolution_m_) - static_cast<double>(oy_))};
+}
+
+double DistanceGrid::distance_m(int ix, int iy) const {
+  const uint8_t v = value(ix, iy);
+  return v == kFar ? max_distance_m_ : v / scale_;
+}
+
+uint8_t DistanceGrid::level_value(int level, int cx, int cy) const {
+  const Level& l = coarse_[static_cast<size_t>(level - 1)];
+  if (static_cast<unsigned>(cx) >= static_cast<unsigned>(l.width) ||
+      static_cast<unsigned>(cy) >= static_cast<unsigned>(l.height))
+    return kFar;
+  return l.cells[static_cast<size_t>(cy) * static_cast<size_t>(l.width) + static_cast<size_t>(cx)];
+}
+
+void DistanceGrid::insert(const std::vector<Polyline>& outline, const Pose2& pose) {
+  const PoseFrame frame(pose);
+  std::vector<Polyline> world;
+  world.reserve(outline.size());
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Polyline& line : outline) {
+    Polyline& w = world.emplace_back();
+    for (const Eigen::Vector2d& p : line) {
+      w.push_back(frame.transform(p));
+      lo = lo.cwiseMin(w.back());
+      hi = hi.cwiseMax(w.back());
+    }
+  }
+  if (world.empty()) return;
+  // The margin keeps every stamped cell inside and at least one top-level step of kFar cells
+  // around them, so a bound read just outside the grid is still a true bound.
+  const double margin = max_distance_m_ + resolution_m_ * (2 * factors_.back() + 1);
+  cover(static_cast<int64_t>(std::floor((lo.x() - margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((lo.y() - margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((hi.x() + margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((hi.y() + margin) / resolution_m_)));
+  for (const Polyline& w : world) {
+    if (w.size() == 1) {
+      segments_.push_back(Segment{w[0], w[0]});
+      stamp(w[0], w[0], static_cast<int>(segments_.size()) - 1);
+    }
+    for (size_t i = 1; i < w.size(); ++i) {
+      segments_.push_back(Segment{w[i - 1], w[i]});
+      stamp(w[i - 1], w[i], static_cast<int>(segments_.size()) - 1);
+    }
+  }
+}
+
+void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
+  if (width_ > 0 && gx0 >= ox_ && gy0 >= oy_ && gx1 < ox_ + width_ && gy1 < oy_ + height_) return;
+  if (width_ > 0) {
+    const int64_t slack = static_cast<int64_t>(std::ceil(kGrowSlackM / resolution_m_));
+    gx0 = std::min(gx0 - slack, ox_);
+    gy0 = std::min(gy0 - slack, oy_);
+    gx1 = std::max(gx1 + slack, ox_ + width_ - 1);
+    gy1 = std::max(gy1 + slack, oy_ + height_ - 1);
+  }
+  // Aligning the origin to the top factor keeps every level's cells on the same lattice across
+  // growth, so the old contents are copied rather than recomputed.
+  const int64_t top = factors_.back();
+  const int64_t nox = floor_div(gx0, top) * top, noy = floor_div(gy0, top) * top;
+  const int nw = static_cast<int>((floor_div(gx1, top) + 1) * top - nox);
+  const int nh = static_cast<int>((floor_div(gy1, top) + 1) * top - noy);
+  std::vector<uint8_t> fine(static_cast<size_t>(nw) * static_cast<size_t>(nh), kFar);
+  std::vector<int32_t> nearest(fine.size(), -1);
+  const int dx = static_cast<int>(ox_ - nox), dy = static_cast<int>(oy_ - noy);
+  for (int y = 0; y < height_; ++y) {
+    const size_t src = index(0, y);
+    const size_t dst = static_cast<size_t>(y + dy) * static_cast<size_t>(nw) + static_cast<size_t>(dx);
+    std::memcpy(&fine[dst], &fine_[src], static_cast<size_t>(width_));
+    std::memcpy(&nearest[dst], &nearest_[src], static_cast<size_t>(width_) * sizeof(int32_t));
+  }
+  for (size_t l = 0; l < coarse_.size(); ++l) {
+    const int f = factors_[l + 1];
+    Level next;
+    next.width = nw / f;
+    next.height = nh / f;
+    next.cells.assign(static_cast<size_t>(next.width) * static_cast<size_t>(next.height), kFar);
+    const Level& old = coarse_[l];
+    for (int y = 0; y < old.height; ++y)
+      std::memcpy(&next.cells[static_cast<size_t>(y + dy / f) * static_cast<size_t>(next.width) +
+                              static_cast<size_t>(dx / f)],
+                  &old.cells[static_cast<size_t>(y) * static_cast<size_t>(old.width)],
+                  static_cast<size_t>(old.width));
+    coarse_[l] = std::move(next);
+  }
+  fine_ = std::move(fine);
+  nearest_ = std::move(nearest);
+  ox_ = nox;
+  oy_ = noy;
+  width_ = nw;
+  height_ = nh;
+}
+
+void DistanceGrid::lower(int ix, int iy, uint8_t q, int id) {
+  const size_t i = index(ix, iy);
+  if (q >= fine_[i]) return;
+  fine_[i] = q;
+  nearest_[i] = id;
+  // Coarse cell c bounds fine cells [c f, c f + 2 f): a fine cell belongs to c = ix / f and c - 1.
+  for (size_t l = 0; l < coarse_.size(); ++l) {
+    Level& lv = coarse_[l];
+    const int f = factors_[l + 1];
+    const int cx = ix / f, cy = iy / f;
+    for (int y = std::max(cy - 1, 0); y <= cy; ++y)
+      for (int x = std::max(cx - 1, 0); x <= cx; ++x) {
+        uint8_t& c = lv.cells[static_cast<size_t>(y) * static_cast<size_t>(lv.width) +
+                              static_cast<size_t>(x)];
+        c = std::min(c, q);
+      }
+  }
+}
+
+void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int id) {
+  // Rasterises the capsule {p : dist(p, ab) < R} row by row: on a row the capsule is one interval,
+  // the hull of the two end discs' chords and the band's chord.
+  const double R = max_distance_m_, res = resolution_m_;
+  const Eigen::Vector2d ab = b - a;
+  const double len = ab.norm();
+  const Eigen::Vector2d u = len > 1e-12 ? Eigen::Vector2d(ab / len) : Eigen::Vector2d(1.0, 0.0);
+  const int y0 = static_cast<int>(std::ceil((std::min(a.y(), b.y()) - R) / res - 0.5) - oy_);
+  const int y1 = static_cast<int>(std::floor((std::max(a.y(), b.y()) + R) / res - 0.5) - oy_);
+  for (int iy = std::max(y0, 0); iy <= std::min(y1, height_ - 1); ++iy) {
+    const double yc = (static_cast<double>(oy_ + iy) + 0.5) * res;
+    double lo = 1e300, hi = -1e300;
+    for (const Eigen::Vector2d* e : {&a, &b}) {
+      const double dy = yc - e->y();
+      if (std::abs(dy) >= R) continue;
+      const double s = std::sqrt(R * R - dy * dy);
+      lo = std::min(lo, e->x() - s);
+      hi = std::max(hi, e->x() + s);
+    }
+    if (len > 1e-12) {
+      // Band: 0 <= u.(p - a) <= len and |n.(p - a)| <= R with p = (x, yc), both linear in x.
+      const double dy = yc - a.y();
+      double blo = -1e300, bhi = 1e300;
+      const auto clip = [&](double alpha, double beta, double cmin, double cmax) {
+        if (std::abs(alpha) < 1e-12) {
+          if (beta < cmin || beta > cmax) blo = 1e300;
+          return;
+        }
+        double t0 = (cmin - beta) / alpha, t1 = (cmax - beta) / alpha;
+        if (t0 > t1) std::swap(t0, t1);
+        blo = std::max(blo, a.x() + t0);
+        bhi = std::min(bhi, a.x() + t1);
+      };
+      clip(u.x(), u.y() * dy, 0.0, len);
+      clip(-u.y(), u.x() * dy, -R, R);
+      if (blo <= bhi) {
+        lo = std::min(lo, blo);
+        hi = std::max(hi, bhi);
+      }
+    }
+    if (lo > hi) continue;
+    const int x0 = std::max(0, static_cast<int>(std::ceil(lo / res - 0.5) - ox_));
+    const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(hi / res - 0.5) - ox_));
+    for (int ix = x0; ix <= x1; ++ix) {
+      const Eigen::Vector2d c((static_cast<double>(ox_ + ix) + 0.5) * res, yc);
+      const double d = point_segment_distance(c, a, b);
+      if (d >= R) continue;
+      lower(ix, iy, static_cast<uint8_t>(std::lround(d * scale_)), id);
+    }
+  }
+}
+
+}  // namespace parkmap

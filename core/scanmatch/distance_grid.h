@@ -1,0 +1,90 @@
+#pragma once
+// A truncated distance field to line segments on a regular grid, with coarse levels for a
+// branch-and-bound search: the representation of one local submap (core/scanmatch/local_submap.h).
+//
+// Each fine cell holds the distance from its centre to the nearest inserted segment, quantised to
+// one byte (kFar beyond max_distance_m), and the index of that segment, so the refinement can
+// measure exact point-to-line distances (Censi 2008) without a nearest-neighbour search. Coarse
+// level l (factor f = coarse_factor^l) holds, per coarse cell c, the minimum fine value over the
+// fine cells [c f, c f + 2 f) in x and in y: an optimistic bound on the fine score of every
+// translation of a point within one coarse step, which is what branch-and-bound needs (Hess et al.
+// 2016, sec. V-B; the doubled window lets it be updated cell by cell as segments are inserted).
+// Not thread-safe for writes; const methods may be called concurrently.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/geometry/segment.h"
+#include "core/scanmatch/scan_points.h"
+
+namespace parkmap {
+
+class DistanceGrid {
+ public:
+  static constexpr uint8_t kFar = 255;  // no segment within max_distance_m
+
+  // resolution_m > 0, max_distance_m > 0, coarse_factor >= 2, coarse_levels >= 0.
+  DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor, int coarse_levels);
+
+  // Adds the outline (robot frame) of a scan taken at `pose` (robot in the world frame): each
+  // polyline edge becomes a segment, a lone vertex a zero-length one. The grid grows to hold them.
+  void insert(const std::vector<Polyline>& outline, const Pose2& pose);
+  void clear();
+  bool empty() const { return segments_.empty(); }
+
+  double resolution_m() const { return resolution_m_; }
+  double max_distance_m() const { return max_distance_m_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // World position (metres) of the lower corner of cell (0, 0); cell (ix, iy) spans
+  // origin + [ix, ix + 1) * resolution in x and likewise in y.
+  Eigen::Vector2d origin_m() const { return Eigen::Vector2d(ox_, oy_) * resolution_m_; }
+  // Cell containing world point p (any integers: outside cells read as kFar).
+  Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
+
+  // Quantised distance of cell (ix, iy): kFar, or d = value * max_distance_m / 254.
+  uint8_t value(int ix, int iy) const {
+    return inside(ix, iy) ? fine_[index(ix, iy)] : kFar;
+  }
+  double distance_m(int ix, int iy) const;
+  // Index into segments() of the segment nearest to the cell's centre, -1 when kFar.
+  int nearest_segment(int ix, int iy) const {
+    return value(ix, iy) == kFar ? -1 : nearest_[index(ix, iy)];
+  }
+  const std::vector<Segment>& segments() const { return segments_; }
+
+  // Levels: 0 is the fine grid, 1..coarse_levels the bounds described above.
+  int levels() const { return static_cast<int>(coarse_.size()) + 1; }
+  int level_factor(int level) const { return factors_[static_cast<size_t>(level)]; }
+  // Bound of coarse cell (cx, cy) at `level` >= 1; kFar outside.
+  uint8_t level_value(int level, int cx, int cy) const;
+
+ private:
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<uint8_t> cells;
+  };
+  bool inside(int ix, int iy) const {
+    return static_cast<unsigned>(ix) < static_cast<unsigned>(width_) &&
+           static_cast<unsigned>(iy) < static_cast<unsigned>(height_);
+  }
+  size_t index(int ix, int iy) const {
+    return static_cast<size_t>(iy) * static_cast<size_t>(width_) + static_cast<size_t>(ix);
+  }
+  // Grows the grid to hold global cells [gx0, gx1] x [gy0, gy1].
+  void cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1);
+  void stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int id);
+  void lower(int ix, int iy, uint8_t q, int id);
+
+  double resolution_m_, max_distance_m_, scale_;
+  std::vector<int> factors_;  // factors_[l] = coarse_factor^l
+  int64_t ox_ = 0, oy_ = 0;   // global index of cell (0, 0); multiples of the top factor
+  int width_ = 0, height_ = 0;
+  std::vector<uint8_t> fine_;
+  std::vector<int32_t> nearest_;
+  std::vector<Level> coarse_;  // coarse_[l - 1] is level l
+  std::vector<Segment> segments_;
+};
+
+}  // namespace parkmap

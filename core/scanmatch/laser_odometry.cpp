@@ -1,0 +1,39 @@
+#include "core/scanmatch/laser_odometry.h"
+
+namespace parkmap {
+
+LaserOdometry::LaserOdometry(const ScanMatchOptions& options)
+    : matcher_(options), submap_(options) {}
+
+void LaserOdometry::reset() {
+  submap_.clear();
+  rejections_ = 0;
+}
+
+ScanMatchResult LaserOdometry::add_scan(const LaserScan& scan, const Pose2& predicted_pose) {
+  const ScanPoints points = extract_scan_points(scan, matcher_.options());
+  ScanMatchResult r = matcher_.match(points, predicted_pose, submap_);
+  switch (r.status) {
+    case ScanMatchStatus::kAccepted:
+    case ScanMatchStatus::kDegenerate:
+      submap_.insert(points, r.pose);
+      rejections_ = 0;
+      break;
+    case ScanMatchStatus::kEmptySubmap:
+      submap_.insert(points, predicted_pose);
+      break;
+    case ScanMatchStatus::kLowScore:
+      r.pose = predicted_pose;
+      if (++rejections_ >= matcher_.options().max_consecutive_rejections) {
+        submap_.clear();
+        submap_.insert(points, predicted_pose);
+        rejections_ = 0;
+      }
+      break;
+    case ScanMatchStatus::kTooFewPoints:
+      break;
+  }
+  return r;
+}
+
+}  // namespace parkmap

@@ -1,0 +1,78 @@
+#pragma once
+// Laser odometry by scan-to-submap matching (beyond the paper): the local submap, the correlative
+// search window and the refinement. Metres and radians; all of them tunable from the studio.
+#include "core/geometry/field_spec.h"
+
+namespace parkmap {
+
+struct ScanMatchOptions {
+  // Submap (core/scanmatch/local_submap.h).
+  double resolution_m = 0.05;          // fine cell size of the submap's distance field
+  double field_max_distance_m = 0.3;   // distances are truncated here: the refinement's reach
+  int submap_scans = 20;               // a submap holds at most this many scans, at least half
+  double link_gap_base_m = 0.1;        // consecutive returns closer than this + per_m * range
+  double link_gap_per_m = 0.04;        // ... are one surface: the field holds the line between
+  double line_tolerance_m = 0.02;      // a surface's outline is simplified to this tolerance
+  // Scan points used for matching (core/scanmatch/scan_points.h).
+  double min_range_m = 0.1;            // returns closer than this are ignored (the robot itself)
+  double max_range_m = 30.0;           // ... and farther than this (long, sparse, noisy returns)
+  double point_spacing_m = 0.15;       // decimation: kept points are at least this far apart
+  int max_points = 160;                // ... and at most this many, spread over the scan
+  int min_points = 20;                 // fewer usable points: rejected (kTooFewPoints)
+  // Correlative search (core/scanmatch/correlative_search.h).
+  double linear_search_window_m = 0.5;      // +- around the initial guess, in x and in y
+  double angular_search_window_rad = 0.26;  // +- around the initial guess (15 deg)
+  double angular_search_step_rad = 0.0087;  // heading step of the search (0.5 deg)
+  int coarse_factor = 4;                    // coarse search cell = this many fine cells
+  double kernel_sigma_m = 0.1;              // score of a point at distance d: exp(-d^2 / 2 s^2)
+  // Refinement (core/scanmatch/scan_refinement.h).
+  int refine_iterations = 12;               // Gauss-Newton iterations at most
+  double huber_m = 0.05;                    // residuals beyond this are down-weighted
+  double min_sigma_m = 0.02;                // floor of the per-point residual std (covariance)
+  // Acceptance.
+  double min_score = 0.45;                  // mean point score in [0, 1] below this: kLowScore
+  double min_constraint = 0.03;             // weakest direction's information per point below
+                                            // this (1 = every point's normal along it): kDegenerate
+  int max_consecutive_rejections = 5;       // LaserOdometry restarts its submap after this many
+
+  template <class V>
+  void visit(V& v) {
+    v("resolution_m", resolution_m, FieldSpec{0.01, 0.5, "m", "submap distance-field cell size"});
+    v("field_max_distance_m", field_max_distance_m,
+      FieldSpec{0.05, 2.0, "m", "submap distance field truncation (refinement reach)"});
+    v("submap_scans", submap_scans, FieldSpec{2, 1000, "", "scans per submap at most"});
+    v("link_gap_base_m", link_gap_base_m,
+      FieldSpec{0.0, 2.0, "m", "consecutive returns closer than this are joined by a line"});
+    v("link_gap_per_m", link_gap_per_m,
+      FieldSpec{0.0, 0.5, "m/m", "join distance added per metre of range"});
+    v("line_tolerance_m", line_tolerance_m,
+      FieldSpec{0.0, 0.5, "m", "tolerance of the simplified surface outlines in the submap"});
+    v("min_range_m", min_range_m, FieldSpec{0.0, 10.0, "m", "returns closer are ignored"});
+    v("max_range_m", max_range_m, FieldSpec{1.0, 200.0, "m", "returns farther are ignored"});
+    v("point_spacing_m", point_spacing_m,
+      FieldSpec{0.0, 2.0, "m", "minimum spacing of the matched scan points"});
+    v("max_points", max_points, FieldSpec{10, 2000, "", "matched scan points at most"});
+    v("min_points", min_points, FieldSpec{3, 1000, "", "fewer usable points reject the match"});
+    v("linear_search_window_m", linear_search_window_m,
+      FieldSpec{0.0, 5.0, "m", "search window +- in x and y around the initial guess"});
+    v("angular_search_window_rad", angular_search_window_rad,
+      FieldSpec{0.0, 3.1416, "rad", "search window +- in heading around the initial guess"});
+    v("angular_search_step_rad", angular_search_step_rad,
+      FieldSpec{0.001, 0.2, "rad", "heading step of the correlative search"});
+    v("coarse_factor", coarse_factor, FieldSpec{2, 16, "", "coarse search cell in fine cells"});
+    v("kernel_sigma_m", kernel_sigma_m,
+      FieldSpec{0.01, 1.0, "m", "std of the point score kernel (search and score)"});
+    v("refine_iterations", refine_iterations,
+      FieldSpec{0, 100, "", "Gauss-Newton refinement iterations at most"});
+    v("huber_m", huber_m, FieldSpec{0.001, 1.0, "m", "refinement robust loss threshold"});
+    v("min_sigma_m", min_sigma_m,
+      FieldSpec{0.001, 1.0, "m", "floor of the residual std used for the covariance"});
+    v("min_score", min_score, FieldSpec{0.0, 1.0, "", "matches scoring less are rejected"});
+    v("min_constraint", min_constraint,
+      FieldSpec{0.0, 1.0, "", "weakest direction's information per point (degeneracy)"});
+    v("max_consecutive_rejections", max_consecutive_rejections,
+      FieldSpec{1, 1000, "", "laser odometry restarts its submap after this many rejections"});
+  }
+};
+
+}  // namespace parkmap

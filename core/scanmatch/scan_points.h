@@ -1,0 +1,33 @@
+#pragma once
+// The parts of one laser scan that scan matching uses, in the robot frame: its usable returns,
+// a decimated subset to match, and its surfaces as simplified polylines to insert into a submap.
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/scan/laser_scan.h"
+#include "core/scanmatch/scan_match_options.h"
+
+namespace parkmap {
+
+using Polyline = std::vector<Eigen::Vector2d>;
+
+struct ScanPoints {
+  std::vector<Eigen::Vector2d> returns;  // usable returns in beam order, robot frame, metres
+  std::vector<Eigen::Vector2d> matched;  // decimated subset of `returns` used for matching
+  std::vector<Polyline> outline;         // surfaces: runs of linked returns, simplified; a lone
+                                         // return is a polyline of one vertex
+};
+
+// Usable returns are the valid beams with min_range_m <= range < min(max_range_m, the scan's
+// own max range), mapped through scan.sensor_in_robot. Consecutive returns are linked (one
+// surface) when their gap is below link_gap_base_m + link_gap_per_m * range, so a return at a
+// depth jump does not join the two surfaces. `matched` keeps returns at least point_spacing_m
+// apart in beam order and at most max_points of them: near walls are sampled as densely as far
+// ones, which Olson (2009, sec. 4) recommends against near-point dominance. Pure function.
+ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& options);
+
+// Douglas-Peucker simplification of an open polyline: the result keeps the end vertices and is
+// nowhere farther than tolerance_m from the input. Pure function.
+Polyline simplify_polyline(const Polyline& line, double tolerance_m);
+
+}  // namespace parkmap
