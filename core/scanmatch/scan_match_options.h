@@ -10,8 +10,9 @@ struct ScanMatchOptions {
   double resolution_m = 0.05;          // fine cell size of the submap's distance field
   double field_max_distance_m = 0.3;   // distances are truncated here: the refinement's reach
   int submap_scans = 20;               // a submap holds at most this many scans, at least half
-  double link_gap_base_m = 0.1;        // consecutive returns closer than this + per_m * range
-  double link_gap_per_m = 0.04;        // ... are one surface: the field holds the line between
+  double link_gap_base_m = 0.1;        // consecutive returns are one surface (the field holds
+  double link_min_incidence_rad = 0.17;  // the line between) when their gap is below this plus
+                                       // the spacing of a surface seen at this grazing angle
   double line_tolerance_m = 0.02;      // a surface's outline is simplified to this tolerance
   // Scan points used for matching (core/scanmatch/scan_points.h).
   double min_range_m = 0.1;            // returns closer than this are ignored (the robot itself)
@@ -43,8 +44,8 @@ struct ScanMatchOptions {
     v("submap_scans", submap_scans, FieldSpec{2, 1000, "", "scans per submap at most"});
     v("link_gap_base_m", link_gap_base_m,
       FieldSpec{0.0, 2.0, "m", "consecutive returns closer than this are joined by a line"});
-    v("link_gap_per_m", link_gap_per_m,
-      FieldSpec{0.0, 0.5, "m/m", "join distance added per metre of range"});
+    v("link_min_incidence_rad", link_min_incidence_rad,
+      FieldSpec{0.02, 1.5, "rad", "returns are joined up to the spacing of this grazing angle"});
     v("line_tolerance_m", line_tolerance_m,
       FieldSpec{0.0, 0.5, "m", "tolerance of the simplified surface outlines in the submap"});
     v("min_range_m", min_range_m, FieldSpec{0.0, 10.0, "m", "returns closer are ignored"});

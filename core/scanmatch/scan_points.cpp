@@ -1,6 +1,7 @@
 #include "core/scanmatch/scan_points.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/geometry/segment.h"
 
@@ -37,31 +38,63 @@ Polyline simplify_polyline(const Polyline& line, double tolerance_m) {
   return out;
 }
 
+namespace {
+
+// c continues the line a -> b ahead of b, within the line tolerance plus 1 % of the gap for the
+// extrapolated direction's noise.
+bool continues(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+               double tolerance_m) {
+  const Eigen::Vector2d u = (b - a).normalized(), e = c - b;
+  return e.dot(u) > 0.0 && std::abs(u.x() * e.y() - u.y() * e.x()) <= tolerance_m + 0.01 * e.norm();
+}
+
+}  // namespace
+
 ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& options) {
   ScanPoints out;
   const double max_range = std::min(options.max_range_m, scan.max_range_m);
   const PoseFrame mount(scan.sensor_in_robot);
-  Polyline run;
-  double prev_range = 0.0;
-  const auto close_run = [&] {
-    if (!run.empty()) out.outline.push_back(simplify_polyline(run, options.line_tolerance_m));
-    run.clear();
-  };
+  std::vector<int> beam;
+  std::vector<double> range;
   for (int i = 0; i < scan.size(); ++i) {
     if (i >= static_cast<int>(scan.valid.size()) || !scan.is_valid(i)) continue;
     const double r = scan.ranges_m[static_cast<size_t>(i)];
     if (!(r >= options.min_range_m && r < max_range)) continue;
-    const Eigen::Vector2d p = mount.transform(scan.point(i));
-    if (!run.empty()) {
-      const double gap = (p - run.back()).norm();
-      if (gap > options.link_gap_base_m + options.link_gap_per_m * std::min(r, prev_range))
-        close_run();
-    }
-    run.push_back(p);
-    out.returns.push_back(p);
-    prev_range = r;
+    out.returns.push_back(mount.transform(scan.point(i)));
+    beam.push_back(i);
+    range.push_back(r);
   }
-  close_run();
+  const std::vector<Eigen::Vector2d>& p = out.returns;
+  const size_t n = p.size();
+  // link[k]: returns k - 1 and k are one surface. Only beams at most two apart are linked (one
+  // dropout); the breakpoint bound grows without limit as the bearing gap nears the angle.
+  std::vector<uint8_t> link(n, 0), near(n, 0);
+  const double lambda = options.link_min_incidence_rad;
+  for (size_t k = 1; k < n; ++k) {
+    const double dphi = std::abs(scan.angle_increment_rad) * (beam[k] - beam[k - 1]);
+    near[k] = beam[k] - beam[k - 1] <= 2 && dphi < 0.5 * lambda;
+    link[k] = near[k] && (p[k] - p[k - 1]).norm() <=
+                             options.link_gap_base_m +
+                                 std::min(range[k], range[k - 1]) * std::sin(dphi) /
+                                     std::sin(lambda - dphi);
+  }
+  // Grazing continuations, both ways along the beams: a wall running away from the sensor is
+  // met near-to-far on one side of the scan and far-to-near on the other.
+  const double tol = options.line_tolerance_m;
+  for (size_t k = 2; k < n; ++k)
+    if (!link[k] && near[k] && link[k - 1] && continues(p[k - 2], p[k - 1], p[k], tol)) link[k] = 1;
+  for (size_t k = n >= 2 ? n - 2 : 0; k >= 1 && k + 1 < n; --k)
+    if (!link[k] && near[k] && link[k + 1] && continues(p[k + 1], p[k], p[k - 1], tol)) link[k] = 1;
+
+  Polyline run;
+  for (size_t k = 0; k < n; ++k) {
+    if (k > 0 && !link[k]) {
+      out.outline.push_back(simplify_polyline(run, options.line_tolerance_m));
+      run.clear();
+    }
+    run.push_back(p[k]);
+  }
+  if (!run.empty()) out.outline.push_back(simplify_polyline(run, options.line_tolerance_m));
 
   std::vector<Eigen::Vector2d> spaced;
   const double spacing2 = options.point_spacing_m * options.point_spacing_m;

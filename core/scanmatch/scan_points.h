@@ -20,10 +20,13 @@ struct ScanPoints {
 
 // Usable returns are the valid beams with min_range_m <= range < min(max_range_m, the scan's
 // own max range), mapped through scan.sensor_in_robot. Consecutive returns are linked (one
-// surface) when their gap is below link_gap_base_m + link_gap_per_m * range, so a return at a
-// depth jump does not join the two surfaces. `matched` keeps returns at least point_spacing_m
-// apart in beam order and at most max_points of them: near walls are sampled as densely as far
-// ones, which Olson (2009, sec. 4) recommends against near-point dominance. Pure function.
+// surface) by the adaptive breakpoint test of Borges and Aldon (2004): their gap is below
+// link_gap_base_m + r sin(dphi) / sin(link_min_incidence_rad - dphi), the spacing on a surface
+// seen at that grazing angle, so a depth jump breaks the surface. A wider gap is still linked
+// when the return continues the line of the two before it (a corridor wall far ahead, sampled
+// metres apart at grazing incidence). `matched` keeps returns at least point_spacing_m apart in
+// beam order and at most max_points of them: near walls are sampled no denser than far ones, so
+// they do not dominate the match (Olson 2009, sec. 4). Pure function.
 ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& options);
 
 // Douglas-Peucker simplification of an open polyline: the result keeps the end vertices and is

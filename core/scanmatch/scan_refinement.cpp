@@ -16,8 +16,10 @@ struct Linearisation {
   int inliers = 0;
 };
 
-// One residual per point: the signed distance to the line of the cell's segment when the point
-// projects inside it, else the distance to its nearer end (and to a lone point).
+// One residual per point: the signed distance to the line of the cell's segment (a lone
+// return: the distance to it). The line, not the segment: a point past a segment's end is most
+// often on the surface's unseen continuation (the end of what the submap saw of a corridor wall),
+// and an end-point residual there would pin the pose along the wall.
 Linearisation linearise(const DistanceGrid& grid, const std::vector<Eigen::Vector2d>& points,
                         const Pose2& pose, const ScanMatchOptions& o) {
   Linearisation L;
@@ -31,14 +33,13 @@ Linearisation linearise(const DistanceGrid& grid, const std::vector<Eigen::Vecto
     const Segment& s = grid.segments()[static_cast<size_t>(id)];
     const Eigen::Vector2d ab = s.b - s.a;
     const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? (q - s.a).dot(ab) / len2 : 0.0;
     Eigen::Vector2d n;
     double r;
-    if (t > 0.0 && t < 1.0) {
+    if (len2 > 1e-12) {
       n = Eigen::Vector2d(-ab.y(), ab.x()) / std::sqrt(len2);
       r = n.dot(q - s.a);
     } else {
-      const Eigen::Vector2d e = q - (t <= 0.0 ? s.a : s.b);
+      const Eigen::Vector2d e = q - s.a;
       r = e.norm();
       if (r < 1e-9) continue;
       n = e / r;
@@ -70,16 +71,32 @@ Refinement refine_pose(const DistanceGrid& grid, const std::vector<Eigen::Vector
   Pose2 pose = start;
   Linearisation L = linearise(grid, points_robot, pose, o);
   for (int it = 0; it < o.refine_iterations && L.inliers >= 3; ++it) {
+    const Eigen::Vector3d e(pose.x - prior.x, pose.y - prior.y, angle_diff(pose.theta, prior.theta));
     // The prior enters in units of the floored residual variance, as the points do.
     Eigen::Matrix3d A = L.H;
     Eigen::Vector3d b = -L.g;
-    const Eigen::Vector3d e(pose.x - prior.x, pose.y - prior.y, angle_diff(pose.theta, prior.theta));
     for (int k = 0; k < 3; ++k) {
       A(k, k) += s2min * prior_info(k);
       b(k) -= s2min * prior_info(k) * e(k);
     }
-    const Eigen::Vector3d step = A.ldlt().solve(b);
+    Eigen::Vector3d step = A.ldlt().solve(b);
     if (!step.allFinite()) break;
+    // Solution remapping (Zhang, Kaess and Singh 2016, "On degeneracy of optimization-based
+    // state estimation problems"): along directions the points hardly constrain (a corridor's
+    // axis) the Gauss-Newton step follows noise in the submap's lines, so there the step goes to
+    // the prior instead. Heading is scaled by the points' rms lever arm to compare directions.
+    const double rho = std::sqrt(std::max(L.lever2 / L.inliers, 1e-6));
+    const Eigen::DiagonalMatrix<double, 3> S(1.0, 1.0, rho), S_inv(1.0, 1.0, 1.0 / rho);
+    const Eigen::Matrix3d Hn = S_inv * L.H * S_inv / L.inliers;  // per point, scaled
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Hn);
+    Eigen::Vector3d step_s = S * step;
+    const Eigen::Vector3d pull_s = S * (-e);
+    for (int k = 0; k < 3; ++k) {
+      if (eig.eigenvalues()(k) >= o.min_constraint) continue;
+      const Eigen::Vector3d v = eig.eigenvectors().col(k);
+      step_s += v * (v.dot(pull_s) - v.dot(step_s));
+    }
+    step = S_inv * step_s;
     pose = Pose2(pose.x + step.x(), pose.y + step.y(), pose.theta + step.z());
     L = linearise(grid, points_robot, pose, o);
     if (step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-6) break;

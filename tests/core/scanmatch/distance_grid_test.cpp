@@ -1,0 +1,72 @@
+#include "core/scanmatch/distance_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace parkmap {
+namespace {
+
+TEST(DistanceGrid, CellsHoldTheDistanceToTheNearestSegmentAndItsIndex) {
+  DistanceGrid g(0.05, 0.3, 4, 2);
+  const std::vector<Polyline> outline = {{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}}, {{-1.0, 2.0}}};
+  const Pose2 pose(0.3, -0.2, 0.4);
+  g.insert(outline, pose);
+  ASSERT_EQ(g.segments().size(), 3u);
+  const Eigen::Vector2d o = g.origin_m();
+  int near = 0;
+  for (int iy = 0; iy < g.height(); ++iy)
+    for (int ix = 0; ix < g.width(); ++ix) {
+      const Eigen::Vector2d c = o + (Eigen::Vector2d(ix, iy) + Eigen::Vector2d(0.5, 0.5)) * 0.05;
+      double best = 1e9;
+      for (const Segment& s : g.segments()) best = std::min(best, point_segment_distance(c, s.a, s.b));
+      if (best >= 0.3 - 1e-3) {
+        if (best > 0.3 + 1e-3) {
+          ASSERT_EQ(g.value(ix, iy), DistanceGrid::kFar);
+        }
+        continue;
+      }
+      ++near;
+      ASSERT_NEAR(g.distance_m(ix, iy), best, 0.3 / 254.0) << ix << " " << iy;
+      const auto& s = g.segments()[static_cast<size_t>(g.nearest_segment(ix, iy))];
+      // The nearest one, up to the byte quantisation (the first inserted wins a tie).
+      ASSERT_NEAR(point_segment_distance(c, s.a, s.b), best, 0.3 / 254.0);
+    }
+  EXPECT_GT(near, 1000);
+  // The segments are in the world frame.
+  EXPECT_NEAR((g.segments()[0].a - pose.transform({1.0, 1.0})).norm(), 0.0, 1e-12);
+}
+
+TEST(DistanceGrid, CoarseLevelsBoundTheFineCellsOfTheirDoubledWindow) {
+  DistanceGrid g(0.05, 0.3, 4, 2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 3; ++k) {
+    Polyline line;
+    for (int i = 0; i < 5; ++i) line.emplace_back(u(rng) + 10.0 * k, u(rng));
+    g.insert({line}, Pose2());  // grows twice
+  }
+  for (int l = 1; l < g.levels(); ++l) {
+    const int f = g.level_factor(l);
+    for (int cy = -1; cy <= g.height() / f; ++cy)
+      for (int cx = -1; cx <= g.width() / f; ++cx) {
+        uint8_t m = DistanceGrid::kFar;
+        for (int y = cy * f; y < cy * f + 2 * f; ++y)
+          for (int x = cx * f; x < cx * f + 2 * f; ++x) m = std::min(m, g.value(x, y));
+        ASSERT_EQ(g.level_value(l, cx, cy), m) << l << " " << cx << " " << cy;
+      }
+  }
+}
+
+TEST(DistanceGrid, ClearEmptiesIt) {
+  DistanceGrid g(0.05, 0.3, 4, 2);
+  g.insert({{{0.0, 0.0}, {1.0, 0.0}}}, Pose2());
+  EXPECT_FALSE(g.empty());
+  g.clear();
+  EXPECT_TRUE(g.empty());
+  EXPECT_EQ(g.value(0, 0), DistanceGrid::kFar);
+  EXPECT_EQ(g.nearest_segment(0, 0), -1);
+}
+
+}  // namespace
+}  // namespace parkmap
