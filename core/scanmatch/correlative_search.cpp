@@ -9,8 +9,8 @@ namespace parkmap {
 namespace {
 
 struct Node {
-  int angle = 0;     // index into the heading list
-  int dx = 0;        // lowest fine-cell offset of the node's translation block
+  int angle = 0;  // index into the heading list
+  int dx = 0;     // lowest fine-cell offset of the node's translation block
   int dy = 0;
   float bound = 0;  // optimistic mean score of every lattice pose in the block
 };

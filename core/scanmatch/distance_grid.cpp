@@ -13,12 +13,16 @@ int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1)
 // Slack added on each side when the grid grows, so a moving robot reallocates rarely.
 constexpr double kGrowSlackM = 4.0;
 
+// Longest segment stamped in one piece (see insert).
+constexpr double kPieceM = 1.0;
+
 }  // namespace
 
 DistanceGrid::DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor,
-                           int coarse_levels)
+                           int coarse_levels, double known_tolerance_m)
     : resolution_m_(resolution_m),
       max_distance_m_(max_distance_m),
+      known_tolerance_m_(known_tolerance_m),
       scale_(254.0 / max_distance_m),
       coarse_(static_cast<size_t>(coarse_levels)) {
   factors_.push_back(1);
@@ -28,7 +32,7 @@ DistanceGrid::DistanceGrid(double resolution_m, double max_distance_m, int coars
 void DistanceGrid::clear() {
   width_ = height_ = 0;
   fine_.clear();
-  nearest_.clear();
+  nearest_.reset();
   for (Level& l : coarse_) l = Level{};
   segments_.clear();
 }
@@ -41,14 +45,6 @@ Eigen::Vector2i DistanceGrid::cell_of(const Eigen::Vector2d& p) const {
 double DistanceGrid::distance_m(int ix, int iy) const {
   const uint8_t v = value(ix, iy);
   return v == kFar ? max_distance_m_ : v / scale_;
-}
-
-uint8_t DistanceGrid::level_value(int level, int cx, int cy) const {
-  const Level& l = coarse_[static_cast<size_t>(level - 1)];
-  if (static_cast<unsigned>(cx) >= static_cast<unsigned>(l.width) ||
-      static_cast<unsigned>(cy) >= static_cast<unsigned>(l.height))
-    return kFar;
-  return l.cells[static_cast<size_t>(cy) * static_cast<size_t>(l.width) + static_cast<size_t>(cx)];
 }
 
 void DistanceGrid::insert(const std::vector<Polyline>& outline, const Pose2& pose) {
@@ -72,16 +68,35 @@ void DistanceGrid::insert(const std::vector<Polyline>& outline, const Pose2& pos
         static_cast<int64_t>(std::floor((lo.y() - margin) / resolution_m_)),
         static_cast<int64_t>(std::floor((hi.x() + margin) / resolution_m_)),
         static_cast<int64_t>(std::floor((hi.y() + margin) / resolution_m_)));
+  // Edges are cut into pieces of at most kPieceM so that of a long wall seen again, a little
+  // farther each scan, only the new piece is stamped.
+  const auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int pieces = 1 + static_cast<int>((b - a).norm() / kPieceM);
+    for (int k = 0; k < pieces; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / pieces);
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k + 1) / pieces);
+      if (known(p, q, known_tolerance_m_)) continue;
+      segments_.push_back(Segment{p, q});
+      stamp(p, q, static_cast<int>(segments_.size()) - 1);
+    }
+  };
   for (const Polyline& w : world) {
-    if (w.size() == 1) {
-      segments_.push_back(Segment{w[0], w[0]});
-      stamp(w[0], w[0], static_cast<int>(segments_.size()) - 1);
-    }
-    for (size_t i = 1; i < w.size(); ++i) {
-      segments_.push_back(Segment{w[i - 1], w[i]});
-      stamp(w[i - 1], w[i], static_cast<int>(segments_.size()) - 1);
-    }
+    if (w.size() == 1) add(w[0], w[0]);
+    for (size_t i = 1; i < w.size(); ++i) add(w[i - 1], w[i]);
   }
+}
+
+bool DistanceGrid::known(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                         double tolerance_m) const {
+  if (tolerance_m <= 0.0) return false;
+  const uint8_t qmax = static_cast<uint8_t>(std::min(254.0, tolerance_m * scale_));
+  // Samples every quarter metre along the segment and both ends.
+  const int n = 1 + static_cast<int>((b - a).norm() / 0.25);
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector2i c = cell_of(a + (b - a) * (static_cast<double>(k) / n));
+    if (value(c.x(), c.y()) > qmax) return false;
+  }
+  return true;
 }
 
 void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
@@ -100,11 +115,12 @@ void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
   const int nw = static_cast<int>((floor_div(gx1, top) + 1) * top - nox);
   const int nh = static_cast<int>((floor_div(gy1, top) + 1) * top - noy);
   std::vector<uint8_t> fine(static_cast<size_t>(nw) * static_cast<size_t>(nh), kFar);
-  std::vector<int32_t> nearest(fine.size(), -1);
+  std::unique_ptr<int32_t[]> nearest(new int32_t[fine.size()]);
   const int dx = static_cast<int>(ox_ - nox), dy = static_cast<int>(oy_ - noy);
   for (int y = 0; y < height_; ++y) {
     const size_t src = index(0, y);
-    const size_t dst = static_cast<size_t>(y + dy) * static_cast<size_t>(nw) + static_cast<size_t>(dx);
+    const size_t dst =
+        static_cast<size_t>(y + dy) * static_cast<size_t>(nw) + static_cast<size_t>(dx);
     std::memcpy(&fine[dst], &fine_[src], static_cast<size_t>(width_));
     std::memcpy(&nearest[dst], &nearest_[src], static_cast<size_t>(width_) * sizeof(int32_t));
   }
@@ -130,22 +146,24 @@ void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
   height_ = nh;
 }
 
-void DistanceGrid::lower(int ix, int iy, uint8_t q, int id) {
-  const size_t i = index(ix, iy);
-  if (q >= fine_[i]) return;
-  fine_[i] = q;
-  nearest_[i] = id;
-  // Coarse cell c bounds fine cells [c f, c f + 2 f): a fine cell belongs to c = ix / f and c - 1.
+void DistanceGrid::lower_coarse_row(int iy, int x0, int x1) {
+  // Coarse cell c bounds fine cells [c f, c f + 2 f): fine block c (of f cells) feeds c and c - 1,
+  // in x and in y. Values only ever decrease, so taking the min with the old bound is exact.
+  const uint8_t* row = &fine_[index(0, iy)];
   for (size_t l = 0; l < coarse_.size(); ++l) {
     Level& lv = coarse_[l];
     const int f = factors_[l + 1];
-    const int cx = ix / f, cy = iy / f;
-    for (int y = std::max(cy - 1, 0); y <= cy; ++y)
-      for (int x = std::max(cx - 1, 0); x <= cx; ++x) {
-        uint8_t& c = lv.cells[static_cast<size_t>(y) * static_cast<size_t>(lv.width) +
-                              static_cast<size_t>(x)];
-        c = std::min(c, q);
+    const int cy = iy / f;
+    for (int cx = x0 / f; cx <= x1 / f; ++cx) {
+      uint8_t m = kFar;
+      for (int x = std::max(x0, cx * f); x <= std::min(x1, cx * f + f - 1); ++x)
+        m = std::min(m, row[x]);
+      for (int y = std::max(cy - 1, 0); y <= cy; ++y) {
+        uint8_t* c = &lv.cells[static_cast<size_t>(y) * static_cast<size_t>(lv.width)];
+        c[cx] = std::min(c[cx], m);
+        if (cx > 0) c[cx - 1] = std::min(c[cx - 1], m);
       }
+    }
   }
 }
 
@@ -192,12 +210,20 @@ void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
     if (lo > hi) continue;
     const int x0 = std::max(0, static_cast<int>(std::ceil(lo / res - 0.5) - ox_));
     const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(hi / res - 0.5) - ox_));
+    if (x0 > x1) continue;
+    uint8_t* row = &fine_[index(0, iy)];
+    int32_t* ids = &nearest_[index(0, iy)];
     for (int ix = x0; ix <= x1; ++ix) {
       const Eigen::Vector2d c((static_cast<double>(ox_ + ix) + 0.5) * res, yc);
       const double d = point_segment_distance(c, a, b);
       if (d >= R) continue;
-      lower(ix, iy, static_cast<uint8_t>(std::lround(d * scale_)), id);
+      const uint8_t q = static_cast<uint8_t>(d * scale_ + 0.5);
+      if (q < row[ix]) {
+        row[ix] = q;
+        ids[ix] = id;
+      }
     }
+    lower_coarse_row(iy, x0, x1);
   }
 }
 

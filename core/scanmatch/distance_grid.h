@@ -12,6 +12,7 @@
 // Not thread-safe for writes; const methods may be called concurrently.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -24,11 +25,17 @@ class DistanceGrid {
  public:
   static constexpr uint8_t kFar = 255;  // no segment within max_distance_m
 
-  // resolution_m > 0, max_distance_m > 0, coarse_factor >= 2, coarse_levels >= 0.
-  DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor, int coarse_levels);
+  // resolution_m > 0, max_distance_m > 0, coarse_factor >= 2, coarse_levels >= 0;
+  // known_tolerance_m: see insert.
+  DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor, int coarse_levels,
+               double known_tolerance_m = 0.0);
 
   // Adds the outline (robot frame) of a scan taken at `pose` (robot in the world frame): each
   // polyline edge becomes a segment, a lone vertex a zero-length one. The grid grows to hold them.
+  // Edges are stamped in pieces of at most 1 m; a piece whose ends and quarter-metre samples all
+  // lie within known_tolerance_m of segments already inserted is skipped: it re-observes a mapped
+  // surface, and stamping it would only cost time (the field keeps the nearest surface, it does not
+  // average).
   void insert(const std::vector<Polyline>& outline, const Pose2& pose);
   void clear();
   bool empty() const { return segments_.empty(); }
@@ -44,9 +51,7 @@ class DistanceGrid {
   Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
 
   // Quantised distance of cell (ix, iy): kFar, or d = value * max_distance_m / 254.
-  uint8_t value(int ix, int iy) const {
-    return inside(ix, iy) ? fine_[index(ix, iy)] : kFar;
-  }
+  uint8_t value(int ix, int iy) const { return inside(ix, iy) ? fine_[index(ix, iy)] : kFar; }
   double distance_m(int ix, int iy) const;
   // Index into segments() of the segment nearest to the cell's centre, -1 when kFar.
   int nearest_segment(int ix, int iy) const {
@@ -58,7 +63,14 @@ class DistanceGrid {
   int levels() const { return static_cast<int>(coarse_.size()) + 1; }
   int level_factor(int level) const { return factors_[static_cast<size_t>(level)]; }
   // Bound of coarse cell (cx, cy) at `level` >= 1; kFar outside.
-  uint8_t level_value(int level, int cx, int cy) const;
+  uint8_t level_value(int level, int cx, int cy) const {
+    const Level& l = coarse_[static_cast<size_t>(level - 1)];
+    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(l.width) ||
+        static_cast<unsigned>(cy) >= static_cast<unsigned>(l.height))
+      return kFar;
+    return l
+        .cells[static_cast<size_t>(cy) * static_cast<size_t>(l.width) + static_cast<size_t>(cx)];
+  }
 
  private:
   struct Level {
@@ -74,15 +86,18 @@ class DistanceGrid {
   }
   // Grows the grid to hold global cells [gx0, gx1] x [gy0, gy1].
   void cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1);
+  bool known(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double tolerance_m) const;
   void stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int id);
-  void lower(int ix, int iy, uint8_t q, int id);
+  // Lowers the coarse cells whose windows hold fine cells [x0, x1] of row iy to their values.
+  void lower_coarse_row(int iy, int x0, int x1);
 
-  double resolution_m_, max_distance_m_, scale_;
+  double resolution_m_, max_distance_m_, known_tolerance_m_, scale_;
   std::vector<int> factors_;  // factors_[l] = coarse_factor^l
   int64_t ox_ = 0, oy_ = 0;   // global index of cell (0, 0); multiples of the top factor
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> fine_;
-  std::vector<int32_t> nearest_;
+  // Left uninitialised (no page-touching fill of 4 bytes a cell): read only where fine_ != kFar.
+  std::unique_ptr<int32_t[]> nearest_;
   std::vector<Level> coarse_;  // coarse_[l - 1] is level l
   std::vector<Segment> segments_;
 };

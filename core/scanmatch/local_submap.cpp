@@ -12,7 +12,7 @@ constexpr int kCoarseLevels = 2;
 
 DistanceGrid make_grid(const ScanMatchOptions& o) {
   return DistanceGrid(o.resolution_m, o.field_max_distance_m, std::max(2, o.coarse_factor),
-                      kCoarseLevels);
+                      kCoarseLevels, std::max(o.resolution_m, o.line_tolerance_m));
 }
 
 }  // namespace

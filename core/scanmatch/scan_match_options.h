@@ -7,34 +7,35 @@ namespace parkmap {
 
 struct ScanMatchOptions {
   // Submap (core/scanmatch/local_submap.h).
-  double resolution_m = 0.05;          // fine cell size of the submap's distance field
-  double field_max_distance_m = 0.3;   // distances are truncated here: the refinement's reach
-  int submap_scans = 20;               // a submap holds at most this many scans, at least half
-  double link_gap_base_m = 0.1;        // consecutive returns are one surface (the field holds
+  double resolution_m = 0.05;            // fine cell size of the submap's distance field
+  double field_max_distance_m = 0.3;     // distances are truncated here: the refinement's reach
+  int submap_scans = 20;                 // a submap holds at most this many scans, at least half
+  double link_gap_base_m = 0.1;          // consecutive returns are one surface (the field holds
   double link_min_incidence_rad = 0.17;  // the line between) when their gap is below this plus
-                                       // the spacing of a surface seen at this grazing angle
-  double line_tolerance_m = 0.02;      // a surface's outline is simplified to this tolerance
+                                         // the spacing of a surface seen at this grazing angle
+  double line_tolerance_m = 0.02;        // a surface's outline is simplified to this tolerance
   // Scan points used for matching (core/scanmatch/scan_points.h).
-  double min_range_m = 0.1;            // returns closer than this are ignored (the robot itself)
-  double max_range_m = 30.0;           // ... and farther than this (long, sparse, noisy returns)
-  double point_spacing_m = 0.15;       // decimation: kept points are at least this far apart
-  int max_points = 160;                // ... and at most this many, spread over the scan
-  int min_points = 20;                 // fewer usable points: rejected (kTooFewPoints)
+  double min_range_m = 0.1;       // returns closer than this are ignored (the robot itself)
+  double max_range_m = 30.0;      // ... and farther than this (long, sparse, noisy returns)
+  double point_spacing_m = 0.15;  // decimation: kept points are at least this far apart
+  int max_points = 100;           // ... and at most this many, spread over the scan
+  int min_points = 20;            // fewer usable points: rejected (kTooFewPoints)
   // Correlative search (core/scanmatch/correlative_search.h).
   double linear_search_window_m = 0.5;      // +- around the initial guess, in x and in y
   double angular_search_window_rad = 0.26;  // +- around the initial guess (15 deg)
-  double angular_search_step_rad = 0.0087;  // heading step of the search (0.5 deg)
+  double angular_search_step_rad = 0.0175;  // heading step of the search (1 deg; the
+                                            // refinement resolves below it)
   int coarse_factor = 4;                    // coarse search cell = this many fine cells
   double kernel_sigma_m = 0.1;              // score of a point at distance d: exp(-d^2 / 2 s^2)
   // Refinement (core/scanmatch/scan_refinement.h).
-  int refine_iterations = 12;               // Gauss-Newton iterations at most
-  double huber_m = 0.05;                    // residuals beyond this are down-weighted
-  double min_sigma_m = 0.02;                // floor of the per-point residual std (covariance)
+  int refine_iterations = 12;  // Gauss-Newton iterations at most
+  double huber_m = 0.05;       // residuals beyond this are down-weighted
+  double min_sigma_m = 0.02;   // floor of the per-point residual std (covariance)
   // Acceptance.
-  double min_score = 0.45;                  // mean point score in [0, 1] below this: kLowScore
-  double min_constraint = 0.03;             // weakest direction's information per point below
-                                            // this (1 = every point's normal along it): kDegenerate
-  int max_consecutive_rejections = 5;       // LaserOdometry restarts its submap after this many
+  double min_score = 0.45;             // mean point score in [0, 1] below this: kLowScore
+  double min_constraint = 0.03;        // weakest direction's information per point below
+                                       // this (1 = every point's normal along it): kDegenerate
+  int max_consecutive_rejections = 5;  // LaserOdometry restarts its submap after this many
 
   template <class V>
   void visit(V& v) {

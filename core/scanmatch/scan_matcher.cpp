@@ -28,7 +28,8 @@ ScanMatchResult ScanMatcher::match(const ScanPoints& points, const Pose2& initia
     return out;
   }
   const SearchResult found = correlative_search(submap.grid(), points.matched, initial_guess, o);
-  const Refinement refined = refine_pose(submap.grid(), points.matched, found.pose, initial_guess, o);
+  const Refinement refined =
+      refine_pose(submap.grid(), points.matched, found.pose, initial_guess, o);
   out.pose = refined.pose;
   out.covariance = refined.covariance;
   out.score = refined.score;

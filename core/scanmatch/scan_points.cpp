@@ -74,9 +74,8 @@ ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& op
     const double dphi = std::abs(scan.angle_increment_rad) * (beam[k] - beam[k - 1]);
     near[k] = beam[k] - beam[k - 1] <= 2 && dphi < 0.5 * lambda;
     link[k] = near[k] && (p[k] - p[k - 1]).norm() <=
-                             options.link_gap_base_m +
-                                 std::min(range[k], range[k - 1]) * std::sin(dphi) /
-                                     std::sin(lambda - dphi);
+                             options.link_gap_base_m + std::min(range[k], range[k - 1]) *
+                                                           std::sin(dphi) / std::sin(lambda - dphi);
   }
   // Grazing continuations, both ways along the beams: a wall running away from the sensor is
   // met near-to-far on one side of the scan and far-to-near on the other.

@@ -71,7 +71,8 @@ Refinement refine_pose(const DistanceGrid& grid, const std::vector<Eigen::Vector
   Pose2 pose = start;
   Linearisation L = linearise(grid, points_robot, pose, o);
   for (int it = 0; it < o.refine_iterations && L.inliers >= 3; ++it) {
-    const Eigen::Vector3d e(pose.x - prior.x, pose.y - prior.y, angle_diff(pose.theta, prior.theta));
+    const Eigen::Vector3d e(pose.x - prior.x, pose.y - prior.y,
+                            angle_diff(pose.theta, prior.theta));
     // The prior enters in units of the floored residual variance, as the points do.
     Eigen::Matrix3d A = L.H;
     Eigen::Vector3d b = -L.g;

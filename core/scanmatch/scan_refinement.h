@@ -14,11 +14,11 @@
 namespace parkmap {
 
 struct Refinement {
-  Pose2 pose;                    // refined robot pose, world frame
-  Eigen::Matrix3d covariance;    // of (x, y, theta), world frame, m^2 / rad^2
-  double score = 0.0;            // mean over all points of exp(-r^2 / 2 kernel_sigma^2), [0, 1]
-  double rms_m = 0.0;            // robust rms residual of the points on a segment
-  int inliers = 0;               // points within the grid's max distance of a segment
+  Pose2 pose;                  // refined robot pose, world frame
+  Eigen::Matrix3d covariance;  // of (x, y, theta), world frame, m^2 / rad^2
+  double score = 0.0;          // mean over all points of exp(-r^2 / 2 kernel_sigma^2), [0, 1]
+  double rms_m = 0.0;          // robust rms residual of the points on a segment
+  int inliers = 0;             // points within the grid's max distance of a segment
   // Information per point (unit residual variance) of the weakest translation direction, the
   // rotation marginalised out, and that direction (unit, world frame). 1 would be every point's
   // normal along it; a corridor gives about 0 along its axis.

@@ -12,14 +12,15 @@ TEST(DistanceGrid, CellsHoldTheDistanceToTheNearestSegmentAndItsIndex) {
   const std::vector<Polyline> outline = {{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}}, {{-1.0, 2.0}}};
   const Pose2 pose(0.3, -0.2, 0.4);
   g.insert(outline, pose);
-  ASSERT_EQ(g.segments().size(), 3u);
+  ASSERT_EQ(g.segments().size(), 6u);  // edges cut into pieces of at most 1 m: 3 + 2, and the point
   const Eigen::Vector2d o = g.origin_m();
   int near = 0;
   for (int iy = 0; iy < g.height(); ++iy)
     for (int ix = 0; ix < g.width(); ++ix) {
       const Eigen::Vector2d c = o + (Eigen::Vector2d(ix, iy) + Eigen::Vector2d(0.5, 0.5)) * 0.05;
       double best = 1e9;
-      for (const Segment& s : g.segments()) best = std::min(best, point_segment_distance(c, s.a, s.b));
+      for (const Segment& s : g.segments())
+        best = std::min(best, point_segment_distance(c, s.a, s.b));
       if (best >= 0.3 - 1e-3) {
         if (best > 0.3 + 1e-3) {
           ASSERT_EQ(g.value(ix, iy), DistanceGrid::kFar);

@@ -33,8 +33,8 @@ TEST(LaserOdometry, FollowsADriveFromADriftingGuessAndKeepsTheSubmapBounded) {
       const Pose2 m = path[i - 1].between(path[i]);
       guess = estimate * Pose2(1.05 * m.x, 1.05 * m.y, m.theta + 0.02);
     }
-    const ScanMatchResult r =
-        odom.add_scan(test::cast(w, path[i], 361, kPi, 30.0, 0.01, static_cast<unsigned>(i)), guess);
+    const ScanMatchResult r = odom.add_scan(
+        test::cast(w, path[i], 361, kPi, 30.0, 0.01, static_cast<unsigned>(i)), guess);
     if (i == 0) {
       EXPECT_EQ(r.status, ScanMatchStatus::kEmptySubmap);
     }

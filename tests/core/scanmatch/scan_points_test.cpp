@@ -9,8 +9,8 @@ namespace {
 
 TEST(ScanPoints, AWallIsOneSimplifiedLineAndADepthJumpBreaksIt) {
   test::World w;
-  w.wall(4.0, -3.0, 4.0, 8.0);   // a wall ahead
-  w.wall(2.0, 0.5, 2.0, 1.5);    // a board 2 m in front of it, left of centre
+  w.wall(4.0, -3.0, 4.0, 8.0);  // a wall ahead
+  w.wall(2.0, 0.5, 2.0, 1.5);   // a board 2 m in front of it, left of centre
   const LaserScan scan = test::cast(w, Pose2(), 361);
   const ScanPoints p = extract_scan_points(scan, ScanMatchOptions{});
   // Wall (right part), board, wall (left part): three surfaces, each simplified to 2 vertices.
