@@ -7,9 +7,10 @@ option(PARKMAP_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 option(PARKMAP_WERROR "Treat warnings as errors" OFF)
 option(PARKMAP_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz)" OFF)
 option(PARKMAP_PCH "Precompile the heavy third-party headers (Eigen, OpenCV, JSON, GoogleTest, Qt)" ON)
-# Which test executables to build (tests/CMakeLists.txt): core, cli, widgets, app, serial, and
-# threads (the threaded CLI tests alone, for the TSan tree). scripts/test splits them between
-# its Release and ASan trees so that no test is compiled twice.
+# Which test executables to build (tests/CMakeLists.txt): core, cli, widgets, app, serial;
+# threads (the threaded CLI tests alone, for the TSan tree) and plain (the core tests that need
+# an uninstrumented build, where core is not built). scripts/test splits them between its
+# Release and ASan trees so that no test is compiled twice.
 set(PARKMAP_TEST_GROUPS "core;cli;widgets;app;serial" CACHE STRING "Test executables to build")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -51,6 +52,15 @@ set(PARKMAP_CORE_PCH <algorithm> <cmath> <memory> <optional> <string> <vector> <
     <Eigen/Dense> <nlohmann/json.hpp> <opencv2/core.hpp>)
 set(PARKMAP_QT_PCH <QObject> <QString> <QWidget> <QImage> <QPainter> <QTimer> <QLabel>
     <QHBoxLayout> <QVBoxLayout>)
+# Extra compile options of the libraries (core, CLI, device simulator), after CMAKE_CXX_FLAGS so
+# that they win: the sanitizer trees build their tests at -Og (fast to compile) and the
+# libraries, where the tests spend their time, at -O1 (scripts/test-sanitizers).
+set(PARKMAP_LIB_OPTIONS "" CACHE STRING "Extra compile options of the parkmap libraries")
+function(parkmap_library_options target)
+  if(PARKMAP_LIB_OPTIONS)
+    target_compile_options(${target} PRIVATE ${PARKMAP_LIB_OPTIONS})
+  endif()
+endfunction()
 function(parkmap_precompile target)
   if(PARKMAP_PCH)
     target_precompile_headers(${target} PRIVATE ${ARGN})

@@ -2,6 +2,7 @@
 file(GLOB PARKMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER PARKMAP_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(parkmap_cli STATIC ${PARKMAP_CLI_SOURCES})
+parkmap_library_options(parkmap_cli)
 parkmap_precompile(parkmap_cli ${PARKMAP_CORE_PCH})
 target_include_directories(parkmap_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_cli PUBLIC parkmap_core PRIVATE parkmap_warnings)

@@ -1,6 +1,7 @@
 # libparkmap_core: the whole method. Standard library, Eigen and OpenCV only (no Qt, no VTK).
 file(GLOB_RECURSE PARKMAP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(parkmap_core STATIC ${PARKMAP_CORE_SOURCES})
+parkmap_library_options(parkmap_core)
 parkmap_precompile(parkmap_core ${PARKMAP_CORE_PCH})
 target_include_directories(parkmap_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parkmap_core

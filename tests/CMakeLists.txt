@@ -36,6 +36,13 @@ set(PARKMAP_TEST_PCH ${PARKMAP_CORE_PCH} <gtest/gtest.h> <gmock/gmock.h>)
 parkmap_add_test_group(core parkmap_core_tests core parkmap_core)
 # The serial threads test runs the simulated scanner in-process (parkmap_lms_sim_lib).
 parkmap_add_test_group(cli parkmap_cli_tests app/cli parkmap_cli parkmap_lms_sim_lib)
+# The core tests that mean something only uninstrumented (a bounded-memory check: the
+# sanitizers' allocators keep freed memory), for a tree without the core group (scripts/test's
+# Release tree).
+if(NOT "core" IN_LIST PARKMAP_TEST_GROUPS)
+  set(PARKMAP_TEST_ONLY_plain "/core/io/bad_input_test\\.cpp$")
+  parkmap_add_test_group(plain parkmap_plain_tests core parkmap_core)
+endif()
 # The threaded CLI tests alone (the TSan tree: scripts/test-sanitizers tsan).
 set(PARKMAP_TEST_ONLY_threads "/(record|serial_threads)_test\\.cpp$")
 parkmap_add_test_group(threads parkmap_thread_tests app/cli parkmap_cli parkmap_lms_sim_lib)
