@@ -1,5 +1,13 @@
 // parkmap run LOG | --port P [--params FILE] [--particles N] [--seed S]
-//            [--landmarks vehicles|trees] [--max-scans K] --out DIR
+//            [--landmarks vehicles|trees] [--motion odometry|scan_matching|fused|auto]
+//            [--ignore-odometry] [--max-scans K] --out DIR
+// --ignore-odometry runs as if the source had no odometry (laser only: scan matching drives
+// the filter unless slam.motion is odometry, then the random walk); --motion sets slam.motion.
+// --odometry-from-reference SCALE,BIAS,NOISE replaces the odometry by one made from the log's
+// reference poses (CARMEN corrected poses) with the simulator's odometry model (core/sim/
+// odometry_model.h): distance and turn scale error SCALE, heading bias BIAS rad/m, random
+// errors NOISE per sqrt(m) (and per sqrt(rad)); 0,0,0 is the reference motion exactly. For the
+// laser odometry study (scripts/study-laser-odometry).
 // Runs the whole pipeline (detection, FastSLAM, map construction; core/pipeline/pipeline.h)
 // over a log or a live scanner and writes DIR/map.json, trajectory.csv (weighted mean),
 // trajectory_best.csv (best particle), trajectory_odom.csv (dead reckoning, when the log has
@@ -24,8 +32,10 @@
 #include "core/io/map_json.h"
 #include "core/io/params_json.h"
 #include "core/io/trajectory_csv.h"
+#include "core/pipeline/motion_source.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/run_stats.h"
+#include "core/sim/odometry_model.h"
 
 namespace parkmap::cli {
 namespace {
@@ -125,13 +135,49 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
   return map.vehicles.size() + map.trees.size();
 }
 
+// --odometry-from-reference SCALE,BIAS,NOISE as the simulator's odometry options.
+SimOptions reference_odometry_options(const std::string& text) {
+  double scale = 0.0, bias = 0.0, noise = 0.0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &scale, &bias, &noise, &extra) != 3 ||
+      noise < 0.0) {
+    throw UsageError("--odometry-from-reference: expected SCALE,BIAS,NOISE, got '" + text + "'");
+  }
+  SimOptions o;
+  o.perfect_odometry();
+  o.odom_scale_error = o.odom_rot_scale_error = scale;
+  o.odom_yaw_bias_rad_per_m = bias;
+  o.odom_trans_sigma_per_sqrt_m = noise;
+  o.odom_lateral_sigma_per_sqrt_m = 0.3 * noise;
+  o.odom_rot_sigma_per_sqrt_m = 0.2 * noise;
+  o.odom_rot_sigma_per_sqrt_rad = noise;
+  return o;
+}
+
+// Dead reckoning integrated from the reference poses' motion; none where a record has none.
+class ReferenceOdometry {
+ public:
+  ReferenceOdometry(const SimOptions& o, uint64_t seed) : model_(o, SimRandom(seed)) {}
+  std::optional<Odometry> next(const ScanRecord& r) {
+    if (!r.reference) return std::nullopt;
+    if (previous_) model_.step(*previous_, *r.reference);
+    previous_ = r.reference;
+    return Odometry{r.scan.t_s, model_.pose()};
+  }
+
+ private:
+  OdometryModel model_;
+  std::optional<Pose2> previous_;
+};
+
 }  // namespace
 
 int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::set<std::string> value_options = serial_value_options();
   value_options.insert(
-      {"port", "out", "params", "particles", "seed", "landmarks", "max-scans", "duration"});
-  const Args args(argv, value_options, {});
+      {"port", "out", "params", "particles", "seed", "landmarks", "motion", "max-scans",
+       "duration", "odometry-from-reference"});
+  const Args args(argv, value_options, {"ignore-odometry"});
   const auto port = args.value("port");
   if (port ? !args.positionals().empty() : args.positionals().size() != 1) {
     throw UsageError("expected exactly one LOG, or --port P");
@@ -147,6 +193,15 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   const long max_scans = args.integer("max-scans", 0);
   if (max_scans < 0) throw UsageError("--max-scans: expected >= 0");
   const double duration_s = args.number("duration", 0.0);
+  if (const auto motion = args.value("motion")) {
+    const auto code = motion_code(*motion);
+    if (!code) throw UsageError("--motion: expected odometry, scan_matching, fused or auto");
+    params.slam.motion = *code;
+  }
+  const bool ignore_odometry = args.flag("ignore-odometry");
+  std::optional<ReferenceOdometry> reference_odometry;
+  if (const auto v = args.value("odometry-from-reference"))
+    reference_odometry.emplace(reference_odometry_options(*v), static_cast<uint64_t>(seed));
 
   StopSignalScope signals;
   std::unique_ptr<ScanSource> source;
@@ -184,6 +239,8 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   while (!stop_requested() && (max_scans == 0 || pipeline.scans() < max_scans)) {
     std::optional<ScanRecord> r = source->next();
     if (!r) break;
+    if (reference_odometry) r->odometry = reference_odometry->next(*r);
+    if (ignore_odometry) r->odometry.reset();
     stats.add(*pipeline.step(r->scan, r->odometry));
     bar.update(pipeline.scans());
   }

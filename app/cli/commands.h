@@ -28,6 +28,7 @@ int cmd_detect(const Argv&, std::ostream&, std::ostream&);
 int cmd_eval_detect(const Argv&, std::ostream&, std::ostream&);
 int cmd_run(const Argv&, std::ostream&, std::ostream&);
 int cmd_eval(const Argv&, std::ostream&, std::ostream&);
+int cmd_eval_traj(const Argv&, std::ostream&, std::ostream&);
 int cmd_eval_gps(const Argv&, std::ostream&, std::ostream&);
 int cmd_export(const Argv&, std::ostream&, std::ostream&);
 int cmd_record(const Argv&, std::ostream&, std::ostream&);

@@ -23,10 +23,15 @@ const std::vector<Command>& commands() {
        cmd_eval_detect},
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "
-       "[--max-scans K] [--duration S] [--baud B] [--variant V] [--units cm|mm] "
+       "[--motion odometry|scan_matching|fused|auto] [--ignore-odometry] "
+       "[--odometry-from-reference SCALE,BIAS,NOISE] [--max-scans K] [--duration S] [--baud B] [--variant V] [--units cm|mm] "
        "[--odom-udp PORT] [--connect-tries N] --out DIR",
        cmd_run},
       {"eval", "eval OUTDIR TRUTH [--log LOG] [--json]  map and trajectory accuracy", cmd_eval},
+      {"eval-traj",
+       "eval-traj TRAJ.csv REFERENCE [--max-dt S] [--json]  trajectory against a reference "
+       "(CSV or CARMEN log)",
+       cmd_eval_traj},
       {"eval-gps",
        "eval-gps OUTDIR GPS [--antenna X,Y] [--max-gap S] [--json]  trajectory against GPS fixes",
        cmd_eval_gps},

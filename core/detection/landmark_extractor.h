@@ -2,17 +2,17 @@
 // What the SLAM and map stages need from a scan, whatever the landmarks are (paper, section 4:
 // "a variety of SLAM methods can be used"): observations of landmarks of one kind in the
 // scan's sensor frame, plus what the studio draws for them. FastSLAM takes vehicle landmarks
-// (x, y, theta; vehicle_extractor.h, the detector of section 3) or point landmarks (x, y; tree
-// trunks, tree_extractor.h) through the same LandmarkObservation.
+// (x, y, theta; core/pipeline/vehicle_extractor.h, the detector of section 3) or point
+// landmarks (x, y; tree trunks, tree_extractor.h) through the same LandmarkObservation
+// (core/landmark/: shared with SLAM, so detection depends on neither SLAM nor io).
 #include <memory>
 #include <vector>
 
 #include "core/detection/detection.h"
 #include "core/detection/tree_trunk.h"
-#include "core/io/scan_source.h"
+#include "core/landmark/landmark_kind.h"
+#include "core/landmark/observation.h"
 #include "core/scan/laser_scan.h"
-#include "core/slam/fast_slam.h"
-#include "core/slam/observation.h"
 
 namespace parkmap {
 

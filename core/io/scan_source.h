@@ -6,11 +6,9 @@
 
 #include "core/io/diagnostic.h"
 #include "core/io/scan_record.h"
+#include "core/landmark/landmark_kind.h"
 
 namespace parkmap {
-
-// The kind of landmarks a source's environment suggests (Victoria Park: trees).
-enum class LandmarkKind { kVehicles, kTrees };
 
 class ScanSource {
  public:

@@ -16,6 +16,7 @@
 #include "core/mapping/vehicle_map.h"
 #include "core/scan/laser_scan.h"
 #include "core/scan/odometry.h"
+#include "core/scanmatch/scan_match_result.h"
 #include "core/slam/fast_slam.h"
 
 namespace parkmap {
@@ -37,6 +38,12 @@ struct Frame {
   double t_s = 0.0;
   std::shared_ptr<const LaserScan> scan;
   std::optional<Odometry> odometry;
+  // The scan match of this step (slam.motion scan matching or fused; nullopt when none ran),
+  // whether its motion moved the particles (false: rejected, the odometry or holding still
+  // instead), and its time (matching and submap insertion).
+  std::optional<ScanMatchResult> scan_match;
+  bool scan_match_used = false;
+  double scan_match_ms = 0.0;
   std::shared_ptr<const Detection> detection;  // sensor frame of the scan
   // Stage-2 rejected hypotheses taken as observations of known vehicles (4.1).
   std::vector<Rescue> rescued;

@@ -8,6 +8,7 @@
 #include "core/mapping/mapping_options.h"
 #include "core/pipeline/pipeline_options.h"
 #include "core/scan/segmentation_options.h"
+#include "core/scanmatch/scan_match_options.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {
@@ -21,6 +22,7 @@ struct Params {
   MappingOptions mapping;
   PipelineOptions pipeline;  // issue 10: the landmark kind
   TreeOptions tree;          // tree-trunk landmarks (issue 10)
+  ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>
@@ -33,6 +35,7 @@ struct Params {
     v.group("mapping", mapping);
     v.group("pipeline", pipeline);
     v.group("tree", tree);
+    v.group("scanmatch", scanmatch);
   }
 };
 

@@ -5,6 +5,7 @@
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
 #include "core/mapping/tree_map.h"
+#include "core/pipeline/motion_source.h"
 #include "core/pipeline/vehicle_slam_observation.h"
 #include "core/slam/landmark_index.h"
 
@@ -47,6 +48,8 @@ Pipeline::Pipeline(const Params& params)
       detector_(params.vehicle, params.segmentation, params.histogram, params.gating),
       slam_(slam_options(params), landmark_shape(params)) {
   if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
+  if (params.slam.motion != static_cast<int>(MotionSource::kOdometry))
+    laser_.emplace(params.scanmatch, params.slam);
 }
 
 std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
@@ -138,10 +141,26 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   t0 = Clock::now();
   // The odometry links this scan to the previous one (no gap between them).
   const bool odometry_linked = odometry && previous_odometry_;
+  const bool laser_only =
+      laser_ && motion_source(params_.slam.motion, odometry_linked) == MotionSource::kScanMatching;
+  // Laser only, the match is this step's motion, so it comes first: the rescue predicts with it.
+  if (laser_only) {
+    LaserMotionStep m = laser_->laser_only(scan);
+    if (scans_ > 0) {
+      if (m.motion) {
+        slam_.predict_measured(*m.motion);
+      } else {
+        slam_.predict(std::nullopt);
+      }
+    }
+    frame->scan_match = m.match;
+    frame->scan_match_used = m.motion.has_value();
+    frame->scan_match_ms = m.match_ms;
+  }
   // The rescue compares with where the known vehicles will be seen from the predicted pose:
   // the best particle's pose moved by the motion since its last update and this scan's.
   Pose2 predicted_robot = slam_.best().pose * slam_.pending_motion();
-  if (odometry_linked)
+  if (odometry_linked && !laser_only)
     predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
   const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
   if (!points) {
@@ -153,20 +172,10 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   }
   const std::vector<LandmarkObservation> obs =
       points ? points->observations : observations(*detection, frame->rescued);
-  if (scans_ > 0) {
-    if (odometry_linked) {
-      slam_.predict(odometry->delta_from(*previous_odometry_));
-    } else {
-      slam_.predict(std::nullopt);
-    }
-  }
-  // Update once the robot has moved enough since the last update (always without odometry).
-  const Pose2& moved = slam_.pending_motion();
-  const bool update = scans_ == 0 || !odometry_linked ||
-                      std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
-                      std::abs(moved.theta) >= params_.slam.update_angle_rad;
+  const bool update = move(scan, odometry, odometry_linked, *frame);
   if (update) {
     frame->slam = slam_.update(obs, scan);
+    if (laser_) laser_->updated();
   } else {
     slam_.coast(scan.t_s);
     frame->slam.neff = slam_.effective_sample_size();
@@ -228,79 +237,34 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   return last_;
 }
 
-Trajectory Pipeline::smoothed_trajectory() const {
-  struct Sum {
-    double t = 0.0, w = 0.0, x = 0.0, y = 0.0, s = 0.0, c = 0.0;
-  };
-  std::vector<Sum> sums(static_cast<size_t>(scans_));
-  for (const auto& p : slam_.particles()) {
-    const double w = std::exp(p.log_weight);
-    size_t i = 0;
-    p.path.for_each([&](const TimedPose& q) {
-      if (i >= sums.size()) return;
-      Sum& a = sums[i++];
-      a.t = q.t_s;
-      a.w += w;
-      a.x += w * q.pose.x;
-      a.y += w * q.pose.y;
-      a.s += w * std::sin(q.pose.theta);
-      a.c += w * std::cos(q.pose.theta);
-    });
+bool Pipeline::move(const LaserScan& scan, const std::optional<Odometry>& odometry,
+                    bool odometry_linked, Frame& frame) {
+  const bool laser_only = frame.scan_match.has_value();
+  if (scans_ > 0 && !laser_only) {
+    if (odometry_linked) {
+      const Pose2 delta = odometry->delta_from(*previous_odometry_);
+      slam_.predict(delta);
+      if (laser_) laser_->add_odometry(delta);
+    } else {
+      slam_.predict(std::nullopt);
+    }
   }
-  Trajectory t;
-  t.reserve(sums.size());
-  for (const Sum& a : sums) {
-    if (a.w <= 0.0) continue;
-    t.push_back({a.t, Pose2(a.x / a.w, a.y / a.w, std::atan2(a.s, a.c))});
+  // Update once the robot has moved enough since the last update; without a measured motion
+  // (no odometry and no scan matching, or a rejected match laser-only) at every scan.
+  const Pose2& moved = slam_.pending_motion();
+  const bool measured = odometry_linked || (laser_only && frame.scan_match_used);
+  const bool update = scans_ == 0 || !measured ||
+                      std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
+                      std::abs(moved.theta) >= params_.slam.update_angle_rad;
+  // Fused: matched at update steps only, from the odometry's guess.
+  if (update && laser_ && !laser_only && odometry_linked) {
+    LaserMotionStep m = laser_->fused(scan);
+    if (m.motion) slam_.replace_pending_motion(*m.motion);
+    frame.scan_match = m.match;
+    frame.scan_match_used = m.motion.has_value();
+    frame.scan_match_ms = m.match_ms;
   }
-  return t;
-}
-
-void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
-                           bool odometry_linked, const std::vector<LandmarkObservation>& obs) {
-  RefinementStep s;
-  s.scan = scans_;
-  if (odometry) s.odometry = odometry_trajectory_.back().pose;
-  // A scan without odometry, or after a gap, is always an update step (run_step), so a link to
-  // the previous scan is a link to the previous step.
-  s.linked = odometry_linked && !steps_.empty();
-  s.sensor_in_robot = scan.sensor_in_robot;
-  s.observations.reserve(obs.size());
-  for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
-  append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
-}
-
-MapRefinement Pipeline::refine(VehicleMap& map) const {
-  if (steps_.size() < 2 || map.vehicles.empty() ||
-      map.trajectory.size() != static_cast<size_t>(scans_))
-    return {};
-  std::vector<Pose2> poses, vehicles;
-  poses.reserve(steps_.size());
-  for (const auto& s : steps_) poses.push_back(map.trajectory[static_cast<size_t>(s->scan)].pose);
-  for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
-  const MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping);
-  for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
-  // Scans between two steps move with the step before them (the correction is rigid).
-  size_t i = 0;
-  for (size_t k = 0; k < map.trajectory.size(); ++k) {
-    while (i + 1 < steps_.size() && static_cast<size_t>(steps_[i + 1]->scan) <= k) ++i;
-    const Pose2 correction = r.step_poses[i] * poses[i].inverse();
-    map.trajectory[k].pose = correction * map.trajectory[k].pose;
-  }
-  return r;
-}
-
-VehicleMap Pipeline::build_map(const std::string& source_log, MapRefinement* refinement) const {
-  VehicleMap map = *merge_map();
-  map.source_log = source_log;
-  map.trajectory = smoothed_trajectory();
-  if (!trees_ && params_.mapping.refine_passes > 0) {
-    const auto t0 = Clock::now();
-    MapRefinement r = refine(map);
-    r.elapsed_ms = ms_since(t0);
-    if (refinement) *refinement = std::move(r);
-  }
-  return map;
+  return update;
 }
 
 }  // namespace parkmap

@@ -5,7 +5,9 @@
 //   2. rescue (4.1): stage-2 rejected hypotheses similar (min(f, g) > threshold) to a vehicle
 //      already accepted in the map become observations of it;
 //   3. FastSLAM with the accepted vehicles as landmarks, odometry as the motion model, or a
-//      random walk without odometry (sections 2, 4);
+//      random walk without odometry (sections 2, 4); beyond the paper, slam.motion puts scan
+//      matching against a local submap in the motion model (laser only, or fused with the
+//      odometry; core/pipeline/laser_motion.h);
 //   4. map construction: the particles' hypotheses merged into one map (section 4), every
 //      mapping.merge_every_scans scans and on demand.
 // World frame: the robot pose at the first scan is the origin (section 1).
@@ -20,6 +22,7 @@
 #include "core/detection/vehicle_detector.h"
 #include "core/mapping/map_refinement.h"
 #include "core/pipeline/frame.h"
+#include "core/pipeline/laser_motion.h"
 #include "core/pipeline/params.h"
 #include "core/slam/fast_slam.h"
 
@@ -71,6 +74,9 @@ class Pipeline {
                                                 const std::vector<Rescue>& rescued) const;
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
+  // Moves the filter by this scan's motion and decides whether it updates (slam.motion).
+  bool move(const LaserScan& scan, const std::optional<Odometry>& odometry, bool odometry_linked,
+            Frame& frame);
   void record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
                    bool odometry_linked, const std::vector<LandmarkObservation>& obs);
   MapRefinement refine(VehicleMap& map) const;
@@ -80,6 +86,8 @@ class Pipeline {
   // Set when params.pipeline.landmarks == 1: tree trunks replace vehicles (issue 10).
   std::optional<TreeExtractor> trees_;
   FastSlam slam_;
+  // Scan matching as the motion (slam.motion other than odometry); absent otherwise.
+  std::optional<LaserMotion> laser_;
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;
   std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one

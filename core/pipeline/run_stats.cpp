@@ -44,6 +44,28 @@ void RunStats::add(const Frame& f) {
   landmarks_last_ = f.best_landmarks.size();
   landmarks_max_ = std::max(landmarks_max_, landmarks_last_);
   particles_ = static_cast<int>(f.particles.size());
+  if (f.scan_match) {
+    ++match_status_[static_cast<size_t>(f.scan_match->status)];
+    matches_used_ += f.scan_match_used ? 1 : 0;
+    score_sum_ += f.scan_match->score;
+    match_ms_.push_back(f.scan_match_ms);
+  }
+}
+
+nlohmann::json RunStats::scan_matching_json() const {
+  const int64_t matches = static_cast<int64_t>(match_ms_.size());
+  nlohmann::json rejected = {{"total", matches - matches_used_}};
+  for (ScanMatchStatus s : {ScanMatchStatus::kTooFewPoints, ScanMatchStatus::kEmptySubmap,
+                            ScanMatchStatus::kLowScore}) {
+    rejected[to_string(s)] = match_status_[static_cast<size_t>(s)];
+  }
+  const Quantiles ms = quantiles(match_ms_);
+  return {{"matches", matches},
+          {"used", matches_used_},
+          {"degenerate", match_status_[static_cast<size_t>(ScanMatchStatus::kDegenerate)]},
+          {"rejected", rejected},
+          {"mean_score", matches ? score_sum_ / static_cast<double>(matches) : 0.0},
+          {"ms", {{"mean", ms.mean}, {"median", ms.median}, {"p95", ms.p95}}}};
 }
 
 nlohmann::json RunStats::to_json(double wall_s, int64_t map_vehicles) const {
@@ -81,6 +103,7 @@ nlohmann::json RunStats::to_json(double wall_s, int64_t map_vehicles) const {
       {"landmarks",
        {{"best_particle_final", landmarks_last_}, {"best_particle_max", landmarks_max_}}},
       {"map_vehicles", map_vehicles},
+      {"scan_matching", scan_matching_json()},
   };
 }
 

@@ -14,7 +14,7 @@
 // landmarks' uncertainty to be honest for the particles' weights to rank the hypotheses.
 #include "core/detection/detection.h"
 #include "core/detection/vehicle_model_options.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {

@@ -36,6 +36,11 @@ struct ScanMatchOptions {
   double min_constraint = 0.03;        // weakest direction's information per point below
                                        // this (1 = every point's normal along it): kDegenerate
   int max_consecutive_rejections = 5;  // LaserOdometry restarts its submap after this many
+  // As FastSLAM's motion (core/pipeline/laser_motion.h): the match covariance times this, plus
+  // these stds squared per match (neighbouring points' errors are not independent).
+  double covariance_scale = 2.0;
+  double motion_sigma_floor_m = 0.005;
+  double motion_sigma_floor_rad = 0.002;
 
   template <class V>
   void visit(V& v) {
@@ -74,6 +79,12 @@ struct ScanMatchOptions {
       FieldSpec{0.0, 1.0, "", "weakest direction's information per point (degeneracy)"});
     v("max_consecutive_rejections", max_consecutive_rejections,
       FieldSpec{1, 1000, "", "laser odometry restarts its submap after this many rejections"});
+    v("covariance_scale", covariance_scale,
+      FieldSpec{0.01, 1000.0, "", "match covariance scale when used as the motion"});
+    v("motion_sigma_floor_m", motion_sigma_floor_m,
+      FieldSpec{0.0, 1.0, "m", "translation std added per match used as the motion"});
+    v("motion_sigma_floor_rad", motion_sigma_floor_rad,
+      FieldSpec{0.0, 1.0, "rad", "heading std added per match used as the motion"});
   }
 };
 

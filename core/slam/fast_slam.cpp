@@ -19,12 +19,37 @@ FastSlam::FastSlam(const SlamOptions& options, const LandmarkShape& shape)
 }
 
 void FastSlam::predict(const std::optional<Pose2>& odometry_delta) {
-  if (odometry_delta) {
+  if (odometry_delta && measured_) {
+    predict_measured({*odometry_delta, odometry_motion_prior(Pose2(), *odometry_delta, options_).cov});
+  } else if (odometry_delta) {
     odometry_motion_ = odometry_motion_ * *odometry_delta;
     has_odometry_motion_ = true;
   } else {
     ++random_walk_steps_;
   }
+}
+
+void FastSlam::make_pending_measured() {
+  if (measured_) return;
+  measured_cov_ = has_odometry_motion_
+                      ? odometry_motion_prior(Pose2(), odometry_motion_, options_).cov
+                      : Eigen::Matrix3d::Zero();
+  measured_ = true;
+}
+
+void FastSlam::predict_measured(const MotionEstimate& motion) {
+  make_pending_measured();
+  const MotionEstimate sum = compose_motion({odometry_motion_, measured_cov_}, motion);
+  odometry_motion_ = sum.delta;
+  measured_cov_ = sum.cov;
+  has_odometry_motion_ = true;
+}
+
+void FastSlam::replace_pending_motion(const MotionEstimate& motion) {
+  odometry_motion_ = motion.delta;
+  measured_cov_ = motion.cov;
+  measured_ = true;
+  has_odometry_motion_ = true;
 }
 
 void FastSlam::coast(double t_s) {
@@ -130,7 +155,18 @@ SlamUpdate FastSlam::update(const std::vector<LandmarkObservation>& observations
     Particle& p = particles_[i];
     MotionPrior prior;  // no motion before the first scan: the pose is known (the origin)
     prior.mean = p.pose;
-    if (!options_.improved_proposal) {
+    if (measured_) {
+      // A measured motion: its gaussian carried into the world by the particle's heading.
+      prior.mean = p.pose * odometry_motion_;
+      prior.cov = motion_covariance_in_world(p.pose, measured_cov_);
+      if (random_walk_steps_ > 0) {
+        prior.cov += random_walk_steps_ * random_walk_prior(prior.mean, options_).cov;
+      }
+      if (!options_.improved_proposal) {
+        prior.mean = sample_pose(prior.mean, prior.cov, rng_);
+        prior.cov.setZero();
+      }
+    } else if (!options_.improved_proposal) {
       // FastSLAM 1.0: draw from the motion model itself; the update then only weighs.
       if (has_odometry_motion_) {
         prior.mean = sample_odometry_motion(prior.mean, odometry_motion_, options_, rng_);
@@ -154,6 +190,8 @@ SlamUpdate FastSlam::update(const std::vector<LandmarkObservation>& observations
   }
   has_odometry_motion_ = false;
   odometry_motion_ = Pose2();
+  measured_ = false;
+  measured_cov_.setZero();
   random_walk_steps_ = 0;
   stats.associated = counts.associated;
   stats.created = counts.created;

@@ -20,22 +20,16 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
-#include "core/io/scan_source.h"
+#include "core/landmark/landmark_kind.h"
 #include "core/scan/laser_scan.h"
 #include "core/slam/landmark.h"
+#include "core/slam/motion_estimate.h"
 #include "core/slam/motion_model.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 #include "core/slam/particle.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {
-
-// The landmarks' kind and the size used to decide what they hide and whether they are in view.
-struct LandmarkShape {
-  LandmarkKind kind = LandmarkKind::kVehicles;
-  double length_m = 4.5;  // vehicles: the assumed vehicle size; points: the footprint diameter
-  double width_m = 1.8;
-};
 
 // What one update did (counts summed over particles, except where named).
 struct SlamUpdate {
@@ -56,6 +50,17 @@ class FastSlam {
   // robot frame; nullopt: one step of the random-walk model (laser-only mode). Motions of
   // scans without an update accumulate; the poses are drawn from their sum in update().
   void predict(const std::optional<Pose2>& odometry_delta);
+
+  // Step 1 with a measured motion (scan matching, slam.motion; beyond the paper): `motion` since
+  // the previous scan, its delta and covariance in the previous robot frame. Accumulates like
+  // odometry; update() then draws from the accumulated covariance instead of the odometry noise
+  // model. Odometry and measured steps may be mixed between two updates (the odometry's part
+  // then gets the odometry model's covariance).
+  void predict_measured(const MotionEstimate& motion);
+
+  // Replaces the motion accumulated by predict()/predict_measured() since the last update by a
+  // better estimate of it (odometry fused with scan matching). Random-walk steps are kept.
+  void replace_pending_motion(const MotionEstimate& motion);
 
   // A scan without an update: every particle's path records its pose moved by the motion
   // accumulated since the last update (no sampling; O(N)).
@@ -85,6 +90,7 @@ class FastSlam {
   void count_evidence(Particle& p, const Pose2& sensor, const LaserScan& scan,
                       SlamUpdate& stats) const;
   void resample();
+  void make_pending_measured();
 
   SlamOptions options_;
   LandmarkShape shape_;
@@ -94,6 +100,8 @@ class FastSlam {
   int next_id_ = 0;
   bool has_odometry_motion_ = false;  // predict() had odometry since the last update
   Pose2 odometry_motion_;             // its accumulated delta
+  bool measured_ = false;             // ... given (in part) by predict_measured(): covariance
+  Eigen::Matrix3d measured_cov_ = Eigen::Matrix3d::Zero();  // ... is this (previous frame)
   int random_walk_steps_ = 0;         // predict() calls without odometry since then
   Pose2 evidence_pose_;               // mean pose at the last evidence step
   double evidence_t_s_ = -1e300;      // time of the last evidence step

@@ -9,7 +9,7 @@
 #include "core/geometry/angle.h"
 #include "core/geometry/pose2.h"
 #include "core/slam/landmark.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 
 namespace parkmap {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/slam/motion_model.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 #include "core/slam/particle.h"
 #include "core/slam/slam_options.h"
 

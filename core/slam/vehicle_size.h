@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "core/slam/landmark.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 
 namespace parkmap {
 

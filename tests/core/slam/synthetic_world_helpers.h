@@ -7,7 +7,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/scan/laser_scan.h"
-#include "core/slam/observation.h"
+#include "core/landmark/observation.h"
 
 namespace parkmap::test {
 

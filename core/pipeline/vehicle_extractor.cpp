@@ -1,4 +1,4 @@
-#include "core/detection/vehicle_extractor.h"
+#include "core/pipeline/vehicle_extractor.h"
 
 #include "core/pipeline/vehicle_slam_observation.h"
 

@@ -1,0 +1,99 @@
+// Pipeline's end-of-run products: the smoothed trajectory, the refinement steps and the final
+// map (pipeline.h); apart from pipeline.cpp's per-scan step.
+#include <chrono>
+
+#include "core/mapping/map_builder.h"
+#include "core/mapping/map_refinement.h"
+#include "core/pipeline/pipeline.h"
+
+namespace parkmap {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+}  // namespace
+
+Trajectory Pipeline::smoothed_trajectory() const {
+  struct Sum {
+    double t = 0.0, w = 0.0, x = 0.0, y = 0.0, s = 0.0, c = 0.0;
+  };
+  std::vector<Sum> sums(static_cast<size_t>(scans_));
+  for (const auto& p : slam_.particles()) {
+    const double w = std::exp(p.log_weight);
+    size_t i = 0;
+    p.path.for_each([&](const TimedPose& q) {
+      if (i >= sums.size()) return;
+      Sum& a = sums[i++];
+      a.t = q.t_s;
+      a.w += w;
+      a.x += w * q.pose.x;
+      a.y += w * q.pose.y;
+      a.s += w * std::sin(q.pose.theta);
+      a.c += w * std::cos(q.pose.theta);
+    });
+  }
+  Trajectory t;
+  t.reserve(sums.size());
+  for (const Sum& a : sums) {
+    if (a.w <= 0.0) continue;
+    t.push_back({a.t, Pose2(a.x / a.w, a.y / a.w, std::atan2(a.s, a.c))});
+  }
+  return t;
+}
+
+void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>& odometry,
+                           bool odometry_linked, const std::vector<LandmarkObservation>& obs) {
+  RefinementStep s;
+  s.scan = scans_;
+  if (odometry) s.odometry = odometry_trajectory_.back().pose;
+  // A scan without odometry, or after a gap, is always an update step (run_step), so a link to
+  // the previous scan is a link to the previous step.
+  s.linked = odometry_linked && !steps_.empty();
+  // With scan matching the laser odometry's path (fused or laser only) links every step.
+  if (laser_) {
+    s.odometry = laser_->pose();
+    s.linked = !steps_.empty();
+  }
+  s.sensor_in_robot = scan.sensor_in_robot;
+  s.observations.reserve(obs.size());
+  for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
+  append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
+}
+
+MapRefinement Pipeline::refine(VehicleMap& map) const {
+  if (steps_.size() < 2 || map.vehicles.empty() ||
+      map.trajectory.size() != static_cast<size_t>(scans_))
+    return {};
+  std::vector<Pose2> poses, vehicles;
+  poses.reserve(steps_.size());
+  for (const auto& s : steps_) poses.push_back(map.trajectory[static_cast<size_t>(s->scan)].pose);
+  for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
+  const MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping);
+  for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
+  // Scans between two steps move with the step before them (the correction is rigid).
+  size_t i = 0;
+  for (size_t k = 0; k < map.trajectory.size(); ++k) {
+    while (i + 1 < steps_.size() && static_cast<size_t>(steps_[i + 1]->scan) <= k) ++i;
+    const Pose2 correction = r.step_poses[i] * poses[i].inverse();
+    map.trajectory[k].pose = correction * map.trajectory[k].pose;
+  }
+  return r;
+}
+
+VehicleMap Pipeline::build_map(const std::string& source_log, MapRefinement* refinement) const {
+  VehicleMap map = *merge_map();
+  map.source_log = source_log;
+  map.trajectory = smoothed_trajectory();
+  if (!trees_ && params_.mapping.refine_passes > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MapRefinement r = refine(map);
+    r.elapsed_ms = ms_since(t0);
+    if (refinement) *refinement = std::move(r);
+  }
+  return map;
+}
+
+}  // namespace parkmap
