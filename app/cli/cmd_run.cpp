@@ -174,9 +174,8 @@ class ReferenceOdometry {
 
 int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::set<std::string> value_options = serial_value_options();
-  value_options.insert(
-      {"port", "out", "params", "particles", "seed", "landmarks", "motion", "max-scans",
-       "duration", "odometry-from-reference"});
+  value_options.insert({"port", "out", "params", "particles", "seed", "landmarks", "motion",
+                        "max-scans", "duration", "odometry-from-reference"});
   const Args args(argv, value_options, {"ignore-odometry"});
   const auto port = args.value("port");
   if (port ? !args.positionals().empty() : args.positionals().size() != 1) {

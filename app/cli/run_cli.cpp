@@ -24,7 +24,8 @@ const std::vector<Command>& commands() {
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "
        "[--motion odometry|scan_matching|fused|auto] [--ignore-odometry] "
-       "[--odometry-from-reference SCALE,BIAS,NOISE] [--max-scans K] [--duration S] [--baud B] [--variant V] [--units cm|mm] "
+       "[--odometry-from-reference SCALE,BIAS,NOISE] [--max-scans K] [--duration S] [--baud B] "
+       "[--variant V] [--units cm|mm] "
        "[--odom-udp PORT] [--connect-tries N] --out DIR",
        cmd_run},
       {"eval", "eval OUTDIR TRUTH [--log LOG] [--json]  map and trajectory accuracy", cmd_eval},

@@ -20,8 +20,8 @@ struct Params {
   GatingOptions gating;
   SlamOptions slam;
   MappingOptions mapping;
-  PipelineOptions pipeline;  // issue 10: the landmark kind
-  TreeOptions tree;          // tree-trunk landmarks (issue 10)
+  PipelineOptions pipeline;    // issue 10: the landmark kind
+  TreeOptions tree;            // tree-trunk landmarks (issue 10)
   ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
 
   // Calls v.group("name", options) for each module in a fixed order.

@@ -20,7 +20,8 @@ FastSlam::FastSlam(const SlamOptions& options, const LandmarkShape& shape)
 
 void FastSlam::predict(const std::optional<Pose2>& odometry_delta) {
   if (odometry_delta && measured_) {
-    predict_measured({*odometry_delta, odometry_motion_prior(Pose2(), *odometry_delta, options_).cov});
+    predict_measured(
+        {*odometry_delta, odometry_motion_prior(Pose2(), *odometry_delta, options_).cov});
   } else if (odometry_delta) {
     odometry_motion_ = odometry_motion_ * *odometry_delta;
     has_odometry_motion_ = true;

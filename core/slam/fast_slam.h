@@ -21,11 +21,11 @@
 
 #include "core/geometry/pose2.h"
 #include "core/landmark/landmark_kind.h"
+#include "core/landmark/observation.h"
 #include "core/scan/laser_scan.h"
 #include "core/slam/landmark.h"
 #include "core/slam/motion_estimate.h"
 #include "core/slam/motion_model.h"
-#include "core/landmark/observation.h"
 #include "core/slam/particle.h"
 #include "core/slam/slam_options.h"
 
@@ -102,9 +102,9 @@ class FastSlam {
   Pose2 odometry_motion_;             // its accumulated delta
   bool measured_ = false;             // ... given (in part) by predict_measured(): covariance
   Eigen::Matrix3d measured_cov_ = Eigen::Matrix3d::Zero();  // ... is this (previous frame)
-  int random_walk_steps_ = 0;         // predict() calls without odometry since then
-  Pose2 evidence_pose_;               // mean pose at the last evidence step
-  double evidence_t_s_ = -1e300;      // time of the last evidence step
+  int random_walk_steps_ = 0;     // predict() calls without odometry since then
+  Pose2 evidence_pose_;           // mean pose at the last evidence step
+  double evidence_t_s_ = -1e300;  // time of the last evidence step
   bool first_update_ = true;
 };
 

@@ -8,8 +8,8 @@
 
 #include "core/geometry/angle.h"
 #include "core/geometry/pose2.h"
-#include "core/slam/landmark.h"
 #include "core/landmark/observation.h"
+#include "core/slam/landmark.h"
 
 namespace parkmap {
 

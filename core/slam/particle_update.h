@@ -13,8 +13,8 @@
 //      observations farther than new_landmark_gate from every landmark.
 #include <vector>
 
-#include "core/slam/motion_model.h"
 #include "core/landmark/observation.h"
+#include "core/slam/motion_model.h"
 #include "core/slam/particle.h"
 #include "core/slam/slam_options.h"
 

@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "core/slam/landmark.h"
 #include "core/landmark/observation.h"
+#include "core/slam/landmark.h"
 
 namespace parkmap {
 

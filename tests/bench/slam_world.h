@@ -7,8 +7,8 @@
 
 #include "core/geometry/angle.h"
 #include "core/geometry/pose2.h"
-#include "core/scan/laser_scan.h"
 #include "core/landmark/observation.h"
+#include "core/scan/laser_scan.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap::bench {

@@ -57,7 +57,8 @@ class SlamMotion : public ::testing::Test {
     const Truth tr = load_truth_file(truth());
     double sq = 0.0;
     const auto pairs = match_by_time(t, tr.trajectory, 1e-6);
-    for (const auto& p : pairs) sq += (p.estimate.translation() - p.reference.translation()).squaredNorm();
+    for (const auto& p : pairs)
+      sq += (p.estimate.translation() - p.reference.translation()).squaredNorm();
     return pairs.empty() ? 1e9 : std::sqrt(sq / static_cast<double>(pairs.size()));
   }
   static fs::path dir_;
@@ -78,9 +79,9 @@ TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
 
 TEST_F(SlamMotion, LaserOnlyScanMatchingTracksFarBetterThanTheRandomWalk) {
   const fs::path walk = out("walk"), laser = out("laser");
-  ASSERT_EQ(run({"run", log(), "--ignore-odometry", "--motion", "odometry", "--out",
-                 walk.string()}),
-            kExitOk);
+  ASSERT_EQ(
+      run({"run", log(), "--ignore-odometry", "--motion", "odometry", "--out", walk.string()}),
+      kExitOk);
   ASSERT_EQ(run({"run", log(), "--ignore-odometry", "--out", laser.string()}), kExitOk);
   const double e_walk = rmse(walk), e_laser = rmse(laser);
   EXPECT_LT(e_laser, 0.3) << "random walk " << e_walk;

@@ -45,7 +45,9 @@ LaserScan scan_at(int k) {
   return s;
 }
 
-double position_error(const Pose2& a, const Pose2& b) { return (a.translation() - b.translation()).norm(); }
+double position_error(const Pose2& a, const Pose2& b) {
+  return (a.translation() - b.translation()).norm();
+}
 
 // The pipeline's pose error at the end of `scans` steps (world = first truth pose's frame).
 double end_error(int motion, bool with_odometry, int scans, RunStats* stats = nullptr) {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
-#include "core/scan/laser_scan.h"
 #include "core/landmark/observation.h"
+#include "core/scan/laser_scan.h"
 
 namespace parkmap::test {
 
