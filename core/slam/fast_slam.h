@@ -100,8 +100,10 @@ class FastSlam {
   int next_id_ = 0;
   bool has_odometry_motion_ = false;  // predict() had odometry since the last update
   Pose2 odometry_motion_;             // its accumulated delta
-  bool measured_ = false;             // ... given (in part) by predict_measured(): covariance
-  Eigen::Matrix3d measured_cov_ = Eigen::Matrix3d::Zero();  // ... is this (previous frame)
+  // The pending motion was given (in part) by predict_measured(); its covariance then is
+  // measured_cov_ (previous robot frame).
+  bool measured_ = false;
+  Eigen::Matrix3d measured_cov_ = Eigen::Matrix3d::Zero();
   int random_walk_steps_ = 0;     // predict() calls without odometry since then
   Pose2 evidence_pose_;           // mean pose at the last evidence step
   double evidence_t_s_ = -1e300;  // time of the last evidence step
