@@ -47,13 +47,13 @@ double DistanceGrid::distance_m(int ix, int iy) const {
   return v == kFar ? max_distance_m_ : v / scale_;
 }
 
-void DistanceGrid::insert(const std::vector<Polyline>& outline, const Pose2& pose) {
+void DistanceGrid::insert(const std::vector<SurfacePolyline>& outline, const Pose2& pose) {
   const PoseFrame frame(pose);
-  std::vector<Polyline> world;
+  std::vector<SurfacePolyline> world;
   world.reserve(outline.size());
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for (const Polyline& line : outline) {
-    Polyline& w = world.emplace_back();
+  for (const SurfacePolyline& line : outline) {
+    SurfacePolyline& w = world.emplace_back();
     for (const Eigen::Vector2d& p : line) {
       w.push_back(frame.transform(p));
       lo = lo.cwiseMin(w.back());
@@ -80,7 +80,7 @@ void DistanceGrid::insert(const std::vector<Polyline>& outline, const Pose2& pos
       stamp(p, q, static_cast<int>(segments_.size()) - 1);
     }
   };
-  for (const Polyline& w : world) {
+  for (const SurfacePolyline& w : world) {
     if (w.size() == 1) add(w[0], w[0]);
     for (size_t i = 1; i < w.size(); ++i) add(w[i - 1], w[i]);
   }

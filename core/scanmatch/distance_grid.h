@@ -36,7 +36,7 @@ class DistanceGrid {
   // lie within known_tolerance_m of segments already inserted is skipped: it re-observes a mapped
   // surface, and stamping it would only cost time (the field keeps the nearest surface, it does not
   // average).
-  void insert(const std::vector<Polyline>& outline, const Pose2& pose);
+  void insert(const std::vector<SurfacePolyline>& outline, const Pose2& pose);
   void clear();
   bool empty() const { return segments_.empty(); }
 

@@ -9,8 +9,8 @@ namespace parkmap {
 
 namespace {
 
-void simplify_range(const Polyline& line, size_t first, size_t last, double tolerance_m,
-                    Polyline& out) {
+void simplify_range(const SurfacePolyline& line, size_t first, size_t last, double tolerance_m,
+                    SurfacePolyline& out) {
   // Recursion depth is bounded by the number of vertices; scans have a few hundred.
   double worst = -1.0;
   size_t worst_i = first;
@@ -31,9 +31,9 @@ void simplify_range(const Polyline& line, size_t first, size_t last, double tole
 
 }  // namespace
 
-Polyline simplify_polyline(const Polyline& line, double tolerance_m) {
+SurfacePolyline simplify_polyline(const SurfacePolyline& line, double tolerance_m) {
   if (line.size() <= 2) return line;
-  Polyline out{line.front()};
+  SurfacePolyline out{line.front()};
   simplify_range(line, 0, line.size() - 1, tolerance_m, out);
   return out;
 }
@@ -85,7 +85,7 @@ ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& op
   for (size_t k = n >= 2 ? n - 2 : 0; k >= 1 && k + 1 < n; --k)
     if (!link[k] && near[k] && link[k + 1] && continues(p[k + 1], p[k], p[k - 1], tol)) link[k] = 1;
 
-  Polyline run;
+  SurfacePolyline run;
   for (size_t k = 0; k < n; ++k) {
     if (k > 0 && !link[k]) {
       out.outline.push_back(simplify_polyline(run, options.line_tolerance_m));

@@ -9,12 +9,12 @@
 
 namespace parkmap {
 
-using Polyline = std::vector<Eigen::Vector2d>;
+using SurfacePolyline = std::vector<Eigen::Vector2d>;
 
 struct ScanPoints {
   std::vector<Eigen::Vector2d> returns;  // usable returns in beam order, robot frame, metres
   std::vector<Eigen::Vector2d> matched;  // decimated subset of `returns` used for matching
-  std::vector<Polyline> outline;         // surfaces: runs of linked returns, simplified; a lone
+  std::vector<SurfacePolyline> outline;  // surfaces: runs of linked returns, simplified; a lone
                                          // return is a polyline of one vertex
 };
 
@@ -31,6 +31,6 @@ ScanPoints extract_scan_points(const LaserScan& scan, const ScanMatchOptions& op
 
 // Douglas-Peucker simplification of an open polyline: the result keeps the end vertices and is
 // nowhere farther than tolerance_m from the input. Pure function.
-Polyline simplify_polyline(const Polyline& line, double tolerance_m);
+SurfacePolyline simplify_polyline(const SurfacePolyline& line, double tolerance_m);
 
 }  // namespace parkmap

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/diagnostic.h"
 #include "core/io/map_json.h"
 
 namespace parkmap {

@@ -9,7 +9,8 @@ namespace {
 
 TEST(DistanceGrid, CellsHoldTheDistanceToTheNearestSegmentAndItsIndex) {
   DistanceGrid g(0.05, 0.3, 4, 2);
-  const std::vector<Polyline> outline = {{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}}, {{-1.0, 2.0}}};
+  const std::vector<SurfacePolyline> outline = {{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}},
+                                                {{-1.0, 2.0}}};
   const Pose2 pose(0.3, -0.2, 0.4);
   g.insert(outline, pose);
   ASSERT_EQ(g.segments().size(), 6u);  // edges cut into pieces of at most 1 m: 3 + 2, and the point
@@ -43,7 +44,7 @@ TEST(DistanceGrid, CoarseLevelsBoundTheFineCellsOfTheirDoubledWindow) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (int k = 0; k < 3; ++k) {
-    Polyline line;
+    SurfacePolyline line;
     for (int i = 0; i < 5; ++i) line.emplace_back(u(rng) + 10.0 * k, u(rng));
     g.insert({line}, Pose2());  // grows twice
   }

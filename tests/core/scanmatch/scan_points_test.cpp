@@ -15,7 +15,7 @@ TEST(ScanPoints, AWallIsOneSimplifiedLineAndADepthJumpBreaksIt) {
   const ScanPoints p = extract_scan_points(scan, ScanMatchOptions{});
   // Wall (right part), board, wall (left part): three surfaces, each simplified to 2 vertices.
   ASSERT_EQ(p.outline.size(), 3u);
-  for (const Polyline& l : p.outline) EXPECT_EQ(l.size(), 2u);
+  for (const SurfacePolyline& l : p.outline) EXPECT_EQ(l.size(), 2u);
   EXPECT_NEAR(p.outline[1][0].x(), 2.0, 1e-3);
 }
 
@@ -47,9 +47,9 @@ TEST(ScanPoints, GrazingCorridorWallsStayOneLineEach) {
 }
 
 TEST(ScanPoints, SimplifyKeepsEndsAndTolerance) {
-  const Polyline l = {{0, 0}, {1, 0.01}, {2, 0}, {3, 1}, {4, 2}};
-  const Polyline s = simplify_polyline(l, 0.02);
-  EXPECT_EQ(s, (Polyline{{0, 0}, {2, 0}, {4, 2}}));
+  const SurfacePolyline l = {{0, 0}, {1, 0.01}, {2, 0}, {3, 1}, {4, 2}};
+  const SurfacePolyline s = simplify_polyline(l, 0.02);
+  EXPECT_EQ(s, (SurfacePolyline{{0, 0}, {2, 0}, {4, 2}}));
   EXPECT_EQ(simplify_polyline(l, 0.005).size(), 4u);
 }
 
