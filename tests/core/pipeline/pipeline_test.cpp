@@ -158,6 +158,8 @@ TEST_P(PipelineAccuracy, MeetsTheBarsOnAShortRun) {
 // bars: its path is one particle lineage that drifted while exploring, and closing the loop
 // corrects only the current pose (docs/slam.md; 0.52 m trajectory RMSE on this lap). The
 // least-squares refinement of the final map (map_refinement.h) closes it over the whole path.
+// With the paper's odometry motion: scan matching fused with it (slam.motion's default) keeps
+// the filter alone at 0.11 m on this lap.
 TEST(PipelineLap, TheRefinedMapAndPathMeetTheBarsWhereTheFilterAloneDoesNot) {
   const SimulatedRun run = simulate(preset_layout("garage"), SimOptions{}, 1);
   ASSERT_GT(run.records.size(), 3000u);
@@ -167,9 +169,11 @@ TEST(PipelineLap, TheRefinedMapAndPathMeetTheBarsWhereTheFilterAloneDoesNot) {
   }
   std::vector<bool> considered;
   for (int n : seen) considered.push_back(n >= 2);
-  Params filter_only;
+  Params paper;
+  paper.slam.motion = 0;
+  Params filter_only = paper;
   filter_only.mapping.refine_passes = 0;
-  for (const Params& params : {Params{}, filter_only}) {
+  for (const Params& params : {paper, filter_only}) {
     const bool refined = params.mapping.refine_passes > 0;
     const Result r = run_pipeline(run, params);
     const MapEval m = evaluate_map(r.map.vehicles, run.truth.vehicles, considered);
