@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "core/landmark/observation.h"
 #include "core/slam/landmark.h"
-#include "core/slam/observation.h"
 
 namespace parkmap {
 
