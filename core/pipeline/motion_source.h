@@ -11,16 +11,20 @@ enum class MotionSource {
   kFused = 2,         // wheel odometry and scan matching combined by their covariances
 };
 
-// slam.motion's codes: 0 odometry, 1 scan_matching, 2 fused, -1 automatic (fused on steps whose
-// odometry links them to the previous scan, scan matching on the others).
+// slam.motion's codes: 0 odometry, 1 scan_matching, 2 fused, -1 automatic (the default: the
+// paper's odometry on steps whose odometry links them to the previous scan, scan matching on the
+// others, i.e. on a source without odometry instead of the paper's random walk). Automatic is
+// not fused because fused is not yet better everywhere: on the garage presets it loses to the
+// odometry once the map is refined (docs/slam.md, "Laser odometry").
 constexpr int kMotionAutomatic = -1;
 
 // The source for one step: `code` resolved with whether odometry links this scan to the last.
-// Fused without linking odometry is scan matching.
+// Without linking odometry, fused and automatic are scan matching.
 inline MotionSource motion_source(int code, bool odometry_linked) {
   if (code == static_cast<int>(MotionSource::kOdometry)) return MotionSource::kOdometry;
   if (code == static_cast<int>(MotionSource::kScanMatching) || !odometry_linked)
     return MotionSource::kScanMatching;
+  if (code == kMotionAutomatic) return MotionSource::kOdometry;
   return MotionSource::kFused;
 }
 

@@ -257,7 +257,8 @@ bool Pipeline::move(const LaserScan& scan, const std::optional<Odometry>& odomet
                       std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
                       std::abs(moved.theta) >= params_.slam.update_angle_rad;
   // Fused: matched at update steps only, from the odometry's guess.
-  if (update && laser_ && !laser_only && odometry_linked) {
+  if (update && laser_ && odometry_linked &&
+      motion_source(params_.slam.motion, odometry_linked) == MotionSource::kFused) {
     LaserMotionStep m = laser_->fused(scan);
     if (m.motion) slam_.replace_pending_motion(*m.motion);
     frame.scan_match = m.match;

@@ -16,8 +16,8 @@ struct SlamOptions {
   bool improved_proposal = true;  // FastSLAM 2.0 proposal (false: FastSLAM 1.0)
   // What drives the proposal (core/pipeline/motion_source.h): 0 odometry (the paper; a random
   // walk without odometry), 1 scan matching (laser only), 2 fused (odometry and scan matching by
-  // their covariances), -1 automatic: fused where the odometry links two scans, else scan
-  // matching.
+  // their covariances), -1 automatic: the odometry where it links two scans, else scan matching
+  // (so a log with odometry runs the paper's method unchanged; fused is one setting away).
   int motion = -1;
   // Odometry noise as stds accumulated over one metre / one radian (variance grows linearly
   // with the motion, motion_model.h).
@@ -81,8 +81,8 @@ struct SlamOptions {
                 "sample poses from the motion prior sharpened by the observations (FastSLAM 2.0)"});
     v("motion", motion,
       FieldSpec{-1, 2, "",
-                "motion model: 0 odometry (paper), 1 scan matching, 2 fused, -1 fused with "
-                "odometry else scan matching"});
+                "motion model: 0 odometry (paper), 1 scan matching, 2 fused, -1 odometry "
+                "where the source has it, else scan matching"});
     v("odom_noise_trans_per_m", odom_noise_trans_per_m,
       FieldSpec{0.0, 1.0, "m/sqrt(m)", "odometry translation noise: std accumulated over 1 m"});
     v("odom_noise_rot_per_rad", odom_noise_rot_per_rad,

@@ -97,11 +97,21 @@ TEST_F(SlamMotion, LaserOnlyScanMatchingTracksFarBetterThanTheRandomWalk) {
 TEST_F(SlamMotion, FusedBeatsTheOdometryAlone) {
   const fs::path odo = out("odo"), fused = out("fused");
   ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--out", odo.string()}), kExitOk);
-  ASSERT_EQ(run({"run", log(), "--out", fused.string()}), kExitOk);  // the default: fused
+  ASSERT_EQ(run({"run", log(), "--motion", "fused", "--out", fused.string()}), kExitOk);
   EXPECT_LT(rmse(fused), rmse(odo));
   const auto stats = nlohmann::json::parse(bytes(fused / "stats.json")).at("scan_matching");
   EXPECT_GT(stats.at("matches").get<int>(), 10);  // at update steps only
   EXPECT_LT(stats.at("matches").get<int>(), 300);
+}
+
+// The default (auto) runs the paper's method where the log has odometry: the same bytes.
+TEST_F(SlamMotion, TheDefaultIsThePapersMotionWhereTheLogHasOdometry) {
+  const fs::path o = out("default");
+  ASSERT_EQ(run({"run", log(), "--out", o.string()}), kExitOk);
+  const fs::path golden = fs::path(test::source_dir()) / "tests/app/cli/golden";
+  EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(golden / "motion_odometry_trajectory.csv"));
+  const auto stats = nlohmann::json::parse(bytes(o / "stats.json")).at("scan_matching");
+  EXPECT_EQ(stats.at("matches"), 0);
 }
 
 TEST_F(SlamMotion, UnknownMotionIsAUsageError) {
