@@ -30,10 +30,10 @@ TEST(ParamsScanMatch, RoundTripsAndDefaultsToAutomaticMotion) {
 
 TEST(ParamsScanMatch, OutOfRangeAndUnknownKeysAreNamed) {
   std::vector<std::string> errors;
-  const Params q = params_from_json(
-      {{"scanmatch", {{"min_score", 2.0}, {"resolution_m", 0.05}, {"bogus", 1}}},
-       {"slam", {{"motion", 5}}}},
-      errors);
+  const Params q =
+      params_from_json({{"scanmatch", {{"min_score", 2.0}, {"resolution_m", 0.05}, {"bogus", 1}}},
+                        {"slam", {{"motion", 5}}}},
+                       errors);
   EXPECT_TRUE(has(errors, "scanmatch.min_score")) << errors.size();
   EXPECT_TRUE(has(errors, "scanmatch.bogus"));
   EXPECT_TRUE(has(errors, "slam.motion"));
