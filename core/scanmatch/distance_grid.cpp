@@ -29,6 +29,32 @@ DistanceGrid::DistanceGrid(double resolution_m, double max_distance_m, int coars
   for (int l = 0; l < coarse_levels; ++l) factors_.push_back(factors_.back() * coarse_factor);
 }
 
+DistanceGrid::DistanceGrid(const DistanceGrid& o)
+    : resolution_m_(o.resolution_m_),
+      max_distance_m_(o.max_distance_m_),
+      known_tolerance_m_(o.known_tolerance_m_),
+      scale_(o.scale_),
+      factors_(o.factors_),
+      ox_(o.ox_),
+      oy_(o.oy_),
+      width_(o.width_),
+      height_(o.height_),
+      fine_(o.fine_),
+      coarse_(o.coarse_),
+      segments_(o.segments_) {
+  if (o.nearest_) {
+    const size_t n = static_cast<size_t>(width_) * static_cast<size_t>(height_);
+    nearest_.reset(new int32_t[n]);
+    // Byte copy: the ids of far cells are uninitialised and never read (see nearest_).
+    std::memcpy(nearest_.get(), o.nearest_.get(), n * sizeof(int32_t));
+  }
+}
+
+DistanceGrid& DistanceGrid::operator=(const DistanceGrid& o) {
+  if (this != &o) *this = DistanceGrid(o);
+  return *this;
+}
+
 void DistanceGrid::clear() {
   width_ = height_ = 0;
   fine_.clear();

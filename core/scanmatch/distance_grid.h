@@ -29,6 +29,13 @@ class DistanceGrid {
   // known_tolerance_m: see insert.
   DistanceGrid(double resolution_m, double max_distance_m, int coarse_factor, int coarse_levels,
                double known_tolerance_m = 0.0);
+  // Copyable (the studio keeps copies of a Pipeline as checkpoints): a copy duplicates the
+  // cells. Moves are cheap.
+  DistanceGrid(const DistanceGrid& other);
+  DistanceGrid& operator=(const DistanceGrid& other);
+  DistanceGrid(DistanceGrid&&) noexcept = default;
+  DistanceGrid& operator=(DistanceGrid&&) noexcept = default;
+  ~DistanceGrid() = default;
 
   // Adds the outline (robot frame) of a scan taken at `pose` (robot in the world frame): each
   // polyline edge becomes a segment, a lone vertex a zero-length one. The grid grows to hold them.

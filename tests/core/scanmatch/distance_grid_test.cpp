@@ -70,5 +70,31 @@ TEST(DistanceGrid, ClearEmptiesIt) {
   EXPECT_EQ(g.nearest_segment(0, 0), -1);
 }
 
+// A copy (the studio's pipeline checkpoints copy the submap) holds the same cells and segments
+// and is independent of the original.
+TEST(DistanceGrid, ACopyHoldsTheSameCellsAndIsIndependent) {
+  DistanceGrid g(0.05, 0.3, 4, 2);
+  g.insert({{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}}}, Pose2(0.3, -0.2, 0.4));
+  DistanceGrid copy(g);
+  ASSERT_EQ(copy.width(), g.width());
+  ASSERT_EQ(copy.height(), g.height());
+  ASSERT_EQ(copy.segments().size(), g.segments().size());
+  int near = 0;
+  for (int iy = 0; iy < g.height(); ++iy)
+    for (int ix = 0; ix < g.width(); ++ix) {
+      ASSERT_EQ(copy.value(ix, iy), g.value(ix, iy));
+      ASSERT_EQ(copy.nearest_segment(ix, iy), g.nearest_segment(ix, iy));
+      near += g.value(ix, iy) != DistanceGrid::kFar;
+    }
+  EXPECT_GT(near, 500);
+  g.clear();
+  EXPECT_TRUE(g.empty());
+  EXPECT_FALSE(copy.empty());
+  DistanceGrid assigned(0.1, 0.5, 2, 1);
+  assigned = copy;
+  EXPECT_EQ(assigned.segments().size(), copy.segments().size());
+  EXPECT_EQ(assigned.resolution_m(), 0.05);
+}
+
 }  // namespace
 }  // namespace parkmap
