@@ -88,6 +88,7 @@ class Pipeline {
   FastSlam slam_;
   // Scan matching as the motion (slam.motion other than odometry); absent otherwise.
   std::optional<LaserMotion> laser_;
+  bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;
   std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one

@@ -4,6 +4,7 @@
 
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
+#include "core/pipeline/motion_source.h"
 #include "core/pipeline/pipeline.h"
 
 namespace parkmap {
@@ -51,11 +52,18 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   // A scan without odometry, or after a gap, is always an update step (run_step), so a link to
   // the previous scan is a link to the previous step.
   s.linked = odometry_linked && !steps_.empty();
-  // With scan matching the laser odometry's path (fused or laser only) links every step.
-  if (laser_) {
+  // Where scan matching moved the filter (fused or laser only), the laser odometry's path links
+  // the steps. Its frame is not the odometry's, so a step is linked only to a step of the same
+  // kind (auto: odometry where the log has it, scan matching across its gaps).
+  const bool by_laser =
+      laser_ && motion_source(params_.slam.motion, odometry_linked) != MotionSource::kOdometry;
+  if (by_laser) {
     s.odometry = laser_->pose();
-    s.linked = !steps_.empty();
+    s.linked = !steps_.empty() && last_step_by_laser_;
+  } else if (last_step_by_laser_) {
+    s.linked = false;
   }
+  last_step_by_laser_ = by_laser;
   s.sensor_in_robot = scan.sensor_in_robot;
   s.observations.reserve(obs.size());
   for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
