@@ -12,19 +12,20 @@ enum class MotionSource {
 };
 
 // slam.motion's codes: 0 odometry, 1 scan_matching, 2 fused, -1 automatic (the default: the
-// paper's odometry on steps whose odometry links them to the previous scan, scan matching on the
-// others, i.e. on a source without odometry instead of the paper's random walk). Automatic is
-// not fused because fused is not yet better everywhere: on the garage presets it loses to the
-// odometry once the map is refined (docs/slam.md, "Laser odometry").
+// paper's odometry on every scan that has odometry, scan matching on the scans that have none,
+// i.e. instead of the paper's random walk; a log with odometry runs exactly as before). Automatic
+// is not fused because fused is not yet better everywhere: on the garage presets it loses to the
+// odometry once the map is refined (docs/slam.md, "Scan matching in the motion model").
 constexpr int kMotionAutomatic = -1;
 
-// The source for one step: `code` resolved with whether odometry links this scan to the last.
-// Without linking odometry, fused and automatic are scan matching.
-inline MotionSource motion_source(int code, bool odometry_linked) {
+// The source for one scan: `code` resolved with whether the scan has odometry and whether that
+// odometry links it to the previous scan. Fused without a link is scan matching.
+inline MotionSource motion_source(int code, bool has_odometry, bool odometry_linked) {
   if (code == static_cast<int>(MotionSource::kOdometry)) return MotionSource::kOdometry;
+  if (code == kMotionAutomatic)
+    return has_odometry ? MotionSource::kOdometry : MotionSource::kScanMatching;
   if (code == static_cast<int>(MotionSource::kScanMatching) || !odometry_linked)
     return MotionSource::kScanMatching;
-  if (code == kMotionAutomatic) return MotionSource::kOdometry;
   return MotionSource::kFused;
 }
 

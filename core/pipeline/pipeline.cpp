@@ -141,8 +141,8 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   t0 = Clock::now();
   // The odometry links this scan to the previous one (no gap between them).
   const bool odometry_linked = odometry && previous_odometry_;
-  const bool laser_only =
-      laser_ && motion_source(params_.slam.motion, odometry_linked) == MotionSource::kScanMatching;
+  const bool laser_only = laser_ && motion_source(params_.slam.motion, odometry.has_value(),
+                                                  odometry_linked) == MotionSource::kScanMatching;
   // Laser only, the match is this step's motion, so it comes first: the rescue predicts with it.
   if (laser_only) {
     LaserMotionStep m = laser_->laser_only(scan);
@@ -258,7 +258,8 @@ bool Pipeline::move(const LaserScan& scan, const std::optional<Odometry>& odomet
                       std::abs(moved.theta) >= params_.slam.update_angle_rad;
   // Fused: matched at update steps only, from the odometry's guess.
   if (update && laser_ && odometry_linked &&
-      motion_source(params_.slam.motion, odometry_linked) == MotionSource::kFused) {
+      motion_source(params_.slam.motion, odometry.has_value(), odometry_linked) ==
+          MotionSource::kFused) {
     LaserMotionStep m = laser_->fused(scan);
     if (m.motion) slam_.replace_pending_motion(*m.motion);
     frame.scan_match = m.match;

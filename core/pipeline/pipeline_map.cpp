@@ -55,8 +55,8 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   // Where scan matching moved the filter (fused or laser only), the laser odometry's path links
   // the steps. Its frame is not the odometry's, so a step is linked only to a step of the same
   // kind (auto: odometry where the log has it, scan matching across its gaps).
-  const bool by_laser =
-      laser_ && motion_source(params_.slam.motion, odometry_linked) != MotionSource::kOdometry;
+  const bool by_laser = laser_ && motion_source(params_.slam.motion, odometry.has_value(),
+                                                odometry_linked) != MotionSource::kOdometry;
   if (by_laser) {
     s.odometry = laser_->pose();
     s.linked = !steps_.empty() && last_step_by_laser_;
