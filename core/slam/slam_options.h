@@ -16,8 +16,8 @@ struct SlamOptions {
   bool improved_proposal = true;  // FastSLAM 2.0 proposal (false: FastSLAM 1.0)
   // What drives the proposal (core/pipeline/motion_source.h): 0 odometry (the paper; a random
   // walk without odometry), 1 scan matching (laser only), 2 fused (odometry and scan matching by
-  // their covariances), -1 automatic: the odometry where it links two scans, else scan matching
-  // (so a log with odometry runs the paper's method unchanged; fused is one setting away).
+  // their covariances), -1 automatic: the odometry on scans that have it, scan matching on the
+  // others (so a log with odometry runs the paper's method unchanged; fused is one setting away).
   int motion = -1;
   // Odometry noise as stds accumulated over one metre / one radian (variance grows linearly
   // with the motion, motion_model.h).
