@@ -104,9 +104,11 @@ TEST_F(EvalGpsTest, TextOutputAndErrors) {
   EXPECT_NE(err.find("fewer than 2 GPS fixes"), std::string::npos) << err;
 }
 
+// Needs no real log: the bundled demo is enough to reach the option check.
 TEST(EvalGpsCli, LandmarksOptionIsChecked) {
   std::string err;
-  EXPECT_EQ(run({"run", victoria_park(), "--landmarks", "lamps", "--out", "/tmp/x"}, nullptr, &err),
+  const std::string demo = test::source_dir() + "/resources/demo.log.gz";
+  EXPECT_EQ(run({"run", demo, "--landmarks", "lamps", "--out", "/tmp/x"}, nullptr, &err),
             kExitUsage);
   EXPECT_NE(err.find("expected vehicles or trees"), std::string::npos) << err;
 }
