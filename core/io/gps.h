@@ -3,15 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/gps_fix.h"
 #include "core/io/diagnostic.h"
 
 namespace parkmap {
-
-struct GpsFix {
-  double t_s = 0.0;
-  double x_m = 0.0;  // east
-  double y_m = 0.0;  // north
-};
 
 // Reads Victoria Park's GPS.txt from the data set's zip, its folder, or the GPS.txt file itself
 // (open_victoria_park_file). Rows are `t_s lat_m lon_m` (Documentation.txt: "TimeGPS GPSLat

@@ -8,9 +8,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/geometry/gps_fix.h"
 #include "core/geometry/pose2.h"
 #include "core/geometry/timed_pose.h"
-#include "core/io/gps.h"
 
 namespace parkmap {
 
