@@ -150,7 +150,8 @@ int cmd_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
   const Params params = args.value("params") ? load_params_file(*args.value("params")) : Params{};
   const std::string& log = args.positionals()[0];
   auto source = open_log(log);
-  VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating);
+  VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating,
+                           params.structure);
 
   if (one) {
     const long k = args.integer("scan", 0);

@@ -151,7 +151,8 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
   }
 
   auto source = open_log(log);
-  VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating);
+  VehicleDetector detector(params.vehicle, params.segmentation, params.histogram, params.gating,
+                           params.structure);
   DetectionMatchOptions match;
   match.max_hit_spacing_m = args.number("max-hit-spacing", match.max_hit_spacing_m);
   if (!(match.max_hit_spacing_m > 0.0)) throw UsageError("--max-hit-spacing: expected metres > 0");

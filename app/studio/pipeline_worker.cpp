@@ -226,8 +226,9 @@ Params PipelineWorker::pipeline_params() const {
 
 std::shared_ptr<const Detection> PipelineWorker::inspect(const LaserScan& scan) {
   if (!detector_) {
-    detector_ = std::make_unique<VehicleDetector>(params_.vehicle, params_.segmentation,
-                                                  params_.histogram, params_.gating);
+    detector_ =
+        std::make_unique<VehicleDetector>(params_.vehicle, params_.segmentation, params_.histogram,
+                                          params_.gating, params_.structure);
     detector_->set_keep_histogram(true);
   }
   return std::make_shared<const Detection>(detector_->detect(scan));

@@ -18,6 +18,10 @@ const char* to_string(RejectReason r) {
       return "overlaps a better hypothesis";
     case RejectReason::kAmbiguous:
       return "ambiguous";
+    case RejectReason::kSideContinues:
+      return "side continues (structure)";
+    case RejectReason::kInsideSeen:
+      return "inside seen (structure)";
   }
   return "?";
 }

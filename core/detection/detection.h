@@ -27,6 +27,9 @@ enum class RejectReason {
   kSeenThrough,             // beams end inside or pass through the vehicle (free-space check)
   kOverlapsBetter,          // overlaps an accepted hypothesis that explains the scan better
   kAmbiguous,               // another reading of the same segments is as good (conservative)
+  // Structure (issue 19, beyond the paper):
+  kSideContinues,  // the scan continues a side's line well beyond the box: a wall or corner
+  kInsideSeen,     // recent scans saw points inside the box: a thin object seen from both sides
 };
 const char* to_string(RejectReason r);
 
@@ -43,6 +46,9 @@ struct VehicleHypothesis {
   double unconnected_m = 0.0;  // 3.2: length of relevant segments the growth did not reach
   int beams_through = -1;      // free-space check: valid beams into the shrunk box (-1: not run)
   int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
+  double side_continuation_m = 0.0;  // structure: longest continuation of a side beyond the
+                                     // outer box (side_continuation.h; 0 when not run)
+  int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
   bool centre_in_view = true;  // the box centre's bearing lies within the scan's field of view
   bool accepted = false;       // passed stage 2
   RejectReason reason = RejectReason::kNone;

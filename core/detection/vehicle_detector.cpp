@@ -1,18 +1,42 @@
 #include "core/detection/vehicle_detector.h"
 
 #include "core/detection/overlap_resolution.h"
+#include "core/detection/side_continuation.h"
 #include "core/detection/vehicle_support.h"
 #include "core/scan/clustering.h"
 #include "core/scan/split_and_merge.h"
 
 namespace parkmap {
+namespace {
+
+// Rejects `h` (accepted by stage 2) when the scan continues one of its segments' lines beyond
+// the outer box by more than side_continuation_m (side_continuation.h); records the longest.
+void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan,
+                            const std::vector<Segment>& segments, const GatingOptions& gating,
+                            const StructureOptions& structure) {
+  if (structure.side_continuation_m <= 0.0) return;
+  const OrientedBox outer = h.box.scaled(gating.outer_ratio);
+  for (int idx : h.filtered_segments) {
+    const double c =
+        side_continuation_m(segments[static_cast<size_t>(idx)], scan, outer, structure);
+    h.side_continuation_m = std::max(h.side_continuation_m, c);
+  }
+  if (h.side_continuation_m > structure.side_continuation_m) {
+    h.accepted = false;
+    h.reason = RejectReason::kSideContinues;
+  }
+}
+
+}  // namespace
 
 VehicleDetector::VehicleDetector(const VehicleModelOptions& vehicle,
                                  const SegmentationOptions& segmentation,
-                                 const HistogramOptions& histogram, const GatingOptions& gating)
+                                 const HistogramOptions& histogram, const GatingOptions& gating,
+                                 const StructureOptions& structure)
     : vehicle_(vehicle),
       segmentation_(segmentation),
       gating_(gating),
+      structure_(structure),
       histogram_(vehicle, histogram) {}
 
 Detection VehicleDetector::detect(const LaserScan& scan) {
@@ -34,6 +58,8 @@ Detection VehicleDetector::detect(const LaserScan& scan) {
     h.score = peak.log_value;
     // Stage 2: edge filtering and vehicle support (3.2, 3.3).
     gate_hypothesis(h, scan, d.segments, vehicle_, gating_);
+    // Beyond the paper (issue 19): a side the scan continues past the box is structure.
+    if (h.accepted) reject_structure_sides(h, scan, d.segments, gating_, structure_);
     d.hypotheses.push_back(std::move(h));
   }
   reject_overlapping(d.hypotheses, gating_);

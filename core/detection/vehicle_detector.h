@@ -6,6 +6,7 @@
 #include "core/detection/gating_options.h"
 #include "core/detection/histogram_options.h"
 #include "core/detection/pose_histogram_builder.h"
+#include "core/detection/structure_options.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/scan/beam_endpoints.h"
 #include "core/scan/laser_scan.h"
@@ -16,7 +17,8 @@ namespace parkmap {
 class VehicleDetector {
  public:
   VehicleDetector(const VehicleModelOptions& vehicle, const SegmentationOptions& segmentation,
-                  const HistogramOptions& histogram, const GatingOptions& gating);
+                  const HistogramOptions& histogram, const GatingOptions& gating,
+                  const StructureOptions& structure);
 
   // Everything is in the scan's sensor frame. Hypotheses are the stage-1 peaks, best score
   // first, each gated by stage 2. Reuses internal buffers: not thread-safe (one detector per
@@ -33,6 +35,7 @@ class VehicleDetector {
   VehicleModelOptions vehicle_;
   SegmentationOptions segmentation_;
   GatingOptions gating_;
+  StructureOptions structure_;
   PoseHistogramBuilder histogram_;
   BeamEndpoints endpoints_;  // the beam directions' table, kept from scan to scan
   bool keep_histogram_ = false;

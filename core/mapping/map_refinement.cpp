@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/geometry/angle.h"
 #include "core/mapping/chain_schur_solver.h"
@@ -153,6 +154,45 @@ class Problem {
     return c;
   }
 
+  // The cost of the current state made comparable between two states whose associations
+  // differ: an observation left out costs what one at the gate would.
+  double comparable_cost() const {
+    const double unassociated = static_cast<double>(observations_ - associations_.size());
+    return cost_ + unassociated * huber_cost(std::sqrt(o_.refine_gate_chi2), o_.refine_huber);
+  }
+
+  // Moves the poses onto the motion links composed from the first pose (zero motion
+  // residual: the dead-reckoned path) and each associated vehicle to the mean of its current
+  // observations seen from there (axes averaged as doubled angles). Unassociated vehicles stay.
+  void restart_from_motion_chain() {
+    std::vector<Pose2> chain(poses_.size());
+    chain[0] = poses_[0];
+    for (size_t i = 1; i < poses_.size(); ++i) chain[i] = chain[i - 1] * motion_[i];
+    struct Mean {
+      double x = 0.0, y = 0.0, c = 0.0, s = 0.0;
+      int n = 0;
+    };
+    std::vector<Mean> means(vehicles_.size());
+    for (const Association& a : associations_) {
+      const Vec3& z = observation(a).z;
+      const Pose2 w = chain[static_cast<size_t>(a.step)] *
+                      steps_[static_cast<size_t>(a.step)]->sensor_in_robot *
+                      Pose2(z.x(), z.y(), z.z());
+      Mean& m = means[static_cast<size_t>(a.vehicle)];
+      m.x += w.x;
+      m.y += w.y;
+      m.c += std::cos(2.0 * w.theta);
+      m.s += std::sin(2.0 * w.theta);
+      ++m.n;
+    }
+    for (size_t j = 0; j < vehicles_.size(); ++j) {
+      const Mean& m = means[j];
+      if (m.n > 0) vehicles_[j] = Pose2(m.x / m.n, m.y / m.n, 0.5 * std::atan2(m.s, m.c));
+    }
+    poses_ = std::move(chain);
+    calibration_ = Vec3::Zero();
+  }
+
   // One Gauss-Newton step over all poses (but the first, which anchors the frame) and vehicles;
   // false (and nothing changed) when the step would raise the cost (the linearisation no longer
   // holds: the pass has converged or the association changed too much).
@@ -281,15 +321,46 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   out.vehicles = initial_vehicles;
   out.steps = static_cast<int>(steps.size());
   for (const auto& s : steps) out.observations += static_cast<int>(s->observations.size());
-  if (steps.size() < 2 || steps.size() != initial_poses.size() || initial_vehicles.empty() ||
-      options.refine_passes <= 0)
+  if (steps.size() < 2 || steps.size() != initial_poses.size() || options.refine_passes <= 0)
     return out;
-  Problem problem(steps, slam, options, initial_poses, initial_vehicles);
-  for (int pass = 0; pass < options.refine_passes; ++pass) {
-    problem.associate();
-    if (pass == 0) out.cost_before = problem.current_cost();
-    for (int it = 0; it < options.refine_iterations && problem.iterate(); ++it) ++out.iterations;
+  if (initial_vehicles.empty()) {
+    // Nothing but the motion links: their solution is the dead-reckoned path.
+    if (options.refine_from_odometry) {
+      Problem chain(steps, slam, options, initial_poses, initial_vehicles);
+      chain.restart_from_motion_chain();
+      out.step_poses = chain.poses();
+      out.started_from_odometry = true;
+    }
+    return out;
   }
+  auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
+    auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles);
+    if (from_odometry) {
+      problem->associate();  // with the filter's path, to place the vehicles from the new one
+      problem->restart_from_motion_chain();
+    }
+    for (int pass = 0; pass < options.refine_passes; ++pass) {
+      problem->associate();
+      if (pass == 0) *cost_before = problem->current_cost();
+      for (int it = 0; it < options.refine_iterations && problem->iterate(); ++it) ++*iterations;
+    }
+    return problem;
+  };
+  std::unique_ptr<Problem> best = solve(false, &out.iterations, &out.cost_before);
+  if (options.refine_from_odometry) {
+    int iterations = 0;
+    double cost_before = 0.0;
+    std::unique_ptr<Problem> other = solve(true, &iterations, &cost_before);
+    out.cost_from_filter = best->comparable_cost();
+    out.cost_from_odometry = other->comparable_cost();
+    if (out.cost_from_odometry < out.cost_from_filter) {
+      best = std::move(other);
+      out.iterations = iterations;
+      out.cost_before = cost_before;
+      out.started_from_odometry = true;
+    }
+  }
+  Problem& problem = *best;
   out.cost_after = problem.current_cost();
   out.associated = problem.associated();
   out.step_poses = problem.poses();

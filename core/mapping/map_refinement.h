@@ -40,10 +40,17 @@ struct MapRefinement {
   int steps = 0;            // poses refined
   double elapsed_ms = 0.0;  // set by the caller that timed it (Pipeline::build_map)
   int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)
+  // mapping.refine_from_odometry: the solution kept started from the dead-reckoned path; the
+  // two solutions' costs with unassociated observations counted at the gate (0 when not run).
+  bool started_from_odometry = false;
+  double cost_from_filter = 0.0;
+  double cost_from_odometry = 0.0;
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
-// `initial_vehicles` (the merged map) together; steps without an odometry link are tied to the
+// `initial_vehicles` (the merged map) together (with mapping.refine_from_odometry also from the
+// dead-reckoned path, keeping the lower cost; with no vehicles that path is the result); steps
+// without an odometry link are tied to the
 // previous one by the laser-only random walk over the scans between them. Cost O(passes x
 // iterations x (observations x vehicles + vehicles x (steps + observations) + vehicles^3)).
 // Pure function.

@@ -18,6 +18,12 @@ struct MappingOptions {
   double refine_huber = 2.0;       // whitened residual beyond which a factor's weight falls
   double refine_keyframe_m = 0.0;  // update steps closer than this along the odometry share a pose
   bool refine_odometry_calibration = false;  // also estimate the odometry's scale errors and drift
+  // Also start the refinement from the dead-reckoned path (the motion links composed from the
+  // first step) and keep whichever solution has the lower cost (issue 19). The filter's mean path
+  // is biased where no vehicle holds it (particles spread along arcs; resampling picks one
+  // lineage), so from it Gauss-Newton can end far from an exact odometry's path; without
+  // vehicles the dead-reckoned path is the solution.
+  bool refine_from_odometry = true;
 
   template <class V>
   void visit(V& v) {
@@ -48,6 +54,9 @@ struct MappingOptions {
     v("refine_odometry_calibration", refine_odometry_calibration,
       FieldSpec{0, 1, "",
                 "refinement: estimate the odometry's scale errors and heading drift too"});
+    v("refine_from_odometry", refine_from_odometry,
+      FieldSpec{0, 1, "",
+                "refinement: also start from the dead-reckoned path, keep the lower cost"});
   }
 };
 

@@ -3,6 +3,7 @@
 // core/io/params_json.h; the studio panel and the README table walk the same visit().
 #include "core/detection/gating_options.h"
 #include "core/detection/histogram_options.h"
+#include "core/detection/structure_options.h"
 #include "core/detection/tree_options.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/mapping/mapping_options.h"
@@ -18,6 +19,7 @@ struct Params {
   SegmentationOptions segmentation;
   HistogramOptions histogram;
   GatingOptions gating;
+  StructureOptions structure;  // structure is not a vehicle (issue 19, beyond the paper)
   SlamOptions slam;
   MappingOptions mapping;
   PipelineOptions pipeline;    // issue 10: the landmark kind
@@ -31,6 +33,7 @@ struct Params {
     v.group("segmentation", segmentation);
     v.group("histogram", histogram);
     v.group("gating", gating);
+    v.group("structure", structure);
     v.group("slam", slam);
     v.group("mapping", mapping);
     v.group("pipeline", pipeline);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/detection/inside_seen.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
 #include "core/mapping/tree_map.h"
@@ -35,18 +36,22 @@ LandmarkShape landmark_shape(const Params& p) {
 }
 
 // Reasons a rejected hypothesis may still be a vehicle hidden in part (4.1: "often due to
-// occlusion"). Beams through the box, or a better overlapping hypothesis, rule it out.
+// occlusion"). Beams through the box, a better overlapping hypothesis, or structure (issue 19:
+// a wall is seen more of, not less) rule it out.
 bool rescuable(RejectReason r) {
   return r != RejectReason::kNone && r != RejectReason::kSeenThrough &&
-         r != RejectReason::kOverlapsBetter;
+         r != RejectReason::kOverlapsBetter && r != RejectReason::kSideContinues &&
+         r != RejectReason::kInsideSeen;
 }
 
 }  // namespace
 
 Pipeline::Pipeline(const Params& params)
     : params_(params),
-      detector_(params.vehicle, params.segmentation, params.histogram, params.gating),
-      slam_(slam_options(params), landmark_shape(params)) {
+      detector_(params.vehicle, params.segmentation, params.histogram, params.gating,
+                params.structure),
+      slam_(slam_options(params), landmark_shape(params)),
+      structure_context_(params.structure) {
   if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
   if (params.slam.motion != static_cast<int>(MotionSource::kOdometry))
     laser_.emplace(params.scanmatch, params.slam);
@@ -163,6 +168,20 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   if (odometry_linked && !laser_only)
     predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
   const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
+  // Structure (issue 19): what recent scans saw inside an accepted box rules it out. The
+  // recent scans are placed by the odometry (or the laser odometry) where the scan has it: over
+  // a few metres it is far more precise relative to now than the best particle, which changes
+  // from scan to scan by the particles' spread.
+  const std::optional<Pose2> context_robot = context_pose(odometry);
+  if (!context_robot) structure_context_.clear();
+  if (!points && context_robot && !structure_context_.empty() &&
+      params_.structure.max_points_inside >= 0 && detection->accepted_count() > 0) {
+    auto checked = std::make_shared<Detection>(*detection);
+    reject_inside_seen(*checked,
+                       structure_context_.points_around(*context_robot * scan.sensor_in_robot),
+                       params_.structure);
+    detection = std::move(checked);
+  }
   if (!points) {
     frame->rescued = rescue_rejected(*detection, accepted_in_view(predicted_sensor),
                                      params_.mapping.similarity_threshold);
@@ -224,6 +243,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   frame->best_particle = slam_.best_index();
   frame->mean_pose = mean;
   frame->best_pose = slam_.best().pose * slam_.pending_motion();
+  if (!points && context_robot) structure_context_.add(scan, *context_robot * scan.sensor_in_robot);
   frame->sensor_pose = mean * scan.sensor_in_robot;
   frame->neff = frame->slam.neff;
   frame->resampled = frame->slam.resampled;
@@ -235,6 +255,14 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   frame->timings.total_ms = detect_ms + ms_since(t_start);
   last_ = frame;
   return last_;
+}
+
+std::optional<Pose2> Pipeline::context_pose(const std::optional<Odometry>& odometry) const {
+  // The odometry's pose in its own frame is continuous while the odometry is; the frame of the
+  // poses does not matter to the context, only their relative motion.
+  if (odometry && previous_odometry_) return odometry->pose;
+  if (laser_ && !odometry) return laser_->pose();
+  return std::nullopt;
 }
 
 bool Pipeline::move(const LaserScan& scan, const std::optional<Odometry>& odometry,

@@ -24,6 +24,7 @@
 #include "core/pipeline/frame.h"
 #include "core/pipeline/laser_motion.h"
 #include "core/pipeline/params.h"
+#include "core/pipeline/structure_context.h"
 #include "core/slam/fast_slam.h"
 
 namespace parkmap {
@@ -74,6 +75,9 @@ class Pipeline {
                                                 const std::vector<Rescue>& rescued) const;
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
+  // The pose that places this scan in the structure context (odometry frame, or the laser
+  // odometry's); nullopt where neither is continuous with the previous scan's.
+  std::optional<Pose2> context_pose(const std::optional<Odometry>& odometry) const;
   // Moves the filter by this scan's motion and decides whether it updates (slam.motion).
   bool move(const LaserScan& scan, const std::optional<Odometry>& odometry, bool odometry_linked,
             Frame& frame);
@@ -88,7 +92,8 @@ class Pipeline {
   FastSlam slam_;
   // Scan matching as the motion (slam.motion other than odometry); absent otherwise.
   std::optional<LaserMotion> laser_;
-  bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
+  StructureContext structure_context_;  // recent scans for the structure checks (issue 19)
+  bool last_step_by_laser_ = false;     // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;
   std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one

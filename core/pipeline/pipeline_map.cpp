@@ -71,7 +71,7 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
 }
 
 MapRefinement Pipeline::refine(VehicleMap& map) const {
-  if (steps_.size() < 2 || map.vehicles.empty() ||
+  if (steps_.size() < 2 || (map.vehicles.empty() && !params_.mapping.refine_from_odometry) ||
       map.trajectory.size() != static_cast<size_t>(scans_))
     return {};
   std::vector<Pose2> poses, vehicles;

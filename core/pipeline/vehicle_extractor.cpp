@@ -7,7 +7,7 @@ namespace parkmap {
 VehicleExtractor::VehicleExtractor(const Params& p)
     : vehicle_(p.vehicle),
       slam_(p.slam),
-      detector_(p.vehicle, p.segmentation, p.histogram, p.gating) {}
+      detector_(p.vehicle, p.segmentation, p.histogram, p.gating, p.structure) {}
 
 LandmarkExtraction VehicleExtractor::extract(const LaserScan& scan) {
   LandmarkExtraction e;

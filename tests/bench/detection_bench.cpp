@@ -39,7 +39,7 @@ const LaserScan& car_park_scan() {
 void BM_DetectCarParkScan(benchmark::State& state) {
   const LaserScan& scan = car_park_scan();
   const Params p;
-  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating);
+  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating, p.structure);
   size_t hypotheses = 0, accepted = 0, segments = 0;
   for (auto _ : state) {
     Detection d = detector.detect(scan);

@@ -138,7 +138,7 @@ BENCHMARK(BM_StageGating)->Unit(benchmark::kMicrosecond);
 void BM_StageWholeDetection(benchmark::State& state) {
   const LaserScan& scan = busiest_scan();
   const Params p;
-  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating);
+  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating, p.structure);
   for (auto _ : state) {
     Detection d = detector.detect(scan);
     benchmark::DoNotOptimize(d);
@@ -151,7 +151,7 @@ BENCHMARK(BM_StageWholeDetection)->Unit(benchmark::kMicrosecond);
 void BM_DetectGarageLapPerScan(benchmark::State& state) {
   const auto& scans = garage_lap();
   const Params p;
-  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating);
+  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating, p.structure);
   std::vector<double> ms;
   for (auto _ : state) {
     for (const auto& s : scans) {

@@ -65,10 +65,14 @@ class SlamMotion : public ::testing::Test {
 };
 fs::path SlamMotion::dir_;
 
+// The golden files predate the structure checks and the refinement's dead-reckoned start
+// (issue 19); golden/before_structure.json turns those off.
 TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
   const fs::path o = out("odometry");
-  ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--out", o.string()}), kExitOk);
   const fs::path golden = fs::path(test::source_dir()) / "tests/app/cli/golden";
+  ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--params",
+                 (golden / "before_structure.json").string(), "--out", o.string()}),
+            kExitOk);
   EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(golden / "motion_odometry_trajectory.csv"));
   const auto map = nlohmann::json::parse(bytes(o / "map.json"));
   const auto vehicles = nlohmann::json::parse(bytes(golden / "motion_odometry_vehicles.json"));
@@ -104,12 +108,13 @@ TEST_F(SlamMotion, FusedBeatsTheOdometryAlone) {
   EXPECT_LT(stats.at("matches").get<int>(), 300);
 }
 
-// The default (auto) runs the paper's method where the log has odometry: the same bytes.
+// The default (auto) runs the paper's motion where the log has odometry: the same bytes as
+// --motion odometry.
 TEST_F(SlamMotion, TheDefaultIsThePapersMotionWhereTheLogHasOdometry) {
-  const fs::path o = out("default");
+  const fs::path o = out("default"), odometry = out("default_odometry");
   ASSERT_EQ(run({"run", log(), "--out", o.string()}), kExitOk);
-  const fs::path golden = fs::path(test::source_dir()) / "tests/app/cli/golden";
-  EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(golden / "motion_odometry_trajectory.csv"));
+  ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--out", odometry.string()}), kExitOk);
+  EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(odometry / "trajectory.csv"));
   const auto stats = nlohmann::json::parse(bytes(o / "stats.json")).at("scan_matching");
   EXPECT_EQ(stats.at("matches"), 0);
 }

@@ -26,7 +26,7 @@ DetectionEval evaluate(const Case& c, int every) {
   Simulator sim(preset_layout(c.preset), options, c.seed);
   const std::vector<OrientedBox> world = sim.truth_vehicles().vehicles;
   const Params p;
-  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating);
+  VehicleDetector detector(p.vehicle, p.segmentation, p.histogram, p.gating, p.structure);
   DetectionEval eval;
   for (int k = 0; auto s = sim.next(); ++k) {
     if (k % every != 0) continue;

@@ -10,7 +10,7 @@ namespace {
 
 VehicleDetector make_detector() {
   return VehicleDetector(VehicleModelOptions{}, SegmentationOptions{}, HistogramOptions{},
-                         GatingOptions{});
+                         GatingOptions{}, StructureOptions{});
 }
 
 const VehicleHypothesis* accepted_near(const Detection& d, const OrientedBox& car, double tol_m,

@@ -235,9 +235,46 @@ TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
       refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), off);
   EXPECT_EQ(rmse(r.step_poses, w.drifted), 0.0);
   EXPECT_EQ(rmse(r.vehicles, w.drifted_cars), 0.0);
-  const MapRefinement empty = refine_map(shared(w.steps), w.drifted, {}, slam_options(), {});
+  MappingOptions filter_only;
+  filter_only.refine_from_odometry = false;
+  const MapRefinement empty =
+      refine_map(shared(w.steps), w.drifted, {}, slam_options(), filter_only);
   EXPECT_EQ(rmse(empty.step_poses, w.drifted), 0.0);
   EXPECT_TRUE(empty.vehicles.empty());
+}
+
+TEST(MapRefinement, WithoutVehiclesThePathIsTheDeadReckonedOne) {
+  // Nothing but the odometry links: their least-squares solution is the odometry itself, from
+  // the first pose, whatever path the filter gave (issue 19: an exact odometry stays exact).
+  const World w = make_world(kBias);
+  const MapRefinement r = refine_map(shared(w.steps), w.drifted, {}, slam_options(), {});
+  ASSERT_EQ(r.step_poses.size(), w.steps.size());
+  EXPECT_TRUE(r.started_from_odometry);
+  EXPECT_EQ(r.step_poses[0].x, w.drifted[0].x);
+  for (size_t i = 1; i < w.steps.size(); ++i) {
+    ASSERT_TRUE(w.steps[i].odometry && w.steps[i - 1].odometry);
+    const Pose2 want = w.steps[i - 1].odometry->between(*w.steps[i].odometry);
+    const Pose2 got = r.step_poses[i - 1].between(r.step_poses[i]);
+    EXPECT_NEAR(got.x, want.x, 1e-9);
+    EXPECT_NEAR(got.y, want.y, 1e-9);
+    EXPECT_NEAR(got.theta, want.theta, 1e-9);
+  }
+}
+
+TEST(MapRefinement, StartingFromTheDeadReckonedPathKeepsTheLowerCost) {
+  // The filter's path here is the drifted one; the dead-reckoned start reaches the same
+  // optimum or a better one, and the kept solution is never worse than the filter start's.
+  const World w = make_world(kBias);
+  MappingOptions filter_only;
+  filter_only.refine_from_odometry = false;
+  const MapRefinement a =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), filter_only);
+  const MapRefinement b =
+      refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
+  EXPECT_GT(b.cost_from_filter, 0.0);
+  EXPECT_GT(b.cost_from_odometry, 0.0);
+  EXPECT_EQ(b.started_from_odometry, b.cost_from_odometry < b.cost_from_filter);
+  EXPECT_LE(rmse(b.step_poses, w.truth), rmse(a.step_poses, w.truth) + 0.01);
 }
 
 }  // namespace

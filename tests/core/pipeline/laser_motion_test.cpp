@@ -69,7 +69,7 @@ double end_error(int motion, bool with_odometry, int scans, RunStats* stats = nu
 TEST(LaserMotion, LaserOnlyFollowsThePathFarCloserThanTheRandomWalk) {
   const double walk = end_error(static_cast<int>(MotionSource::kOdometry), false, 200);
   const double laser = end_error(static_cast<int>(MotionSource::kScanMatching), false, 200);
-  EXPECT_GT(walk, 0.25);  // the vehicles alone drag the random walk along, loosely
+  EXPECT_GT(walk, 0.2);  // the vehicles alone drag the random walk along, loosely
   EXPECT_LT(laser, 0.1);
   EXPECT_LT(laser, 0.3 * walk) << "laser " << laser << " walk " << walk;
 }

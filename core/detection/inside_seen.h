@@ -1,0 +1,28 @@
+#pragma once
+// Inside seen (issue 19, beyond the paper): the laser never sees into a vehicle, from anywhere.
+// A bench, a planter, a fence or a hedge gives one scan a car's L, but a scan from its other
+// side returns from just behind the face this one saw: points where the car's inside would be.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/detection/detection.h"
+#include "core/detection/structure_options.h"
+
+namespace parkmap {
+
+// Counts the points of `context` (accumulated from recent scans, in this scan's sensor frame,
+// sensor at the origin) in the part of `box` that only a vehicle's inside can occupy: from
+// 0.15 m behind its sides facing the sensor to inside_margin_length_m / inside_margin_width_m
+// before the far ones, so that a registration error, or a car shorter or narrower than the box,
+// puts no point of the car's own far sides in it. Pure.
+int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& context,
+                  const StructureOptions& options);
+
+// Rejects accepted hypotheses of `d` with more than max_points_inside such points
+// (RejectReason::kInsideSeen) and records the count in each accepted one's points_inside. No-op
+// when max_points_inside < 0.
+void reject_inside_seen(Detection& d, const std::vector<Eigen::Vector2d>& context,
+                        const StructureOptions& options);
+
+}  // namespace parkmap

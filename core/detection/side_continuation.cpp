@@ -1,0 +1,88 @@
+#include "core/detection/side_continuation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace parkmap {
+namespace {
+
+// The largest t >= 0 such that origin + t * dir lies in `box` (dir a unit vector), or 0 when
+// the line does not meet the box from there: where a line leaves the box (slab clipping).
+double exit_along(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                  const OrientedBox& box) {
+  const Eigen::Vector2d o = box.pose.inverse_transform(origin);
+  const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
+  const Eigen::Vector2d d(c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y());
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  const double half[2] = {0.5 * box.length_m, 0.5 * box.width_m};
+  for (int i = 0; i < 2; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (std::abs(o[i]) > half[i]) return 0.0;
+      continue;
+    }
+    double t0 = (-half[i] - o[i]) / d[i], t1 = (half[i] - o[i]) / d[i];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  }
+  return hi >= lo ? std::max(hi, 0.0) : 0.0;
+}
+
+// Walks from beam `end` in direction `step` (+1/-1) along the line through `a` with unit
+// direction `dir`, where `out` (+1/-1) is the sign of the coordinate that grows outward. Returns
+// the reach: the outward coordinate of the last return on the line.
+double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& dir, double out,
+            const LaserScan& scan, const StructureOptions& o) {
+  const Eigen::Vector2d n(-dir.y(), dir.x());
+  const double line_offset = a.dot(n);  // the line: {p : p . n = line_offset}
+  double reach = out * (scan.point(end) - a).dot(dir);
+  for (int k = 1; k <= o.look_beams; ++k) {
+    const int i = end + k * step;
+    if (i < 0 || i >= scan.size()) break;  // the field of view ends
+    const double bearing = scan.angle(i);
+    const Eigen::Vector2d u(std::cos(bearing), std::sin(bearing));
+    const double un = u.dot(n);
+    // Where the ray meets the line; a ray parallel to it or meeting it behind the sensor sees
+    // no more of the line.
+    if (std::abs(un) < 1e-6) break;
+    const double lambda = line_offset / un;
+    if (lambda <= 0.0) break;
+    const double crossing = out * (lambda * u - a).dot(dir);
+    if (scan.is_valid(i)) {
+      const Eigen::Vector2d p = scan.point(i);
+      if (std::abs(p.dot(n) - line_offset) <= o.line_tolerance_m) {
+        reach = std::max(reach, out * (p - a).dot(dir));
+        continue;
+      }
+      // Nearer than the line: something in front hides it, the line may go on behind.
+      if (scan.ranges_m[static_cast<size_t>(i)] < lambda) continue;
+    }
+    // The beam passes the line (or has no echo): a gap in it.
+    if (crossing - reach > o.max_gap_m) break;
+  }
+  return reach;
+}
+
+}  // namespace
+
+double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
+                           const StructureOptions& options) {
+  if (side.first_beam < 0 || side.last_beam < side.first_beam || side.length() <= 0.0) return 0.0;
+  const Eigen::Vector2d dir = side.vector().normalized();
+  double worst = 0.0;
+  // The end at first_beam lies towards -dir (a is the first endpoint), last_beam towards +dir.
+  for (const int end : {side.first_beam, side.last_beam}) {
+    const bool first = end == side.first_beam;
+    const double out = first ? -1.0 : 1.0;
+    const int step = first ? -1 : 1;
+    const double reach = walk(end, step, side.a, dir, out, scan, options);
+    // Where the line leaves the box, in the same outward coordinate from a.
+    const double exit = exit_along(side.a, out * dir, box);
+    worst = std::max(worst, reach - exit);
+  }
+  return worst;
+}
+
+}  // namespace parkmap

@@ -1,0 +1,24 @@
+#pragma once
+// Side continuation (issue 19, beyond the paper): a building wall or corner gives the pose
+// histogram the same L as a car, and a wall piece between two doors has a car's length. What a
+// car's side does not do is go on: its line ends at the car's corner, where the beams beyond it
+// pass into free space. A wall's line goes on beam after beam, behind nearer objects that hide
+// it, and across small gaps.
+#include "core/detection/structure_options.h"
+#include "core/geometry/oriented_box.h"
+#include "core/geometry/segment.h"
+#include "core/scan/laser_scan.h"
+
+namespace parkmap {
+
+// How far (metres) the scan continues the line of `side` beyond `box` at either end of the
+// segment: from each end beam the walk goes outward beam by beam; a valid return within
+// line_tolerance_m of the line extends it, a return nearer than the line (an occluder) is
+// skipped, a beam that passes the line (or has no echo) opens a gap, and a gap longer than
+// max_gap_m, the end of the field of view, a ray parallel to the line or
+// look_beams beams end the walk. The result is the larger of the two ends' reach beyond the box
+// along the line, 0 where the reach stays inside it. Sensor frame, sensor at the origin. Pure.
+double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
+                           const StructureOptions& options);
+
+}  // namespace parkmap

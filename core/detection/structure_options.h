@@ -1,0 +1,60 @@
+#pragma once
+// Structure rejection (issue 19, beyond the paper): hypotheses explained by static structure
+// (building walls and corners, hedges, thin objects seen from both sides) are not vehicles.
+#include "core/geometry/field_spec.h"
+
+namespace parkmap {
+
+struct StructureOptions {
+  // A seen side whose line the scan continues, beam after beam (across occlusions by nearer
+  // objects and across free gaps up to max_gap_m), this far beyond the outer gating box is a
+  // wall, not a vehicle's side (0 disables the check).
+  double side_continuation_m = 1.0;
+  double line_tolerance_m = 0.1;  // a return this close to a side's line lies on it
+  double max_gap_m = 0.3;         // free gaps in the line up to this length are crossed: a door is
+                                  // wider, but the gap between two parked cars is >= 0.5 m
+  int look_beams = 180;           // the walk along a side's line stops after this many beams
+
+  // Accumulated points (recent scans placed by the motion estimate, issue 19) in the box's
+  // inside, from other viewpoints: a thin object (a bench, a planter, a fence) seen from both
+  // sides, or a hedge. More than this many reject (-1 disables). The inside ends this far before
+  // the far sides, for registration errors and for vehicles shorter or narrower than the box
+  // (the length is the model's where the scan does not show the far end: 3.8 m cars in a 4.5 m
+  // box).
+  int max_points_inside = 2;
+  double inside_margin_length_m = 1.0;
+  double inside_margin_width_m = 0.4;
+  int context_scans = 30;          // recent scans kept for the accumulated checks
+  double context_spacing_m = 0.3;  // ... one kept per this much travel (or 10 degrees of turn)
+  double context_radius_m = 30.0;  // ... their points within this of the scanner
+
+  template <class V>
+  void visit(V& v) {
+    v("side_continuation_m", side_continuation_m,
+      FieldSpec{0.0, 20.0, "m",
+                "reject a side whose line the scan continues this far beyond the outer box (0 = "
+                "off)"});
+    v("line_tolerance_m", line_tolerance_m,
+      FieldSpec{0.0, 1.0, "m", "side continuation: distance from the line of a return on it"});
+    v("max_gap_m", max_gap_m,
+      FieldSpec{0.0, 5.0, "m", "side continuation: longest free gap in the line that is crossed"});
+    v("look_beams", look_beams,
+      FieldSpec{1, 2000, "", "side continuation: beams walked along the line at most"});
+    v("max_points_inside", max_points_inside,
+      FieldSpec{-1, 10000, "",
+                "accumulated points from recent scans allowed inside the shrunk box (-1 = off)"});
+    v("inside_margin_length_m", inside_margin_length_m,
+      FieldSpec{0.0, 5.0, "m", "accumulated check: the inside ends this far before the far end"});
+    v("inside_margin_width_m", inside_margin_width_m,
+      FieldSpec{0.0, 2.0, "m",
+                "accumulated check: the inside ends this far before the far long side"});
+    v("context_scans", context_scans,
+      FieldSpec{0, 1000, "", "recent scans kept as accumulated context (0 = none)"});
+    v("context_spacing_m", context_spacing_m,
+      FieldSpec{0.0, 10.0, "m", "accumulated context: one scan kept per this much travel"});
+    v("context_radius_m", context_radius_m,
+      FieldSpec{1.0, 200.0, "m", "accumulated context: points kept within this of the scanner"});
+  }
+};
+
+}  // namespace parkmap

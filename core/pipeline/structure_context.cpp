@@ -1,0 +1,45 @@
+#include "core/pipeline/structure_context.h"
+
+#include <cmath>
+
+#include "core/geometry/angle.h"
+
+namespace parkmap {
+
+void StructureContext::add(const LaserScan& scan, const Pose2& sensor_pose) {
+  if (options_.context_scans <= 0) return;
+  if (!scans_.empty()) {
+    const Pose2 moved = last_kept_.between(sensor_pose);
+    constexpr double kTurn_rad = 0.1745;  // 10 degrees: a turn shows new faces too
+    if (moved.translation().norm() < options_.context_spacing_m &&
+        std::abs(moved.theta) < kTurn_rad)
+      return;
+  }
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(static_cast<size_t>(scan.size()));
+  const double r2 = options_.context_radius_m * options_.context_radius_m;
+  const PoseFrame frame(sensor_pose);
+  for (int i = 0; i < scan.size(); ++i) {
+    if (!scan.is_valid(i)) continue;
+    const Eigen::Vector2d p = scan.point(i);
+    if (p.squaredNorm() <= r2) points.push_back(frame.transform(p));
+  }
+  scans_.push_back(std::move(points));
+  while (static_cast<int>(scans_.size()) > options_.context_scans) scans_.pop_front();
+  last_kept_ = sensor_pose;
+}
+
+std::vector<Eigen::Vector2d> StructureContext::points_around(const Pose2& sensor_pose) const {
+  std::vector<Eigen::Vector2d> out;
+  const double r2 = options_.context_radius_m * options_.context_radius_m;
+  const PoseFrame frame(sensor_pose);
+  for (const auto& s : scans_) {
+    for (const auto& p : s) {
+      if ((p - sensor_pose.translation()).squaredNorm() <= r2)
+        out.push_back(frame.inverse_transform(p));
+    }
+  }
+  return out;
+}
+
+}  // namespace parkmap

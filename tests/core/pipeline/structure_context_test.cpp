@@ -1,0 +1,51 @@
+#include "core/pipeline/structure_context.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/core/scan/synthetic_scan_helpers.h"
+
+namespace parkmap {
+namespace {
+
+TEST(StructureContext, KeepsScansFromOtherViewpointsInTheWorldFrame) {
+  // A wall 5 m ahead of the sensor, seen from the origin and from 1 m further left.
+  test::SyntheticWorld w;
+  w.add_wall({5.0, -3.0}, {5.0, 3.0});
+  const LaserScan scan = test::ray_cast(w, 181, -kPi / 2, kPi, 30.0, 0.0);
+  StructureOptions o;
+  o.context_spacing_m = 0.5;
+  StructureContext c(o);
+  EXPECT_TRUE(c.empty());
+  c.add(scan, Pose2(0.0, 0.0, 0.0));
+  c.add(scan, Pose2(0.1, 0.0, 0.0));  // moved too little: not kept
+  c.add(scan, Pose2(0.0, 1.0, 0.0));  // kept: the same wall, seen from y = 1, is at y in [-2, 4]
+  // Seen from (2, 0) turned by 90 degrees, the wall (x = 5 from the first viewpoint, x = 5 too
+  // from the second, which saw its own x = 5 at world x = 5) lies at sensor y = -3.
+  const auto pts = c.points_around(Pose2(2.0, 0.0, kPi / 2));
+  ASSERT_FALSE(pts.empty());
+  double min_x = 1e9, max_x = -1e9;
+  for (const auto& p : pts) {
+    EXPECT_NEAR(p.y(), -3.0, 1e-6);
+    min_x = std::min(min_x, p.x());
+    max_x = std::max(max_x, p.x());
+  }
+  // World y spans [-3, 4] (both scans), i.e. sensor x in [-3, 4].
+  EXPECT_NEAR(min_x, -3.0, 0.2);
+  EXPECT_NEAR(max_x, 4.0, 0.2);
+}
+
+TEST(StructureContext, DropsTheOldestBeyondContextScans) {
+  test::SyntheticWorld w;
+  w.add_wall({5.0, -30.0}, {5.0, 30.0});
+  const LaserScan scan = test::ray_cast(w, 181, -kPi / 2, kPi, 30.0, 0.0);
+  StructureOptions o;
+  o.context_scans = 2;
+  o.context_radius_m = 100.0;
+  StructureContext c(o);
+  for (int i = 0; i < 5; ++i) c.add(scan, Pose2(0.0, 10.0 * i, 0.0));
+  // Only the scans from y = 30 and y = 40 remain: no point below world y = 30 - 30.
+  for (const auto& p : c.points_around(Pose2(0.0, 0.0, 0.0))) EXPECT_GT(p.y(), -0.1);
+}
+
+}  // namespace
+}  // namespace parkmap
