@@ -10,7 +10,10 @@
 //     "rows": [{"start": [x, y] (required), "heading_deg": 0, "bays": N (required),
 //               "style": "perpendicular" | "angled" | "parallel", "angle_deg": 60,
 //               "pitch_m": 2.5, "side": "left" | "right", "occupancy": 0.8,
-//               "back_gap_m": 0.3, "kerb": false}],
+//               "back_gap_m": 0.3, "kerb": false,
+//               "cars": {...}}],  (this row's population, the same keys as the layout's
+//                                   "cars"; keys it leaves out, or the whole object, take the
+//                                   layout's values)
 //     "vehicles": [{"x_m", "y_m" (required), "theta_deg": 0, "length_m": 4.5,
 //                   "width_m": 1.8, "dark": false}],
 //     "walls": [{"points": [[x, y], [x, y], ...]}]        (a polyline, >= 2 points),
@@ -21,6 +24,7 @@
 //              "turn_radius_m": 4.0, "max_lateral_accel_mps2": 1.5, "loop": false} }
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +63,8 @@ struct ParkingRow {
   double occupancy = 0.8;  // probability that a bay holds a car
   double back_gap_m = 0.3;
   bool kerb = false;  // a kerb along the reference line
+  // The population this row's cars are drawn from; unset: the layout's (Layout::cars).
+  std::optional<CarPopulation> cars;
 
   // Defaults of car_angle_rad and pitch_m for a style (angled: 60 deg, pitch 2.5 / sin 60).
   static ParkingRow of_style(BayStyle style);

@@ -55,6 +55,30 @@ const char* style_name(BayStyle s) {
   }
 }
 
+// A "cars" object (the layout's or a row's): keys it leaves out keep `base`'s values.
+CarPopulation read_population(const json& j, const std::string& where, const std::string& file,
+                              CarPopulation c) {
+  Reader r(j, where, file);
+  r.range("length_m", c.length_min_m, c.length_max_m, 2.0, 12.0);
+  r.range("width_m", c.width_min_m, c.width_max_m, 1.0, 4.0);
+  c.corner_radius_m = r.number("corner_radius_m", c.corner_radius_m, 0.0, 1.0);
+  c.position_jitter_m = r.number("position_jitter_m", c.position_jitter_m, 0.0, 1.0);
+  c.angle_jitter_rad =
+      deg2rad(r.number("angle_jitter_deg", rad2deg(c.angle_jitter_rad), 0.0, 20.0));
+  c.dark_fraction = r.number("dark_fraction", c.dark_fraction, 0.0, 1.0);
+  r.finish();
+  return c;
+}
+
+json population_json(const CarPopulation& c) {
+  return {{"length_m", {c.length_min_m, c.length_max_m}},
+          {"width_m", {c.width_min_m, c.width_max_m}},
+          {"corner_radius_m", c.corner_radius_m},
+          {"position_jitter_m", c.position_jitter_m},
+          {"angle_jitter_deg", rad2deg(c.angle_jitter_rad)},
+          {"dark_fraction", c.dark_fraction}};
+}
+
 json point_json(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
 
 json polyline_json(const Polyline& l) {
@@ -96,18 +120,7 @@ Layout layout_from_json(const json& j, const std::string& what) {
   layout.name = top.string("name", "");
   layout.description = top.string("description", "");
 
-  if (const json* cars = top.get("cars")) {
-    Reader r(*cars, "cars", what);
-    CarPopulation& c = layout.cars;
-    r.range("length_m", c.length_min_m, c.length_max_m, 2.0, 12.0);
-    r.range("width_m", c.width_min_m, c.width_max_m, 1.0, 4.0);
-    c.corner_radius_m = r.number("corner_radius_m", c.corner_radius_m, 0.0, 1.0);
-    c.position_jitter_m = r.number("position_jitter_m", c.position_jitter_m, 0.0, 1.0);
-    c.angle_jitter_rad =
-        deg2rad(r.number("angle_jitter_deg", rad2deg(c.angle_jitter_rad), 0.0, 20.0));
-    c.dark_fraction = r.number("dark_fraction", c.dark_fraction, 0.0, 1.0);
-    r.finish();
-  }
+  if (const json* cars = top.get("cars")) layout.cars = read_population(*cars, "cars", what, {});
 
   each(top, "rows", [&](Reader& r) {
     const BayStyle style = parse_style(r);
@@ -137,6 +150,9 @@ Layout layout_from_json(const json& j, const std::string& what) {
     row.occupancy = r.number("occupancy", row.occupancy, 0.0, 1.0);
     row.back_gap_m = r.number("back_gap_m", row.back_gap_m, 0.0, 5.0);
     row.kerb = r.boolean("kerb", row.kerb);
+    // Keys the row's population leaves out keep the layout's values (read above).
+    if (const json* cars = r.get("cars"))
+      row.cars = read_population(*cars, r.path("cars"), what, layout.cars);
     layout.rows.push_back(row);
   });
 
@@ -195,29 +211,24 @@ Layout layout_from_json(const json& j, const std::string& what) {
 }
 
 json layout_to_json(const Layout& layout) {
-  const CarPopulation& c = layout.cars;
   json j = {{"format", kLayoutFormat},
             {"name", layout.name},
             {"description", layout.description},
-            {"cars",
-             {{"length_m", {c.length_min_m, c.length_max_m}},
-              {"width_m", {c.width_min_m, c.width_max_m}},
-              {"corner_radius_m", c.corner_radius_m},
-              {"position_jitter_m", c.position_jitter_m},
-              {"angle_jitter_deg", rad2deg(c.angle_jitter_rad)},
-              {"dark_fraction", c.dark_fraction}}}};
+            {"cars", population_json(layout.cars)}};
   json rows = json::array();
   for (const auto& r : layout.rows) {
-    rows.push_back({{"start", point_json(r.start)},
-                    {"heading_deg", rad2deg(r.heading_rad)},
-                    {"bays", r.bays},
-                    {"style", style_name(r.style)},
-                    {"angle_deg", rad2deg(r.car_angle_rad)},
-                    {"pitch_m", r.pitch_m},
-                    {"side", r.side > 0 ? "left" : "right"},
-                    {"occupancy", r.occupancy},
-                    {"back_gap_m", r.back_gap_m},
-                    {"kerb", r.kerb}});
+    json row = {{"start", point_json(r.start)},
+                {"heading_deg", rad2deg(r.heading_rad)},
+                {"bays", r.bays},
+                {"style", style_name(r.style)},
+                {"angle_deg", rad2deg(r.car_angle_rad)},
+                {"pitch_m", r.pitch_m},
+                {"side", r.side > 0 ? "left" : "right"},
+                {"occupancy", r.occupancy},
+                {"back_gap_m", r.back_gap_m},
+                {"kerb", r.kerb}};
+    if (r.cars) row["cars"] = population_json(*r.cars);
+    rows.push_back(row);
   }
   j["rows"] = rows;
   json vehicles = json::array();

@@ -46,11 +46,13 @@ bool overlaps_any(const OrientedBox& box, const std::vector<SceneCar>& cars,
   return false;
 }
 
-SceneCar make_car(const OrientedBox& box, bool dark, double corner_radius_m) {
+SceneCar make_car(const OrientedBox& box, bool dark, double corner_radius_m,
+                  VehicleClass vehicle_class) {
   SceneCar car;
   car.box = box;
   car.box.pose.theta = normalize_axis(box.pose.theta);
   car.dark = dark;
+  car.vehicle_class = vehicle_class;
   car.outline = rounded_outline(car.box, corner_radius_m);
   return car;
 }
@@ -85,7 +87,7 @@ void place_row(const ParkingRow& row, const CarPopulation& pop, SimRandom& rng,
     OrientedBox box = box_at(along, std::max(across, -0.5 * row.back_gap_m), turn);
     if (overlaps_any(box, cars, obstacles)) box = box_at(0.0, 0.0, 0.0);  // a careful driver
     if (overlaps_any(box, cars, obstacles)) continue;  // the bay is too small for this car
-    cars.push_back(make_car(box, dark, pop.corner_radius_m));
+    cars.push_back(make_car(box, dark, pop.corner_radius_m, classify_vehicle(&pop, length_m)));
   }
 }
 
@@ -122,7 +124,8 @@ Scene build_scene(const Layout& layout, uint64_t seed) {
   Scene scene;
   SimRandom rng = SimRandom::stream(seed, 1);
   for (const auto& v : layout.vehicles) {
-    scene.cars.push_back(make_car(v.box, v.dark, layout.cars.corner_radius_m));
+    scene.cars.push_back(make_car(v.box, v.dark, layout.cars.corner_radius_m,
+                                  classify_vehicle(nullptr, v.box.length_m)));
   }
   std::vector<OrientedBox> obstacles;
   for (const auto& p : layout.pillars)
@@ -132,7 +135,7 @@ Scene build_scene(const Layout& layout, uint64_t seed) {
         {Pose2(t.centre.x(), t.centre.y(), 0.0), 2.0 * t.radius_m, 2.0 * t.radius_m});
   }
   for (const auto& row : layout.rows) {
-    place_row(row, layout.cars, rng, obstacles, scene.cars);
+    place_row(row, row.cars ? *row.cars : layout.cars, rng, obstacles, scene.cars);
     if (row.kerb) {
       const Eigen::Vector2d u(std::cos(row.heading_rad), std::sin(row.heading_rad));
       scene.kerbs.push_back({{row.start, row.start + row.length_m() * u}});

@@ -8,12 +8,14 @@
 #include "core/geometry/polygon.h"
 #include "core/geometry/pose2.h"
 #include "core/sim/layout.h"
+#include "core/sim/vehicle_class.h"
 
 namespace parkmap {
 
 struct SceneCar {
   OrientedBox box;  // true pose (axis in (-pi/2, pi/2]) and size: what truth.json lists
   bool dark = false;
+  VehicleClass vehicle_class = VehicleClass::kCar;  // truth.json's "class" (vehicle_class.h)
   Polygon outline;  // closed body outline with rounded corners, counter-clockwise
 };
 
@@ -29,8 +31,10 @@ struct Scene {
   std::vector<Polyline> kerbs;
 };
 
-// Draws car sizes, occupancy, jitter and paint from `seed` (deterministic); rows' cars keep a
-// minimum clearance of 0.2 m from each other and from fixed vehicles. Frame: the layout's.
+// Draws car sizes, occupancy, jitter and paint from `seed` (deterministic), each row's from its
+// own population when it has one (ParkingRow::cars) and the layout's otherwise; rows' cars keep
+// a minimum clearance of 0.2 m from each other and from fixed vehicles. Each car's class follows
+// classify_vehicle() (vehicle_class.h). Frame: the layout's.
 Scene build_scene(const Layout& layout, uint64_t seed);
 
 // Rounded-rectangle outline of a car body: the box with corners cut by arcs of radius r

@@ -89,7 +89,10 @@ const Scene& Simulator::scene() const { return impl_->scene; }
 
 Truth Simulator::truth_vehicles() const {
   Truth t;
-  for (const auto& c : impl_->scene.cars) t.vehicles.push_back(c.box);
+  for (const auto& c : impl_->scene.cars) {
+    t.vehicles.push_back(c.box);
+    t.classes.push_back(c.vehicle_class);
+  }
   return t;
 }
 

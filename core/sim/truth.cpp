@@ -23,6 +23,11 @@ double number_at(const json& obj, const char* key, const std::string& where) {
 
 }  // namespace
 
+VehicleClass truth_class(const Truth& truth, size_t i) {
+  if (i < truth.classes.size()) return truth.classes[i];
+  return classify_vehicle(nullptr, truth.vehicles.at(i).length_m);
+}
+
 Truth load_truth_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open truth file " + path);
@@ -55,7 +60,16 @@ Truth load_truth_file(const std::string& path) {
     if (!(box.length_m > 0.0) || !(box.width_m > 0.0)) {
       throw InputError(where + ": expected positive length_m and width_m");
     }
+    VehicleClass cls = classify_vehicle(nullptr, box.length_m);  // a file without classes
+    if (const auto c = v.find("class"); c != v.end()) {
+      const auto parsed =
+          c->is_string() ? parse_vehicle_class(c->get<std::string>()) : std::nullopt;
+      if (!parsed)
+        throw InputError(where + ".class: expected \"car\" or \"van\", got " + c->dump());
+      cls = *parsed;
+    }
     truth.vehicles.push_back(box);
+    truth.classes.push_back(cls);
   }
   i = 0;
   for (const auto& p : j["trajectory"]) {
@@ -72,16 +86,16 @@ void save_truth_file(const std::string& path, const Truth& truth) {
   // Written by hand rather than json::dump so that 20,000-pose trajectories stay one compact
   // line per pose with fixed precision (mm / 0.1 mrad are far below any accuracy bar).
   write_file_atomically(path, [&](std::ostream& out) {
-    char buf[160];
+    char buf[200];
     out << "{\"format\": \"" << kTruthFormat << "\",\n"
         << " \"frame\": \"origin = true robot pose at the first scan\",\n \"vehicles\": [";
     for (size_t k = 0; k < truth.vehicles.size(); ++k) {
       const OrientedBox& b = truth.vehicles[k];
       std::snprintf(buf, sizeof buf,
                     "%s\n  {\"x_m\": %.4f, \"y_m\": %.4f, \"theta_rad\": %.6f, \"length_m\": %.4f, "
-                    "\"width_m\": %.4f}",
+                    "\"width_m\": %.4f, \"class\": \"%s\"}",
                     k ? "," : "", b.pose.x, b.pose.y, normalize_axis(b.pose.theta), b.length_m,
-                    b.width_m);
+                    b.width_m, vehicle_class_name(truth_class(truth, k)));
       out << buf;
     }
     out << "\n ],\n \"trajectory\": [";

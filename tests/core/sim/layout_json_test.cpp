@@ -98,6 +98,54 @@ TEST(LayoutJson, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(error_of(json::array()), "lot.json: expected an object, got array []");
 }
 
+TEST(LayoutJson, ARowsOwnCarsOverrideTheLayoutsAndSurviveARoundTrip) {
+  json j = minimal();
+  j["cars"] = {{"length_m", {3.5, 5.0}}, {"dark_fraction", 0.3}};
+  j["rows"].push_back({{"start", {0, 10}}, {"bays", 3}});
+  j["rows"][0]["cars"] = {{"length_m", {5.3, 6.5}}, {"width_m", {2.0, 2.3}}};
+  const Layout l = layout_from_json(j, "lot.json");
+  ASSERT_EQ(l.rows.size(), 2u);
+  ASSERT_TRUE(l.rows[0].cars.has_value());
+  const CarPopulation& vans = *l.rows[0].cars;
+  EXPECT_EQ(vans.length_min_m, 5.3);
+  EXPECT_EQ(vans.length_max_m, 6.5);
+  EXPECT_EQ(vans.width_min_m, 2.0);
+  EXPECT_EQ(vans.width_max_m, 2.3);
+  EXPECT_EQ(vans.dark_fraction, 0.3);        // left out: the layout's value
+  EXPECT_EQ(vans.corner_radius_m, 0.25);     // left out by both: the default
+  EXPECT_FALSE(l.rows[1].cars.has_value());  // no "cars": the layout's population
+  EXPECT_EQ(l.cars.length_min_m, 3.5);
+
+  const json out = layout_to_json(l);
+  EXPECT_EQ(out["rows"][0]["cars"]["length_m"], json::array({5.3, 6.5}));
+  EXPECT_EQ(out["rows"][0]["cars"]["dark_fraction"], 0.3);
+  EXPECT_FALSE(out["rows"][1].contains("cars"));
+  const Layout back = layout_from_json(out, "again.json");
+  ASSERT_TRUE(back.rows[0].cars.has_value());
+  EXPECT_EQ(back.rows[0].cars->length_min_m, 5.3);
+  EXPECT_EQ(back.rows[0].cars->width_max_m, 2.3);
+  EXPECT_FALSE(back.rows[1].cars.has_value());
+  EXPECT_EQ(layout_to_json(back), out);
+}
+
+TEST(LayoutJson, ErrorsInARowsCarsNameTheKey) {
+  json j = minimal();
+  j["rows"][0]["cars"] = {{"length_m", {6.0, 5.0}}};
+  EXPECT_EQ(error_of(j),
+            "lot.json: rows[0].cars.length_m: expected [min, max] within [2, 12], got array "
+            "[6.0,5.0]");
+  j = minimal();
+  j["rows"][0]["cars"] = {{"dark_fraction", 2}};
+  EXPECT_NE(error_of(j).find("rows[0].cars.dark_fraction: expected a number in [0, 1]"),
+            std::string::npos);
+  j = minimal();
+  j["rows"][0]["cars"] = {{"length", {4.0, 5.0}}};
+  EXPECT_EQ(error_of(j), "lot.json: rows[0].cars.length: unknown key");
+  j = minimal();
+  j["rows"][0]["cars"] = 5;
+  EXPECT_EQ(error_of(j), "lot.json: rows[0].cars: expected an object, got number 5");
+}
+
 TEST(LayoutJson, FileErrorsGiveTheByteOffsetOrIoError) {
   const std::string path = test::binary_dir() + "/layout_json_test_bad.json";
   std::ofstream(path) << "{\"rows\": [\n  {\"start\": [0, 0],,}\n]}";

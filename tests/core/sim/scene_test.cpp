@@ -97,11 +97,61 @@ TEST(Scene, SameSeedSameSceneOtherSeedOther) {
   EXPECT_TRUE(differs);
 }
 
+TEST(Scene, ARowWithItsOwnPopulationDrawsFromItAndClassesFollowTheRule) {
+  Layout l = one_row(BayStyle::kPerpendicular, 12, 1.0);
+  l.cars.length_min_m = 3.6;
+  l.cars.length_max_m = 5.0;  // never a van
+  ParkingRow vans = l.rows[0];
+  vans.start = {2.0, 20.0};
+  vans.pitch_m = 3.2;
+  vans.cars = CarPopulation{};
+  vans.cars->length_min_m = 5.3;  // vans by their population, whatever their length
+  vans.cars->length_max_m = 6.5;
+  vans.cars->width_min_m = 2.0;
+  vans.cars->width_max_m = 2.3;
+  ParkingRow mixed = vans;  // a population reaching into van lengths: classified one by one
+  mixed.start = {2.0, 40.0};
+  mixed.cars->length_min_m = 4.0;
+  l.rows.push_back(vans);
+  l.rows.push_back(mixed);
+  l.vehicles.push_back({OrientedBox{Pose2(-20.0, 0.0, 0.0), 5.8, 2.1}, false});
+  const Scene s = build_scene(l, 3);
+  int cars = 0, vans_seen = 0, mixed_vans = 0, mixed_cars = 0;
+  for (const auto& c : s.cars) {
+    // Offset across the rows (heading 30 deg): 1.6 m at the first row's line, 16.3 and 33.6 m
+    // at the others'; the bays reach 5-7 m beyond.
+    const double across = -0.5 * c.box.pose.x + 0.5 * std::sqrt(3.0) * c.box.pose.y;
+    if (c.box.pose.x < -10.0) {
+      EXPECT_EQ(c.vehicle_class, VehicleClass::kVan) << "a 5.8 m fixed vehicle";
+    } else if (across < 12.0) {
+      ++cars;
+      EXPECT_GE(c.box.length_m, 3.6);
+      EXPECT_LE(c.box.length_m, 5.0);
+      EXPECT_EQ(c.vehicle_class, VehicleClass::kCar);
+    } else if (across < 30.0) {
+      ++vans_seen;
+      EXPECT_GE(c.box.length_m, 5.3);
+      EXPECT_LE(c.box.length_m, 6.5);
+      EXPECT_GE(c.box.width_m, 2.0);
+      EXPECT_EQ(c.vehicle_class, VehicleClass::kVan);
+    } else {
+      const bool van = c.box.length_m >= kVanMinLength_m;
+      (van ? mixed_vans : mixed_cars) += 1;
+      EXPECT_EQ(c.vehicle_class, van ? VehicleClass::kVan : VehicleClass::kCar) << c.box.length_m;
+    }
+  }
+  EXPECT_EQ(cars, 12);
+  EXPECT_EQ(vans_seen, 12);
+  EXPECT_GT(mixed_vans, 0);
+  EXPECT_GT(mixed_cars, 0);
+}
+
 TEST(Scene, PresetCarsNeitherOverlapEachOtherNorPillars) {
   for (const auto& name : preset_names()) {
     const Layout l = preset_layout(name);
     const Scene s = build_scene(l, 1);
-    EXPECT_GE(s.cars.size(), 15u) << name;
+    // campus is not a car park: a dozen cars among its buildings (presets_campus_test.cpp).
+    EXPECT_GE(s.cars.size(), name == "campus" ? 10u : 15u) << name;
     for (size_t i = 0; i < s.cars.size(); ++i) {
       for (size_t j = i + 1; j < s.cars.size(); ++j) {
         EXPECT_EQ(area(convex_intersection(s.cars[i].box.polygon(), s.cars[j].box.polygon())), 0.0)

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "core/io/diagnostic.h"
 #include "tests/test_paths.h"
@@ -47,6 +49,53 @@ TEST(Truth, AxisIsStoredModuloPi) {
   const std::string path = temp_path("axis.json");
   save_truth_file(path, t);
   EXPECT_NEAR(load_truth_file(path).vehicles[0].pose.theta, 2.0 - kPi, 1e-6);
+  std::remove(path.c_str());
+}
+
+TEST(Truth, EveryVehicleIsWrittenWithItsClass) {
+  Truth t;
+  t.vehicles.push_back({Pose2(0.0, 0.0, 0.0), 5.0, 2.0});  // a van by its population
+  t.vehicles.push_back({Pose2(5.0, 0.0, 0.0), 4.2, 1.8});
+  t.vehicles.push_back({Pose2(10.0, 0.0, 0.0), 5.6, 2.1});  // no entry: a van by its length
+  t.classes = {VehicleClass::kVan, VehicleClass::kCar};
+  const std::string path = temp_path("classes.json");
+  save_truth_file(path, t);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"width_m\": 2.0000, \"class\": \"van\"}"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"width_m\": 1.8000, \"class\": \"car\"}"), std::string::npos) << text;
+  const Truth back = load_truth_file(path);
+  const std::vector<VehicleClass> expected = {VehicleClass::kVan, VehicleClass::kCar,
+                                              VehicleClass::kVan};
+  EXPECT_EQ(back.classes, expected);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(truth_class(back, i), expected[i]) << i;
+  std::remove(path.c_str());
+}
+
+TEST(Truth, AFileWithoutClassesIsReadAndClassifiedByLength) {
+  const std::string path = temp_path("no_class.json");
+  write_text(path, R"({"format": "parkmap.truth/1", "vehicles": [
+      {"x_m": 1, "y_m": 2, "theta_rad": 0, "length_m": 4.5, "width_m": 1.8},
+      {"x_m": 9, "y_m": 2, "theta_rad": 0, "length_m": 5.3, "width_m": 2.1},
+      {"x_m": 15, "y_m": 2, "theta_rad": 0, "length_m": 5.29, "width_m": 2.0, "class": "van"}],
+      "trajectory": []})");
+  const Truth t = load_truth_file(path);
+  ASSERT_EQ(t.classes.size(), 3u);
+  EXPECT_EQ(t.classes[0], VehicleClass::kCar);
+  EXPECT_EQ(t.classes[1], VehicleClass::kVan);  // 5.3 m is a van's length
+  EXPECT_EQ(t.classes[2], VehicleClass::kVan);  // as the file says
+  write_text(path, R"({"format": "parkmap.truth/1", "vehicles": [
+      {"x_m": 1, "y_m": 2, "theta_rad": 0, "length_m": 4.5, "width_m": 1.8, "class": "lorry"}],
+      "trajectory": []})");
+  try {
+    load_truth_file(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": vehicles[0].class: expected \"car\" or \"van\", "
+                                                "got \"lorry\""),
+              std::string::npos)
+        << e.what();
+  }
   std::remove(path.c_str());
 }
 
