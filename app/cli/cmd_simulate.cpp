@@ -33,7 +33,7 @@ int cmd_simulate(const Argv& argv, std::ostream& out, std::ostream& err) {
   }
   if (args.flag("list-presets")) {
     for (const auto& name : preset_names()) {
-      out << std::left << std::setw(12) << name << " " << preset_layout(name).description << "\n";
+      out << std::left << std::setw(16) << name << " " << preset_layout(name).description << "\n";
     }
     return kExitOk;
   }

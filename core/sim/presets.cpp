@@ -1,35 +1,15 @@
-// The built-in car parks. Coordinates in metres in each layout's own frame; the simulator
+// The built-in car parks and the list of presets (campus, herringbone-vans and straight-street
+// live in presets_*.cpp). Coordinates in metres in each layout's own frame; the simulator
 // re-expresses everything in the frame of the first scan. Rows: see ParkingRow in layout.h.
 #include "core/sim/presets.h"
 
 #include "core/io/diagnostic.h"
+#include "core/sim/preset_builders.h"
 
 namespace parkmap {
 namespace {
 
-using V = Eigen::Vector2d;
-
-ParkingRow row(BayStyle style, V start, double heading_deg, int bays, int side, double occupancy) {
-  ParkingRow r = ParkingRow::of_style(style);
-  r.start = start;
-  r.heading_rad = deg2rad(heading_deg);
-  r.bays = bays;
-  r.side = side;
-  r.occupancy = occupancy;
-  return r;
-}
-
-Polyline line(std::initializer_list<V> pts) { return Polyline{std::vector<V>(pts)}; }
-
-// A closed rectangular drive through the corners (x0, y0) -> (x1, y0) -> (x1, y1) -> (x0, y1),
-// `speed` on the straights; the arcs slow it by the lateral acceleration limit.
-DrivePath rectangle_loop(double x0, double y0, double x1, double y1, double speed) {
-  DrivePath p;
-  p.waypoints = {{V(x0, y0), speed}, {V(x1, y0), speed}, {V(x1, y1), speed}, {V(x0, y1), speed}};
-  p.turn_radius_m = 4.0;
-  p.loop = true;
-  return p;
-}
+using namespace preset_builders;
 
 // Small open-air lot: a double row (back to back over a kerb) in the middle, a single row
 // against a fence to the north, trees and lamp posts along the southern kerb. The drive
@@ -138,13 +118,19 @@ Layout angled() {
 
 }  // namespace
 
-std::vector<std::string> preset_names() { return {"surface-lot", "garage", "street", "angled"}; }
+std::vector<std::string> preset_names() {
+  return {"surface-lot", "garage",           "street",         "angled",
+          "campus",      "herringbone-vans", "straight-street"};
+}
 
 Layout preset_layout(const std::string& name) {
   if (name == "surface-lot") return surface_lot();
   if (name == "garage") return garage();
   if (name == "street") return street();
   if (name == "angled") return angled();
+  if (name == "campus") return campus();
+  if (name == "herringbone-vans") return herringbone_vans();
+  if (name == "straight-street") return straight_street();
   std::string names;
   for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
   throw InputError("unknown preset '" + name + "' (expected one of: " + names + ")");

@@ -188,7 +188,8 @@ TEST_F(SimulateCli, UsageInputAndIoErrorsHaveTheirExitCodes) {
             kExitBadInput);
   EXPECT_NE(
       err.find(
-          "unknown preset 'parking-deck' (expected one of: surface-lot, garage, street, angled)"),
+          "unknown preset 'parking-deck' (expected one of: surface-lot, garage, street, angled, "
+          "campus, herringbone-vans, straight-street)"),
       std::string::npos)
       << err;
   std::ofstream(path("bad.json")) << R"({"rows": [{"start": [0, 0], "bays": 2, "sides": "left"}],
