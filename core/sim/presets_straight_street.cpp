@@ -36,17 +36,18 @@ Polyline building_front(double x0, double x1, double s) {
 }  // namespace
 
 // A 150 m straight street: terraces of buildings on both sides with door recesses and 4-5 m
-// alleys between them, parallel parking along both kerbs (24 bays a side, 65 % occupied), a few
-// street trees on the pavements. The robot drives once from x = 0 to x = 150 in the eastbound
-// lane (1 m right of the centre line, 2.3 m from the southern parked cars): about 52 s.
+// alleys between them, parallel parking along both kerbs (24 bays a side, each occupied with
+// probability 0.7: about 2/3 of them), a few street trees on the pavements. The robot drives once
+// from x = 0 to x = 150 in the eastbound lane (1 m right of the centre line, 2.3 m from the
+// southern parked cars): about 52 s.
 Layout straight_street() {
   Layout l;
   l.name = "straight-street";
   l.description =
       "straight street, no loop: 150 m between facades with door recesses and alleys, 24+24 "
-      "parallel bays 65 % occupied, a few trees; driven once end to end";
-  ParkingRow south = row(BayStyle::kParallel, V(3, -kKerb_m), 0, 24, +1, 0.65);
-  ParkingRow north = row(BayStyle::kParallel, V(3, kKerb_m), 0, 24, -1, 0.65);
+      "parallel bays about 2/3 occupied, a few trees; driven once end to end";
+  ParkingRow south = row(BayStyle::kParallel, V(3, -kKerb_m), 0, 24, +1, 0.7);
+  ParkingRow north = row(BayStyle::kParallel, V(3, kKerb_m), 0, 24, -1, 0.7);
   south.kerb = north.kerb = true;
   l.rows.push_back(south);
   l.rows.push_back(north);
