@@ -64,8 +64,9 @@ Truth load_truth_file(const std::string& path) {
     if (const auto c = v.find("class"); c != v.end()) {
       const auto parsed =
           c->is_string() ? parse_vehicle_class(c->get<std::string>()) : std::nullopt;
-      if (!parsed)
+      if (!parsed) {
         throw InputError(where + ".class: expected \"car\" or \"van\", got " + c->dump());
+      }
       cls = *parsed;
     }
     truth.vehicles.push_back(box);
