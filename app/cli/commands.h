@@ -31,6 +31,7 @@ int cmd_eval(const Argv&, std::ostream&, std::ostream&);
 int cmd_eval_traj(const Argv&, std::ostream&, std::ostream&);
 int cmd_eval_gps(const Argv&, std::ostream&, std::ostream&);
 int cmd_export(const Argv&, std::ostream&, std::ostream&);
+int cmd_inspect(const Argv&, std::ostream&, std::ostream&);
 int cmd_record(const Argv&, std::ostream&, std::ostream&);
 int cmd_convert(const Argv&, std::ostream&, std::ostream&);
 int cmd_params(const Argv&, std::ostream&, std::ostream&);

@@ -41,6 +41,10 @@ const std::vector<Command>& commands() {
        "LAT,LON,HEADING_DEG]"
        " [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG] [--trajectory CSV]",
        cmd_export},
+      {"inspect",
+       "inspect OUTDIR --log LOG --contact-sheet SHEET.png [--tile-px N] [--columns N] "
+       "[--radius-m R] [--no-scale-bar]  one tile of scan points per map vehicle, for review",
+       cmd_inspect},
       {"record",
        "record --port P [--baud B] [--variant V] [--units cm|mm] [--odom-udp PORT] "
        "[--connect-tries N] --out FILE [--duration S]",

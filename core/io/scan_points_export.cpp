@@ -23,14 +23,20 @@ std::optional<Pose2> pose_at(const Trajectory& trajectory, double t_s, double to
                a.pose.theta + u * angle_diff(b.pose.theta, a.pose.theta));
 }
 
-WorldScanPoints world_scan_points(ScanSource& source, const Trajectory& trajectory, double cell_m) {
+WorldScanPoints world_scan_points(ScanSource& source, const Trajectory& trajectory, double cell_m,
+                                  const std::function<void(int64_t)>& progress) {
   WorldScanPoints out;
   std::unordered_set<int64_t> cells;
-  while (auto record = source.next()) {
+  int64_t index = 0;
+  for (; auto record = source.next(); ++index) {
+    if (progress) progress(index + 1);
     const LaserScan& scan = record->scan;
     const auto robot = pose_at(trajectory, scan.t_s);
     if (!robot) {
-      ++out.scans_outside;
+      if (out.scans_outside++ == 0) {
+        out.first_outside_index = index;
+        out.first_outside_t_s = scan.t_s;
+      }
       continue;
     }
     ++out.scans_used;
