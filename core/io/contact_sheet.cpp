@@ -108,12 +108,18 @@ void draw_scale_bar(cv::Mat& tile, const TileMapping& m) {
   const double bar_m = 2.0 * m.px_per_m <= 0.25 * tile.cols ? 2.0 : 1.0;
   const int x0 = 6, y = tile.rows - 8;
   const int x1 = x0 + static_cast<int>(std::lround(bar_m * m.px_per_m));
+  const std::string label = bar_m == 2.0 ? "2 m" : "1 m";
+  const double scale = caption_scale(tile.cols);
+  int baseline = 0;
+  const cv::Size text = cv::getTextSize(label, kFont, scale, 1, &baseline);
+  // On a background patch, so that scan points under it do not hide it.
+  cv::rectangle(tile, cv::Point(x0 - 3, y - std::max(5, text.height) - 3),
+                cv::Point(x1 + 4 + text.width + 2, y + 3), bgr(style::kBackground), cv::FILLED);
   const cv::Scalar ink = bgr(style::kText);
   cv::line(tile, {x0, y}, {x1, y}, ink, 2);
   cv::line(tile, {x0, y}, {x0, y - 4}, ink, 1);
   cv::line(tile, {x1, y}, {x1, y - 4}, ink, 1);
-  const std::string label = bar_m == 2.0 ? "2 m" : "1 m";
-  cv::putText(tile, label, {x1 + 4, y}, kFont, caption_scale(tile.cols), ink, 1, cv::LINE_AA);
+  cv::putText(tile, label, {x1 + 4, y}, kFont, scale, ink, 1, cv::LINE_AA);
 }
 
 // The tile's right and bottom edges in a light grey, so neighbouring tiles stay apart.

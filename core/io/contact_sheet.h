@@ -10,7 +10,7 @@
 // the pixel (floor(tile_px / 2 + x * s), floor(tile_px / 2 - y * s)) of the tile. Drawn, in
 // order: the vehicle's box (length_m x width_m) filled and outlined, the scan points within
 // radius_m of the centre as dots, a caption band at the top (id, class, observations, support,
-// length x width) and, optionally, a scale bar at the bottom left.
+// length x width) and, optionally, a scale bar on a background patch at the bottom left.
 // With no vehicles the sheet is the title band over one tile reading "no vehicles".
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
