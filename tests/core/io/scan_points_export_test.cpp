@@ -77,5 +77,22 @@ TEST(WorldScanPoints, RepeatedHitsOfOneSpotAreThinned) {
   EXPECT_EQ(w.points.size(), 3u);
 }
 
+TEST(WorldScanPoints, ReportsProgressAndTheFirstScanOutsideTheTrajectory) {
+  std::vector<ScanRecord> recs;
+  for (int k = 0; k < 6; ++k) recs.push_back(three_beam_scan(1.0 * k, 5.0f, 5.0f, 5.0f));
+  ListSource source(recs);
+  std::vector<int64_t> calls;
+  // Poses over [0, 2] s: with the 0.5 s tolerance, scans 3, 4 and 5 (t = 3, 4, 5 s) have none.
+  const WorldScanPoints w = world_scan_points(source, {{0.0, Pose2()}, {2.0, Pose2()}}, 0.05,
+                                              [&](int64_t read) { calls.push_back(read); });
+  EXPECT_EQ(calls, (std::vector<int64_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(w.scans_used, 3);
+  EXPECT_EQ(w.scans_outside, 3);
+  EXPECT_EQ(w.first_outside_index, 3);
+  EXPECT_DOUBLE_EQ(w.first_outside_t_s, 3.0);
+  ListSource inside({three_beam_scan(0.0, 5.0f, 5.0f, 5.0f)});
+  EXPECT_EQ(world_scan_points(inside, {{0.0, Pose2()}}).first_outside_index, -1);
+}
+
 }  // namespace
 }  // namespace parkmap
