@@ -43,7 +43,8 @@ const std::vector<Command>& commands() {
        cmd_export},
       {"inspect",
        "inspect OUTDIR --log LOG --contact-sheet SHEET.png [--tile-px N] [--columns N] "
-       "[--radius-m R] [--no-scale-bar]  one tile of scan points per map vehicle, for review",
+       "[--radius-m R] [--scale-bar|--no-scale-bar]  one tile of scan points per map vehicle, for "
+       "review",
        cmd_inspect},
       {"record",
        "record --port P [--baud B] [--variant V] [--units cm|mm] [--odom-udp PORT] "

@@ -26,11 +26,12 @@ namespace parkmap {
 inline constexpr export_style::Rgb kContactSheetPoint{40, 40, 40};
 
 struct ContactSheetOptions {
-  int tile_px = 200;      // side of each square tile, pixels (>= 64)
+  int tile_px = 200;      // side of each square tile, pixels, in [64, 4096]
   int columns = 0;        // tiles per row; 0: ceil(sqrt(vehicles)); never more than vehicles
-  double radius_m = 6.0;  // a tile spans [-radius_m, radius_m] on both axes around the vehicle
-  int title_px = 32;      // height of the title band at the top, pixels (>= 16)
-  int dot_radius_px = 1;  // a scan point is a (2 r + 1)-pixel square around its pixel (>= 0)
+  double radius_m = 6.0;  // metres, in (0, 1000]: the tile spans [-radius_m, radius_m] on both
+                          // axes around the vehicle; points within radius_m are drawn
+  int title_px = 32;      // height of the title band at the top, pixels, in [16, 1024]
+  int dot_radius_px = 1;  // a scan point: a square of 2 r + 1 pixels around its pixel; [0, 16]
   bool scale_bar = true;  // a 1 m or 2 m bar (whichever is at most a quarter of the tile)
   std::string log_name;   // title: "<log_name>: N vehicles"; empty: the map's source_log
 };

@@ -63,7 +63,7 @@ fs::path InspectCli::dir_;
 TEST_F(InspectCli, WritesASheetSizedForTheMapsVehicles) {
   const fs::path sheet = dir_ / "sheets" / "lot.png";  // the folder is created
   const Result r = run({"inspect", outdir().string(), "--log", log(), "--contact-sheet",
-                        sheet.string(), "--tile-px", "100"});
+                        sheet.string(), "--tile-px", "100", "--scale-bar"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("wrote " + sheet.string()), std::string::npos) << r.out;
   const size_t n = load_map_file((outdir() / "map.json").string()).vehicles.size();
