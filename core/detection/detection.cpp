@@ -22,6 +22,8 @@ const char* to_string(RejectReason r) {
       return "side continues (structure)";
     case RejectReason::kInsideSeen:
       return "inside seen (structure)";
+    case RejectReason::kAttached:
+      return "attached to structure";
   }
   return "?";
 }

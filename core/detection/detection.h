@@ -30,8 +30,14 @@ enum class RejectReason {
   // Structure (issue 19, beyond the paper):
   kSideContinues,  // the scan continues a side's line well beyond the box: a wall or corner
   kInsideSeen,     // recent scans saw points inside the box: a thin object seen from both sides
+  kAttached,       // a side runs on without a gap into a long surface: a porch, an annex
 };
 const char* to_string(RejectReason r);
+// Whether `r` is one of the structure rejections (issue 19).
+inline bool is_structure(RejectReason r) {
+  return r == RejectReason::kSideContinues || r == RejectReason::kInsideSeen ||
+         r == RejectReason::kAttached;
+}
 
 struct VehicleHypothesis {
   OrientedBox box;        // the vehicle estimate (pose = centre + long axis): the histogram peak
@@ -49,6 +55,7 @@ struct VehicleHypothesis {
   double side_continuation_m = 0.0;  // structure: longest continuation of a side beyond the
                                      // outer box (side_continuation.h; 0 when not run)
   int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
+  double attached_m = 0.0;     // structure: length of a surface a side runs on into (0: none)
   bool centre_in_view = true;  // the box centre's bearing lies within the scan's field of view
   bool accepted = false;       // passed stage 2
   RejectReason reason = RejectReason::kNone;

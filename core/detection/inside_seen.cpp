@@ -1,6 +1,9 @@
 #include "core/detection/inside_seen.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/detection/side_continuation.h"
 
 namespace parkmap {
 
@@ -27,15 +30,28 @@ int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& co
   return n;
 }
 
-void reject_inside_seen(Detection& d, const std::vector<Eigen::Vector2d>& context,
-                        const StructureOptions& options) {
-  if (options.max_points_inside < 0) return;
+void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
+                       double outer_ratio, const StructureOptions& options) {
   for (auto& h : d.hypotheses) {
     if (!h.accepted) continue;
-    h.points_inside = points_inside(h.box, context, options);
-    if (h.points_inside > options.max_points_inside) {
+    if (options.max_points_inside >= 0) {
+      h.points_inside = points_inside(h.box, context, options);
+      if (h.points_inside > options.max_points_inside) {
+        h.accepted = false;
+        h.reason = RejectReason::kInsideSeen;
+        continue;
+      }
+    }
+    if (options.side_continuation_m <= 0.0) continue;
+    const OrientedBox outer = h.box.scaled(outer_ratio);
+    for (int idx : h.filtered_segments) {
+      const double c =
+          context_continuation_m(d.segments[static_cast<size_t>(idx)], context, outer, options);
+      h.side_continuation_m = std::max(h.side_continuation_m, c);
+    }
+    if (h.side_continuation_m > options.side_continuation_m) {
       h.accepted = false;
-      h.reason = RejectReason::kInsideSeen;
+      h.reason = RejectReason::kSideContinues;
     }
   }
 }

@@ -19,10 +19,12 @@ namespace parkmap {
 int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& context,
                   const StructureOptions& options);
 
-// Rejects accepted hypotheses of `d` with more than max_points_inside such points
-// (RejectReason::kInsideSeen) and records the count in each accepted one's points_inside. No-op
-// when max_points_inside < 0.
-void reject_inside_seen(Detection& d, const std::vector<Eigen::Vector2d>& context,
-                        const StructureOptions& options);
+// The structure checks on accumulated points: rejects accepted hypotheses of `d` with more than
+// max_points_inside such points (RejectReason::kInsideSeen; off when max_points_inside < 0), or
+// a segment whose line the points continue more than side_continuation_m beyond the box scaled
+// by `outer_ratio` (kSideContinues, side_continuation.h; off when side_continuation_m is 0).
+// Records points_inside and side_continuation_m in the accepted ones.
+void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
+                       double outer_ratio, const StructureOptions& options);
 
 }  // namespace parkmap

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace parkmap {
 namespace {
@@ -66,6 +67,35 @@ double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& 
 }
 
 }  // namespace
+
+double context_continuation_m(const Segment& side, const std::vector<Eigen::Vector2d>& context,
+                              const OrientedBox& box, const StructureOptions& options) {
+  if (side.length() <= 0.0 || context.empty()) return 0.0;
+  const Eigen::Vector2d dir = side.vector().normalized();
+  const Eigen::Vector2d n(-dir.y(), dir.x());
+  // Coordinates along the line (from a) of the points on it, beyond either end of the segment.
+  const double len = side.length();
+  std::vector<double> before, after;  // distances beyond a (towards -dir) and beyond b
+  for (const auto& p : context) {
+    const Eigen::Vector2d d = p - side.a;
+    if (std::abs(d.dot(n)) > options.context_line_tolerance_m) continue;
+    const double t = d.dot(dir);
+    if (t < 0.0) before.push_back(-t);
+    if (t > len) after.push_back(t - len);
+  }
+  auto reach = [&](std::vector<double>& beyond) {
+    std::sort(beyond.begin(), beyond.end());
+    double r = 0.0;
+    for (double t : beyond) {
+      if (t - r > options.max_gap_m) break;
+      r = t;
+    }
+    return r;
+  };
+  const double worst_a = reach(before) - exit_along(side.a, -dir, box);
+  const double worst_b = len + reach(after) - exit_along(side.a, dir, box);
+  return std::max({0.0, worst_a, worst_b});
+}
 
 double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
                            const StructureOptions& options) {

@@ -4,6 +4,10 @@
 // car's side does not do is go on: its line ends at the car's corner, where the beams beyond it
 // pass into free space. A wall's line goes on beam after beam, behind nearer objects that hide
 // it, and across small gaps.
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "core/detection/structure_options.h"
 #include "core/geometry/oriented_box.h"
 #include "core/geometry/segment.h"
@@ -20,5 +24,13 @@ namespace parkmap {
 // along the line, 0 where the reach stays inside it. Sensor frame, sensor at the origin. Pure.
 double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
                            const StructureOptions& options);
+
+// The same in accumulated points (recent scans, this scan's sensor frame): a wall seen in pieces
+// from several places is long in them even where this scan shows a car-sized piece. From the
+// segment's ends outward, points within context_line_tolerance_m of its line extend it while
+// the gaps between them stay below max_gap_m. Returns the larger reach beyond `box` of the two
+// ends (0 inside it). Pure.
+double context_continuation_m(const Segment& side, const std::vector<Eigen::Vector2d>& context,
+                              const OrientedBox& box, const StructureOptions& options);
 
 }  // namespace parkmap

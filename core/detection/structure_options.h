@@ -14,6 +14,13 @@ struct StructureOptions {
   double max_gap_m = 0.3;         // free gaps in the line up to this length are crossed: a door is
                                   // wider, but the gap between two parked cars is >= 0.5 m
   int look_beams = 180;           // the walk along a side's line stops after this many beams
+  double context_line_tolerance_m = 0.15;  // ... in the accumulated points (registration error)
+
+  // A hypothesis whose segments run on, without a gap (attach_gap_m, within 2 beams), into a
+  // segment at least attach_min_length_m long that is not its own is built onto structure: a
+  // porch, an annex (0 disables). The gap between two parked cars, or a car and a wall, is wider.
+  double attach_min_length_m = 2.5;
+  double attach_gap_m = 0.15;
 
   // Accumulated points (recent scans placed by the motion estimate, issue 19) in the box's
   // inside, from other viewpoints: a thin object (a bench, a planter, a fence) seen from both
@@ -40,6 +47,15 @@ struct StructureOptions {
       FieldSpec{0.0, 5.0, "m", "side continuation: longest free gap in the line that is crossed"});
     v("look_beams", look_beams,
       FieldSpec{1, 2000, "", "side continuation: beams walked along the line at most"});
+    v("context_line_tolerance_m", context_line_tolerance_m,
+      FieldSpec{0.0, 1.0, "m",
+                "side continuation in the accumulated points: distance from the line on it"});
+    v("attach_min_length_m", attach_min_length_m,
+      FieldSpec{
+          0.0, 50.0, "m",
+          "reject a box whose side runs on without a gap into a segment this long (0 = off)"});
+    v("attach_gap_m", attach_gap_m,
+      FieldSpec{0.0, 2.0, "m", "attached structure: largest gap between the two segments"});
     v("max_points_inside", max_points_inside,
       FieldSpec{-1, 10000, "",
                 "accumulated points from recent scans allowed inside the shrunk box (-1 = off)"});

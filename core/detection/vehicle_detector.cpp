@@ -1,5 +1,6 @@
 #include "core/detection/vehicle_detector.h"
 
+#include "core/detection/attached_structure.h"
 #include "core/detection/overlap_resolution.h"
 #include "core/detection/side_continuation.h"
 #include "core/detection/vehicle_support.h"
@@ -10,13 +11,14 @@ namespace parkmap {
 namespace {
 
 // Rejects `h` (accepted by stage 2) when the scan continues one of its segments' lines beyond
-// the outer box by more than side_continuation_m (side_continuation.h); records the longest.
+// the outer box by more than side_continuation_m (side_continuation.h), or when its segments run
+// on into a long surface (attached_structure.h); records both measures.
 void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan,
                             const std::vector<Segment>& segments, const GatingOptions& gating,
                             const StructureOptions& structure) {
-  if (structure.side_continuation_m <= 0.0) return;
   const OrientedBox outer = h.box.scaled(gating.outer_ratio);
   for (int idx : h.filtered_segments) {
+    if (structure.side_continuation_m <= 0.0) break;
     const double c =
         side_continuation_m(segments[static_cast<size_t>(idx)], scan, outer, structure);
     h.side_continuation_m = std::max(h.side_continuation_m, c);
@@ -24,6 +26,13 @@ void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan,
   if (h.side_continuation_m > structure.side_continuation_m) {
     h.accepted = false;
     h.reason = RejectReason::kSideContinues;
+    return;
+  }
+  if (structure.attach_min_length_m <= 0.0) return;
+  h.attached_m = attached_length_m(h, segments, structure);
+  if (h.attached_m >= structure.attach_min_length_m) {
+    h.accepted = false;
+    h.reason = RejectReason::kAttached;
   }
 }
 

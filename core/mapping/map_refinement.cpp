@@ -353,7 +353,9 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
     std::unique_ptr<Problem> other = solve(true, &iterations, &cost_before);
     out.cost_from_filter = best->comparable_cost();
     out.cost_from_odometry = other->comparable_cost();
-    if (out.cost_from_odometry < out.cost_from_filter) {
+    // Ties go to the dead-reckoned start: where the vehicles cannot tell the two paths apart
+    // (the costs within refine_start_margin of each other), the odometry's is kept.
+    if (out.cost_from_odometry < out.cost_from_filter * (1.0 + options.refine_start_margin)) {
       best = std::move(other);
       out.iterations = iterations;
       out.cost_before = cost_before;

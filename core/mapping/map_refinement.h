@@ -49,9 +49,9 @@ struct MapRefinement {
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
 // `initial_vehicles` (the merged map) together (with mapping.refine_from_odometry also from the
-// dead-reckoned path, keeping the lower cost; with no vehicles that path is the result); steps
-// without an odometry link are tied to the
-// previous one by the laser-only random walk over the scans between them. Cost O(passes x
+// dead-reckoned path, keeping the lower cost, ties within refine_start_margin to the latter; with
+// no vehicles that path is the result); steps without an odometry link are tied to the previous
+// one by the laser-only random walk over the scans between them. Cost O(passes x
 // iterations x (observations x vehicles + vehicles x (steps + observations) + vehicles^3)).
 // Pure function.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,

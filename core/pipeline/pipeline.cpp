@@ -40,8 +40,7 @@ LandmarkShape landmark_shape(const Params& p) {
 // a wall is seen more of, not less) rule it out.
 bool rescuable(RejectReason r) {
   return r != RejectReason::kNone && r != RejectReason::kSeenThrough &&
-         r != RejectReason::kOverlapsBetter && r != RejectReason::kSideContinues &&
-         r != RejectReason::kInsideSeen;
+         r != RejectReason::kOverlapsBetter && !is_structure(r);
 }
 
 }  // namespace
@@ -174,12 +173,14 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   // from scan to scan by the particles' spread.
   const std::optional<Pose2> context_robot = context_pose(odometry);
   if (!context_robot) structure_context_.clear();
-  if (!points && context_robot && !structure_context_.empty() &&
-      params_.structure.max_points_inside >= 0 && detection->accepted_count() > 0) {
+  const bool context_checks =
+      params_.structure.max_points_inside >= 0 || params_.structure.side_continuation_m > 0.0;
+  if (!points && context_robot && !structure_context_.empty() && context_checks &&
+      detection->accepted_count() > 0) {
     auto checked = std::make_shared<Detection>(*detection);
-    reject_inside_seen(*checked,
-                       structure_context_.points_around(*context_robot * scan.sensor_in_robot),
-                       params_.structure);
+    reject_by_context(*checked,
+                      structure_context_.points_around(*context_robot * scan.sensor_in_robot),
+                      params_.gating.outer_ratio, params_.structure);
     detection = std::move(checked);
   }
   if (!points) {

@@ -34,14 +34,14 @@ TEST(InsideSeen, ABenchsFarFaceIsInside) {
   h.box = kBox;
   h.accepted = true;
   d.hypotheses.push_back(h);
-  reject_inside_seen(d, far_face, StructureOptions{});
+  reject_by_context(d, far_face, 1.2, StructureOptions{});
   EXPECT_FALSE(d.hypotheses[0].accepted);
   EXPECT_EQ(d.hypotheses[0].reason, RejectReason::kInsideSeen);
   // Disabled, nothing changes.
   d.hypotheses[0] = h;
   StructureOptions off;
   off.max_points_inside = -1;
-  reject_inside_seen(d, far_face, off);
+  reject_by_context(d, far_face, 1.2, off);
   EXPECT_TRUE(d.hypotheses[0].accepted);
 }
 

@@ -96,5 +96,58 @@ TEST(SideContinuation, TheDetectorRejectsABuildingCornerAndKeepsTheCarBesideIt) 
   EXPECT_TRUE(named);
 }
 
+TEST(SideContinuation, InAccumulatedPointsAWallSeenInPiecesIsLongAndARowOfCarsIsNot) {
+  // Recent scans saw the wall along y = 6 from x = -10 to 20 (every 5 cm); this scan only the
+  // piece x 2 - 6, the "side" of a box centred at (4, 6.9).
+  std::vector<Eigen::Vector2d> wall;
+  for (double x = -10.0; x <= 20.0; x += 0.05) wall.emplace_back(x, 6.0 + 0.03 * std::sin(7 * x));
+  Segment piece;
+  piece.a = {2.0, 6.0};
+  piece.b = {6.0, 6.0};
+  const OrientedBox outer = OrientedBox{Pose2(4.0, 6.9, 0.0), 4.5, 1.8}.scaled(1.2);
+  const StructureOptions o;
+  // The wall reaches x = 20, the outer box ends at 4 + 2.7.
+  EXPECT_NEAR(context_continuation_m(piece, wall, outer, o), 20.0 - 6.7, 0.06);
+  // The fronts of parked cars in a row: 1.8 m fronts every 2.5 m, 0.7 m gaps between them.
+  std::vector<Eigen::Vector2d> fronts;
+  for (int car = -4; car <= 4; ++car)
+    for (double x = 0.0; x <= 1.8; x += 0.05) fronts.emplace_back(2.5 * car + x, 6.0);
+  Segment front;
+  front.a = {0.0, 6.0};
+  front.b = {1.8, 6.0};
+  const OrientedBox car_outer = OrientedBox{Pose2(0.9, 8.25, kPi / 2), 4.5, 1.8}.scaled(1.2);
+  EXPECT_EQ(context_continuation_m(front, fronts, car_outer, o), 0.0);
+}
+
+TEST(AttachedStructure, APorchOnAFacadeIsRejectedAndAFreeStandingBoxOfItsSizeIsNot) {
+  // A facade along y = 8 with a 3.5 m x 2 m porch on it (x 6 - 9.5, y 6 - 8), seen from the
+  // road at the origin; the same box standing 0.6 m off the facade is a car.
+  auto scan_of = [](double gap_m) {
+    test::SyntheticWorld w;
+    w.add_wall({-4.0, 8.0}, {6.0, 8.0});
+    w.add_wall({9.5, 8.0}, {20.0, 8.0});
+    w.add_box(OrientedBox{Pose2(7.75, 7.0 - gap_m, 0.0), 3.5, 2.0});
+    if (gap_m > 0.0) w.add_wall({6.0, 8.0}, {9.5, 8.0});
+    return test::ray_cast(w, 361, -kPi / 2, kPi, 30.0, 0.005);
+  };
+  const VehicleDetector detector(VehicleModelOptions{}, SegmentationOptions{}, HistogramOptions{},
+                                 GatingOptions{}, StructureOptions{});
+  auto near_box = [](const Detection& d, RejectReason* reason) {
+    int accepted = 0;
+    for (const auto& h : d.hypotheses) {
+      if ((h.box.pose.translation() - Eigen::Vector2d(7.75, 6.6)).norm() > 1.0) continue;
+      accepted += h.accepted;
+      if (h.reason == RejectReason::kAttached) *reason = h.reason;
+    }
+    return accepted;
+  };
+  RejectReason porch = RejectReason::kNone, free = RejectReason::kNone;
+  VehicleDetector d1 = detector, d2 = detector;
+  EXPECT_EQ(near_box(d1.detect(scan_of(0.0)), &porch), 0);
+  EXPECT_EQ(porch, RejectReason::kAttached);
+  EXPECT_GE(near_box(d2.detect(scan_of(0.6)), &free), 1);
+  EXPECT_EQ(free, RejectReason::kNone);
+}
+
 }  // namespace
 }  // namespace parkmap

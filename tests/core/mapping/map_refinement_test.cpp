@@ -273,7 +273,9 @@ TEST(MapRefinement, StartingFromTheDeadReckonedPathKeepsTheLowerCost) {
       refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), {});
   EXPECT_GT(b.cost_from_filter, 0.0);
   EXPECT_GT(b.cost_from_odometry, 0.0);
-  EXPECT_EQ(b.started_from_odometry, b.cost_from_odometry < b.cost_from_filter);
+  EXPECT_EQ(
+      b.started_from_odometry,
+      b.cost_from_odometry < b.cost_from_filter * (1.0 + MappingOptions{}.refine_start_margin));
   EXPECT_LE(rmse(b.step_poses, w.truth), rmse(a.step_poses, w.truth) + 0.01);
 }
 
