@@ -28,9 +28,12 @@ struct StructureOptions {
   // the far sides, for registration errors and for vehicles shorter or narrower than the box
   // (the length is the model's where the scan does not show the far end: 3.8 m cars in a 4.5 m
   // box).
-  int max_points_inside = 2;
-  double inside_margin_length_m = 1.0;
-  double inside_margin_width_m = 0.4;
+  // Defaults from the lap study (scripts/study-slam, 16 laps): 2 points with margins of 1.0 and
+  // 0.4 m cost 0.03 of map recall (registration errors put cars' own far sides inside);
+  // 8 points with 1.3 and 0.6 m keep it (0.915 against 0.927 with the check off).
+  int max_points_inside = 8;
+  double inside_margin_length_m = 1.3;
+  double inside_margin_width_m = 0.6;
   int context_scans = 30;          // recent scans kept for the accumulated checks
   double context_spacing_m = 0.3;  // ... one kept per this much travel (or 10 degrees of turn)
   double context_radius_m = 30.0;  // ... their points within this of the scanner
