@@ -42,17 +42,10 @@ void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context
         continue;
       }
     }
-    if (options.side_continuation_m <= 0.0) continue;
     const OrientedBox outer = h.box.scaled(outer_ratio);
-    for (int idx : h.filtered_segments) {
-      const double c =
-          context_continuation_m(d.segments[static_cast<size_t>(idx)], context, outer, options);
-      h.side_continuation_m = std::max(h.side_continuation_m, c);
-    }
-    if (h.side_continuation_m > options.side_continuation_m) {
-      h.accepted = false;
-      h.reason = RejectReason::kSideContinues;
-    }
+    reject_continued_sides(h, d.segments, options, [&](const Segment& s) {
+      return context_continuation_m(s, context, outer, options);
+    });
   }
 }
 

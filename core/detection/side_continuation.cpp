@@ -12,9 +12,10 @@ namespace {
 // the line does not meet the box from there: where a line leaves the box (slab clipping).
 double exit_along(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                   const OrientedBox& box) {
-  const Eigen::Vector2d o = box.pose.inverse_transform(origin);
-  const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
-  const Eigen::Vector2d d(c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y());
+  const PoseFrame frame(box.pose);
+  const Eigen::Vector2d o = frame.inverse_transform(origin);
+  const Eigen::Vector2d d(frame.c * dir.x() + frame.s * dir.y(),
+                          -frame.s * dir.x() + frame.c * dir.y());
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   const double half[2] = {0.5 * box.length_m, 0.5 * box.width_m};
@@ -35,15 +36,14 @@ double exit_along(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
 // direction `dir`, where `out` (+1/-1) is the sign of the coordinate that grows outward. Returns
 // the reach: the outward coordinate of the last return on the line.
 double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& dir, double out,
-            const LaserScan& scan, const StructureOptions& o) {
+            const LaserScan& scan, const BeamEndpoints& beams, const StructureOptions& o) {
   const Eigen::Vector2d n(-dir.y(), dir.x());
   const double line_offset = a.dot(n);  // the line: {p : p . n = line_offset}
-  double reach = out * (scan.point(end) - a).dot(dir);
+  double reach = out * (beams.point(end) - a).dot(dir);
   for (int k = 1; k <= o.look_beams; ++k) {
     const int i = end + k * step;
     if (i < 0 || i >= scan.size()) break;  // the field of view ends
-    const double bearing = scan.angle(i);
-    const Eigen::Vector2d u(std::cos(bearing), std::sin(bearing));
+    const Eigen::Vector2d u = beams.direction(i);
     const double un = u.dot(n);
     // Where the ray meets the line; a ray parallel to it or meeting it behind the sensor sees
     // no more of the line.
@@ -52,7 +52,7 @@ double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& 
     if (lambda <= 0.0) break;
     const double crossing = out * (lambda * u - a).dot(dir);
     if (scan.is_valid(i)) {
-      const Eigen::Vector2d p = scan.point(i);
+      const Eigen::Vector2d& p = beams.point(i);
       if (std::abs(p.dot(n) - line_offset) <= o.line_tolerance_m) {
         reach = std::max(reach, out * (p - a).dot(dir));
         continue;
@@ -97,8 +97,8 @@ double context_continuation_m(const Segment& side, const std::vector<Eigen::Vect
   return std::max({0.0, worst_a, worst_b});
 }
 
-double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
-                           const StructureOptions& options) {
+double side_continuation_m(const Segment& side, const LaserScan& scan, const BeamEndpoints& beams,
+                           const OrientedBox& box, const StructureOptions& options) {
   if (side.first_beam < 0 || side.last_beam < side.first_beam || side.length() <= 0.0) return 0.0;
   const Eigen::Vector2d dir = side.vector().normalized();
   double worst = 0.0;
@@ -107,7 +107,7 @@ double side_continuation_m(const Segment& side, const LaserScan& scan, const Ori
     const bool first = end == side.first_beam;
     const double out = first ? -1.0 : 1.0;
     const int step = first ? -1 : 1;
-    const double reach = walk(end, step, side.a, dir, out, scan, options);
+    const double reach = walk(end, step, side.a, dir, out, scan, beams, options);
     // Where the line leaves the box, in the same outward coordinate from a.
     const double exit = exit_along(side.a, out * dir, box);
     worst = std::max(worst, reach - exit);

@@ -8,9 +8,13 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
+#include "core/detection/detection.h"
 #include "core/detection/structure_options.h"
 #include "core/geometry/oriented_box.h"
 #include "core/geometry/segment.h"
+#include "core/scan/beam_endpoints.h"
 #include "core/scan/laser_scan.h"
 
 namespace parkmap {
@@ -22,8 +26,25 @@ namespace parkmap {
 // max_gap_m, the end of the field of view, a ray parallel to the line or
 // look_beams beams end the walk. The result is the larger of the two ends' reach beyond the box
 // along the line, 0 where the reach stays inside it. Sensor frame, sensor at the origin. Pure.
-double side_continuation_m(const Segment& side, const LaserScan& scan, const OrientedBox& box,
-                           const StructureOptions& options);
+// `beams` holds `scan`'s endpoints and directions (BeamEndpoints::of(scan) called): the walk
+// runs per scan on every accepted hypothesis, so it takes no sin or cos of its own.
+double side_continuation_m(const Segment& side, const LaserScan& scan, const BeamEndpoints& beams,
+                           const OrientedBox& box, const StructureOptions& options);
+
+// Takes the longest `measure(segment)` over `h`'s filtered segments into h.side_continuation_m
+// and rejects `h` (RejectReason::kSideContinues) when it exceeds side_continuation_m (0: off).
+template <class Measure>
+void reject_continued_sides(VehicleHypothesis& h, const std::vector<Segment>& segments,
+                            const StructureOptions& options, Measure measure) {
+  if (options.side_continuation_m <= 0.0) return;
+  for (int idx : h.filtered_segments)
+    h.side_continuation_m =
+        std::max(h.side_continuation_m, measure(segments[static_cast<size_t>(idx)]));
+  if (h.side_continuation_m > options.side_continuation_m) {
+    h.accepted = false;
+    h.reason = RejectReason::kSideContinues;
+  }
+}
 
 // The same in accumulated points (recent scans, this scan's sensor frame): a wall seen in pieces
 // from several places is long in them even where this scan shows a car-sized piece. From the

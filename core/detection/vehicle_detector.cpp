@@ -13,22 +13,14 @@ namespace {
 // Rejects `h` (accepted by stage 2) when the scan continues one of its segments' lines beyond
 // the outer box by more than side_continuation_m (side_continuation.h), or when its segments run
 // on into a long surface (attached_structure.h); records both measures.
-void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan,
+void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const BeamEndpoints& beams,
                             const std::vector<Segment>& segments, const GatingOptions& gating,
                             const StructureOptions& structure) {
   const OrientedBox outer = h.box.scaled(gating.outer_ratio);
-  for (int idx : h.filtered_segments) {
-    if (structure.side_continuation_m <= 0.0) break;
-    const double c =
-        side_continuation_m(segments[static_cast<size_t>(idx)], scan, outer, structure);
-    h.side_continuation_m = std::max(h.side_continuation_m, c);
-  }
-  if (h.side_continuation_m > structure.side_continuation_m) {
-    h.accepted = false;
-    h.reason = RejectReason::kSideContinues;
-    return;
-  }
-  if (structure.attach_min_length_m <= 0.0) return;
+  reject_continued_sides(h, segments, structure, [&](const Segment& s) {
+    return side_continuation_m(s, scan, beams, outer, structure);
+  });
+  if (!h.accepted || structure.attach_min_length_m <= 0.0) return;
   h.attached_m = attached_length_m(h, segments, structure);
   if (h.attached_m >= structure.attach_min_length_m) {
     h.accepted = false;
@@ -68,7 +60,7 @@ Detection VehicleDetector::detect(const LaserScan& scan) {
     // Stage 2: edge filtering and vehicle support (3.2, 3.3).
     gate_hypothesis(h, scan, d.segments, vehicle_, gating_);
     // Beyond the paper (issue 19): a side the scan continues past the box is structure.
-    if (h.accepted) reject_structure_sides(h, scan, d.segments, gating_, structure_);
+    if (h.accepted) reject_structure_sides(h, scan, endpoints_, d.segments, gating_, structure_);
     d.hypotheses.push_back(std::move(h));
   }
   reject_overlapping(d.hypotheses, gating_);

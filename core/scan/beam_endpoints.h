@@ -17,6 +17,11 @@ class BeamEndpoints {
   // Endpoint of every beam of `scan` (those of invalid beams are whatever their range gives).
   // Valid until the next call.
   const std::vector<Eigen::Vector2d>& of(const LaserScan& scan);
+  // After of(scan): beam i's endpoint and unit direction (sensor frame), from the cached table.
+  const Eigen::Vector2d& point(int i) const { return points_[static_cast<size_t>(i)]; }
+  Eigen::Vector2d direction(int i) const {
+    return {cos_[static_cast<size_t>(i)], sin_[static_cast<size_t>(i)]};
+  }
 
  private:
   double angle_min_rad_ = 0.0;

@@ -29,13 +29,15 @@ TEST(SideContinuation, ACarsSideEndsAtItsCorner) {
   test::SyntheticWorld w;
   w.add_box(car);
   const LaserScan scan = test::ray_cast(w, 361, -kPi / 2, kPi, 30.0, 0.0);
+  BeamEndpoints beams;
+  beams.of(scan);
   const auto c = car.corners();
   // Both seen sides: the one towards the sensor of each kind.
   for (int k = 0; k < 4; ++k) {
     const Segment s =
         seen_part(scan, c[static_cast<size_t>(k)], c[static_cast<size_t>((k + 1) % 4)]);
     if (s.first_beam < 0 || s.length() < 0.5) continue;
-    EXPECT_LE(side_continuation_m(s, scan, car.scaled(1.2), StructureOptions{}), 0.0) << k;
+    EXPECT_LE(side_continuation_m(s, scan, beams, car.scaled(1.2), StructureOptions{}), 0.0) << k;
   }
 }
 
@@ -47,16 +49,18 @@ TEST(SideContinuation, AWallGoesOnBehindAnOccluderAndAcrossASmallGap) {
   w.add_wall({12.2, 6.0}, {20.0, 6.0});
   w.add_box(OrientedBox{Pose2(9.0, 3.0, 0.0), 0.6, 0.6});
   const LaserScan scan = test::ray_cast(w, 361, -kPi / 2, kPi, 40.0, 0.0);
+  BeamEndpoints beams;
+  beams.of(scan);
   const Segment piece = seen_part(scan, {2.0, 6.0}, {6.0, 6.0});
   ASSERT_GE(piece.first_beam, 0);
   const OrientedBox box{Pose2(4.0, 5.1, 0.0), 4.5, 1.8};
-  const double c = side_continuation_m(piece, scan, box.scaled(1.2), StructureOptions{});
+  const double c = side_continuation_m(piece, scan, beams, box.scaled(1.2), StructureOptions{});
   // The wall runs to x = 20, the outer box ends at x = 4 + 2.7; at grazing incidence the last
   // returns thin out, so at least to x = 15.
   EXPECT_GT(c, 15.0 - 6.7);
   StructureOptions no_gaps;
   no_gaps.max_gap_m = 0.1;  // the 0.2 m gap then ends the walk (and the far end reaches -2)
-  EXPECT_LT(side_continuation_m(piece, scan, box.scaled(1.2), no_gaps), 12.2 - 6.7);
+  EXPECT_LT(side_continuation_m(piece, scan, beams, box.scaled(1.2), no_gaps), 12.2 - 6.7);
 }
 
 TEST(SideContinuation, TheDetectorRejectsABuildingCornerAndKeepsTheCarBesideIt) {
