@@ -73,6 +73,8 @@ set(PARKMAP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared rea
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
+# The pose graph (core/graph): Debian libceres-dev.
+find_package(Ceres 2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

@@ -251,23 +251,22 @@ def main():
             parts = dict(kv.split(":") for kv in name.split("/")[1:])
             rows.append([int(e.get("vehicles", 0)), parts["laps"], int(e.get("steps", 0)),
                          int(e.get("observations", 0)), f"{fmt(cpu_us(e) / 1000.0)} ms",
-                         f"{fmt(e.get('schur_mb', 0.0))} MB"])
+                         int(e.get("iterations", 0))])
     if rows:
         rows.sort(key=lambda r: (int(r[1]), r[0]))
         md.append("## Final map refinement (`refinement_bench.cpp`)\n")
         md.append("The least-squares refinement of the map and path at the end of a run "
-                  "(`core/mapping/map_refinement.h`; 3 passes x 4 Gauss-Newton iterations) on a "
-                  "synthetic car park: a loop with cars on both sides every 2.5 m, driven 1 or 4 "
-                  "times, one step per 0.5 m. The normal equations are solved by eliminating the "
-                  "path onto the vehicles (`chain_schur_solver.h`): memory O(steps) with a small "
-                  "constant plus the dense reduced system over the vehicles (last column), time "
-                  "O(vehicles x (steps + observations) + vehicles^3) per iteration. The general "
-                  "sparse Cholesky it replaced (session 5) took, on the same problems, 99 / 264 / "
-                  "546 / 1,115 ms (1 lap) and 321 / 1,178 / 2,379 / 4,729 ms (4 laps) for 50 / "
-                  "150 / 300 / 600 vehicles, and its fill grew with every loop closed (8 KB per "
-                  "step on the 20,000-scan run below).\n")
+                  "(`core/mapping/map_refinement.h`: the Ceres pose graph of `core/graph`, 3 "
+                  "passes of at most 25 Levenberg-Marquardt iterations, sparse Cholesky, with the "
+                  "odometry calibration; total iterations in the last column) on a synthetic car "
+                  "park: a loop with cars on both sides every 2.5 m, driven 1 or 4 times, one step "
+                  "per 0.5 m. The hand-written Gauss-Newton it replaced (issue 18; 3 x 4 "
+                  "iterations, the path eliminated onto the vehicles) took 38 / 151 / 563 / 2,651 "
+                  "ms (1 lap) and 135 / 537 / 1,731 ms (4 laps) for 50 / 150 / 300 / 600 "
+                  "vehicles: Ceres is slower on the small problems and faster on the largest, "
+                  "and converges where 4 iterations did not.\n")
         md.append(table(["vehicles", "laps", "steps", "observations", "CPU time",
-                         "reduced system"], rows) + "\n")
+                         "iterations"], rows) + "\n")
 
     # ---- pipeline
     rows = []

@@ -11,8 +11,9 @@
 // Runs the whole pipeline (detection, FastSLAM, map construction; core/pipeline/pipeline.h)
 // over a log or a live scanner and writes DIR/map.json, trajectory.csv (weighted mean),
 // trajectory_best.csv (best particle), trajectory_odom.csv (dead reckoning, when the log has
-// odometry) and stats.json. A progress bar goes to stderr when it is a terminal. The same
-// input, params and seed give the same map and trajectories.
+// odometry), closures.csv (the loop closures of the refined path, when refined) and stats.json. A
+// progress bar goes to stderr when it is a terminal. The same input, params and seed give the same
+// map and trajectories.
 #include <unistd.h>
 
 #include <chrono>
@@ -29,6 +30,7 @@
 #include "app/cli/stop_signal.h"
 #include "core/io/atomic_file.h"
 #include "core/io/log_open.h"
+#include "core/io/loop_closures_csv.h"
 #include "core/io/map_json.h"
 #include "core/io/params_json.h"
 #include "core/io/trajectory_csv.h"
@@ -107,6 +109,8 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
   const VehicleMap map = pipeline.build_map(name, &refinement);
   save_map_file((dir / "map.json").string(), map);
   save_trajectory_csv((dir / "trajectory.csv").string(), map.trajectory);
+  if (refinement.steps > 0)
+    save_loop_closures_csv((dir / "closures.csv").string(), refinement.closures, map.trajectory);
   save_trajectory_csv((dir / "trajectory_best.csv").string(),
                       pipeline.best_trajectory().to_trajectory());
   if (!pipeline.odometry_trajectory().empty()) {
@@ -126,12 +130,23 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"cost_before", refinement.cost_before},
         {"cost_after", refinement.cost_after},
         {"started_from_odometry", refinement.started_from_odometry},
+        {"scan_links", refinement.scan_links},
         {"cost_from_filter", refinement.cost_from_filter},
         {"cost_from_odometry", refinement.cost_from_odometry},
         {"odometry_scale_error", refinement.odometry_scale_error},
         {"odometry_rotation_scale_error", refinement.odometry_rotation_scale_error},
         {"odometry_heading_drift_rad_per_m", refinement.odometry_heading_drift_rad_per_m},
         {"ms", refinement.elapsed_ms}};
+    const LoopClosureSearch& l = refinement.loops;
+    j["loop_closure"] = {{"candidates", l.candidates},
+                         {"accepted", l.accepted.size()},
+                         {"rejected",
+                          {{"low_score", l.low_score},
+                           {"ambiguous", l.ambiguous},
+                           {"degenerate", l.degenerate},
+                           {"too_few_points", l.too_few_points},
+                           {"inconsistent", l.inconsistent}}},
+                         {"search_ms", l.ms}};
   }
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });

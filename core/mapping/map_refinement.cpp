@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/geometry/angle.h"
-#include "core/mapping/chain_schur_solver.h"
+#include "core/graph/pose_graph.h"
 #include "core/slam/motion_model.h"
 
 namespace parkmap {
@@ -15,20 +15,8 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-Pose2 plus(const Pose2& p, const Vec3& d) { return {p.x + d.x(), p.y + d.y(), p.theta + d.z()}; }
-
-// Odometry factor: the relative motion between two steps against the odometry's, the latter
-// corrected by the odometry's calibration c = (translation scale error, rotation scale error,
-// heading drift in rad per metre): measured distance = true x (1 + c0), measured turn =
-// true x (1 + c1) + c2 x distance. Those are the systematic errors of wheel odometry (a wheel
-// radius, a track width, a misaligned wheel) that the filter's random-walk model cannot
-// represent: over a lap they are metres, not the model's decimetres.
-Vec3 motion_residual(const Pose2& a, const Pose2& b, const Pose2& measured, const Vec3& c) {
-  const Pose2 d = a.between(b);
-  const double s = 1.0 + c(0);
-  const double turn = (measured.theta - c(2) * std::hypot(measured.x, measured.y)) / (1.0 + c(1));
-  return {d.x - measured.x / s, d.y - measured.y / s, angle_diff(d.theta, turn)};
-}
+// Huber's cost of a whitened residual norm (chi = sqrt(r' W r)), as the pose graph's.
+double huber_cost(double chi, double k) { return chi <= k ? chi * chi : 2.0 * k * chi - k * k; }
 
 // Observation factor: where the vehicle appears from the step's sensor against the detection.
 // The axis is compared modulo pi (a vehicle's axis has no direction).
@@ -37,41 +25,6 @@ Vec3 observation_residual(const Pose2& robot, const Pose2& sensor_in_robot, cons
   const Pose2 local = (robot * sensor_in_robot).between(vehicle);
   return {local.x - z.x(), local.y - z.y(), axis_diff(local.theta, z.z())};
 }
-
-// One factor linearised: residual r and its Jacobians over the two 3-blocks it touches
-// (central differences: the residuals are smooth away from the angle wrap, which the
-// residuals' own wrapping handles).
-struct Linearised {
-  Vec3 r;
-  Mat3 ja, jb;
-  Mat3 jc = Mat3::Zero();  // over the odometry calibration (motion factors only)
-};
-
-// Central differences of f(e) at e = 0 over the three components of a perturbation e.
-template <class F>
-Mat3 numeric_jacobian(F f) {
-  constexpr double kStep = 1e-6;
-  Mat3 j;
-  for (int k = 0; k < 3; ++k) {
-    Vec3 e = Vec3::Zero();
-    e(k) = kStep;
-    j.col(k) = (f(e) - f(-e)) / (2.0 * kStep);
-  }
-  return j;
-}
-
-template <class F>
-Linearised linearise(const Pose2& a, const Pose2& b, F residual) {
-  Linearised l;
-  l.r = residual(a, b);
-  l.ja = numeric_jacobian([&](const Vec3& e) { return residual(plus(a, e), b); });
-  l.jb = numeric_jacobian([&](const Vec3& e) { return residual(a, plus(b, e)); });
-  return l;
-}
-
-// Huber weight of a whitened residual norm (chi = sqrt(r' W r)).
-double huber_weight(double chi, double k) { return chi <= k ? 1.0 : k / chi; }
-double huber_cost(double chi, double k) { return chi <= k ? chi * chi : 2.0 * k * chi - k * k; }
 
 // An observation (step, index in the step) associated to a map vehicle. Its information is
 // recomputed from the step's noise where it is needed: kept here it tripled the association's
@@ -83,14 +36,20 @@ struct Association {
 class Problem {
  public:
   Problem(const RefinementSteps& steps, const SlamOptions& slam, const MappingOptions& o,
-          std::vector<Pose2> poses, std::vector<Pose2> vehicles)
+          std::vector<Pose2> poses, std::vector<Pose2> vehicles,
+          const std::vector<LoopClosure>& closures, const LoopClosureOptions& loop)
       : steps_(steps),
         slam_(slam),
         o_(o),
+        loop_(loop),
         poses_(std::move(poses)),
-        vehicles_(std::move(vehicles)) {
+        vehicles_(std::move(vehicles)),
+        closures_(closures) {
+    std::erase_if(closures_, [&](const LoopClosure& c) {
+      return c.from < 0 || c.to <= c.from || static_cast<size_t>(c.to) >= poses_.size();
+    });
     for (const auto& s : steps_) observations_ += s->observations.size();
-    motion_info_.resize(steps_.size());
+    motion_cov_.resize(steps_.size());
     motion_.resize(steps_.size());
     for (size_t i = 1; i < steps_.size(); ++i) {
       Mat3 cov;
@@ -107,7 +66,7 @@ class Problem {
       }
       // A floor keeps a standstill's zero-variance motion invertible (1 mm, 0.1 mrad).
       cov += Vec3(1e-6, 1e-6, 1e-8).asDiagonal();
-      motion_info_[i] = cov.inverse();
+      motion_cov_[i] = cov;
     }
   }
 
@@ -139,20 +98,7 @@ class Problem {
   }
 
   // The robust cost with the current associations (kept in cost_ after each change).
-  double cost() const {
-    double c = 0.0;
-    for (size_t i = 1; i < steps_.size(); ++i) {
-      const Vec3 r = motion_residual(poses_[i - 1], poses_[i], motion_[i], calibration(i));
-      c += r.dot(motion_info_[i] * r);
-    }
-    c += calibration_.dot(calibration_information() * calibration_);
-    for (const Association& a : associations_) {
-      const Vec3 r = observation_residual(poses_[a.step], steps_[a.step]->sensor_in_robot,
-                                          vehicles_[a.vehicle], observation(a).z);
-      c += huber_cost(std::sqrt(r.dot(information(a) * r)), o_.refine_huber);
-    }
-    return c;
-  }
+  double cost() const { return graph().cost(); }
 
   // The cost of the current state made comparable between two states whose associations
   // differ: an observation left out costs what one at the gate would.
@@ -167,7 +113,13 @@ class Problem {
   void restart_from_motion_chain() {
     std::vector<Pose2> chain(poses_.size());
     chain[0] = poses_[0];
-    for (size_t i = 1; i < poses_.size(); ++i) chain[i] = chain[i - 1] * motion_[i];
+    for (size_t i = 1; i < poses_.size(); ++i) {
+      // Without odometry between two steps, their scan-matching link (if any) is the better
+      // dead reckoning than the filter's own motion.
+      const auto& scan = steps_[i]->scan_link;
+      const bool by_scan = !linked(i) && o_.refine_scan_links && scan;
+      chain[i] = chain[i - 1] * (by_scan ? scan->delta : motion_[i]);
+    }
     struct Mean {
       double x = 0.0, y = 0.0, c = 0.0, s = 0.0;
       int n = 0;
@@ -193,85 +145,63 @@ class Problem {
     calibration_ = Vec3::Zero();
   }
 
-  // One Gauss-Newton step over all poses (but the first, which anchors the frame) and vehicles;
-  // false (and nothing changed) when the step would raise the cost (the linearisation no longer
-  // holds: the pass has converged or the association changed too much).
-  bool iterate() {
-    const std::vector<Pose2> poses = poses_, vehicles = vehicles_;
-    if (!step()) return false;
-    const double after = cost();
-    if (after <= cost_) {
-      cost_ = after;
-      return true;
+  // Solves the pose graph of the current associations (the first pose anchors the frame) by
+  // at most refine_iterations Levenberg-Marquardt steps; returns the steps taken.
+  // Closures inconsistent with the rest after the solve are dropped and the graph solved again
+  // (at most a few rounds).
+  int solve() {
+    int iterations = 0;
+    for (int round = 0; round < 4; ++round) {
+      std::vector<int> closure_factors;
+      PoseGraph g = graph(&closure_factors);
+      PoseGraphSolveOptions so;
+      so.max_iterations = o_.refine_iterations;
+      const PoseGraphSolveReport report = g.solve(so);
+      if (!report.usable) break;
+      for (size_t i = 0; i < poses_.size(); ++i) poses_[i] = g.pose(static_cast<int>(i));
+      for (size_t j = 0; j < vehicles_.size(); ++j) vehicles_[j] = g.vehicle(static_cast<int>(j));
+      calibration_ = g.calibration();
+      cost_ = report.final_cost;
+      iterations += report.iterations;
+      const size_t before = closures_.size();
+      std::vector<LoopClosure> kept;
+      for (size_t k = 0; k < closures_.size(); ++k) {
+        if (g.motion_chi2(closure_factors[k]) <= loop_.max_chi2) kept.push_back(closures_[k]);
+      }
+      closures_ = std::move(kept);
+      dropped_ += static_cast<int>(before - closures_.size());
+      if (closures_.size() == before) break;
     }
-    poses_ = poses;
-    vehicles_ = vehicles;
-    return false;
+    return iterations;
   }
 
  private:
-  bool step() {
-    const int np = static_cast<int>(poses_.size()), nv = static_cast<int>(vehicles_.size());
-    // Blocks as numbered here: pose i, vehicle np + j, the odometry calibration np + nv. The
-    // first pose anchors the frame and is not a variable: the solver's blocks are these minus
-    // one (the poses 1 .. np-1 form its chain; the vehicles and the calibration its dense part).
-    ChainSchurSolver solver(np - 1, nv + 1);
-    const auto var = [](int block) { return block - 1; };  // the solver's block; -1: the anchor
-    // A factor over blocks (index, Jacobian): J' W r into g, J' W J into H's lower triangle.
-    auto add = [&](std::initializer_list<std::pair<int, const Mat3*>> blocks, const Vec3& r,
-                   const Mat3& w) {
-      for (const auto& [bu, ju] : blocks) {
-        if (var(bu) < 0) continue;
-        const Mat3 wju = w * *ju;
-        solver.add_gradient(var(bu), wju.transpose() * r);
-        for (const auto& [bv, jv] : blocks)
-          if (var(bv) >= 0 && bv <= bu)
-            solver.add_hessian(var(bu), var(bv), ju->transpose() * w * *jv);
-      }
-    };
-    const int calibration_block = np + nv;
-    for (int i = 1; i < np; ++i) {
-      const size_t k = static_cast<size_t>(i);
-      const Pose2 m = motion_[k];
-      const Vec3 c = calibration(k);
-      Linearised l = linearise(poses_[k - 1], poses_[k], [&](const Pose2& a, const Pose2& b) {
-        return motion_residual(a, b, m, c);
-      });
-      if (linked(k) && o_.refine_odometry_calibration) {
-        l.jc = numeric_jacobian(
-            [&](const Vec3& e) { return motion_residual(poses_[k - 1], poses_[k], m, c + e); });
-        add({{i - 1, &l.ja}, {i, &l.jb}, {calibration_block, &l.jc}}, l.r, motion_info_[k]);
-      } else {
-        add({{i - 1, &l.ja}, {i, &l.jb}}, l.r, motion_info_[k]);
-      }
+  // The factors of the current state: the motion links (odometry, or the laser-only random
+  // walk), the scan-matching links (robust: a wrong match is one outlier among many links), and
+  // every associated observation (robust against wrong associations).
+  PoseGraph graph(std::vector<int>* closure_factors = nullptr) const {
+    PoseGraph g;
+    for (const Pose2& p : poses_) g.add_pose(p);
+    g.fix_pose(0);
+    for (const Pose2& v : vehicles_) g.add_vehicle(v);
+    // The calibration's prior: zero, within a few per cent (held at zero when off).
+    if (o_.refine_odometry_calibration) g.enable_calibration(Vec3(0.05, 0.05, 0.01), calibration_);
+    for (size_t i = 1; i < steps_.size(); ++i) {
+      const int a = static_cast<int>(i) - 1, b = static_cast<int>(i);
+      g.add_motion(a, b, motion_[i], motion_cov_[i], 0.0, linked(i));
+      if (o_.refine_scan_links && steps_[i]->scan_link)
+        g.add_motion(a, b, steps_[i]->scan_link->delta, steps_[i]->scan_link->cov, o_.refine_huber);
     }
-    for (const Association& a : associations_) {
-      const Pose2& s = steps_[static_cast<size_t>(a.step)]->sensor_in_robot;
-      const Vec3& z = observation(a).z;
-      const Linearised l = linearise(
-          poses_[static_cast<size_t>(a.step)], vehicles_[static_cast<size_t>(a.vehicle)],
-          [&](const Pose2& p, const Pose2& v) { return observation_residual(p, s, v, z); });
-      const Mat3 info = information(a);
-      const double w = huber_weight(std::sqrt(l.r.dot(info * l.r)), o_.refine_huber);
-      add({{a.step, &l.ja}, {np + a.vehicle, &l.jb}}, l.r, w * info);
+    for (const LoopClosure& c : closures_) {
+      const int k = g.add_motion(c.from, c.to, c.measured, c.covariance, o_.refine_huber);
+      if (closure_factors) closure_factors->push_back(k);
     }
-    // Every vehicle needs some observation; a weak prior keeps an unobserved one in place.
-    for (int j = 0; j < nv; ++j)
-      solver.add_hessian(var(np + j), var(np + j), 1e-6 * Mat3::Identity());
-    // The calibration's prior: zero, within a few per cent (or held at zero when off).
-    solver.add_hessian(var(calibration_block), var(calibration_block), calibration_information());
-    solver.add_gradient(var(calibration_block), calibration_information() * calibration_);
-    Eigen::VectorXd dx;
-    if (!solver.solve(dx)) return false;
-    for (int i = 1; i < np; ++i)
-      poses_[static_cast<size_t>(i)] =
-          plus(poses_[static_cast<size_t>(i)], dx.segment<3>(3 * var(i)));
-    for (int j = 0; j < nv; ++j) {
-      Pose2& v = vehicles_[static_cast<size_t>(j)];
-      v = plus(v, dx.segment<3>(3 * var(np + j)));
+    for (const Association& as : associations_) {
+      const RefinementObservation& ob = observation(as);
+      g.add_observation(as.step, as.vehicle, steps_[static_cast<size_t>(as.step)]->sensor_in_robot,
+                        ob.z, ob.noise, o_.refine_huber);
     }
-    calibration_ += dx.segment<3>(3 * var(calibration_block));
-    return true;
+    return g;
   }
 
  public:
@@ -279,20 +209,14 @@ class Problem {
   const std::vector<Pose2>& vehicles() const { return vehicles_; }
   int associated() const { return static_cast<int>(associations_.size()); }
   const Vec3& calibration() const { return calibration_; }
+  const std::vector<LoopClosure>& closures() const { return closures_; }
+  int closures_dropped() const { return dropped_; }
   double current_cost() const { return cost_; }
 
  private:
   bool linked(size_t i) const {
     return steps_[i]->linked && steps_[i]->odometry && steps_[i - 1]->odometry;
   }
-  // The calibration applies to odometry links only (a random-walk link has no odometry).
-  Vec3 calibration(size_t i) const { return linked(i) ? calibration_ : Vec3::Zero(); }
-  Mat3 calibration_information() const {
-    // Off: the block is in no factor, so it stays exactly zero.
-    if (!o_.refine_odometry_calibration) return Mat3::Identity();
-    return Vec3(1.0 / (0.05 * 0.05), 1.0 / (0.05 * 0.05), 1.0 / (0.01 * 0.01)).asDiagonal();
-  }
-
   const RefinementObservation& observation(const Association& a) const {
     return steps_[static_cast<size_t>(a.step)]->observations[static_cast<size_t>(a.observation)];
   }
@@ -301,40 +225,72 @@ class Problem {
   const RefinementSteps& steps_;
   const SlamOptions& slam_;
   const MappingOptions& o_;
+  const LoopClosureOptions& loop_;
   std::vector<Pose2> poses_;
   std::vector<Pose2> vehicles_;
+  std::vector<LoopClosure> closures_;
+  int dropped_ = 0;
   std::vector<Pose2> motion_;
-  std::vector<Mat3> motion_info_;
+  std::vector<Mat3> motion_cov_;
   std::vector<Association> associations_;
   size_t observations_ = 0;  // of all steps
   Vec3 calibration_ = Vec3::Zero();
   double cost_ = 0.0;  // cost() of the current state
 };
 
+// The motion factors alone, solved from the dead-reckoned path.
+std::unique_ptr<Problem> solve_motion_only(const RefinementSteps& steps,
+                                           const std::vector<Pose2>& initial_poses,
+                                           const SlamOptions& slam, const MappingOptions& options,
+                                           const std::vector<LoopClosure>& closures,
+                                           const LoopClosureOptions& loop) {
+  auto p = std::make_unique<Problem>(steps, slam, options, initial_poses, std::vector<Pose2>{},
+                                     closures, loop);
+  p->restart_from_motion_chain();
+  p->solve();
+  return p;
+}
+
 }  // namespace
+
+std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
+                                    const std::vector<Pose2>& initial_poses,
+                                    const SlamOptions& slam, const MappingOptions& options,
+                                    const std::vector<LoopClosure>& closures,
+                                    const LoopClosureOptions& loop) {
+  if (steps.size() < 2 || steps.size() != initial_poses.size()) return initial_poses;
+  return solve_motion_only(steps, initial_poses, slam, options, closures, loop)->poses();
+}
 
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
-                         const MappingOptions& options) {
+                         const MappingOptions& options, const std::vector<LoopClosure>& closures,
+                         const LoopClosureOptions& loop) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
   out.steps = static_cast<int>(steps.size());
-  for (const auto& s : steps) out.observations += static_cast<int>(s->observations.size());
+  for (const auto& s : steps) {
+    out.observations += static_cast<int>(s->observations.size());
+    if (s->scan_link && options.refine_scan_links && &s != &steps.front()) ++out.scan_links;
+  }
   if (steps.size() < 2 || steps.size() != initial_poses.size() || options.refine_passes <= 0)
     return out;
   if (initial_vehicles.empty()) {
-    // Nothing but the motion links: their solution is the dead-reckoned path.
+    // Nothing but the motion factors: without scan links and closures their solution is the
+    // dead-reckoned path.
     if (options.refine_from_odometry) {
-      Problem chain(steps, slam, options, initial_poses, initial_vehicles);
-      chain.restart_from_motion_chain();
-      out.step_poses = chain.poses();
+      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop);
+      out.step_poses = p->poses();
+      out.closures = p->closures();
+      out.closures_dropped = p->closures_dropped();
       out.started_from_odometry = true;
     }
     return out;
   }
   auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
-    auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles);
+    auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles,
+                                             closures, loop);
     if (from_odometry) {
       problem->associate();  // with the filter's path, to place the vehicles from the new one
       problem->restart_from_motion_chain();
@@ -342,7 +298,7 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
     for (int pass = 0; pass < options.refine_passes; ++pass) {
       problem->associate();
       if (pass == 0) *cost_before = problem->current_cost();
-      for (int it = 0; it < options.refine_iterations && problem->iterate(); ++it) ++*iterations;
+      *iterations += problem->solve();
     }
     return problem;
   };
@@ -371,6 +327,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   out.odometry_heading_drift_rad_per_m = problem.calibration()(2);
   out.vehicles = problem.vehicles();
   for (Pose2& v : out.vehicles) v.theta = normalize_axis(v.theta);
+  out.closures = problem.closures();
+  out.closures_dropped = problem.closures_dropped();
   return out;
 }
 

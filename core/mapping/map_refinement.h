@@ -9,16 +9,20 @@
 // the maximum a posteriori path and map are a small sparse least-squares problem: every FastSLAM
 // update step is a pose, every map vehicle a landmark, the odometry between consecutive steps
 // and every observation of a map vehicle are factors with the same noise models the filter
-// uses (motion_model.h, vehicle_slam_observation.h). It is solved by Gauss-Newton, the normal
-// equations by eliminating the path onto the vehicles (chain_schur_solver.h: memory O(steps)
-// with a small constant plus O(vehicles^2)), with Huber weights against wrong associations,
-// re-associating the observations to the refined map between passes.
+// uses (motion_model.h, vehicle_slam_observation.h), and, with mapping.refine_scan_links, the
+// scan matcher's measurement of each step's motion (core/pipeline/scan_links.h). It is one pose
+// graph (core/graph/pose_graph.h) solved by Ceres (Levenberg-Marquardt, sparse Cholesky), with
+// Huber losses against wrong associations and wrong matches, re-associating the observations to
+// the refined map between passes. (Issue 18: Ceres replaced a hand-written Gauss-Newton whose
+// normal equations eliminated the path onto the vehicles; at equal iterations it ends at a lower
+// cost in the same time on the laps, 1.5x the time on the 1,979-step freiburg-campus.)
 //
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "core/graph/loop_closure.h"
 #include "core/mapping/mapping_options.h"
 #include "core/mapping/refinement_step.h"
 #include "core/slam/slam_options.h"
@@ -29,6 +33,7 @@ struct MapRefinement {
   std::vector<Pose2> step_poses;  // refined robot pose per step
   std::vector<Pose2> vehicles;    // refined vehicle poses, theta in (-pi/2, pi/2]
   int observations = 0;           // observations of the steps
+  int scan_links = 0;             // scan-matching links between steps in the graph
   int associated = 0;             // ... used in the last pass (associated to a map vehicle)
   double cost_before = 0.0;       // robust cost at the start and at the end (chi2 units)
   double cost_after = 0.0;
@@ -39,12 +44,17 @@ struct MapRefinement {
   double odometry_heading_drift_rad_per_m = 0.0;
   int steps = 0;            // poses refined
   double elapsed_ms = 0.0;  // set by the caller that timed it (Pipeline::build_map)
-  int iterations = 0;       // Gauss-Newton steps taken (a step that raises the cost ends a pass)
+  int iterations = 0;       // successful Levenberg-Marquardt steps, all passes and starts
   // mapping.refine_from_odometry: the solution kept started from the dead-reckoned path; the
   // two solutions' costs with unassociated observations counted at the gate (0 when not run).
   bool started_from_odometry = false;
   double cost_from_filter = 0.0;
   double cost_from_odometry = 0.0;
+  // Loop closures (issue 18): the search's counts (set by the caller that searched) and the
+  // closures the kept solution used; closures_dropped were inconsistent with the rest.
+  LoopClosureSearch loops;
+  std::vector<LoopClosure> closures;
+  int closures_dropped = 0;
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
@@ -54,8 +64,20 @@ struct MapRefinement {
 // one by the laser-only random walk over the scans between them. Cost O(passes x
 // iterations x (observations x vehicles + vehicles x (steps + observations) + vehicles^3)).
 // Pure function.
+// `closures` (loop_closure.h; between steps, by index) are robust factors too; one whose
+// residual exceeds loop.max_chi2 after a solve is dropped and the graph solved again.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
-                         const MappingOptions& options);
+                         const MappingOptions& options,
+                         const std::vector<LoopClosure>& closures = {},
+                         const LoopClosureOptions& loop = {});
+
+// The path of the motion factors alone (odometry, scan links, `closures`), solved from the
+// dead-reckoned path: what loop detection searches from. One pose per step.
+std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
+                                    const std::vector<Pose2>& initial_poses,
+                                    const SlamOptions& slam, const MappingOptions& options,
+                                    const std::vector<LoopClosure>& closures = {},
+                                    const LoopClosureOptions& loop = {});
 
 }  // namespace parkmap

@@ -11,17 +11,22 @@ struct MappingOptions {
   double min_group_weight = 0.3;      // a landmark's group (its particles) must weigh this much
   double conflict_overlap = 0.3;      // groups whose boxes overlap more (f, eq. 2) conflict
   int merge_every_scans = 25;         // the pipeline re-merges the map this often (and at the end)
-  // Least-squares refinement of the final map and path (map_refinement.h); 0 passes: off.
+  // Least-squares refinement of the final map and path (map_refinement.h); 0 passes: off (the
+  // paper's method).
   int refine_passes = 3;           // data association passes (re-associating in between)
-  int refine_iterations = 4;       // Gauss-Newton iterations per pass
+  int refine_iterations = 25;      // Levenberg-Marquardt iterations per pass at most
   double refine_gate_chi2 = 16.0;  // Mahalanobis squared distance of an association, 3 dof
   double refine_huber = 2.0;       // whitened residual beyond which a factor's weight falls
   double refine_keyframe_m = 0.0;  // update steps closer than this along the odometry share a pose
-  bool refine_odometry_calibration = false;  // also estimate the odometry's scale errors and drift
+  // Also estimate the odometry's scale errors and heading drift (map_refinement.h). With the
+  // scan links they are observable on any path, not only on loops: on the real logs with a
+  // drifting odometry (2 %, 0.01 rad/m) it took the ATE from 2.0-5.0 m to 0.24-4.5 m, and the
+  // simulated laps from 0.114 to 0.101 m.
+  bool refine_odometry_calibration = true;
   // Also start the refinement from the dead-reckoned path (the motion links composed from the
   // first step) and keep whichever solution has the lower cost (issue 19). The filter's mean path
   // is biased where no vehicle holds it (particles spread along arcs; resampling picks one
-  // lineage), so from it Gauss-Newton can end far from an exact odometry's path; without
+  // lineage), so from it the solve can end far from an exact odometry's path; without
   // vehicles the dead-reckoned path is the solution.
   bool refine_from_odometry = true;
   // ... and keep the dead-reckoned start's unless the filter start's cost is lower by more than
@@ -31,6 +36,13 @@ struct MappingOptions {
   // off the (exact) dead-reckoned path; on aces 13 % cheaper and 2.8 m off (0.0 m from the
   // dead-reckoned start).
   double refine_start_margin = 0.5;
+  // Scan-matching links in the refinement's pose graph (issue 18): every update step's scan is
+  // matched against a submap of the previous steps' scans from the odometry's guess (the
+  // filter's motion without odometry), and the relative motion found, with its covariance, is a
+  // robust factor between the two steps' poses beside the odometry's. Where odometry and scans
+  // agree the path is stiff, so vehicles wrongly placed on structure cannot bend it; without
+  // odometry they replace the random walk.
+  bool refine_scan_links = true;
 
   template <class V>
   void visit(V& v) {
@@ -50,7 +62,7 @@ struct MappingOptions {
     v("refine_passes", refine_passes,
       FieldSpec{0, 20, "", "least-squares refinement of the final map and path: passes (0: off)"});
     v("refine_iterations", refine_iterations,
-      FieldSpec{1, 50, "", "Gauss-Newton iterations per refinement pass"});
+      FieldSpec{1, 200, "", "Levenberg-Marquardt iterations per refinement pass at most"});
     v("refine_gate_chi2", refine_gate_chi2,
       FieldSpec{1.0, 1000.0, "", "refinement: Mahalanobis squared distance of an association"});
     v("refine_huber", refine_huber,
@@ -67,6 +79,9 @@ struct MappingOptions {
     v("refine_start_margin", refine_start_margin,
       FieldSpec{0.0, 1.0, "",
                 "refinement: the filter start must beat the dead-reckoned by this share of cost"});
+    v("refine_scan_links", refine_scan_links,
+      FieldSpec{0, 1, "",
+                "refinement: scan-matching links between update steps in the pose graph"});
   }
 };
 

@@ -9,6 +9,8 @@
 
 #include "core/geometry/pose2.h"
 #include "core/mapping/mapping_options.h"
+#include "core/scanmatch/scan_points.h"
+#include "core/slam/motion_estimate.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {
@@ -30,6 +32,12 @@ struct RefinementStep {
   bool linked = false;
   Pose2 sensor_in_robot;
   std::vector<RefinementObservation> observations;  // vehicles only, sensor frame
+  // Scan matching's measurement of the motion from the previous step to this one (previous
+  // step's robot frame) with its covariance (mapping.refine_scan_links); nullopt: no match (the
+  // first step, a rejected match, or a previous step whose scan is not in the submap).
+  std::optional<MotionEstimate> scan_link;
+  // The step's scan as scan matching uses it (robot frame), for loop closure; null when off.
+  std::shared_ptr<const ScanPoints> scan_points;
 };
 
 // A run's steps. Shared, immutable steps: copying a pipeline (the studio keeps a checkpoint copy

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/pipeline/scan_links.h"
 #include "core/slam/motion_model.h"
 
 namespace parkmap {
@@ -14,13 +15,8 @@ MotionEstimate LaserMotion::odometry_step(const Pose2& delta) const {
 }
 
 MotionEstimate LaserMotion::measured(const ScanMatchResult& r, const Pose2& from) const {
-  // The matcher's covariance counts every point as independent, which the submap built from the
-  // same sensor is not: scaled, and floored so that one match never pins the particles.
-  Eigen::Matrix3d cov = options_.covariance_scale * r.motion_covariance(from);
-  const double fm = options_.motion_sigma_floor_m * options_.motion_sigma_floor_m;
-  const double fr = options_.motion_sigma_floor_rad * options_.motion_sigma_floor_rad;
-  cov += Eigen::Vector3d(fm, fm, fr).asDiagonal();
-  return {r.motion_from(from), cov};
+  // Scaled and floored so that one match never pins the particles (scan_links.h).
+  return match_motion(r, from, options_);
 }
 
 void LaserMotion::add_odometry(const Pose2& delta) {

@@ -6,6 +6,7 @@
 #include "core/detection/structure_options.h"
 #include "core/detection/tree_options.h"
 #include "core/detection/vehicle_model_options.h"
+#include "core/graph/loop_closure_options.h"
 #include "core/mapping/mapping_options.h"
 #include "core/pipeline/pipeline_options.h"
 #include "core/scan/segmentation_options.h"
@@ -25,6 +26,7 @@ struct Params {
   PipelineOptions pipeline;    // issue 10: the landmark kind
   TreeOptions tree;            // tree-trunk landmarks (issue 10)
   ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
+  LoopClosureOptions loop;     // loop closure in the refinement's pose graph (issue 18)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>
@@ -39,6 +41,7 @@ struct Params {
     v.group("pipeline", pipeline);
     v.group("tree", tree);
     v.group("scanmatch", scanmatch);
+    v.group("loop", loop);
   }
 };
 

@@ -54,6 +54,8 @@ Pipeline::Pipeline(const Params& params)
   if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
   if (params.slam.motion != static_cast<int>(MotionSource::kOdometry))
     laser_.emplace(params.scanmatch, params.slam);
+  if (!trees_ && params.mapping.refine_passes > 0 && params.mapping.refine_scan_links)
+    scan_links_.emplace(params.scanmatch);
 }
 
 std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,

@@ -24,6 +24,7 @@
 #include "core/pipeline/frame.h"
 #include "core/pipeline/laser_motion.h"
 #include "core/pipeline/params.h"
+#include "core/pipeline/scan_links.h"
 #include "core/pipeline/structure_context.h"
 #include "core/slam/fast_slam.h"
 
@@ -93,7 +94,9 @@ class Pipeline {
   // Scan matching as the motion (slam.motion other than odometry); absent otherwise.
   std::optional<LaserMotion> laser_;
   StructureContext structure_context_;  // recent scans for the structure checks (issue 19)
-  bool last_step_by_laser_ = false;     // the last refinement step's motion came from scan matching
+  // The refinement's scan-matching links (mapping.refine_scan_links); absent when off.
+  std::optional<ScanLinker> scan_links_;
+  bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;
   std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one

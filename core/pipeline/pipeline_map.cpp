@@ -2,6 +2,7 @@
 // map (pipeline.h); apart from pipeline.cpp's per-scan step.
 #include <chrono>
 
+#include "core/graph/loop_closure.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
 #include "core/pipeline/motion_source.h"
@@ -55,8 +56,11 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   // Where scan matching moved the filter (fused or laser only), the laser odometry's path links
   // the steps. Its frame is not the odometry's, so a step is linked only to a step of the same
   // kind (auto: odometry where the log has it, scan matching across its gaps).
-  const bool by_laser = laser_ && motion_source(params_.slam.motion, odometry.has_value(),
-                                                odometry_linked) != MotionSource::kOdometry;
+  // With scan links the scan matching has its own factors, so the steps keep the wheel
+  // odometry's (which the fused chain would count twice).
+  const bool by_laser = !scan_links_ && laser_ &&
+                        motion_source(params_.slam.motion, odometry.has_value(), odometry_linked) !=
+                            MotionSource::kOdometry;
   if (by_laser) {
     s.odometry = laser_->pose();
     s.linked = !steps_.empty() && last_step_by_laser_;
@@ -67,7 +71,15 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   s.sensor_in_robot = scan.sensor_in_robot;
   s.observations.reserve(obs.size());
   for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
+  if (scan_links_) {
+    const std::optional<Pose2> linked_odometry = s.linked ? s.odometry : std::optional<Pose2>();
+    s.scan_link = scan_links_->link(scan, linked_odometry, mean_trajectory_.back().pose);
+    if (params_.loop.enabled) s.scan_points = scan_links_->last_points();
+  }
+  const int64_t index = s.scan;
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
+  // Not folded into the previous keyframe: the next link starts from this step.
+  if (scan_links_ && steps_.back()->scan == index) scan_links_->kept();
 }
 
 MapRefinement Pipeline::refine(VehicleMap& map) const {
@@ -78,7 +90,38 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   poses.reserve(steps_.size());
   for (const auto& s : steps_) poses.push_back(map.trajectory[static_cast<size_t>(s->scan)].pose);
   for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
-  const MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping);
+  // Loop closures (issue 18), searched from the path of the motion factors (odometry and scan
+  // links), then again from that path corrected by the closures found.
+  std::vector<LoopClosure> closures;
+  LoopClosureSearch loops;
+  if (params_.loop.enabled && scan_links_) {
+    std::vector<std::shared_ptr<const ScanPoints>> points;
+    points.reserve(steps_.size());
+    for (const auto& s : steps_) points.push_back(s->scan_points);
+    for (int round = 0; round < params_.loop.rounds; ++round) {
+      const std::vector<Pose2> path =
+          motion_only_path(steps_, poses, params_.slam, params_.mapping, closures, params_.loop);
+      const LoopClosureSearch found =
+          find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
+      loops.candidates += found.candidates;
+      loops.low_score += found.low_score;
+      loops.ambiguous += found.ambiguous;
+      loops.degenerate += found.degenerate;
+      loops.too_few_points += found.too_few_points;
+      loops.ms += found.ms;
+      closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
+      if (found.accepted.empty()) break;
+    }
+  }
+  MapRefinement r =
+      refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures, params_.loop);
+  for (LoopClosure& c : r.closures) {
+    c.from_scan = steps_[static_cast<size_t>(c.from)]->scan;
+    c.to_scan = steps_[static_cast<size_t>(c.to)]->scan;
+  }
+  loops.accepted = r.closures;
+  loops.inconsistent = r.closures_dropped;
+  r.loops = std::move(loops);
   for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
   // Scans between two steps move with the step before them (the correction is rigid).
   size_t i = 0;

@@ -55,6 +55,11 @@ class Search {
     }
   }
 
+  void exclude(const Eigen::Vector2d& center, double radius_m) {
+    exclude_center_ = center;
+    exclude_radius_m_ = radius_m;
+  }
+
   SearchResult run() {
     SearchResult out;
     out.pose = guess_;
@@ -90,6 +95,13 @@ class Search {
     return {a, dx, dy, sum / static_cast<float>(n_)};
   }
 
+  bool excluded(const Node& n) const {
+    if (exclude_radius_m_ <= 0.0) return false;
+    const double res = grid_.resolution_m();
+    const Eigen::Vector2d t(guess_.x + n.dx * res, guess_.y + n.dy * res);
+    return (t - exclude_center_).squaredNorm() < exclude_radius_m_ * exclude_radius_m_;
+  }
+
   double penalty(const Node& n) const {
     const double k = angles_[static_cast<size_t>(n.angle)];
     return tie_linear_ * (n.dx * n.dx + n.dy * n.dy) + tie_angular_ * k * k;
@@ -102,6 +114,7 @@ class Search {
     for (const Node& n : nodes) {
       if (n.bound <= best_) return;
       if (level == 0) {
+        if (excluded(n)) continue;
         const double v = n.bound - penalty(n);
         if (v > best_) {
           best_ = v;
@@ -134,6 +147,8 @@ class Search {
   double best_ = -1.0, best_raw_ = 0.0;
   int best_angle_ = -1, best_dx_ = 0, best_dy_ = 0;
   int nodes_ = 0;
+  Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();
+  double exclude_radius_m_ = 0.0;
 };
 
 }  // namespace
@@ -142,6 +157,15 @@ SearchResult correlative_search(const DistanceGrid& grid,
                                 const std::vector<Eigen::Vector2d>& points_robot,
                                 const Pose2& guess, const ScanMatchOptions& options) {
   return Search(grid, points_robot, guess, options).run();
+}
+
+SearchResult correlative_search_away(const DistanceGrid& grid,
+                                     const std::vector<Eigen::Vector2d>& points_robot,
+                                     const Pose2& guess, const ScanMatchOptions& options,
+                                     const Eigen::Vector2d& away_from, double min_distance_m) {
+  Search search(grid, points_robot, guess, options);
+  search.exclude(away_from, min_distance_m);
+  return search.run();
 }
 
 }  // namespace parkmap

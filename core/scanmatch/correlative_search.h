@@ -28,4 +28,13 @@ SearchResult correlative_search(const DistanceGrid& grid,
                                 const std::vector<Eigen::Vector2d>& points_robot,
                                 const Pose2& guess, const ScanMatchOptions& options);
 
+// The same search restricted to lattice poses whose translation is at least min_distance_m
+// from `away_from` (world frame): the best alternative to a match found there, to tell a unique
+// match from one of a repeating structure (a row of cars every 2.5 m). Score 0 at the guess
+// when the window holds no such pose.
+SearchResult correlative_search_away(const DistanceGrid& grid,
+                                     const std::vector<Eigen::Vector2d>& points_robot,
+                                     const Pose2& guess, const ScanMatchOptions& options,
+                                     const Eigen::Vector2d& away_from, double min_distance_m);
+
 }  // namespace parkmap

@@ -11,7 +11,10 @@ void LaserOdometry::reset() {
 }
 
 ScanMatchResult LaserOdometry::add_scan(const LaserScan& scan, const Pose2& predicted_pose) {
-  const ScanPoints points = extract_scan_points(scan, matcher_.options());
+  return add_points(extract_scan_points(scan, matcher_.options()), predicted_pose);
+}
+
+ScanMatchResult LaserOdometry::add_points(const ScanPoints& points, const Pose2& predicted_pose) {
   ScanMatchResult r = matcher_.match(points, predicted_pose, submap_);
   switch (r.status) {
     case ScanMatchStatus::kAccepted:

@@ -25,6 +25,8 @@ class LaserOdometry {
   // - too few points: nothing changes.
   // result.pose is the pose to use in every case (the predicted one when nothing was matched).
   ScanMatchResult add_scan(const LaserScan& scan, const Pose2& predicted_pose);
+  // The same from the scan's points (extract_scan_points with options()).
+  ScanMatchResult add_points(const ScanPoints& points, const Pose2& predicted_pose);
 
   void reset();
   const LocalSubmap& submap() const { return submap_; }

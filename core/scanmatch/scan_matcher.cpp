@@ -5,6 +5,15 @@
 
 namespace parkmap {
 
+Eigen::Matrix3d match_motion_covariance(const ScanMatchResult& match, const Pose2& from,
+                                        const ScanMatchOptions& options) {
+  Eigen::Matrix3d cov = options.covariance_scale * match.motion_covariance(from);
+  const double fm = options.motion_sigma_floor_m * options.motion_sigma_floor_m;
+  const double fr = options.motion_sigma_floor_rad * options.motion_sigma_floor_rad;
+  cov += Eigen::Vector3d(fm, fm, fr).asDiagonal();
+  return cov;
+}
+
 ScanMatchResult ScanMatcher::match(const LaserScan& scan, const Pose2& initial_guess,
                                    const LocalSubmap& submap) const {
   return match(extract_scan_points(scan, options_), initial_guess, submap);

@@ -9,6 +9,13 @@
 
 namespace parkmap {
 
+// The covariance of match.motion_from(from) to use as a factor or a motion: the matcher's counts
+// every point as independent, which points matched against a submap of the same sensor's scans
+// are not, so it is scaled by options.covariance_scale and floored by
+// options.motion_sigma_floor_* (one match never pins a motion exactly).
+Eigen::Matrix3d match_motion_covariance(const ScanMatchResult& match, const Pose2& from,
+                                        const ScanMatchOptions& options);
+
 class ScanMatcher {
  public:
   explicit ScanMatcher(const ScanMatchOptions& options) : options_(options) {}

@@ -3,7 +3,7 @@
 // as in a car park's rows), driven `laps` times, one update step per 0.5 m (what FastSLAM's
 // update_every_m records), vehicles observed within 8 m. The initial guess is what FastSLAM
 // hands over: the path off the truth by a slowly varying 0.2 m, the cars by 0.1-0.2 m. Odometry
-// with a 0.002 rad/m heading bias. CPU time of one refine_map (3 passes x 4 iterations).
+// with a 0.002 rad/m heading bias. CPU time of one refine_map (the default options).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -98,9 +98,6 @@ void BM_RefineMap(benchmark::State& state) {
   state.counters["observations"] = r.observations;
   state.counters["associated"] = r.associated;
   state.counters["iterations"] = r.iterations;
-  // The one O(vehicles^2) matrix: the reduced system over the vehicles (chain_schur_solver.h).
-  const double m = 3.0 * (static_cast<double>(w.cars.size()) + 1.0);
-  state.counters["schur_mb"] = m * m * 8.0 / 1e6;
 }
 BENCHMARK(BM_RefineMap)
     ->ArgNames({"vehicles", "laps"})

@@ -65,13 +65,14 @@ class SlamMotion : public ::testing::Test {
 };
 fs::path SlamMotion::dir_;
 
-// The golden files predate the structure checks and the refinement's dead-reckoned start
-// (issue 19); golden/before_structure.json turns those off.
+// The paper's method one setting away: golden/papers_method.json turns off the structure checks
+// (issue 19) and the refinement (whose solver became the Ceres pose graph, issue 18). The
+// golden files were made by the build before that change (5e43de5) with these settings.
 TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
   const fs::path o = out("odometry");
   const fs::path golden = fs::path(test::source_dir()) / "tests/app/cli/golden";
   ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--params",
-                 (golden / "before_structure.json").string(), "--out", o.string()}),
+                 (golden / "papers_method.json").string(), "--out", o.string()}),
             kExitOk);
   EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(golden / "motion_odometry_trajectory.csv"));
   const auto map = nlohmann::json::parse(bytes(o / "map.json"));
@@ -98,10 +99,17 @@ TEST_F(SlamMotion, LaserOnlyScanMatchingTracksFarBetterThanTheRandomWalk) {
   EXPECT_GT(stats.at("ms").at("median").get<double>(), 0.0);
 }
 
+// The filter's own paths (the refinement off: with it both end within 0.1 mm of each other).
 TEST_F(SlamMotion, FusedBeatsTheOdometryAlone) {
   const fs::path odo = out("odo"), fused = out("fused");
-  ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--out", odo.string()}), kExitOk);
-  ASSERT_EQ(run({"run", log(), "--motion", "fused", "--out", fused.string()}), kExitOk);
+  const std::string filter_only = (dir_ / "filter_only.json").string();
+  std::ofstream(filter_only) << R"({"mapping": {"refine_passes": 0}})";
+  ASSERT_EQ(
+      run({"run", log(), "--motion", "odometry", "--params", filter_only, "--out", odo.string()}),
+      kExitOk);
+  ASSERT_EQ(
+      run({"run", log(), "--motion", "fused", "--params", filter_only, "--out", fused.string()}),
+      kExitOk);
   EXPECT_LT(rmse(fused), rmse(odo));
   const auto stats = nlohmann::json::parse(bytes(fused / "stats.json")).at("scan_matching");
   EXPECT_GT(stats.at("matches").get<int>(), 10);  // at update steps only

@@ -187,6 +187,7 @@ TEST(MapRefinement, WorksWithoutOdometryFromTheObservationsAlone) {
 TEST(MapRefinement, EstimatesTheOdometrysScaleErrorAndHeadingDriftWhenAsked) {
   const World w = make_world(kBias, true, 0.03);
   MappingOptions o;
+  o.refine_odometry_calibration = false;
   const MapRefinement off =
       refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), o);
   EXPECT_EQ(off.odometry_scale_error, 0.0);

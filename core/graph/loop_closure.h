@@ -1,0 +1,49 @@
+#pragma once
+// Loop-closure detection by scan-to-submap matching (issue 18, beyond the paper): each step's
+// scan against a submap of the scans of an older step it has come back to, built at their
+// estimated poses, searched over a window that covers the path's drift; accepted with a score
+// threshold and a uniqueness test against the aliasing of repeating rows (the second-best match
+// a bay away must score clearly worse). Frames: poses in the world frame, points in the robot
+// frame. Pure function of its inputs.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/graph/loop_closure_options.h"
+#include "core/scanmatch/scan_match_options.h"
+#include "core/scanmatch/scan_points.h"
+
+namespace parkmap {
+
+struct LoopClosure {
+  int from = 0;                          // the older step
+  int to = 0;                            // the newer step
+  int64_t from_scan = -1, to_scan = -1;  // their scans in the log (set by the pipeline)
+  Pose2 measured;                        // pose of `to` in the frame of `from`
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // of measured, from's frame
+  double score = 0.0;                                        // refined match score
+  double ambiguity = 0.0;                                    // second-best / best search score
+};
+
+struct LoopClosureSearch {
+  std::vector<LoopClosure> accepted;
+  int candidates = 0;      // matches tried
+  int low_score = 0;       // refused: score below min_score (or too few points near surfaces)
+  int ambiguous = 0;       // refused: the second-best match scores too close
+  int degenerate = 0;      // refused: the geometry leaves a direction unconstrained
+  int too_few_points = 0;  // refused: the scan has too few usable returns
+  int inconsistent = 0;    // dropped by the graph (set by the refinement)
+  double ms = 0.0;         // time of the search
+};
+
+// steps: each step's scan points (null: no scan kept) and `poses`, the estimate of its robot
+// pose, one per step. Closures already in `known` (same from and to) are not searched again.
+LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const ScanPoints>>& points,
+                                     const std::vector<Pose2>& poses,
+                                     const ScanMatchOptions& scanmatch,
+                                     const LoopClosureOptions& options,
+                                     const std::vector<LoopClosure>& known = {});
+
+}  // namespace parkmap

@@ -1,0 +1,64 @@
+#pragma once
+// Loop closure by scan matching against older steps' scans (issue 18, beyond the paper).
+// Metres and radians.
+#include "core/geometry/field_spec.h"
+
+namespace parkmap {
+
+struct LoopClosureOptions {
+  bool enabled = true;
+  // Candidates: an older step whose estimated position is within candidate_radius_m of this
+  // one's, after at least min_travel_m of travel between them (nearer in travel is the scan
+  // links' job), tried from every every_steps-th step, the nearest candidate only.
+  double candidate_radius_m = 3.0;
+  double min_travel_m = 15.0;
+  int every_steps = 2;
+  // Matched against the scans of submap_steps steps around the candidate, placed at their
+  // estimated poses, by the scan matcher (scanmatch.*) over a wider window.
+  int submap_steps = 9;
+  double search_window_m = 2.0;     // +- in x and y around the estimate
+  double search_window_rad = 0.35;  // +- in heading (20 deg)
+  // Acceptance: the refined match explains this share of the points ...
+  double min_score = 0.6;
+  // ... and is unique: the best match at least ambiguity_distance_m away from it, within
+  // +-ambiguity_window_m of it, scores below max_ambiguity times its search score. A row of cars
+  // repeating every 2.5 m scores about the same one bay off, so a closure there is refused
+  // whatever its score and wherever the estimate put it: the window around the match reaches
+  // the neighbouring bays. Structure repeating with a longer period than the window is left to
+  // the graph's consistency check (max_chi2).
+  double ambiguity_distance_m = 1.0;
+  double ambiguity_window_m = 4.0;
+  double max_ambiguity = 0.85;
+  // In the graph: a Huber loss, and a closure whose whitened squared residual is above
+  // max_chi2 after the solve is dropped as inconsistent with the rest (and the graph re-solved).
+  double max_chi2 = 25.0;
+  int rounds = 2;  // detection rounds, each from the path corrected by the closures before
+
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled, FieldSpec{0, 1, "", "close loops by matching against older scans"});
+    v("candidate_radius_m", candidate_radius_m,
+      FieldSpec{0.1, 50.0, "m", "older steps within this of the estimate are candidates"});
+    v("min_travel_m", min_travel_m,
+      FieldSpec{0.0, 10000.0, "m", "travel between the two steps of a closure at least"});
+    v("every_steps", every_steps, FieldSpec{1, 1000, "", "try a closure from every n-th step"});
+    v("submap_steps", submap_steps,
+      FieldSpec{1, 100, "", "steps around the candidate whose scans form its submap"});
+    v("search_window_m", search_window_m,
+      FieldSpec{0.1, 20.0, "m", "closure search window +- in x and y"});
+    v("search_window_rad", search_window_rad,
+      FieldSpec{0.0, 3.1416, "rad", "closure search window +- in heading"});
+    v("min_score", min_score, FieldSpec{0.0, 1.0, "", "closure matches scoring less are refused"});
+    v("ambiguity_distance_m", ambiguity_distance_m,
+      FieldSpec{0.05, 20.0, "m", "the second-best match is sought at least this far away"});
+    v("ambiguity_window_m", ambiguity_window_m,
+      FieldSpec{0.1, 20.0, "m", "the second-best match is sought within this of the best"});
+    v("max_ambiguity", max_ambiguity,
+      FieldSpec{0.0, 1.0, "", "second-best / best score above this: ambiguous, refused"});
+    v("max_chi2", max_chi2,
+      FieldSpec{1.0, 10000.0, "", "closures whose residual exceeds this after the solve drop"});
+    v("rounds", rounds, FieldSpec{1, 10, "", "loop detection rounds"});
+  }
+};
+
+}  // namespace parkmap

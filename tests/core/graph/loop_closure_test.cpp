@@ -1,0 +1,128 @@
+// Loop-closure detection (core/graph/loop_closure.h) on ray-cast worlds with known paths: a
+// drifted lap of a car park is closed, the closures measure the true relative poses and, in the
+// pose graph, take the drift out; in rows of cars that repeat every 2.5 m with nothing else in
+// view, no closure is accepted wherever the estimate puts the robot.
+#include "core/graph/loop_closure.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/geometry/angle.h"
+#include "core/mapping/map_refinement.h"
+#include "tests/core/scanmatch/scan_world_helpers.h"
+
+namespace parkmap {
+namespace {
+
+// Poses every `step_m` along a polyline of corners, heading along each leg.
+std::vector<Pose2> drive(const std::vector<Eigen::Vector2d>& corners, double step_m) {
+  std::vector<Pose2> out;
+  for (size_t k = 0; k + 1 < corners.size(); ++k) {
+    const Eigen::Vector2d d = corners[k + 1] - corners[k];
+    const double heading = std::atan2(d.y(), d.x());
+    const int n = static_cast<int>(std::round(d.norm() / step_m));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = corners[k] + d * (static_cast<double>(i) / n);
+      out.emplace_back(p.x(), p.y(), heading);
+    }
+  }
+  return out;
+}
+
+std::vector<std::shared_ptr<const ScanPoints>> scans(const test::World& world,
+                                                     const std::vector<Pose2>& truth,
+                                                     const ScanMatchOptions& o,
+                                                     double fov_rad = kPi) {
+  std::vector<std::shared_ptr<const ScanPoints>> out;
+  for (const Pose2& p : truth)
+    out.push_back(std::make_shared<const ScanPoints>(
+        extract_scan_points(test::cast(world, p, 361, fov_rad), o)));
+  return out;
+}
+
+// Dead reckoning of the true motion with a heading error of `drift_rad` per step.
+std::vector<Pose2> drifted(const std::vector<Pose2>& truth, double drift_rad) {
+  std::vector<Pose2> out{truth.front()};
+  for (size_t i = 1; i < truth.size(); ++i)
+    out.push_back(out.back() * truth[i - 1].between(truth[i]) * Pose2(0.0, 0.0, drift_rad));
+  return out;
+}
+
+TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
+  const std::vector<Pose2> truth =
+      drive({{-20, -3}, {20, -3}, {20, 3}, {-20, 3}, {-20, -3}, {-8, -3}}, 1.0);
+  const ScanMatchOptions so;
+  const auto points = scans(test::car_park(), truth, so);
+  const std::vector<Pose2> estimate = drifted(truth, 0.0008);
+  const double end_error = (estimate.back().translation() - truth.back().translation()).norm();
+  ASSERT_GT(end_error, 0.5) << "the estimate must need the closure";
+  const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
+  ASSERT_GE(found.accepted.size(), 3u) << "candidates " << found.candidates << " low score "
+                                       << found.low_score << " ambiguous " << found.ambiguous;
+  for (const LoopClosure& c : found.accepted) {
+    const Pose2 t = truth[static_cast<size_t>(c.from)].between(truth[static_cast<size_t>(c.to)]);
+    EXPECT_NEAR(c.measured.x, t.x, 0.05) << c.from << " -> " << c.to;
+    EXPECT_NEAR(c.measured.y, t.y, 0.05) << c.from << " -> " << c.to;
+    EXPECT_NEAR(angle_diff(c.measured.theta, t.theta), 0.0, 0.01) << c.from << " -> " << c.to;
+    EXPECT_LT(c.ambiguity, LoopClosureOptions{}.max_ambiguity);
+  }
+
+  // In the pose graph, with the drifting odometry as the motion links, the closures bring the
+  // end of the lap back onto the truth.
+  RefinementSteps steps;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    RefinementStep s;
+    s.scan = static_cast<int64_t>(i);
+    s.odometry = estimate[i];
+    s.linked = i > 0;
+    steps.push_back(std::make_shared<const RefinementStep>(std::move(s)));
+  }
+  MappingOptions mo;
+  mo.refine_odometry_calibration = false;
+  const std::vector<Pose2> open = motion_only_path(steps, estimate, SlamOptions{}, mo);
+  const std::vector<Pose2> closed =
+      motion_only_path(steps, estimate, SlamOptions{}, mo, found.accepted);
+  EXPECT_NEAR((open.back().translation() - truth.back().translation()).norm(), end_error, 1e-6);
+  EXPECT_LT((closed.back().translation() - truth.back().translation()).norm(), 0.15);
+}
+
+// Two rows of identical cars every 2.5 m, 600 m long: from the middle no end is in range, so
+// every bay looks like the next. Driven out and back; on the way back the estimate is exact,
+// half a bay off or a whole bay off: a closure would be right only by luck, so none is taken.
+TEST(LoopClosure, RefusesEveryClosureInRowsThatRepeatEveryBay) {
+  test::World rows;
+  for (double x = -300.0; x <= 300.0; x += 2.5) {
+    rows.box(x, 5.5, 0.9, 2.25);
+    rows.box(x, -5.5, 0.9, 2.25);
+  }
+  const std::vector<Pose2> truth = drive({{0, 0}, {40, 0}, {40, 0.5}, {0, 0.5}}, 1.0);
+  const ScanMatchOptions so;
+  const auto points = scans(rows, truth, so, 2.0 * kPi - 0.01);
+  for (const double offset_m : {0.0, 1.25, 2.5}) {
+    std::vector<Pose2> estimate = truth;
+    for (size_t i = 0; i < estimate.size(); ++i)
+      if (truth[i].y > 0.25) estimate[i].x += offset_m;  // the way back
+    const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
+    EXPECT_GT(found.candidates, 5) << offset_m;
+    EXPECT_TRUE(found.accepted.empty()) << offset_m << ": " << found.accepted.size();
+    EXPECT_GT(found.ambiguous, 0) << offset_m;
+  }
+}
+
+TEST(LoopClosure, DisabledOrMismatchedInputFindsNothing) {
+  const std::vector<Pose2> truth = drive({{-20, -3}, {20, -3}, {20, 3}, {-20, 3}, {-20, -3}}, 1.0);
+  const ScanMatchOptions so;
+  const auto points = scans(test::car_park(), truth, so);
+  LoopClosureOptions off;
+  off.enabled = false;
+  EXPECT_EQ(find_loop_closures(points, truth, so, off).candidates, 0);
+  std::vector<Pose2> shorter(truth.begin(), truth.end() - 1);
+  EXPECT_EQ(find_loop_closures(points, shorter, so, {}).candidates, 0);
+  // Steps without a scan are never candidates nor part of a submap.
+  const std::vector<std::shared_ptr<const ScanPoints>> none(truth.size());
+  EXPECT_EQ(find_loop_closures(none, truth, so, {}).candidates, 0);
+}
+
+}  // namespace
+}  // namespace parkmap
