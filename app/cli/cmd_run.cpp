@@ -145,6 +145,7 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                            {"ambiguous", l.ambiguous},
                            {"degenerate", l.degenerate},
                            {"too_few_points", l.too_few_points},
+                           {"unconfirmed", l.unconfirmed},
                            {"inconsistent", l.inconsistent}}},
                          {"search_ms", l.ms}};
   }

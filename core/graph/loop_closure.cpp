@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <set>
-#include <utility>
 
 #include "core/scanmatch/correlative_search.h"
 #include "core/scanmatch/local_submap.h"
@@ -29,22 +28,27 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
   m.angular_search_window_rad = o.search_window_rad;
   // The submap's matching grid must hold all of the candidate's scans (local_submap.h).
   m.submap_scans = std::max(2, o.submap_steps + 1);
-  const ScanMatcher matcher(m);
   ScanMatchOptions ambiguity = m;
   ambiguity.linear_search_window_m = o.ambiguity_window_m;
-  std::set<std::pair<int, int>> done;
-  for (const LoopClosure& c : known) done.insert({c.from, c.to});
-  const double r2 = o.candidate_radius_m * o.candidate_radius_m;
-  const size_t every = static_cast<size_t>(std::max(1, o.every_steps));
-  for (size_t i = 0; i < n; i += every) {
-    if (!points[i]) continue;
+  const auto grown = [&](double base_m, double gap_m) {
+    return std::max(base_m, std::min(o.max_window_m, base_m + o.window_growth * gap_m));
+  };
+  // A step closed before (an earlier round) is not searched again.
+  std::set<int> done;
+  for (const LoopClosure& c : known) done.insert(c.to);
+  double next_try_m = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    if (travel[i] < next_try_m || !points[i] || done.count(static_cast<int>(i))) continue;
+    next_try_m = travel[i] + o.every_m;
+    // The nearest older step within the (grown) radius, nearness measured in radii.
     int best = -1;
-    double best_d2 = r2;
+    double best_q = 1.0;
     for (size_t j = 0; j < i && travel[i] - travel[j] >= o.min_travel_m; ++j) {
-      const double d2 = (poses[j].translation() - poses[i].translation()).squaredNorm();
-      if (d2 < best_d2) best_d2 = d2, best = static_cast<int>(j);
+      const double r = grown(o.candidate_radius_m, travel[i] - travel[j]);
+      const double q = (poses[j].translation() - poses[i].translation()).squaredNorm() / (r * r);
+      if (q < best_q) best_q = q, best = static_cast<int>(j);
     }
-    if (best < 0 || done.count({best, static_cast<int>(i)})) continue;
+    if (best < 0) continue;
     LocalSubmap submap(m);
     const int half = o.submap_steps / 2;
     for (int k = std::max(0, best - half); k <= best + half && k < static_cast<int>(n); ++k) {
@@ -55,7 +59,10 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
     }
     if (submap.empty()) continue;
     ++out.candidates;
-    const ScanMatchResult r = matcher.match(*points[i], poses[i], submap);
+    ScanMatchOptions window = m;
+    window.linear_search_window_m =
+        grown(o.search_window_m, travel[i] - travel[static_cast<size_t>(best)]);
+    const ScanMatchResult r = ScanMatcher(window).match(*points[i], poses[i], submap);
     switch (r.status) {
       case ScanMatchStatus::kTooFewPoints:
       case ScanMatchStatus::kEmptySubmap:
@@ -92,6 +99,32 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
     c.score = r.score;
     c.ambiguity = ratio;
     out.accepted.push_back(c);
+    next_try_m = travel[i] + std::max(o.every_m, o.after_closure_m);
+  }
+  if (o.confirm_travel_m > 0.0) {
+    const auto near = [&](int a, int b) {
+      return std::abs(travel[static_cast<size_t>(a)] - travel[static_cast<size_t>(b)]) <=
+             o.confirm_travel_m;
+    };
+    // The correction each closure implies, a rigid motion of the estimate: the one that moves
+    // its newer pose where the closure puts it, from its older one.
+    const auto correction = [&](const LoopClosure& c) {
+      return (poses[static_cast<size_t>(c.from)] * c.measured) *
+             poses[static_cast<size_t>(c.to)].inverse();
+    };
+    std::vector<LoopClosure> confirmed;
+    for (const LoopClosure& a : out.accepted) {
+      const bool ok =
+          std::any_of(out.accepted.begin(), out.accepted.end(), [&](const LoopClosure& b) {
+            // Both corrections applied to a's newer pose: the same place within confirm_m.
+            const Eigen::Vector2d q = poses[static_cast<size_t>(a.to)].translation();
+            return &a != &b && near(a.from, b.from) && near(a.to, b.to) &&
+                   (correction(a).transform(q) - correction(b).transform(q)).norm() <= o.confirm_m;
+          });
+      if (ok) confirmed.push_back(a);
+    }
+    out.unconfirmed = static_cast<int>(out.accepted.size() - confirmed.size());
+    out.accepted = std::move(confirmed);
   }
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -34,12 +34,13 @@ struct LoopClosureSearch {
   int ambiguous = 0;       // refused: the second-best match scores too close
   int degenerate = 0;      // refused: the geometry leaves a direction unconstrained
   int too_few_points = 0;  // refused: the scan has too few usable returns
+  int unconfirmed = 0;     // refused: no other closure implies the same correction
   int inconsistent = 0;    // dropped by the graph (set by the refinement)
   double ms = 0.0;         // time of the search
 };
 
 // steps: each step's scan points (null: no scan kept) and `poses`, the estimate of its robot
-// pose, one per step. Closures already in `known` (same from and to) are not searched again.
+// pose, one per step. Steps closed by a closure in `known` (its `to`) are not searched again.
 LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const ScanPoints>>& points,
                                      const std::vector<Pose2>& poses,
                                      const ScanMatchOptions& scanmatch,

@@ -9,14 +9,21 @@ struct LoopClosureOptions {
   bool enabled = true;
   // Candidates: an older step whose estimated position is within candidate_radius_m of this
   // one's, after at least min_travel_m of travel between them (nearer in travel is the scan
-  // links' job), tried from every every_steps-th step, the nearest candidate only.
+  // links' job), tried from a step every every_m of travel, the nearest candidate only.
   double candidate_radius_m = 3.0;
   double min_travel_m = 15.0;
-  int every_steps = 2;
+  double every_m = 1.0;
+  // ... and after a closure is found, the next try comes after this much travel: a revisit
+  // held by one closure every few metres needs no more, and each search costs ~10-15 ms.
+  double after_closure_m = 2.0;
   // Matched against the scans of submap_steps steps around the candidate, placed at their
   // estimated poses, by the scan matcher (scanmatch.*) over a wider window.
   int submap_steps = 9;
-  double search_window_m = 2.0;     // +- in x and y around the estimate
+  double search_window_m = 2.0;  // +- in x and y around the estimate
+  // The estimate drifts with the travel since the older step: the candidate radius and the
+  // search window grow by this share of the travel between the two steps, up to max_window_m.
+  double window_growth = 0.05;
+  double max_window_m = 5.0;
   double search_window_rad = 0.35;  // +- in heading (20 deg)
   // Acceptance: the refined match explains this share of the points ...
   double min_score = 0.6;
@@ -33,6 +40,13 @@ struct LoopClosureOptions {
   // max_chi2 after the solve is dropped as inconsistent with the rest (and the graph re-solved).
   double max_chi2 = 25.0;
   int rounds = 2;  // detection rounds, each from the path corrected by the closures before
+  // Confirmation: a closure is kept only when another one between steps at most
+  // confirm_travel_m (of travel) from its two steps implies the same correction of the estimate
+  // (the rigid motions of the estimate they imply move the first's pose to within confirm_m). A
+  // wrong match of a look-alike place is seldom repeated from the next steps with the same error; a
+  // true revisit closes step after step.
+  double confirm_travel_m = 8.0;
+  double confirm_m = 0.3;
 
   template <class V>
   void visit(V& v) {
@@ -41,11 +55,18 @@ struct LoopClosureOptions {
       FieldSpec{0.1, 50.0, "m", "older steps within this of the estimate are candidates"});
     v("min_travel_m", min_travel_m,
       FieldSpec{0.0, 10000.0, "m", "travel between the two steps of a closure at least"});
-    v("every_steps", every_steps, FieldSpec{1, 1000, "", "try a closure from every n-th step"});
+    v("after_closure_m", after_closure_m,
+      FieldSpec{0.0, 1000.0, "m", "after a closure, the next try comes after this much travel"});
+    v("every_m", every_m,
+      FieldSpec{0.0, 1000.0, "m", "try a closure from a step every this much travel"});
     v("submap_steps", submap_steps,
       FieldSpec{1, 100, "", "steps around the candidate whose scans form its submap"});
     v("search_window_m", search_window_m,
       FieldSpec{0.1, 20.0, "m", "closure search window +- in x and y"});
+    v("window_growth", window_growth,
+      FieldSpec{0.0, 1.0, "", "radius and window grow by this share of the travel between"});
+    v("max_window_m", max_window_m,
+      FieldSpec{0.1, 50.0, "m", "the grown candidate radius and search window at most"});
     v("search_window_rad", search_window_rad,
       FieldSpec{0.0, 3.1416, "rad", "closure search window +- in heading"});
     v("min_score", min_score, FieldSpec{0.0, 1.0, "", "closure matches scoring less are refused"});
@@ -58,6 +79,10 @@ struct LoopClosureOptions {
     v("max_chi2", max_chi2,
       FieldSpec{1.0, 10000.0, "", "closures whose residual exceeds this after the solve drop"});
     v("rounds", rounds, FieldSpec{1, 10, "", "loop detection rounds"});
+    v("confirm_travel_m", confirm_travel_m,
+      FieldSpec{0.0, 1000.0, "m", "a closure needs a confirming one this near in travel (0: off)"});
+    v("confirm_m", confirm_m,
+      FieldSpec{0.01, 10.0, "m", "confirming closures imply corrections within this"});
   }
 };
 

@@ -108,6 +108,7 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
       loops.ambiguous += found.ambiguous;
       loops.degenerate += found.degenerate;
       loops.too_few_points += found.too_few_points;
+      loops.unconfirmed += found.unconfirmed;
       loops.ms += found.ms;
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
       if (found.accepted.empty()) break;

@@ -105,7 +105,7 @@ TEST_F(RunCommand, TheSameSeedGivesTheSameOutputs) {
   ASSERT_EQ(run({"run", log(), "--out", a.string(), "--particles", "30", "--seed", "7"}), kExitOk);
   ASSERT_EQ(run({"run", log(), "--out", b.string(), "--particles", "30", "--seed", "7"}), kExitOk);
   ASSERT_EQ(run({"run", log(), "--out", c.string(), "--particles", "30", "--seed", "8"}), kExitOk);
-  for (const char* name : {"map.json", "trajectory.csv", "trajectory_best.csv"}) {
+  for (const char* name : {"map.json", "trajectory.csv", "trajectory_best.csv", "closures.csv"}) {
     EXPECT_EQ(bytes(a / name), bytes(b / name)) << name;
   }
   EXPECT_NE(bytes(a / "trajectory.csv"), bytes(c / "trajectory.csv"));

@@ -58,7 +58,7 @@ TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
   const double end_error = (estimate.back().translation() - truth.back().translation()).norm();
   ASSERT_GT(end_error, 0.5) << "the estimate must need the closure";
   const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
-  ASSERT_GE(found.accepted.size(), 3u) << "candidates " << found.candidates << " low score "
+  ASSERT_GE(found.accepted.size(), 2u) << "candidates " << found.candidates << " low score "
                                        << found.low_score << " ambiguous " << found.ambiguous;
   for (const LoopClosure& c : found.accepted) {
     const Pose2 t = truth[static_cast<size_t>(c.from)].between(truth[static_cast<size_t>(c.to)]);
@@ -85,6 +85,24 @@ TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
       motion_only_path(steps, estimate, SlamOptions{}, mo, found.accepted);
   EXPECT_NEAR((open.back().translation() - truth.back().translation()).norm(), end_error, 1e-6);
   EXPECT_LT((closed.back().translation() - truth.back().translation()).norm(), 0.15);
+}
+
+// A closure alone, with no other from the neighbouring steps implying the same correction, is
+// not trusted: tried every 25 m only, the lap's closures are each alone.
+TEST(LoopClosure, AClosureNeedsAnotherThatConfirmsIt) {
+  const std::vector<Pose2> truth =
+      drive({{-20, -3}, {20, -3}, {20, 3}, {-20, 3}, {-20, -3}, {-8, -3}}, 1.0);
+  const ScanMatchOptions so;
+  const auto points = scans(test::car_park(), truth, so);
+  const std::vector<Pose2> estimate = drifted(truth, 0.0008);
+  LoopClosureOptions sparse;
+  sparse.every_m = 25.0;
+  const LoopClosureSearch alone = find_loop_closures(points, estimate, so, sparse);
+  EXPECT_TRUE(alone.accepted.empty());
+  EXPECT_GT(alone.unconfirmed, 0);
+  sparse.confirm_travel_m = 0.0;
+  const LoopClosureSearch unchecked = find_loop_closures(points, estimate, so, sparse);
+  EXPECT_EQ(static_cast<int>(unchecked.accepted.size()), alone.unconfirmed);
 }
 
 // Two rows of identical cars every 2.5 m, 600 m long: from the middle no end is in range, so
