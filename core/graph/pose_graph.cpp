@@ -231,9 +231,11 @@ PoseGraphSolveReport PoseGraph::solve(const PoseGraphSolveOptions& options) {
 
   ceres::Solver::Options o;
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  // Eigen's sparse Cholesky, not SuiteSparse's: CHOLMOD's supernodal factorisation calls a
-  // BLAS that may thread and sum in a varying order, and the same run must give the same bytes.
-  o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  // CXSparse's Cholesky, neither SuiteSparse's nor Eigen's: CHOLMOD's supernodal factorisation
+  // calls a BLAS that may thread and sum in a varying order (two runs of one log differed), and
+  // Eigen's, compiled into libceres, frees what our Eigen allocated under AddressSanitizer
+  // (Eigen aligns its own allocations there, libceres's copy does not).
+  o.sparse_linear_algebra_library_type = ceres::CX_SPARSE;
   o.max_num_iterations = options.max_iterations;
   o.function_tolerance = options.function_tolerance;
   o.num_threads = 1;
