@@ -9,7 +9,8 @@ MotionEstimate match_motion(const ScanMatchResult& match, const Pose2& from,
   return {match.motion_from(from), match_motion_covariance(match, from, options)};
 }
 
-ScanLinker::ScanLinker(const ScanMatchOptions& options) : options_(options), laser_(options) {}
+ScanLinker::ScanLinker(const ScanMatchOptions& options)
+    : options_(options), laser_(std::make_shared<LaserOdometry>(options)) {}
 
 std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
                                                const std::optional<Pose2>& odometry,
@@ -22,7 +23,8 @@ std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
   }
   const auto t0 = std::chrono::steady_clock::now();
   auto points = std::make_shared<ScanPoints>(extract_scan_points(scan, options_));
-  const ScanMatchResult r = laser_.add_points(*points, guess);
+  if (laser_.use_count() > 1) laser_ = std::make_shared<LaserOdometry>(*laser_);
+  const ScanMatchResult r = laser_->add_points(*points, guess);
   points->returns.clear();
   points->returns.shrink_to_fit();
   points_ = std::move(points);
@@ -37,7 +39,7 @@ std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
   last_.filter_pose = filter_pose;
   // In the submap: matched, the first scan of a submap, or the rejection that restarted it.
   last_.in_submap = matched || s == ScanMatchStatus::kEmptySubmap ||
-                    (s == ScanMatchStatus::kLowScore && laser_.consecutive_rejections() == 0);
+                    (s == ScanMatchStatus::kLowScore && laser_->consecutive_rejections() == 0);
   // A link only from a step whose scan the submap holds where the graph's pose of it is: the
   // match then measures this scan against that step's (and its predecessors') scans.
   if (!matched || !kept_ || !kept_->in_submap) return std::nullopt;

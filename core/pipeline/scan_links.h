@@ -4,7 +4,8 @@
 // scans from a guess (the odometry's motion since the last step, or the filter's without
 // odometry); the motion found from the last step to this one, with its covariance, becomes a
 // factor of the pose graph (core/graph/pose_graph.h). Independent of the filter's own scan
-// matching (slam.motion): it runs whatever drives the particles. Not thread-safe.
+// matching (slam.motion): it runs whatever drives the particles. Not thread-safe; copies share
+// their submap until they next link (a copy must not link while another one does).
 #include <memory>
 #include <optional>
 
@@ -54,7 +55,9 @@ class ScanLinker {
     Pose2 filter_pose;
   };
   ScanMatchOptions options_;
-  LaserOdometry laser_;
+  // Shared between copies until one of them matches (copy on write): the studio keeps a copy of
+  // the pipeline every 200 scans, and the submap's distance grids are most of its size.
+  std::shared_ptr<LaserOdometry> laser_;
   std::optional<Anchor> kept_;  // the last kept step
   Anchor last_;                 // the step last linked
   ScanLinkStats stats_;
