@@ -139,7 +139,7 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"ms", refinement.elapsed_ms}};
     const LoopClosureSearch& l = refinement.loops;
     j["loop_closure"] = {{"candidates", l.candidates},
-                         {"accepted", l.accepted.size()},
+                         {"accepted", refinement.closures.size()},
                          {"rejected",
                           {{"low_score", l.low_score},
                            {"ambiguous", l.ambiguous},

@@ -37,6 +37,18 @@ struct LoopClosureSearch {
   int unconfirmed = 0;     // refused: no other closure implies the same correction
   int inconsistent = 0;    // dropped by the graph (set by the refinement)
   double ms = 0.0;         // time of the search
+
+  // Adds another search's counts and time (not its closures).
+  void add_counts(const LoopClosureSearch& o) {
+    candidates += o.candidates;
+    low_score += o.low_score;
+    ambiguous += o.ambiguous;
+    degenerate += o.degenerate;
+    too_few_points += o.too_few_points;
+    unconfirmed += o.unconfirmed;
+    inconsistent += o.inconsistent;
+    ms += o.ms;
+  }
 };
 
 // steps: each step's scan points (null: no scan kept) and `poses`, the estimate of its robot

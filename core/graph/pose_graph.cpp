@@ -26,6 +26,12 @@ Eigen::Matrix3d sqrt_information(const Eigen::Matrix3d& covariance) {
   return info.llt().matrixU();  // U'U = info, so |U r|^2 = r' info r
 }
 
+// r = U e: the residual whitened by the upper Cholesky factor of its information.
+template <class T>
+void whiten(const Eigen::Matrix3d& u, const T* e, T* r) {
+  for (int i = 0; i < 3; ++i) r[i] = T(u(i, 0)) * e[0] + T(u(i, 1)) * e[1] + T(u(i, 2)) * e[2];
+}
+
 // Relative motion: pose b in pose a's frame against the measurement, which the calibration c
 // corrects (distance / (1 + c0), turn without the drift c2 x distance, / (1 + c1)).
 struct MotionResidual {
@@ -43,11 +49,6 @@ struct MotionResidual {
     r[1] = -sa * dx + ca * dy - T(m.y) / s;
     r[2] = wrap_angle(b[2] - a[2] - turn);
   }
-  template <class T>
-  void whiten(const T* raw, T* r) const {
-    for (int i = 0; i < 3; ++i)
-      r[i] = T(u(i, 0)) * raw[0] + T(u(i, 1)) * raw[1] + T(u(i, 2)) * raw[2];
-  }
 };
 
 struct PlainMotion : MotionResidual {
@@ -56,7 +57,7 @@ struct PlainMotion : MotionResidual {
     const T zero[3] = {T(0.0), T(0.0), T(0.0)};
     T e[3];
     raw(a, b, zero, e);
-    whiten(e, r);
+    whiten(u, e, r);
     return true;
   }
 };
@@ -66,7 +67,7 @@ struct CalibratedMotion : MotionResidual {
   bool operator()(const T* a, const T* b, const T* c, T* r) const {
     T e[3];
     raw(a, b, c, e);
-    whiten(e, r);
+    whiten(u, e, r);
     return true;
   }
 };
@@ -88,7 +89,7 @@ struct ObservationResidual {
     const T dx = v[0] - sx, dy = v[1] - sy;
     const T e[3] = {cs * dx + ss * dy - z.x(), -ss * dx + cs * dy - z.y(),
                     wrap_axis(v[2] - st - z.z())};
-    for (int i = 0; i < 3; ++i) r[i] = T(u(i, 0)) * e[0] + T(u(i, 1)) * e[1] + T(u(i, 2)) * e[2];
+    whiten(u, e, r);
     return true;
   }
 };

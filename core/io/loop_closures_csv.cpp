@@ -1,21 +1,11 @@
 #include "core/io/loop_closures_csv.h"
 
-#include <charconv>
 #include <ostream>
 
 #include "core/io/atomic_file.h"
+#include "core/io/text_fields.h"
 
 namespace parkmap {
-namespace {
-
-// The shortest form that reads back to the same double (as trajectory.csv's).
-void put(std::ostream& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.write(buf, r.ptr - buf);
-}
-
-}  // namespace
 
 void write_loop_closures_csv(std::ostream& out, const std::vector<LoopClosure>& closures,
                              const Trajectory& trajectory) {
@@ -30,7 +20,7 @@ void write_loop_closures_csv(std::ostream& out, const std::vector<LoopClosure>& 
     for (const double v : {time(c.from_scan), time(c.to_scan), c.measured.x, c.measured.y,
                            c.measured.theta, c.score, c.ambiguity}) {
       out << ',';
-      put(out, v);
+      write_shortest(out, v);
     }
     out << "\n";
   }

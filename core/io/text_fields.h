@@ -1,13 +1,23 @@
 #pragma once
 // Splitting a text line into whitespace-separated fields and parsing numbers without copies
-// (std::from_chars: locale-independent, no allocation). Used by every text log reader.
+// (std::from_chars: locale-independent, no allocation). Used by every text log reader; and
+// writing a number in the shortest form that reads back the same, for the CSV writers.
 #include <charconv>
 #include <cmath>
+#include <ostream>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
 namespace parkmap {
+
+// Writes `v` in the shortest form that parses back to the same double (std::to_chars: independent
+// of the stream's locale).
+inline void write_shortest(std::ostream& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.write(buf, r.ptr - buf);
+}
 
 inline bool is_field_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';

@@ -8,15 +8,10 @@
 #include <string_view>
 
 #include "core/io/atomic_file.h"
+#include "core/io/text_fields.h"
 
 namespace parkmap {
 namespace {
-
-void put(std::ostream& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.write(buf, r.ptr - buf);
-}
 
 bool parse(std::string_view field, double& v) {
   while (!field.empty() && (field.front() == ' ')) field.remove_prefix(1);
@@ -31,13 +26,13 @@ bool parse(std::string_view field, double& v) {
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
   out << kTrajectoryCsvHeader << '\n';
   for (const TimedPose& p : trajectory) {
-    put(out, p.t_s);
+    write_shortest(out, p.t_s);
     out << ',';
-    put(out, p.pose.x);
+    write_shortest(out, p.pose.x);
     out << ',';
-    put(out, p.pose.y);
+    write_shortest(out, p.pose.y);
     out << ',';
-    put(out, p.pose.theta);
+    write_shortest(out, p.pose.theta);
     out << '\n';
   }
 }

@@ -220,7 +220,6 @@ class Problem {
   const RefinementObservation& observation(const Association& a) const {
     return steps_[static_cast<size_t>(a.step)]->observations[static_cast<size_t>(a.observation)];
   }
-  Mat3 information(const Association& a) const { return observation(a).noise.inverse(); }
 
   const RefinementSteps& steps_;
   const SlamOptions& slam_;
@@ -270,9 +269,9 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
   out.steps = static_cast<int>(steps.size());
-  for (const auto& s : steps) {
-    out.observations += static_cast<int>(s->observations.size());
-    if (s->scan_link && options.refine_scan_links && &s != &steps.front()) ++out.scan_links;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    out.observations += static_cast<int>(steps[i]->observations.size());
+    if (i > 0 && steps[i]->scan_link && options.refine_scan_links) ++out.scan_links;
   }
   if (steps.size() < 2 || steps.size() != initial_poses.size() || options.refine_passes <= 0)
     return out;

@@ -50,8 +50,8 @@ struct MapRefinement {
   bool started_from_odometry = false;
   double cost_from_filter = 0.0;
   double cost_from_odometry = 0.0;
-  // Loop closures (issue 18): the search's counts (set by the caller that searched) and the
-  // closures the kept solution used; closures_dropped were inconsistent with the rest.
+  // Loop closures (issue 18): the search's counts, not its closures (set by the caller that
+  // searched), and the closures the kept solution used; closures_dropped were inconsistent.
   LoopClosureSearch loops;
   std::vector<LoopClosure> closures;
   int closures_dropped = 0;

@@ -14,11 +14,6 @@ MotionEstimate LaserMotion::odometry_step(const Pose2& delta) const {
   return {delta, odometry_motion_prior(Pose2(), delta, slam_).cov};
 }
 
-MotionEstimate LaserMotion::measured(const ScanMatchResult& r, const Pose2& from) const {
-  // Scaled and floored so that one match never pins the particles (scan_links.h).
-  return match_motion(r, from, options_);
-}
-
 void LaserMotion::add_odometry(const Pose2& delta) {
   odometry_since_ = compose_motion(odometry_since_, odometry_step(delta));
 }
@@ -39,7 +34,7 @@ LaserMotionStep LaserMotion::laser_only(const LaserScan& scan) {
   odometry_since_ = {};
   const ScanMatchStatus s = step.match.status;
   if (s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate) {
-    const MotionEstimate m = measured(step.match, after_odometry);
+    const MotionEstimate m = match_motion(step.match, after_odometry, options_);
     to_match_ = compose_motion(to_match_, m);
     pose_ = step.match.pose;
     velocity_ = m.delta;
@@ -58,7 +53,7 @@ LaserMotionStep LaserMotion::fused(const LaserScan& scan) {
   const ScanMatchStatus s = step.match.status;
   MotionEstimate since_match = odometry_since_;
   if (s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate) {
-    since_match = fuse_motions(odometry_since_, measured(step.match, pose_));
+    since_match = fuse_motions(odometry_since_, match_motion(step.match, pose_, options_));
     step.motion = compose_motion(to_match_, since_match);
   }
   pose_ = pose_ * since_match.delta;

@@ -49,7 +49,6 @@ class LaserMotion {
 
  private:
   MotionEstimate odometry_step(const Pose2& delta) const;
-  MotionEstimate measured(const ScanMatchResult& r, const Pose2& from) const;
   LaserMotionStep match(const LaserScan& scan, const Pose2& guess);
 
   ScanMatchOptions options_;

@@ -103,13 +103,7 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
           motion_only_path(steps_, poses, params_.slam, params_.mapping, closures, params_.loop);
       const LoopClosureSearch found =
           find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
-      loops.candidates += found.candidates;
-      loops.low_score += found.low_score;
-      loops.ambiguous += found.ambiguous;
-      loops.degenerate += found.degenerate;
-      loops.too_few_points += found.too_few_points;
-      loops.unconfirmed += found.unconfirmed;
-      loops.ms += found.ms;
+      loops.add_counts(found);
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
       if (found.accepted.empty()) break;
     }
@@ -120,7 +114,6 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     c.from_scan = steps_[static_cast<size_t>(c.from)]->scan;
     c.to_scan = steps_[static_cast<size_t>(c.to)]->scan;
   }
-  loops.accepted = r.closures;
   loops.inconsistent = r.closures_dropped;
   r.loops = std::move(loops);
   for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];

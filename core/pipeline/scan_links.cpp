@@ -1,7 +1,5 @@
 #include "core/pipeline/scan_links.h"
 
-#include <chrono>
-
 namespace parkmap {
 
 MotionEstimate match_motion(const ScanMatchResult& match, const Pose2& from,
@@ -21,19 +19,14 @@ std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
                                                      : kept_->filter_pose.between(filter_pose);
     guess = kept_->pose * motion;
   }
-  const auto t0 = std::chrono::steady_clock::now();
   auto points = std::make_shared<ScanPoints>(extract_scan_points(scan, options_));
   if (laser_.use_count() > 1) laser_ = std::make_shared<LaserOdometry>(*laser_);
   const ScanMatchResult r = laser_->add_points(*points, guess);
   points->returns.clear();
   points->returns.shrink_to_fit();
   points_ = std::move(points);
-  stats_.match_ms_total +=
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  ++stats_.matches;
   const ScanMatchStatus s = r.status;
   const bool matched = s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate;
-  if (s == ScanMatchStatus::kLowScore || s == ScanMatchStatus::kTooFewPoints) ++stats_.rejected;
   last_.pose = r.pose;
   last_.odometry = odometry;
   last_.filter_pose = filter_pose;
@@ -43,7 +36,6 @@ std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
   // A link only from a step whose scan the submap holds where the graph's pose of it is: the
   // match then measures this scan against that step's (and its predecessors') scans.
   if (!matched || !kept_ || !kept_->in_submap) return std::nullopt;
-  ++stats_.links;
   return match_motion(r, kept_->pose, options_);
 }
 

@@ -21,13 +21,6 @@ namespace parkmap {
 MotionEstimate match_motion(const ScanMatchResult& match, const Pose2& from,
                             const ScanMatchOptions& options);
 
-struct ScanLinkStats {
-  int matches = 0;   // steps matched
-  int links = 0;     // ... that gave a link
-  int rejected = 0;  // low score or too few points
-  double match_ms_total = 0.0;
-};
-
 class ScanLinker {
  public:
   explicit ScanLinker(const ScanMatchOptions& options);
@@ -42,7 +35,6 @@ class ScanLinker {
   // mapping.refine_keyframe_m). The next link starts from it.
   void kept();
 
-  const ScanLinkStats& stats() const { return stats_; }
   // The scan points of the step last linked (robot frame; its returns dropped: only what a
   // submap and a match need), for loop closure.
   const std::shared_ptr<const ScanPoints>& last_points() const { return points_; }
@@ -60,7 +52,6 @@ class ScanLinker {
   std::shared_ptr<LaserOdometry> laser_;
   std::optional<Anchor> kept_;  // the last kept step
   Anchor last_;                 // the step last linked
-  ScanLinkStats stats_;
   std::shared_ptr<const ScanPoints> points_;
 };
 

@@ -49,12 +49,19 @@ std::vector<Pose2> drifted(const std::vector<Pose2>& truth, double drift_rad) {
   return out;
 }
 
-TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
-  const std::vector<Pose2> truth =
+// A lap of the car park and 12 m more, one step per metre, its scans, and its dead reckoning
+// with 0.0008 rad of heading error per step.
+struct DriftedLap {
+  std::vector<Pose2> truth =
       drive({{-20, -3}, {20, -3}, {20, 3}, {-20, 3}, {-20, -3}, {-8, -3}}, 1.0);
+  std::vector<std::shared_ptr<const ScanPoints>> points = scans(test::car_park(), truth, {});
+  std::vector<Pose2> estimate = drifted(truth, 0.0008);
+};
+
+TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
+  const DriftedLap lap;
+  const auto& [truth, points, estimate] = lap;
   const ScanMatchOptions so;
-  const auto points = scans(test::car_park(), truth, so);
-  const std::vector<Pose2> estimate = drifted(truth, 0.0008);
   const double end_error = (estimate.back().translation() - truth.back().translation()).norm();
   ASSERT_GT(end_error, 0.5) << "the estimate must need the closure";
   const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
@@ -90,11 +97,9 @@ TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
 // A closure alone, with no other from the neighbouring steps implying the same correction, is
 // not trusted: tried every 25 m only, the lap's closures are each alone.
 TEST(LoopClosure, AClosureNeedsAnotherThatConfirmsIt) {
-  const std::vector<Pose2> truth =
-      drive({{-20, -3}, {20, -3}, {20, 3}, {-20, 3}, {-20, -3}, {-8, -3}}, 1.0);
+  const DriftedLap lap;
   const ScanMatchOptions so;
-  const auto points = scans(test::car_park(), truth, so);
-  const std::vector<Pose2> estimate = drifted(truth, 0.0008);
+  const auto& [truth, points, estimate] = lap;
   LoopClosureOptions sparse;
   sparse.every_m = 25.0;
   const LoopClosureSearch alone = find_loop_closures(points, estimate, so, sparse);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/core/scanmatch/scan_world_helpers.h"
 
 namespace parkmap {
@@ -50,7 +52,7 @@ TEST(ScanLinker, LinksMeasureTheTrueMotionAndACopyGoesOnAsTheOriginal) {
     EXPECT_EQ(b[k]->delta.y, x.delta.y) << k;
     EXPECT_EQ(b[k]->delta.theta, x.delta.theta) << k;
   }
-  EXPECT_EQ(original.stats().links, 11);
+  EXPECT_EQ(std::count_if(a.begin(), a.end(), [](const auto& l) { return l.has_value(); }), 11);
 }
 
 }  // namespace
