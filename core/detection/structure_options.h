@@ -38,6 +38,22 @@ struct StructureOptions {
   double context_spacing_m = 0.3;  // ... one kept per this much travel (or 10 degrees of turn)
   double context_radius_m = 30.0;  // ... their points within this of the scanner
 
+  // The map-level audit after the refinement (core/mapping/map_audit.h): every scan of the run,
+  // placed by the refined path, against each map vehicle's core (its box scaled by these
+  // ratios). More rays crossing the core, or more returns in it, than these drop the vehicle and
+  // the refinement runs again without it (-1 turns a test off; both off: no audit).
+  int map_max_rays_through = 5;
+  int map_max_points_inside = 5;
+  double map_core_length_ratio = 0.6;
+  double map_core_width_ratio = 0.5;
+  double map_audit_range_m = 20.0;  // rays and returns farther from their sensor are not used
+  // ... and scans this long before or after the vehicle was seen (< 0: the whole run). A car
+  // that leaves or arrives during a long run is crossed too, and dropped with the whole run; but
+  // structure is often crossed only on a revisit: on freiburg-campus with its own poses as
+  // odometry a 120 s window kept 6 such walls (ATE 0.35 m against 0.20 m with the whole run),
+  // and dropped 1 car fewer.
+  double map_audit_window_s = -1.0;
+
   template <class V>
   void visit(V& v) {
     v("side_continuation_m", side_continuation_m,
@@ -73,6 +89,21 @@ struct StructureOptions {
       FieldSpec{0.0, 10.0, "m", "accumulated context: one scan kept per this much travel"});
     v("context_radius_m", context_radius_m,
       FieldSpec{1.0, 200.0, "m", "accumulated context: points kept within this of the scanner"});
+    v("map_max_rays_through", map_max_rays_through,
+      FieldSpec{-1, 100000, "",
+                "map audit: rays of the whole run allowed across a vehicle's core (-1 = off)"});
+    v("map_max_points_inside", map_max_points_inside,
+      FieldSpec{-1, 100000, "",
+                "map audit: returns of the whole run allowed in a vehicle's core (-1 = off)"});
+    v("map_core_length_ratio", map_core_length_ratio,
+      FieldSpec{0.05, 1.0, "", "map audit: core length = the vehicle's length x this"});
+    v("map_core_width_ratio", map_core_width_ratio,
+      FieldSpec{0.05, 1.0, "", "map audit: core width = the vehicle's width x this"});
+    v("map_audit_range_m", map_audit_range_m,
+      FieldSpec{1.0, 200.0, "m", "map audit: rays and returns farther from the sensor are unused"});
+    v("map_audit_window_s", map_audit_window_s,
+      FieldSpec{-1.0, 1e6, "s",
+                "map audit: scans this long before or after the vehicle was seen (-1 = all)"});
   }
 };
 

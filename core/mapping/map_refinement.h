@@ -55,6 +55,10 @@ struct MapRefinement {
   LoopClosureSearch loops;
   std::vector<LoopClosure> closures;
   int closures_dropped = 0;
+  // The map-level audit (map_audit.h; set by the caller that ran it): vehicles audited and
+  // dropped as structure before the refinement ran again.
+  int audited = 0;
+  int audit_dropped = 0;
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/graph/loop_closure.h"
+#include "core/mapping/map_audit.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
 #include "core/pipeline/motion_source.h"
@@ -13,6 +14,11 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Whether the map-level audit (map_audit.h) runs at the end.
+bool audits(const Params& p) {
+  return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
 }
 
 }  // namespace
@@ -74,7 +80,7 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   if (scan_links_) {
     const std::optional<Pose2> linked_odometry = s.linked ? s.odometry : std::optional<Pose2>();
     s.scan_link = scan_links_->link(scan, linked_odometry, mean_trajectory_.back().pose);
-    if (params_.loop.enabled) s.scan_points = scan_links_->last_points();
+    if (params_.loop.enabled || audits(params_)) s.scan_points = scan_links_->last_points();
   }
   const int64_t index = s.scan;
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
@@ -110,6 +116,36 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   }
   MapRefinement r =
       refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures, params_.loop);
+  if (audits(params_) && !map.vehicles.empty()) {
+    // The map-level audit (map_audit.h) with the refined path; the vehicles it drops were
+    // structure, whose observations bent the path: the refinement runs again without them.
+    std::vector<AuditScan> scans;
+    scans.reserve(steps_.size());
+    for (size_t i = 0; i < steps_.size(); ++i)
+      scans.push_back({steps_[i]->scan_points, steps_[i]->sensor_in_robot.translation(),
+                       r.step_poses[i], map.trajectory[static_cast<size_t>(steps_[i]->scan)].t_s});
+    std::vector<AuditedVehicle> boxes;
+    for (size_t j = 0; j < map.vehicles.size(); ++j) {
+      const MapVehicle& v = map.vehicles[j];
+      boxes.push_back({{r.vehicles[j], v.length_m, v.width_m}, v.first_seen_s, v.last_seen_s});
+    }
+    const std::vector<VehicleAudit> audit = audit_vehicles(boxes, scans, params_.structure);
+    std::vector<MapVehicle> kept;
+    std::vector<Pose2> kept_initial;
+    for (size_t j = 0; j < audit.size(); ++j) {
+      if (!audit[j].keep) continue;
+      kept.push_back(map.vehicles[j]);
+      kept_initial.push_back(vehicles[j]);
+    }
+    const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
+    if (dropped > 0) {
+      map.vehicles = std::move(kept);
+      r = refine_map(steps_, poses, kept_initial, params_.slam, params_.mapping, closures,
+                     params_.loop);
+    }
+    r.audited = static_cast<int>(audit.size());
+    r.audit_dropped = dropped;
+  }
   for (LoopClosure& c : r.closures) {
     c.from_scan = steps_[static_cast<size_t>(c.from)]->scan;
     c.to_scan = steps_[static_cast<size_t>(c.to)]->scan;

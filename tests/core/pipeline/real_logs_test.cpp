@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/io/log_open.h"
+#include "core/mapping/trajectory_ate.h"
 #include "core/pipeline/pipeline.h"
 #include "tests/test_paths.h"
 
@@ -56,6 +57,36 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealLog,
                            for (char& c : n)
                              c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return n;
+                         });
+
+// Mapping must not make a correct path worse: with the log's own corrected poses as odometry,
+// the run's trajectory stays within 0.1 m (ATE) of them. On intel, an office, every "vehicle"
+// is structure (29 of them before the map-level audit, whose observations moved the path by
+// 0.13 m ATE); the audit drops those its rays cross (core/mapping/map_audit.h).
+class ExactOdometry : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExactOdometry, LeavesTheCorrectedPathWithin10Centimetres) {
+  PARKMAP_REAL_DATA(path, GetParam());
+  auto source = open_log(path);
+  Pipeline pipeline(Params{});
+  Trajectory reference;
+  while (auto r = source->next()) {
+    if (!r->reference) continue;
+    reference.push_back({r->scan.t_s, *r->reference});
+    ASSERT_TRUE(pipeline.step(r->scan, Odometry{r->scan.t_s, *r->reference}));
+  }
+  const VehicleMap map = pipeline.build_map(GetParam());
+  const TrajectoryAte ate = trajectory_ate(match_by_time(map.trajectory, reference, 0.01));
+  EXPECT_EQ(ate.pairs, static_cast<int>(reference.size()));
+  EXPECT_LT(ate.ate_m, 0.1) << "max " << ate.max_m << " m";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, ExactOdometry,
+                         ::testing::Values("carmen/intel-corrected.log.gz",
+                                           "carmen/aces-corrected.log.gz"),
+                         [](const auto& info) {
+                           const std::string& p = info.param;
+                           return p.substr(p.find('/') + 1, p.find('-') - p.find('/') - 1);
                          });
 
 }  // namespace
