@@ -19,6 +19,15 @@ inline QColor map_vehicle() { return QColor(0, 120, 60); }
 inline QColor robot() { return QColor(0, 0, 0); }
 inline QColor trunk() { return QColor(160, 82, 45); }
 inline QColor gps() { return QColor(0, 60, 140); }
+// Scan match (issue 17): the submap faint, the matched scan in a contrasting colour, a
+// rejected match in red.
+inline QColor submap_points() { return QColor(90, 130, 200, 110); }
+inline QColor matched_scan() { return QColor(245, 120, 0); }
+inline QColor rejected_match() { return QColor(220, 30, 30); }
+// Loop closures (issue 18): accepted and refused constraints, the submaps' origins.
+inline QColor loop_accepted() { return QColor(0, 170, 90); }
+inline QColor loop_refused() { return QColor(225, 60, 60, 150); }
+inline QColor submap_origin() { return QColor(40, 50, 150); }
 inline QColor background() { return QColor(250, 250, 247); }
 inline QColor measure() { return QColor(230, 0, 230); }
 

@@ -4,10 +4,11 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QSlider>
 #include <QStyle>
 #include <QToolButton>
 #include <algorithm>
+
+#include "widgets/marked_slider.h"
 
 namespace parkmap {
 
@@ -38,7 +39,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   speed_->setToolTip(tr("Playback speed"));
   row->addWidget(speed_);
 
-  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_ = new MarkedSlider(this);
   slider_->setObjectName("scrub");
   slider_->setRange(0, 0);
   slider_->setTracking(true);
@@ -103,6 +104,8 @@ int PlaybackBar::speed_index() const { return speed_->currentIndex(); }
 bool PlaybackBar::loop() const { return loop_->isChecked(); }
 void PlaybackBar::set_loop(bool loop) { loop_->setChecked(loop); }
 int PlaybackBar::position() const { return slider_->value(); }
+void PlaybackBar::set_marks(std::vector<int> scans) { slider_->set_marks(std::move(scans)); }
+const std::vector<int>& PlaybackBar::marks() const { return slider_->marks(); }
 
 void PlaybackBar::update_time_label(int index, double t_s) {
   time_->setText(tr("scan %1 / %2   %3 / %4 s")

@@ -1,17 +1,20 @@
 #pragma once
 // PlaybackBar: play/pause, step back/forward, speed (0.25x..16x and "as fast as possible"), a
-// scrub slider with the scan time, and loop. It only emits requests and shows the state it is
-// told; the worker owns playback. GUI thread only.
+// scrub slider with the scan time and marks at chosen scans (rejected scan matches), and loop.
+// It only emits requests and shows the state it is told; the worker owns playback. GUI thread
+// only.
 #include <QWidget>
 #include <array>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
-class QSlider;
 class QToolButton;
 
 namespace parkmap {
+
+class MarkedSlider;
 
 class PlaybackBar : public QWidget {
   Q_OBJECT
@@ -34,6 +37,10 @@ class PlaybackBar : public QWidget {
   bool loop() const;
   void set_loop(bool loop);  // emits loop_changed
   int position() const;
+  // Marks on the scrub slider at these scan indices (replacing the previous ones).
+  void set_marks(std::vector<int> scans);
+  const std::vector<int>& marks() const;
+  MarkedSlider* slider() const { return slider_; }
 
  signals:
   void play_requested();
@@ -50,7 +57,7 @@ class PlaybackBar : public QWidget {
   QToolButton* back_ = nullptr;
   QToolButton* forward_ = nullptr;
   QComboBox* speed_ = nullptr;
-  QSlider* slider_ = nullptr;
+  MarkedSlider* slider_ = nullptr;
   QLabel* time_ = nullptr;
   QCheckBox* loop_ = nullptr;
   bool playing_ = false;

@@ -39,6 +39,9 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent) {
   layer(LayerId::kRobot).set_line_width(3.0);
   layer(LayerId::kTrunks).set_line_width(2.0);
   layer(LayerId::kGps).set_point_size(4.0);
+  layer(LayerId::kScanMatch).set_point_size(3.5);
+  layer(LayerId::kScanMatch).set_line_width(2.0);
+  layer(LayerId::kLoopClosures).set_line_width(3.0);
   overlay_ = std::make_unique<SceneLayer>(LayerId::kRobot);
   overlay_->set_line_width(2.0);
   renderer()->AddActor(overlay_->actor());

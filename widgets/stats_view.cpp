@@ -17,7 +17,9 @@ StatsView::StatsView(QWidget* parent) : QWidget(parent) {
   neff_ = new TimePlot(tr("Neff"), this);
   timing_ = new TimePlot(tr("ms per scan"), this);
   column->addWidget(neff_, 1);
+  match_ = new TimePlot(tr("scan-match score"), this);
   column->addWidget(timing_, 1);
+  column->addWidget(match_, 1);
 }
 
 void StatsView::set_value(const QString& key, const QString& text) {

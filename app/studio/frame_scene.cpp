@@ -3,6 +3,7 @@
 #include "app/studio/gps_overlay.h"
 #include "widgets/palette.h"
 #include "widgets/scene/detection_layers.h"
+#include "widgets/scene/match_layers.h"
 #include "widgets/scene/slam_layers.h"
 #include "widgets/scene/tree_layers.h"
 
@@ -69,6 +70,19 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
     add_landmarks(b, f->best_landmarks, frame.vehicle.length_m, frame.vehicle.width_m, z);
   });
   for (const auto& p : f->particles) grow_extent(p.pose.translation(), p.pose.translation());
+  // The scan link changes at update steps only, the closures once (the refined map).
+  if (f->scan_link.get() != shown_link_) {
+    shown_link_ = f->scan_link.get();
+    set_layer(view, LayerId::kScanMatch, [&](PolyBuilder& b, double z) {
+      if (f->scan_link) add_scan_link(b, *f->scan_link, z);
+    });
+  }
+  if (f->loop_closures.get() != shown_loops_) {
+    shown_loops_ = f->loop_closures.get();
+    set_layer(view, LayerId::kLoopClosures, [&](PolyBuilder& b, double z) {
+      if (f->loop_closures) add_loop_closures(b, *f->loop_closures, z);
+    });
+  }
   // The map changes only every few scans: rebuild it (and its labels) when it does.
   if (f->map.get() != shown_map_) {
     shown_map_ = f->map.get();

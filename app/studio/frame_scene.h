@@ -15,6 +15,8 @@ class FrameScene {
     history_.clear();
     has_extent_ = false;
     shown_map_ = nullptr;
+    shown_link_ = nullptr;
+    shown_loops_ = nullptr;
   }
   // The world rectangle covering everything shown since the last reset (scans, robot, map);
   // false when nothing was shown.
@@ -29,7 +31,9 @@ class FrameScene {
 
   ScanHistory history_;
   bool has_extent_ = false;
-  const void* shown_map_ = nullptr;  // the map drawn (identity only, never dereferenced)
+  const void* shown_map_ = nullptr;    // the map drawn (identity only, never dereferenced)
+  const void* shown_link_ = nullptr;   // ... the scan link
+  const void* shown_loops_ = nullptr;  // ... the loop closures
   Eigen::Vector2d extent_lo_{0.0, 0.0}, extent_hi_{0.0, 0.0};
 };
 

@@ -42,6 +42,7 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
     slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
     map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
     neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
+    match_series_ = view.match_plot()->add_series(QObject::tr("score"), palette::matched_scan());
   }
   const double t = frame.t_s - frame.t0_s;
   timing->add_sample(detect_series_, t, frame.detect_ms);
@@ -50,6 +51,7 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
   timing->add_sample(slam_series_, t, f->timings.slam_ms);
   timing->add_sample(map_series_, t, f->timings.map_ms);
   neff->add_sample(neff_series_, t, f->neff);
+  show_matching(view, *f, t);
   view.set_value(QObject::tr("timings"), QObject::tr("detect %1, slam %2, map %3, total %4 ms")
                                              .arg(f->timings.detect_ms, 0, 'f', 2)
                                              .arg(f->timings.slam_ms, 0, 'f', 2)
@@ -82,6 +84,39 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
                    QObject::tr("new detection options: re-running the log..."));
   } else {
     view.set_value(QObject::tr("note"), QString());
+  }
+}
+
+void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
+  const ScanLinkView* link = f.scan_link.get();
+  const size_t rejected = f.rejected_links ? f.rejected_links->size() : 0;
+  if (!link) {
+    view.set_value(QObject::tr("scan match"), QObject::tr("none yet"));
+  } else {
+    const QString outcome =
+        link->rejected()
+            ? QObject::tr("rejected (%1)").arg(QString::fromUtf8(to_string(link->match.status)))
+            : QString::fromUtf8(to_string(link->match.status));
+    // Short: a wider read-out would widen the dock and the window.
+    view.set_value(QObject::tr("scan match"), QObject::tr("score %1 %2, scan %3; %4 rejected")
+                                                  .arg(link->match.score, 0, 'f', 3)
+                                                  .arg(outcome)
+                                                  .arg(link->scan)
+                                                  .arg(rejected));
+    if (link->scan != plotted_link_) {
+      plotted_link_ = link->scan;
+      view.match_plot()->add_sample(match_series_, t, link->match.score);
+    }
+  }
+  if (const LoopClosureView* loops = f.loop_closures.get()) {
+    const int accepted = loops->accepted_count();
+    view.set_value(QObject::tr("closures"),
+                   QObject::tr("%1 accepted, %2 refused; submap origins: %3")
+                       .arg(accepted)
+                       .arg(static_cast<int>(loops->links.size()) - accepted)
+                       .arg(loops->submap_origins.size()));
+  } else {
+    view.set_value(QObject::tr("closures"), QObject::tr("at the last scan (refinement)"));
   }
 }
 

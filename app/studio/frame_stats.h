@@ -28,8 +28,13 @@ class FrameStats {
   void show(StatsView& view, const StudioFrame& frame);
 
  private:
+  // The scan link's score and outcome (plotted once per update step) and the loop closures.
+  void show_matching(StatsView& view, const Frame& f, double t);
+
   RateMeter rate_;
   int detect_series_ = -1, slam_series_ = -1, map_series_ = -1, neff_series_ = -1;
+  int match_series_ = -1;
+  int64_t plotted_link_ = -1;  // the scan of the last scan link plotted
 };
 
 }  // namespace parkmap::studio

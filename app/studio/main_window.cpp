@@ -316,6 +316,7 @@ void MainWindow::show_frame(const StudioFrame& frame) {
     playback_->set_range(frame.scan_count, 0.0, frame.t_end_s - frame.t0_s);
   }
   playback_->set_position(frame.index, frame.t_s - frame.t0_s);
+  frame_marks_.show(*playback_, frame);
   if (frame.detection) {
     std::vector<PeakMarker> peaks;
     for (const auto& h : frame.detection->hypotheses)

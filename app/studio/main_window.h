@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "app/studio/frame_mailbox.h"
+#include "app/studio/frame_marks.h"
 #include "app/studio/frame_scene.h"
 #include "app/studio/frame_stats.h"
 #include "app/studio/serial_settings.h"
@@ -137,6 +138,7 @@ class MainWindow : public QMainWindow {
   StateExportRequest last_export_;     // the export dialog's last choices
   FrameScene frame_scene_;
   FrameStats frame_stats_;
+  FrameMarks frame_marks_;
   MeasureTool measure_;
   bool measuring_ = false;
   std::shared_ptr<const StudioFrame> shown_;

@@ -37,9 +37,10 @@ class PipelineRunner {
   // Pipeline steps taken since construction (every reset and re-run included).
   int64_t steps_total() const { return steps_total_; }
   const Pipeline& pipeline() const { return *pipeline_; }
-  // The merged map of the scans stepped so far (section 4), with the mean trajectory.
-  VehicleMap build_map(const std::string& source_log) const {
-    return pipeline_->build_map(source_log);
+  // The merged map of the scans stepped so far (section 4), with the mean trajectory;
+  // `refinement` (optional) receives the refinement's report (Pipeline::build_map).
+  VehicleMap build_map(const std::string& source_log, MapRefinement* refinement = nullptr) const {
+    return pipeline_->build_map(source_log, refinement);
   }
 
  private:

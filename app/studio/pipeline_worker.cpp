@@ -202,13 +202,15 @@ bool PipelineWorker::advance_to(int index) {
   if (long_run) emit progress(1, 1);
   if (!frame) return false;  // interrupted by a newer command
   // The log's last scan shows the final map: the merge refined by least squares over the whole
-  // run (Pipeline::build_map, the map File > Export writes), not the live merge. A live log
-  // has no last scan.
+  // run (Pipeline::build_map, the map File > Export writes), not the live merge, and the loop
+  // closures the refinement searched. A live log has no last scan.
   if (!live_ && index == log_.size() - 1 && runner_.position() == log_.size()) {
     auto last = std::make_shared<Frame>(*frame);
-    VehicleMap map = runner_.build_map(log_.name);
+    MapRefinement refinement;
+    VehicleMap map = runner_.build_map(log_.name, &refinement);
     map.trajectory.clear();  // a Frame's map carries no trajectory (frame.h)
     last->map = std::make_shared<const VehicleMap>(std::move(map));
+    if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);
     last->map_index = index;
     frame = std::move(last);
   }

@@ -49,9 +49,9 @@ std::vector<LayerId> all_layers() {
 }  // namespace
 
 const std::vector<QString>& screenshot_set_names() {
-  static const std::vector<QString> kNames = {"overview.png",     "gating.png",    "histogram.png",
-                                              "histogram_3d.png", "particles.png", "final_map.png",
-                                              "statistics.png",   "parameters.png"};
+  static const std::vector<QString> kNames = {
+      "overview.png",   "gating.png",    "histogram.png",     "histogram_3d.png", "particles.png",
+      "scan_match.png", "final_map.png", "loop_closures.png", "statistics.png",   "parameters.png"};
   return kNames;
 }
 
@@ -128,6 +128,40 @@ QWidget* ScreenshotSet::stage(const QString& name, QString* error) {
     const Eigen::Vector2d robot = w_.shown_frame()->robot_world.translation();
     w_.scene_view()->fit_world_rect(robot - Eigen::Vector2d(6.0, 6.0),
                                     robot + Eigen::Vector2d(6.0, 6.0), 0.0);
+    return w_.scene_view();
+  }
+  if (name == "scan_match.png") {
+    w_.apply_layers({LayerId::kScanMatch, LayerId::kMeanTrajectory, LayerId::kRobot});
+    const auto& f = *w_.shown_frame();
+    Eigen::Vector2d lo = f.robot_world.translation(), hi = lo;
+    if (f.pipeline && f.pipeline->scan_link) {
+      for (const auto& p : f.pipeline->scan_link->scan_world) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    w_.scene_view()->fit_world_rect(lo, hi, 0.08);
+    return w_.scene_view();
+  }
+  if (name == "loop_closures.png") {
+    // After final_map.png: the last scan, whose frame has the refinement's closures. A loop
+    // closes where it started, so the closures are short: zoomed on them, with 6 m around.
+    w_.apply_layers({LayerId::kMap, LayerId::kMeanTrajectory, LayerId::kLoopClosures});
+    const auto& f = *w_.shown_frame();
+    const LoopClosureView* loops = f.pipeline ? f.pipeline->loop_closures.get() : nullptr;
+    if (!loops || loops->links.empty()) {
+      w_.fit_to_map();
+      return w_.scene_view();
+    }
+    Eigen::Vector2d lo = loops->links.front().from.translation(), hi = lo;
+    for (const auto& l : loops->links) {
+      for (const Eigen::Vector2d& p : {l.from.translation(), l.to.translation()}) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    const Eigen::Vector2d margin(6.0, 6.0);
+    w_.scene_view()->fit_world_rect(lo - margin, hi + margin, 0.0);
     return w_.scene_view();
   }
   if (name == "final_map.png") {

@@ -6,7 +6,10 @@
 //   histogram.png    the pose-histogram heat map of that scan (max over theta, peaks marked)
 //   histogram_3d.png the (x, y, theta) volume in the 3D view
 //   particles.png    the scene around the robot: particles, trajectories, landmarks
+//   scan_match.png   the scene around the robot: the last scan link's submap and matched scan
 //   final_map.png    the last scan: the merged map and the trajectories over the whole log
+//   loop_closures.png the last scan: the refinement's loop closures and submap origins over the
+//                    refined map
 //   statistics.png   the statistics panel at the last scan (counts, timings, Neff plots)
 //   parameters.png   the parameter panel
 #include <QString>

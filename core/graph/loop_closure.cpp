@@ -63,22 +63,26 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
     window.linear_search_window_m =
         grown(o.search_window_m, travel[i] - travel[static_cast<size_t>(best)]);
     const ScanMatchResult r = ScanMatcher(window).match(*points[i], poses[i], submap);
+    const auto refuse = [&](int& count, const char* reason) {
+      ++count;
+      out.refused.push_back({best, static_cast<int>(i), -1, -1, r.score, reason});
+    };
     switch (r.status) {
       case ScanMatchStatus::kTooFewPoints:
       case ScanMatchStatus::kEmptySubmap:
-        ++out.too_few_points;
+        refuse(out.too_few_points, "too_few_points");
         continue;
       case ScanMatchStatus::kLowScore:
-        ++out.low_score;
+        refuse(out.low_score, "low_score");
         continue;
       case ScanMatchStatus::kDegenerate:
-        ++out.degenerate;
+        refuse(out.degenerate, "degenerate");
         continue;
       case ScanMatchStatus::kAccepted:
         break;
     }
     if (r.score < o.min_score) {
-      ++out.low_score;
+      refuse(out.low_score, "low_score");
       continue;
     }
     // Uniqueness: the best pose around this one at least ambiguity_distance_m from it.
@@ -87,7 +91,7 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
                                 r.pose.translation(), o.ambiguity_distance_m);
     const double ratio = r.search_score > 0.0 ? alt.score / r.search_score : 1.0;
     if (ratio > o.max_ambiguity) {
-      ++out.ambiguous;
+      refuse(out.ambiguous, "ambiguous");
       continue;
     }
     LoopClosure c;
@@ -121,7 +125,11 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
             return &a != &b && near(a.from, b.from) && near(a.to, b.to) &&
                    (correction(a).transform(q) - correction(b).transform(q)).norm() <= o.confirm_m;
           });
-      if (ok) confirmed.push_back(a);
+      if (ok) {
+        confirmed.push_back(a);
+      } else {
+        out.refused.push_back({a.from, a.to, -1, -1, a.score, "unconfirmed"});
+      }
     }
     out.unconfirmed = static_cast<int>(out.accepted.size() - confirmed.size());
     out.accepted = std::move(confirmed);

@@ -27,6 +27,17 @@ struct LoopClosure {
   double ambiguity = 0.0;                                    // second-best / best search score
 };
 
+// A candidate the search refused (or the graph dropped), for drawing.
+struct LoopCandidate {
+  int from = 0;                          // the older step (its submap's centre)
+  int to = 0;                            // the newer step
+  int64_t from_scan = -1, to_scan = -1;  // their scans in the log (set by the pipeline)
+  double score = 0.0;                    // refined match score (0 when nothing was matched)
+  // One of "low_score", "ambiguous", "degenerate", "too_few_points", "unconfirmed",
+  // "inconsistent" (the counts below).
+  const char* reason = "";
+};
+
 struct LoopClosureSearch {
   std::vector<LoopClosure> accepted;
   int candidates = 0;      // matches tried
@@ -37,8 +48,10 @@ struct LoopClosureSearch {
   int unconfirmed = 0;     // refused: no other closure implies the same correction
   int inconsistent = 0;    // dropped by the graph (set by the refinement)
   double ms = 0.0;         // time of the search
+  // Each refusal counted above but `inconsistent`, in search order (the pipeline adds those).
+  std::vector<LoopCandidate> refused;
 
-  // Adds another search's counts and time (not its closures).
+  // Adds another search's counts and time (not its closures or refused candidates).
   void add_counts(const LoopClosureSearch& o) {
     candidates += o.candidates;
     low_score += o.low_score;

@@ -14,6 +14,8 @@
 #include "core/geometry/pose2.h"
 #include "core/mapping/rescue.h"
 #include "core/mapping/vehicle_map.h"
+#include "core/pipeline/loop_closure_view.h"
+#include "core/pipeline/scan_link_view.h"
 #include "core/scan/laser_scan.h"
 #include "core/scan/odometry.h"
 #include "core/scanmatch/scan_match_result.h"
@@ -44,6 +46,13 @@ struct Frame {
   std::optional<ScanMatchResult> scan_match;
   bool scan_match_used = false;
   double scan_match_ms = 0.0;
+  // The refinement's scan link (scan_links.h) of the last update step up to this scan (its
+  // `scan` is this frame's index when this scan was one); null before the first or with
+  // mapping.refine_scan_links off. Shared by the frames until the next update step.
+  std::shared_ptr<const ScanLinkView> scan_link;
+  // The scans so far whose scan link was rejected (ScanLinkView::rejected), increasing; shared
+  // until the next rejection. Never null.
+  std::shared_ptr<const std::vector<int64_t>> rejected_links;
   std::shared_ptr<const Detection> detection;  // sensor frame of the scan
   // Stage-2 rejected hypotheses taken as observations of known vehicles (4.1).
   std::vector<Rescue> rescued;
@@ -72,6 +81,9 @@ struct Frame {
   // particles of scan `map_index`. Its trajectory is left empty (see mean_trajectory).
   std::shared_ptr<const VehicleMap> map;
   int64_t map_index = -1;
+  // The loop closures of the refinement (Pipeline::build_map), accepted and refused, with the
+  // submaps' origins; null on every frame but one carrying the refined map.
+  std::shared_ptr<const LoopClosureView> loop_closures;
 
   SharedPath mean_trajectory;  // weighted mean pose at every scan so far
   SharedPath best_trajectory;  // the best particle's path (its ancestry) so far

@@ -253,6 +253,8 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   frame->best_landmarks = slam_.best().landmarks;
   frame->map = map_;
   frame->map_index = map_index_;
+  frame->scan_link = scan_link_;
+  frame->rejected_links = rejected_links_;
   frame->mean_trajectory = mean_trajectory_;
   frame->best_trajectory = slam_.best().path;
   frame->timings.total_ms = detect_ms + ms_since(t_start);

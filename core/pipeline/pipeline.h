@@ -96,6 +96,10 @@ class Pipeline {
   StructureContext structure_context_;  // recent scans for the structure checks (issue 19)
   // The refinement's scan-matching links (mapping.refine_scan_links); absent when off.
   std::optional<ScanLinker> scan_links_;
+  // The last scan link, and the scans whose link was rejected (frame.h).
+  std::shared_ptr<const ScanLinkView> scan_link_;
+  std::shared_ptr<const std::vector<int64_t>> rejected_links_ =
+      std::make_shared<const std::vector<int64_t>>();
   bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;

@@ -1,5 +1,6 @@
 // Pipeline's end-of-run products: the smoothed trajectory, the refinement steps and the final
 // map (pipeline.h); apart from pipeline.cpp's per-scan step.
+#include <algorithm>
 #include <chrono>
 
 #include "core/graph/loop_closure.h"
@@ -75,6 +76,14 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
     const std::optional<Pose2> linked_odometry = s.linked ? s.odometry : std::optional<Pose2>();
     s.scan_link = scan_links_->link(scan, linked_odometry, mean_trajectory_.back().pose);
     if (params_.loop.enabled) s.scan_points = scan_links_->last_points();
+    scan_link_ = make_scan_link_view(scans_, scan_links_->last_match(), s.scan_link.has_value(),
+                                     *scan_links_->last_points(), scan_links_->submap(),
+                                     scan_links_->last_in_submap(), mean_trajectory_.back().pose);
+    if (scan_link_->rejected()) {
+      auto rejected = std::make_shared<std::vector<int64_t>>(*rejected_links_);
+      rejected->push_back(scans_);
+      rejected_links_ = std::move(rejected);
+    }
   }
   const int64_t index = s.scan;
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
@@ -104,15 +113,28 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
       const LoopClosureSearch found =
           find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
       loops.add_counts(found);
+      loops.refused.insert(loops.refused.end(), found.refused.begin(), found.refused.end());
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
       if (found.accepted.empty()) break;
     }
   }
   MapRefinement r =
       refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures, params_.loop);
+  // The closures the graph dropped are refused candidates too (for drawing).
+  for (const LoopClosure& c : closures) {
+    const bool kept = std::any_of(r.closures.begin(), r.closures.end(), [&](const LoopClosure& k) {
+      return k.from == c.from && k.to == c.to;
+    });
+    if (!kept) loops.refused.push_back({c.from, c.to, -1, -1, c.score, "inconsistent"});
+  }
+  const auto scan_of = [&](int step) { return steps_[static_cast<size_t>(step)]->scan; };
   for (LoopClosure& c : r.closures) {
-    c.from_scan = steps_[static_cast<size_t>(c.from)]->scan;
-    c.to_scan = steps_[static_cast<size_t>(c.to)]->scan;
+    c.from_scan = scan_of(c.from);
+    c.to_scan = scan_of(c.to);
+  }
+  for (LoopCandidate& c : loops.refused) {
+    c.from_scan = scan_of(c.from);
+    c.to_scan = scan_of(c.to);
   }
   loops.inconsistent = r.closures_dropped;
   r.loops = std::move(loops);

@@ -25,6 +25,7 @@ std::optional<MotionEstimate> ScanLinker::link(const LaserScan& scan,
   points->returns.clear();
   points->returns.shrink_to_fit();
   points_ = std::move(points);
+  last_match_ = r;
   const ScanMatchStatus s = r.status;
   const bool matched = s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate;
   last_.pose = r.pose;

@@ -38,6 +38,11 @@ class ScanLinker {
   // The scan points of the step last linked (robot frame; its returns dropped: only what a
   // submap and a match need), for loop closure.
   const std::shared_ptr<const ScanPoints>& last_points() const { return points_; }
+  // The match of the step last linked (poses in the submap's frame), whether that step's scan
+  // went into the submap, and the submap as it is now, for drawing.
+  const ScanMatchResult& last_match() const { return last_match_; }
+  bool last_in_submap() const { return last_.in_submap; }
+  const LocalSubmap& submap() const { return laser_->submap(); }
 
  private:
   struct Anchor {
@@ -53,6 +58,7 @@ class ScanLinker {
   std::optional<Anchor> kept_;  // the last kept step
   Anchor last_;                 // the step last linked
   std::shared_ptr<const ScanPoints> points_;
+  ScanMatchResult last_match_;
 };
 
 }  // namespace parkmap

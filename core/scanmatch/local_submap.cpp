@@ -57,9 +57,10 @@ void LocalSubmap::insert(const ScanPoints& scan, const Pose2& pose) {
   for (const Eigen::Vector2d& p : scan.returns) world.push_back(frame.transform(p));
 }
 
-std::vector<Eigen::Vector2d> LocalSubmap::points() const {
+std::vector<Eigen::Vector2d> LocalSubmap::points(size_t skip_newest) const {
   std::vector<Eigen::Vector2d> out;
-  for (const auto& r : returns_) out.insert(out.end(), r.begin(), r.end());
+  const size_t n = returns_.size() - std::min(skip_newest, returns_.size());
+  for (size_t i = 0; i < n; ++i) out.insert(out.end(), returns_[i].begin(), returns_[i].end());
   return out;
 }
 

@@ -32,8 +32,8 @@ class LocalSubmap {
   // Scans inserted into grid(), and their poses and returns (world frame), oldest first.
   int scan_count() const { return counts_[older_]; }
   const std::deque<Pose2>& poses() const { return poses_; }
-  // World-frame returns of the scans in grid(), for drawing.
-  std::vector<Eigen::Vector2d> points() const;
+  // World-frame returns of the scans in grid() but the newest `skip_newest`, for drawing.
+  std::vector<Eigen::Vector2d> points(size_t skip_newest = 0) const;
 
  private:
   ScanMatchOptions options_;

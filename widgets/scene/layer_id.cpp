@@ -9,6 +9,7 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kHistory, "history", "Past scans", 0.00},
       {LayerId::kMap, "map", "Merged map (vehicles, trees)", 0.01},
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
+      {LayerId::kScanMatch, "scan-match", "Scan match", 0.025},
       {LayerId::kSegments, "segments", "Segments", 0.03},
       {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04},
       {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05},
@@ -17,6 +18,7 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
       {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kLoopClosures, "loop-closures", "Loop closures", 0.092},
       {LayerId::kGps, "gps", "GPS fixes (aligned)", 0.095},
       {LayerId::kParticles, "particles", "Particles", 0.10},
       {LayerId::kRobot, "robot", "Robot", 0.11},
@@ -68,6 +70,10 @@ QColor layer_color(LayerId id) {
       return palette::trunk();
     case LayerId::kGps:
       return palette::gps();
+    case LayerId::kScanMatch:
+      return palette::matched_scan();
+    case LayerId::kLoopClosures:
+      return palette::loop_accepted();
   }
   return palette::scan_points();
 }

@@ -23,9 +23,11 @@ enum class LayerId {
   kRobot,           // the robot (sensor pose)
   kTrunks,          // tree trunks extracted from the current scan (point landmarks, issue 10)
   kGps,             // GPS fixes aligned to the trajectory (Victoria Park)
+  kScanMatch,       // the last update step's scan link: submap (faint) and matched scan
+  kLoopClosures,    // the refinement's loop closures (accepted, refused) and submap origins
 };
 
-inline constexpr int kLayerCount = 14;
+inline constexpr int kLayerCount = 16;
 
 struct LayerInfo {
   LayerId id;

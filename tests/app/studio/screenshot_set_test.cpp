@@ -138,6 +138,27 @@ TEST(ScreenshotSet, EveryViewShowsItsContentAtKnownPixels) {
       const QPointF robot = scene.widget_pos_of(f->robot_world.translation());
       EXPECT_GT(test::count_color_near(img, robot, 60, palette::particles(), 40.0), 5);
     }
+    if (name == "scan_match.png") {
+      ASSERT_TRUE(f->pipeline && f->pipeline->scan_link);
+      const ScanLinkView& link = *f->pipeline->scan_link;
+      EXPECT_FALSE(link.submap_world.empty());
+      const QColor c = link.rejected() ? palette::rejected_match() : palette::matched_scan();
+      EXPECT_GT(fraction_near(scene, img, link.scan_world, c, 2, 60.0), 0.7);
+    }
+    if (name == "loop_closures.png") {
+      ASSERT_TRUE(f->pipeline && f->pipeline->loop_closures);
+      const LoopClosureView& loops = *f->pipeline->loop_closures;
+      std::vector<Eigen::Vector2d> accepted, origins;
+      for (const auto& l : loops.links) {
+        if (l.accepted) accepted.push_back(0.5 * (l.from.translation() + l.to.translation()));
+      }
+      for (const auto& o : loops.submap_origins) add_box_samples(OrientedBox{o, 0.8, 0.8}, origins);
+      ASSERT_FALSE(origins.empty());
+      EXPECT_GT(fraction_near(scene, img, origins, palette::submap_origin(), 2, 60.0, 4), 0.5);
+      if (accepted.size() >= 3) {
+        EXPECT_GT(fraction_near(scene, img, accepted, palette::loop_accepted(), 2, 60.0, 3), 0.5);
+      }
+    }
     if (name == "final_map.png") {
       EXPECT_EQ(f->index, f->scan_count - 1);
       ASSERT_TRUE(f->pipeline && f->pipeline->map);

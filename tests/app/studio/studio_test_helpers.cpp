@@ -1,5 +1,6 @@
 #include "tests/app/studio/studio_test_helpers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,11 +40,19 @@ ScanRecord room_record(int i) {
   return r;
 }
 
-void write_room_log(const std::string& path, int scans) {
+void write_room_log(const std::string& path, int scans, const std::vector<int>& blank) {
   std::ofstream out(path);
   CarmenWriter w(out);
   w.comment("parkmap studio test: a robot driving through a rectangular room");
-  for (int i = 0; i < scans; ++i) w.write(room_record(i));
+  for (int i = 0; i < scans; ++i) {
+    ScanRecord r = room_record(i);
+    if (std::find(blank.begin(), blank.end(), i) != blank.end()) {
+      std::fill(r.scan.ranges_m.begin(), r.scan.ranges_m.end(),
+                static_cast<float>(r.scan.max_range_m));
+      r.scan.mark_valid_by_range();
+    }
+    w.write(r);
+  }
   out.flush();
   w.check(path);
 }

@@ -16,8 +16,9 @@ inline constexpr double kRoomX0 = -8.0, kRoomX1 = 14.0, kRoomY0 = -6.0, kRoomY1 
 // 180 degrees, ranges ray-cast to the walls.
 ScanRecord room_record(int i);
 
-// Writes `scans` records of the room log as CARMEN to `path` (overwritten).
-void write_room_log(const std::string& path, int scans);
+// Writes `scans` records of the room log as CARMEN to `path` (overwritten); the scans listed in
+// `blank` have no returns (every beam at max range).
+void write_room_log(const std::string& path, int scans, const std::vector<int>& blank = {});
 
 // A fresh temporary folder for one test.
 std::string temp_dir(const std::string& name);

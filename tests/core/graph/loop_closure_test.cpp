@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/geometry/angle.h"
 #include "core/mapping/map_refinement.h"
@@ -105,6 +107,13 @@ TEST(LoopClosure, AClosureNeedsAnotherThatConfirmsIt) {
   const LoopClosureSearch alone = find_loop_closures(points, estimate, so, sparse);
   EXPECT_TRUE(alone.accepted.empty());
   EXPECT_GT(alone.unconfirmed, 0);
+  // Each refused candidate is kept with its steps and reason (the studio draws them).
+  EXPECT_EQ(std::count_if(alone.refused.begin(), alone.refused.end(),
+                          [](const LoopCandidate& c) {
+                            return std::string(c.reason) == "unconfirmed" && c.from < c.to &&
+                                   c.score > 0.0;
+                          }),
+            alone.unconfirmed);
   sparse.confirm_travel_m = 0.0;
   const LoopClosureSearch unchecked = find_loop_closures(points, estimate, so, sparse);
   EXPECT_EQ(static_cast<int>(unchecked.accepted.size()), alone.unconfirmed);
@@ -130,6 +139,15 @@ TEST(LoopClosure, RefusesEveryClosureInRowsThatRepeatEveryBay) {
     EXPECT_GT(found.candidates, 5) << offset_m;
     EXPECT_TRUE(found.accepted.empty()) << offset_m << ": " << found.accepted.size();
     EXPECT_GT(found.ambiguous, 0) << offset_m;
+    EXPECT_EQ(static_cast<int>(found.refused.size()), found.low_score + found.ambiguous +
+                                                          found.degenerate + found.too_few_points +
+                                                          found.unconfirmed)
+        << offset_m;
+    EXPECT_EQ(
+        std::count_if(found.refused.begin(), found.refused.end(),
+                      [](const LoopCandidate& c) { return std::string(c.reason) == "ambiguous"; }),
+        found.ambiguous)
+        << offset_m;
   }
 }
 
