@@ -33,7 +33,7 @@ void MarkedSlider::paintEvent(QPaintEvent* event) {
   QSlider::paintEvent(event);
   if (marks_.empty()) return;
   QPainter p(this);
-  p.setPen(QPen(palette::rejected_match(), 1.0));
+  p.setPen(QPen(palette::rejected_match(), 2.0));
   // Ticks of a quarter of the height at the top and the bottom edge: clear of the handle.
   const int tick = std::max(3, height() / 4);
   for (const int v : marks_) {

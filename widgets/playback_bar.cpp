@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QStyle>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "widgets/marked_slider.h"
@@ -13,8 +14,12 @@
 namespace parkmap {
 
 PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(4, 2, 4, 2);
+  // The scrub slider on a row of its own, the whole width: beside the controls it was squeezed
+  // to a few pixels in a narrow window, too short to scrub or to show its marks.
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 2, 4, 2);
+  column->setSpacing(0);
+  auto* row = new QHBoxLayout;
   auto button = [&](QStyle::StandardPixmap icon, const QString& tip) {
     auto* b = new QToolButton(this);
     b->setIcon(style()->standardIcon(icon));
@@ -43,12 +48,14 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   slider_->setObjectName("scrub");
   slider_->setRange(0, 0);
   slider_->setTracking(true);
-  row->addWidget(slider_, 1);
+  slider_->setToolTip(tr("Scrub; red marks: scans whose scan match was rejected"));
+  column->addWidget(slider_);
+  column->addLayout(row);
 
   time_ = new QLabel(this);
   time_->setObjectName("time");
   time_->setMinimumWidth(190);
-  row->addWidget(time_);
+  row->addWidget(time_, 1);
 
   loop_ = new QCheckBox(tr("Loop"), this);
   loop_->setObjectName("loop");

@@ -1,6 +1,7 @@
 #pragma once
-// PlaybackBar: play/pause, step back/forward, speed (0.25x..16x and "as fast as possible"), a
-// scrub slider with the scan time and marks at chosen scans (rejected scan matches), and loop.
+// PlaybackBar: a scrub slider the whole width with marks at chosen scans (rejected scan
+// matches), and below it play/pause, step back/forward, speed (0.25x..16x and "as fast as
+// possible"), the scan time and loop.
 // It only emits requests and shows the state it is told; the worker owns playback. GUI thread
 // only.
 #include <QWidget>
