@@ -41,6 +41,10 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
     speed_->addItem(s > 0.0 ? QStringLiteral("%1x").arg(s) : tr("as fast as possible"));
   }
   speed_->setCurrentIndex(2);
+  // As wide as "0.25x", not as "as fast as possible" (the list shows it whole): the row must
+  // fit the time label in a narrow window.
+  speed_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  speed_->setMinimumContentsLength(6);
   speed_->setToolTip(tr("Playback speed"));
   row->addWidget(speed_);
 

@@ -10,7 +10,8 @@
 namespace parkmap {
 
 TimePlot::TimePlot(const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
-  setMinimumSize(200, 110);
+  // Three plots share the statistics dock with its read-outs, above the layers' legend.
+  setMinimumSize(200, 85);
 }
 
 int TimePlot::add_series(const QString& name, const QColor& color) {

@@ -91,7 +91,7 @@ void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
   const ScanLinkView* link = f.scan_link.get();
   const size_t rejected = f.rejected_links ? f.rejected_links->size() : 0;
   if (!link) {
-    view.set_value(QObject::tr("scan match"), QObject::tr("none yet"));
+    view.set_value(QObject::tr("scan match"), QObject::tr("none"));
   } else {
     const QString outcome =
         link->rejected()
