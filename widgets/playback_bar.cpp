@@ -4,16 +4,22 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QSlider>
 #include <QStyle>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
+
+#include "widgets/marked_slider.h"
 
 namespace parkmap {
 
 PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(4, 2, 4, 2);
+  // The scrub slider on a row of its own, the whole width: beside the controls it was squeezed
+  // to a few pixels in a narrow window, too short to scrub or to show its marks.
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 2, 4, 2);
+  column->setSpacing(0);
+  auto* row = new QHBoxLayout;
   auto button = [&](QStyle::StandardPixmap icon, const QString& tip) {
     auto* b = new QToolButton(this);
     b->setIcon(style()->standardIcon(icon));
@@ -35,19 +41,25 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
     speed_->addItem(s > 0.0 ? QStringLiteral("%1x").arg(s) : tr("as fast as possible"));
   }
   speed_->setCurrentIndex(2);
+  // As wide as "0.25x", not as "as fast as possible" (the list shows it whole): the row must
+  // fit the time label in a narrow window.
+  speed_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  speed_->setMinimumContentsLength(6);
   speed_->setToolTip(tr("Playback speed"));
   row->addWidget(speed_);
 
-  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_ = new MarkedSlider(this);
   slider_->setObjectName("scrub");
   slider_->setRange(0, 0);
   slider_->setTracking(true);
-  row->addWidget(slider_, 1);
+  slider_->setToolTip(tr("Scrub; red marks: scans whose scan match was rejected"));
+  column->addWidget(slider_);
+  column->addLayout(row);
 
   time_ = new QLabel(this);
   time_->setObjectName("time");
   time_->setMinimumWidth(190);
-  row->addWidget(time_);
+  row->addWidget(time_, 1);
 
   loop_ = new QCheckBox(tr("Loop"), this);
   loop_->setObjectName("loop");
@@ -103,6 +115,8 @@ int PlaybackBar::speed_index() const { return speed_->currentIndex(); }
 bool PlaybackBar::loop() const { return loop_->isChecked(); }
 void PlaybackBar::set_loop(bool loop) { loop_->setChecked(loop); }
 int PlaybackBar::position() const { return slider_->value(); }
+void PlaybackBar::set_marks(std::vector<int> scans) { slider_->set_marks(std::move(scans)); }
+const std::vector<int>& PlaybackBar::marks() const { return slider_->marks(); }
 
 void PlaybackBar::update_time_label(int index, double t_s) {
   time_->setText(tr("scan %1 / %2   %3 / %4 s")
