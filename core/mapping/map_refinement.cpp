@@ -107,19 +107,31 @@ class Problem {
     return cost_ + unassociated * huber_cost(std::sqrt(o_.refine_gate_chi2), o_.refine_huber);
   }
 
-  // Moves the poses onto the motion links composed from the first pose (zero motion
-  // residual: the dead-reckoned path) and each associated vehicle to the mean of its current
-  // observations seen from there (axes averaged as doubled angles). Unassociated vehicles stay.
-  void restart_from_motion_chain() {
+  // The motion links composed from the first pose (zero motion residual: a dead-reckoned
+  // path). fused: each step's odometry and scan link combined by their covariances (the better
+  // dead reckoning where both exist: the odometry's drift is the link's noise); else the
+  // odometry alone. Without odometry between two steps, their scan link (if any) is the better
+  // dead reckoning than the filter's own motion.
+  std::vector<Pose2> motion_chain(bool fused) const {
     std::vector<Pose2> chain(poses_.size());
     chain[0] = poses_[0];
     for (size_t i = 1; i < poses_.size(); ++i) {
-      // Without odometry between two steps, their scan-matching link (if any) is the better
-      // dead reckoning than the filter's own motion.
       const auto& scan = steps_[i]->scan_link;
-      const bool by_scan = !linked(i) && o_.refine_scan_links && scan;
-      chain[i] = chain[i - 1] * (by_scan ? scan->delta : motion_[i]);
+      const bool with_scan = o_.refine_scan_links && scan.has_value();
+      Pose2 step = motion_[i];
+      if (with_scan && !linked(i))
+        step = scan->delta;
+      else if (with_scan && fused)
+        step = fuse_motions({motion_[i], motion_cov_[i]}, *scan).delta;
+      chain[i] = chain[i - 1] * step;
     }
+    return chain;
+  }
+
+  // Moves the poses onto `path` and each associated vehicle to the mean of its current
+  // observations seen from there (axes averaged as doubled angles); unassociated vehicles stay.
+  // The calibration starts from `calibration`.
+  void restart_from(std::vector<Pose2> path, const Vec3& calibration) {
     struct Mean {
       double x = 0.0, y = 0.0, c = 0.0, s = 0.0;
       int n = 0;
@@ -127,7 +139,7 @@ class Problem {
     std::vector<Mean> means(vehicles_.size());
     for (const Association& a : associations_) {
       const Vec3& z = observation(a).z;
-      const Pose2 w = chain[static_cast<size_t>(a.step)] *
+      const Pose2 w = path[static_cast<size_t>(a.step)] *
                       steps_[static_cast<size_t>(a.step)]->sensor_in_robot *
                       Pose2(z.x(), z.y(), z.z());
       Mean& m = means[static_cast<size_t>(a.vehicle)];
@@ -141,8 +153,8 @@ class Problem {
       const Mean& m = means[j];
       if (m.n > 0) vehicles_[j] = Pose2(m.x / m.n, m.y / m.n, 0.5 * std::atan2(m.s, m.c));
     }
-    poses_ = std::move(chain);
-    calibration_ = Vec3::Zero();
+    poses_ = std::move(path);
+    calibration_ = calibration;
   }
 
   // Solves the pose graph of the current associations (the first pose anchors the frame) by
@@ -237,17 +249,35 @@ class Problem {
   double cost_ = 0.0;  // cost() of the current state
 };
 
-// The motion factors alone, solved from the dead-reckoned path.
+// The motion factors alone, solved from the two dead-reckoned paths (the odometry's, and the
+// odometry fused with the scan links); the fused start's solution is kept when its cost is
+// lower by more than mapping.refine_fused_start_margin of the other's. From a path far off (a
+// drifting odometry over a long run) Levenberg-Marquardt stops short of the optimum: on intel
+// with a drift of 0.01 rad/m the odometry's start ended 11 % costlier and 0.37 m ATE off, the
+// fused one's 0.04 m. Where the two end within the margin the odometry's is kept: on
+// freiburg-campus with an exact odometry the fused start ended 0.4 % cheaper and 2.6 m off it
+// (the scan links' noise outdoors is more than their covariance says). *fused tells which won.
 std::unique_ptr<Problem> solve_motion_only(const RefinementSteps& steps,
                                            const std::vector<Pose2>& initial_poses,
                                            const SlamOptions& slam, const MappingOptions& options,
                                            const std::vector<LoopClosure>& closures,
-                                           const LoopClosureOptions& loop) {
-  auto p = std::make_unique<Problem>(steps, slam, options, initial_poses, std::vector<Pose2>{},
-                                     closures, loop);
-  p->restart_from_motion_chain();
-  p->solve();
-  return p;
+                                           const LoopClosureOptions& loop, bool* fused = nullptr) {
+  auto solve_from = [&](bool from_fused) {
+    auto p = std::make_unique<Problem>(steps, slam, options, initial_poses, std::vector<Pose2>{},
+                                       closures, loop);
+    p->restart_from(p->motion_chain(from_fused), Vec3::Zero());
+    p->solve();
+    return p;
+  };
+  std::unique_ptr<Problem> best = solve_from(false);
+  if (fused) *fused = false;
+  if (!options.refine_scan_links) return best;  // without links the two paths are one
+  std::unique_ptr<Problem> other = solve_from(true);
+  if (other->current_cost() < best->current_cost() * (1.0 - options.refine_fused_start_margin)) {
+    best = std::move(other);
+    if (fused) *fused = true;
+  }
+  return best;
 }
 
 }  // namespace
@@ -287,12 +317,17 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
     }
     return out;
   }
+  // The second start: the dead-reckoned path whose motion-only solution won
+  // (solve_motion_only), from which the vehicles are placed.
+  bool fused_start = false;
+  if (options.refine_from_odometry)
+    solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused_start);
   auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
     auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles,
                                              closures, loop);
     if (from_odometry) {
       problem->associate();  // with the filter's path, to place the vehicles from the new one
-      problem->restart_from_motion_chain();
+      problem->restart_from(problem->motion_chain(fused_start), Vec3::Zero());
     }
     for (int pass = 0; pass < options.refine_passes; ++pass) {
       problem->associate();

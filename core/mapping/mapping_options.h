@@ -43,6 +43,10 @@ struct MappingOptions {
   // agree the path is stiff, so vehicles wrongly placed on structure cannot bend it; without
   // odometry they replace the random walk.
   bool refine_scan_links = true;
+  // The dead-reckoned start (refine_from_odometry, and the loop closure search's path) is the
+  // odometry's, or the odometry fused step by step with the scan links when the motion factors'
+  // solution from the latter is cheaper by more than this share (map_refinement.cpp).
+  double refine_fused_start_margin = 0.01;
 
   template <class V>
   void visit(V& v) {
@@ -82,6 +86,9 @@ struct MappingOptions {
     v("refine_scan_links", refine_scan_links,
       FieldSpec{0, 1, "",
                 "refinement: scan-matching links between update steps in the pose graph"});
+    v("refine_fused_start_margin", refine_fused_start_margin,
+      FieldSpec{0.0, 1.0, "",
+                "refinement: start from odometry fused with scan links if this much cheaper"});
   }
 };
 
