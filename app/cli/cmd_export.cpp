@@ -1,20 +1,28 @@
-// parkmap export MAP.json --out DIR [--formats json,csv,svg,png,geojson]
+// parkmap export MAP.json --out DIR [--formats json,csv,svg,png,geojson,grid]
 //   [--origin LAT,LON,HEADING_DEG] [--png-px-per-m N] [--svg-px-per-m N] [--scan-points LOG]
-//   [--trajectory CSV]
+//   [--trajectory CSV] [--log LOG | --no-grid]
+// The occupancy grid (issue 18): built from --log LOG along the trajectory with map.json's
+// grid.* params (core/grid/grid_builder.h), else read from grid.yaml beside MAP.json when there
+// is one (`parkmap run` writes it). The grid format writes it as grid.png + grid.yaml; map.svg
+// and map.png draw it under the vehicles. Without --formats, grid is written when there is a
+// grid; asked for without one, it is an input error naming the grid.yaml looked for.
 // A tree map (pipeline.landmarks = trees, issue 10) exports its trees in every format: csv also
 // writes trees.csv, map.svg / map.png draw them as discs, map.geojson has a Point per tree.
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <set>
 #include <sstream>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/grid/grid_builder.h"
 #include "core/io/csv_export.h"
 #include "core/io/diagnostic.h"
 #include "core/io/geojson_export.h"
+#include "core/io/grid_files.h"
 #include "core/io/log_open.h"
 #include "core/io/map_json.h"
 #include "core/io/png_export.h"
@@ -30,11 +38,10 @@ namespace fs = std::filesystem;
 
 // Output file of each format, in the order they are written (csv: also trees.csv when the map
 // has trees, core/io/csv_export.h).
-const std::vector<std::pair<std::string, std::string>> kFormats = {{"json", "map.json"},
-                                                                   {"csv", "vehicles.csv"},
-                                                                   {"svg", "map.svg"},
-                                                                   {"png", "map.png"},
-                                                                   {"geojson", "map.geojson"}};
+const std::vector<std::pair<std::string, std::string>> kFormats = {
+    {"json", "map.json"}, {"csv", "vehicles.csv"},    {"svg", "map.svg"},
+    {"png", "map.png"},   {"geojson", "map.geojson"}, {"grid", "grid.yaml"}};
+const char* kDefaultFormats = "json,csv,svg,png,geojson";
 
 std::set<std::string> parse_formats(const std::string& list) {
   std::set<std::string> formats;
@@ -45,7 +52,7 @@ std::set<std::string> parse_formats(const std::string& list) {
         std::any_of(kFormats.begin(), kFormats.end(), [&](const auto& k) { return k.first == f; });
     if (!known) {
       throw UsageError("--formats: unknown format '" + f +
-                       "' (expected a comma-separated subset of json,csv,svg,png,geojson)");
+                       "' (expected a comma-separated subset of json,csv,svg,png,geojson,grid)");
     }
     formats.insert(f);
   }
@@ -98,17 +105,44 @@ Trajectory read_trajectory(const std::string& path, std::ostream& err) {
   return t;
 }
 
+// The grid of --log LOG along the map's trajectory, else grid.yaml beside the map; null with
+// --no-grid or when there is neither.
+std::shared_ptr<const GridMap> find_grid(const Args& args, const VehicleMap& map,
+                                         const fs::path& beside, std::ostream& err) {
+  if (args.flag("no-grid")) return nullptr;
+  if (auto log = args.value("log")) {
+    if (map.trajectory.empty()) {
+      throw InputError("--log needs the trajectory: no " + (beside / "trajectory.csv").string() +
+                       " (give it with --trajectory CSV)");
+    }
+    auto source = open_log(*log);
+    GridFromLog g = grid_from_log(*source, map.trajectory, map.vehicles, map.params.grid);
+    if (g.scans_used == 0)
+      throw InputError(*log + ": no scan lies within the trajectory's time span");
+    if (g.scans_outside > 0) {
+      err << "parkmap export: " << g.scans_outside << " scan(s) of " << *log
+          << " lie outside the trajectory's time span and are not in the grid\n";
+    }
+    return std::make_shared<const GridMap>(std::move(g.grid));
+  }
+  const fs::path yaml = beside / "grid.yaml";
+  if (!fs::exists(yaml)) return nullptr;
+  return std::make_shared<const GridMap>(load_grid_files(yaml.string()));
+}
+
 }  // namespace
 
 int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
-  Args args(
-      argv,
-      {"out", "formats", "origin", "png-px-per-m", "svg-px-per-m", "scan-points", "trajectory"},
-      {});
+  Args args(argv,
+            {"out", "formats", "origin", "png-px-per-m", "svg-px-per-m", "scan-points",
+             "trajectory", "log"},
+            {"no-grid"});
   if (args.positionals().size() != 1) throw UsageError("expected exactly one MAP.json");
   const std::string map_path = args.positionals()[0];
   const fs::path dir = args.required("out");
-  const auto formats = parse_formats(args.value("formats").value_or("json,csv,svg,png,geojson"));
+  if (args.value("log") && args.flag("no-grid"))
+    throw UsageError("--log and --no-grid exclude each other");
+  auto formats = parse_formats(args.value("formats").value_or(kDefaultFormats));
   ExportOptions options;
   options.png_px_per_m = resolution(args, "png-px-per-m", options.png_px_per_m);
   options.svg_px_per_m = resolution(args, "svg-px-per-m", options.svg_px_per_m);
@@ -141,6 +175,15 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
     }
   }
 
+  const fs::path beside = fs::path(map_path).parent_path();
+  options.grid = find_grid(args, map, beside, err);
+  if (!args.value("formats") && options.grid) formats.insert("grid");
+  if (formats.count("grid") && !options.grid) {
+    throw InputError("--formats grid: no grid: no " + (beside / "grid.yaml").string() +
+                     (args.flag("no-grid") ? " read (--no-grid)" : "") +
+                     " (build one from the log with --log LOG)");
+  }
+
   // A PNG too large for the map is a usage problem; find it before writing anything.
   cv::Mat png;
   if (formats.count("png")) {
@@ -166,7 +209,8 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
        [&](const std::string& p) { return export_svg(p, map, scan_points, options), Paths{p}; }},
       {"png", [&](const std::string& p) { return save_png_image(p, png), Paths{p}; }},
       {"geojson",
-       [&](const std::string& p) { return export_geojson(p, map, options.origin), Paths{p}; }}};
+       [&](const std::string& p) { return export_geojson(p, map, options.origin), Paths{p}; }},
+      {"grid", [&](const std::string& p) { return save_grid_files(p, *options.grid); }}};
   int failures = 0;
   for (const auto& [format, name] : kFormats) {
     if (!formats.count(format)) continue;
@@ -186,8 +230,12 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
   }
   out << "exported " << map.vehicles.size() << " vehicles, ";
   if (!map.trees.empty()) out << map.trees.size() << " trees, ";
-  out << map.trajectory.size() << " trajectory poses, " << scan_points.size() << " scan points"
-      << (options.origin ? " (GeoJSON in WGS84)" : "") << "\n";
+  out << map.trajectory.size() << " trajectory poses, " << scan_points.size() << " scan points";
+  if (options.grid) {
+    out << ", a " << options.grid->cols() << " x " << options.grid->rows() << " grid of "
+        << options.grid->resolution_m << " m cells";
+  }
+  out << (options.origin ? " (GeoJSON in WGS84)" : "") << "\n";
   return kExitOk;
 }
 

@@ -11,7 +11,9 @@
 // Runs the whole pipeline (detection, FastSLAM, map construction; core/pipeline/pipeline.h)
 // over a log or a live scanner and writes DIR/map.json, trajectory.csv (weighted mean),
 // trajectory_best.csv (best particle), trajectory_odom.csv (dead reckoning, when the log has
-// odometry), closures.csv (the loop closures of the refined path, when refined) and stats.json. A
+// odometry), closures.csv (the loop closures of the refined path, when refined), grid.png +
+// grid.yaml (the occupancy grid of the static structure along trajectory.csv, unless
+// grid.enabled is off; core/grid/grid_builder.h) and stats.json. A
 // progress bar goes to stderr when it is a terminal. The same input, params and seed give the same
 // map and trajectories.
 #include <unistd.h>
@@ -28,7 +30,9 @@
 #include "app/cli/serial_args.h"
 #include "app/cli/serial_source.h"
 #include "app/cli/stop_signal.h"
+#include "core/grid/grid_builder.h"
 #include "core/io/atomic_file.h"
+#include "core/io/grid_files.h"
 #include "core/io/log_open.h"
 #include "core/io/loop_closures_csv.h"
 #include "core/io/map_json.h"
@@ -102,9 +106,40 @@ void resolve_landmarks(const Args& args, const ScanSource& source, Params& param
   }
 }
 
+// grid.png + grid.yaml along the final trajectory from `log` read again (every scan's
+// returns), or in a live session from the refinement steps' kept surfaces; the grid's figures
+// go to `stats`. A live session whose steps kept none (loop.enabled or
+// mapping.refine_scan_links off) gets no grid, said on `err`.
+void write_grid(const fs::path& dir, const Pipeline& pipeline, const VehicleMap& map,
+                const std::optional<std::string>& log, nlohmann::json& stats, std::ostream& err) {
+  const auto t0 = Clock::now();
+  const GridOptions& options = pipeline.params().grid;
+  std::optional<GridMap> grid;
+  if (log) {
+    auto source = open_log(*log);
+    grid = grid_from_log(*source, map.trajectory, map.vehicles, options).grid;
+  } else {
+    grid = grid_from_steps(pipeline.refinement_steps(), map.trajectory, map.vehicles, options);
+  }
+  if (!grid) {
+    err << "parkmap run: no occupancy grid: the steps kept no scan points (loop.enabled or "
+           "mapping.refine_scan_links is off)\n";
+    return;
+  }
+  save_grid_files((dir / "grid.yaml").string(), *grid);
+  stats["grid"] = {{"cols", grid->cols()},
+                   {"rows", grid->rows()},
+                   {"resolution_m", grid->resolution_m},
+                   {"occupied_cells", grid->count(GridMap::kOccupied)},
+                   {"free_cells", grid->count(GridMap::kFree)},
+                   {"from", log ? "log" : "steps"},
+                   {"ms", std::chrono::duration<double, std::milli>(Clock::now() - t0).count()}};
+}
+
 // Returns the number of map landmarks (vehicles or trees).
 size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::string& name,
-                     const RunStats& stats, double wall_s, const ReadStats& read) {
+                     const RunStats& stats, double wall_s, const ReadStats& read,
+                     const std::optional<std::string>& log, std::ostream& err) {
   MapRefinement refinement;
   const VehicleMap map = pipeline.build_map(name, &refinement);
   save_map_file((dir / "map.json").string(), map);
@@ -149,6 +184,7 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                            {"inconsistent", l.inconsistent}}},
                          {"search_ms", l.ms}};
   }
+  if (pipeline.params().grid.enabled) write_grid(dir, pipeline, map, log, j, err);
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });
   return map.vehicles.size() + map.trees.size();
@@ -265,8 +301,10 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   bar.update(pipeline.scans(), true);
   if (pipeline.scans() == 0) throw InputError(source->name() + ": no scans to run on");
+  const std::optional<std::string> log =
+      port ? std::nullopt : std::optional<std::string>(args.positionals()[0]);
   const size_t vehicles =
-      write_outputs(dir, pipeline, source->name(), stats, wall_s, source->stats());
+      write_outputs(dir, pipeline, source->name(), stats, wall_s, source->stats(), log, err);
 
   char line[256];
   std::snprintf(line, sizeof line, "run: %lld scans in %.2f s (%.0f scans/s), %zu map %s -> %s\n",

@@ -1,9 +1,11 @@
 #pragma once
 // Options of the map exporters (core/io/*_export.h). These are output settings, not method
 // parameters, so they are not part of Params (map.json).
+#include <memory>
 #include <optional>
 
 #include "core/geometry/geodetic.h"
+#include "core/grid/grid_map.h"
 
 namespace parkmap {
 
@@ -16,6 +18,8 @@ struct ExportOptions {
   bool draw_tree_ellipses = true;  // 2-sigma ellipse of each tree's position covariance (SVG)
   // GeoJSON: coordinates in WGS84 (lon, lat) when set (RFC 7946), else in the local frame.
   std::optional<GeoOrigin> origin;
+  // SVG, PNG: the occupancy grid drawn under everything else when set (core/io/grid_drawing.h).
+  std::shared_ptr<const GridMap> grid;
 };
 
 }  // namespace parkmap

@@ -31,6 +31,11 @@ inline constexpr Rgb kScanPoints{150, 150, 150};
 inline constexpr Rgb kText{20, 20, 20};
 inline constexpr Rgb kAxisX{200, 30, 30};
 inline constexpr Rgb kAxisY{30, 150, 30};
+// The occupancy grid under the map (core/io/grid_drawing.h): free white, walls dark, the
+// unseen cells of its rectangle a light grey a little darker than the background.
+inline constexpr Rgb kGridFree{255, 255, 255};
+inline constexpr Rgb kGridOccupied{70, 70, 70};
+inline constexpr Rgb kGridUnknown{228, 228, 224};
 
 // A tree is drawn as a disc of its fitted diameter, but never smaller than this radius (in
 // pixels of the SVG or PNG), so a thin trunk at a coarse resolution stays visible.

@@ -9,6 +9,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/diagnostic.h"
 #include "core/io/export_style.h"
+#include "core/io/grid_drawing.h"
 #include "core/io/map_extent.h"
 
 namespace parkmap {
@@ -114,7 +115,7 @@ cv::Mat render_map_image(const VehicleMap& map, const std::vector<Eigen::Vector2
     throw InputError("PNG resolution must be positive, got " +
                      std::to_string(options.png_px_per_m) + " px/m");
   }
-  const PixelMapping px{map_extent(map, scan_points, options.margin_m), options.png_px_per_m};
+  const PixelMapping px{drawn_extent(map, scan_points, options), options.png_px_per_m};
   const double w = std::ceil(px.width_px()), h = std::ceil(px.height_px());
   if (w > options.png_max_side_px || h > options.png_max_side_px) {
     throw InputError("PNG would be " + std::to_string(std::lround(w)) + " x " +
@@ -123,6 +124,7 @@ cv::Mat render_map_image(const VehicleMap& map, const std::vector<Eigen::Vector2
                      " per side): lower the resolution (px per metre)");
   }
   cv::Mat img(static_cast<int>(h), static_cast<int>(w), CV_8UC3, bgr(style::kBackground));
+  if (options.grid) draw_grid(img, px, *options.grid);
   draw_scan_points(img, px, scan_points);
   draw_trajectory(img, px, map.trajectory);
   draw_vehicles(img, px, map, options.draw_ids);

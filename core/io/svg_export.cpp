@@ -12,6 +12,7 @@
 #include "core/geometry/angle.h"
 #include "core/io/atomic_file.h"
 #include "core/io/export_style.h"
+#include "core/io/grid_drawing.h"
 #include "core/io/map_extent.h"
 
 namespace parkmap {
@@ -211,7 +212,7 @@ std::string landmark_count(const VehicleMap& map) {
 
 std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
                        const ExportOptions& options) {
-  const PixelMapping px{map_extent(map, scan_points, options.margin_m), options.svg_px_per_m};
+  const PixelMapping px{drawn_extent(map, scan_points, options), options.svg_px_per_m};
   const std::string w = num(px.width_px()), h = num(px.height_px());
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -224,6 +225,7 @@ std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>
     << "] m, y [" << num(px.extent.min_y_m) << ", " << num(px.extent.max_y_m) << "] m</desc>\n"
     << "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" << w << "\" height=\"" << h
     << "\" fill=\"" << export_style::kBackground.hex() << "\"/>\n";
+  if (options.grid) o << grid_svg_element(px, *options.grid);
   write_scan_points(o, px, scan_points);
   write_trajectory(o, px, map.trajectory);
   write_vehicles(o, px, map, options.draw_ids);

@@ -7,6 +7,7 @@
 #include "core/detection/tree_options.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/graph/loop_closure_options.h"
+#include "core/grid/grid_options.h"
 #include "core/mapping/mapping_options.h"
 #include "core/pipeline/pipeline_options.h"
 #include "core/scan/segmentation_options.h"
@@ -27,6 +28,7 @@ struct Params {
   TreeOptions tree;            // tree-trunk landmarks (issue 10)
   ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
   LoopClosureOptions loop;     // loop closure in the refinement's pose graph (issue 18)
+  GridOptions grid;            // the occupancy grid of the static structure (issue 18)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>
@@ -42,6 +44,7 @@ struct Params {
     v.group("tree", tree);
     v.group("scanmatch", scanmatch);
     v.group("loop", loop);
+    v.group("grid", grid);
   }
 };
 

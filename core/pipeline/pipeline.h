@@ -65,6 +65,9 @@ class Pipeline {
   // Dead reckoning in the world frame (the odometry relative to its reading at the first scan
   // with odometry), one pose per scan that had odometry.
   const SharedPath& odometry_trajectory() const { return odometry_trajectory_; }
+  // Every update step as the refinement keeps it (its scan points only with loop.enabled and
+  // mapping.refine_scan_links), for the occupancy grid (core/grid/grid_builder.h).
+  const RefinementSteps& refinement_steps() const { return steps_; }
 
  private:
   std::shared_ptr<const Frame> run_step(const LaserScan& scan,

@@ -16,6 +16,8 @@
 #include "core/geometry/geodetic.h"
 #include "core/io/csv_export.h"
 #include "core/io/export_style.h"
+#include "core/io/grid_drawing.h"
+#include "core/io/grid_files.h"
 #include "core/io/map_extent.h"
 #include "core/io/map_json.h"
 #include "core/io/trajectory_csv.h"
@@ -144,7 +146,10 @@ TEST_F(ExportVictoriaPark, SvgHasACircleAtEveryTreesPixel) {
 TEST_F(ExportVictoriaPark, PngIsTreeColouredAtTheTreesOnly) {
   const cv::Mat img = cv::imread((dir_ / "out" / "map.png").string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
-  const PixelMapping px{map_extent(map_, {}, 3.0), 20.0};  // the default PNG resolution
+  // The extent holds the occupancy grid `run` wrote beside map.json, drawn under the trees.
+  ExportOptions o;
+  o.grid = std::make_shared<const GridMap>(load_grid_files((dir_ / "run" / "grid.yaml").string()));
+  const PixelMapping px{drawn_extent(map_, {}, o), 20.0};  // the default PNG resolution
   EXPECT_EQ(img.cols, static_cast<int>(std::ceil(px.width_px())));
   EXPECT_EQ(img.rows, static_cast<int>(std::ceil(px.height_px())));
   // Tree centres are tree-coloured (a neighbouring disc's outline or the axes may cover a few).
