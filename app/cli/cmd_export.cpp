@@ -176,7 +176,9 @@ int cmd_export(const Argv& argv, std::ostream& out, std::ostream& err) {
   }
 
   const fs::path beside = fs::path(map_path).parent_path();
-  options.grid = find_grid(args, map, beside, err);
+  // Only the pictures and the grid format use it: a bad grid.yaml does not stop a CSV export.
+  if (formats.count("svg") || formats.count("png") || formats.count("grid"))
+    options.grid = find_grid(args, map, beside, err);
   if (!args.value("formats") && options.grid) formats.insert("grid");
   if (formats.count("grid") && !options.grid) {
     throw InputError("--formats grid: no grid: no " + (beside / "grid.yaml").string() +

@@ -87,7 +87,7 @@ std::string grid_svg_element(const PixelMapping& px, const GridMap& grid) {
          "\" width=\"" + num(grid.width_m() * px.px_per_m) + "\" height=\"" +
          num(grid.height_m() * px.px_per_m) +
          "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
-         "href=\"data:image/png;base64," +
+         "xmlns:xlink=\"http://www.w3.org/1999/xlink\" xlink:href=\"data:image/png;base64," +
          base64(png) + "\"/>\n";
 }
 

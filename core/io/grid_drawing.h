@@ -23,7 +23,8 @@ MapExtent drawn_extent(const VehicleMap& map, const std::vector<Eigen::Vector2d>
 void draw_grid(cv::Mat& image, const PixelMapping& px, const GridMap& grid);
 
 // An SVG <image id="grid"> of the grid in the exporter's pixels: the coloured grid as an
-// embedded PNG (data: URI), one image pixel per cell, scaled without smoothing.
+// embedded PNG (an xlink:href data: URI, which SVG 1.1 renderers read too), one image pixel
+// per cell, scaled without smoothing.
 std::string grid_svg_element(const PixelMapping& px, const GridMap& grid);
 
 }  // namespace parkmap

@@ -155,6 +155,11 @@ TEST_F(GridCli, AMissingOrMalformedGridIsAnErrorNamingTheFile) {
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find((bare / "grid.yaml").string() + ":2: resolution"), std::string::npos)
       << r.err;
+  // Formats that draw no grid do not read it.
+  EXPECT_EQ(run({"export", (bare / "map.json").string(), "--out", (dir_ / "y").string(),
+                 "--formats", "csv"})
+                .rc,
+            kExitOk);
 
   std::ofstream(bare / "grid.yaml") << "image: grid.png\nresolution: 0.05\norigin: [0, 0, 0]\n";
   r = run({"export", (bare / "map.json").string(), "--out", (dir_ / "z").string()});

@@ -8,12 +8,16 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/io/carmen_reader.h"
+#include "core/io/grid_files.h"
 #include "core/io/native_log_reader.h"
 #include "tests/test_paths.h"
 
@@ -160,6 +164,25 @@ TEST_F(RecordTest, SigintStopsTheRecordingAndKeepsIt) {
   ASSERT_TRUE(fs::exists(path("int.lms")));
   NativeLogReader replay(path("int.lms"));
   EXPECT_GE(count_scans(replay), 1);
+}
+
+// A live run has no log to read again: its occupancy grid comes from the surfaces the update
+// steps keep for loop closure (core/grid/grid_builder.h).
+TEST_F(RecordTest, ALiveRunWritesTheGridFromTheStepsSurfaces) {
+  SimProcess sim({"--variant", "180x1", "--preset", "street", "--scans", "400"});
+  std::string out, err;
+  ASSERT_EQ(run({"run", "--port", sim.port(), "--baud", "500000", "--variant", "180x1",
+                 "--duration", "3", "--particles", "20", "--out", path("live")},
+                &out, &err),
+            kExitOk)
+      << err;
+  std::ifstream in(path("live/stats.json"));
+  const auto stats = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  ASSERT_TRUE(stats.contains("grid")) << err;
+  EXPECT_EQ(stats.at("grid").at("from").get<std::string>(), "steps");
+  const GridMap g = load_grid_files(path("live/grid.yaml"));
+  EXPECT_GT(g.count(GridMap::kOccupied), 20);
+  EXPECT_GT(g.count(GridMap::kFree), g.count(GridMap::kOccupied));
 }
 
 TEST_F(RecordTest, MissingPortIsAnIoErrorAndLeavesNoFile) {

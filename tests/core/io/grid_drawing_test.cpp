@@ -61,7 +61,7 @@ TEST(GridDrawing, TheSvgEmbedsTheGridAsAnImageUnderTheVehicles) {
       "<image id=\"grid\" x=\"30.00\" y=\"30.00\" width=\"500.00\" "
       "height=\"400.00\" preserveAspectRatio=\"none\"");
   ASSERT_NE(image, std::string::npos) << svg.substr(0, 1200);
-  EXPECT_NE(svg.find("href=\"data:image/png;base64,iVBORw0KGgo", image), std::string::npos);
+  EXPECT_NE(svg.find("xlink:href=\"data:image/png;base64,iVBORw0KGgo", image), std::string::npos);
   EXPECT_LT(svg.find("id=\"background\""), image);
   EXPECT_LT(image, svg.find("id=\"vehicles\""));
   EXPECT_EQ(map_to_svg(test::sample_map(), {}, ExportOptions{}).find("id=\"grid\""),
