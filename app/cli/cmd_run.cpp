@@ -18,6 +18,7 @@
 // map and trajectories.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -115,11 +116,16 @@ void write_grid(const fs::path& dir, const Pipeline& pipeline, const VehicleMap&
   const auto t0 = Clock::now();
   const GridOptions& options = pipeline.params().grid;
   std::optional<GridMap> grid;
+  int64_t scans = 0;
   if (log) {
     auto source = open_log(*log);
-    grid = grid_from_log(*source, map.trajectory, map.vehicles, options).grid;
+    GridFromLog g = grid_from_log(*source, map.trajectory, map.vehicles, options);
+    scans = g.scans_cast;
+    grid = std::move(g.grid);
   } else {
-    grid = grid_from_steps(pipeline.refinement_steps(), map.trajectory, map.vehicles, options);
+    const RefinementSteps& steps = pipeline.refinement_steps();
+    grid = grid_from_steps(steps, map.trajectory, map.vehicles, options);
+    scans = std::count_if(steps.begin(), steps.end(), [](const auto& s) { return s->scan_points; });
   }
   if (!grid) {
     err << "parkmap run: no occupancy grid: the steps kept no scan points (loop.enabled or "
@@ -133,6 +139,7 @@ void write_grid(const fs::path& dir, const Pipeline& pipeline, const VehicleMap&
                    {"occupied_cells", grid->count(GridMap::kOccupied)},
                    {"free_cells", grid->count(GridMap::kFree)},
                    {"from", log ? "log" : "steps"},
+                   {"scans_cast", scans},
                    {"ms", std::chrono::duration<double, std::milli>(Clock::now() - t0).count()}};
 }
 

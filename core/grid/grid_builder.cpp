@@ -21,6 +21,13 @@ struct Bounds {
   bool empty() const { return lo.x() > hi.x(); }
 };
 
+// An invalid beam that saw nothing: its range at or beyond the scan's maximum, or infinite. An
+// invalid range nearer than that (0, an error code, dazzle) says nothing of the space.
+bool no_return(const LaserScan& scan, int i) {
+  const float r = scan.ranges_m[static_cast<size_t>(i)];
+  return std::isinf(r) || r >= scan.max_range_m;
+}
+
 }  // namespace
 
 void clear_vehicles(GridMap& grid, const std::vector<MapVehicle>& vehicles, double margin_m) {
@@ -100,7 +107,8 @@ GridFromLog grid_from_log(ScanSource& source, const Trajectory& trajectory,
   const Eigen::Vector2d reach = Eigen::Vector2d::Constant(options.max_range_m + 1.0);
   OccupancyGrid grid(b.lo - reach, b.hi + reach, options);
   GridFromLog out;
-  std::vector<Eigen::Vector2d> world;
+  std::optional<Pose2> last_cast;
+  std::vector<Eigen::Vector2d> world, free_ends;
   while (auto record = source.next()) {
     const LaserScan& scan = record->scan;
     const auto robot = pose_at(trajectory, scan.t_s);
@@ -109,12 +117,27 @@ GridFromLog grid_from_log(ScanSource& source, const Trajectory& trajectory,
       continue;
     }
     ++out.scans_used;
+    if (last_cast) {
+      const Pose2 moved = last_cast->between(*robot);
+      if (moved.translation().norm() < options.scan_every_m &&
+          std::abs(moved.theta) < options.scan_every_rad)
+        continue;
+    }
+    last_cast = *robot;
+    ++out.scans_cast;
     const Pose2 sensor = *robot * scan.sensor_in_robot;
     world.clear();
+    free_ends.clear();
+    const double free_m = std::min(options.no_return_free_m, options.max_range_m);
     for (int i = 0; i < scan.size(); ++i) {
-      if (scan.is_valid(i)) world.push_back(sensor.transform(scan.point(i)));
+      if (scan.is_valid(i)) {
+        world.push_back(sensor.transform(scan.point(i)));
+      } else if (free_m > 0.0 && no_return(scan, i)) {
+        const double a = scan.angle(i);
+        free_ends.push_back(sensor.transform(free_m * Eigen::Vector2d(std::cos(a), std::sin(a))));
+      }
     }
-    grid.add_scan(sensor.translation(), world);
+    grid.add_scan(sensor.translation(), world, free_ends);
   }
   out.grid = grid.classify();
   clear_vehicles(out.grid, vehicles, options.vehicle_margin_m);

@@ -31,13 +31,17 @@ std::optional<GridMap> grid_from_steps(const RefinementSteps& steps, const Traje
 
 struct GridFromLog {
   GridMap grid;
-  int64_t scans_used = 0;
+  int64_t scans_used = 0;     // scans with a trajectory pose at their time
+  int64_t scans_cast = 0;     // ... of them cast (options.scan_every_m, scan_every_rad)
   int64_t scans_outside = 0;  // scans with no trajectory pose at their time (skipped)
 };
 
-// Every record of `source` with a pose on `trajectory` at its time (pose_at,
-// core/io/scan_points_export.h), its valid beams' returns through robot pose *
-// scan.sensor_in_robot. Throws what the source throws, InputError when `trajectory` is empty.
+// The records of `source` with a pose on `trajectory` at their time (pose_at,
+// core/io/scan_points_export.h), one whenever the robot moved options.scan_every_m or turned
+// options.scan_every_rad since the last one cast, their valid beams' returns through robot pose
+// * scan.sensor_in_robot; beams without a return (range at or beyond scan.max_range_m) are free
+// up to options.no_return_free_m. Throws what the source throws, InputError when `trajectory`
+// is empty.
 GridFromLog grid_from_log(ScanSource& source, const Trajectory& trajectory,
                           const std::vector<MapVehicle>& vehicles, const GridOptions& options);
 

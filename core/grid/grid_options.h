@@ -23,10 +23,18 @@ struct GridOptions {
   double occupied_probability = 0.65;
   double free_probability = 0.196;
   // Returns farther than this are cast as free space up to this range, without a hit (far
-  // returns are sparse and their bearing error grows with range). Beams without a return are
-  // skipped: glass, black paint and open space all give none, and clearing along them would
-  // erase what they passed.
+  // returns are sparse and their bearing error grows with range).
   double max_range_m = 25.0;
+  // Beams without a return are free up to this range (0: skipped). Open space ahead gives none
+  // (a drive aisle, the street): skipped, the robot's own path stays unknown. Glass and black
+  // paint give none too, so not further: a car's cells are taken out anyway, a glass wall was
+  // never seen.
+  double no_return_free_m = 8.0;
+  // From a log, a scan is cast when the robot moved at least scan_every_m or turned at least
+  // scan_every_rad since the last scan cast (the first is): consecutive scans of a slow drive
+  // see the same cells, and casting each of them took 10 % of a run on the 20,000-scan garage.
+  double scan_every_m = 0.25;
+  double scan_every_rad = 0.1;
   // Occupied cells inside a map vehicle's box grown by this on every side become unknown: cars
   // are not static structure (their outline's returns lie on the box, within the noise).
   double vehicle_margin_m = 0.15;
@@ -41,13 +49,19 @@ struct GridOptions {
     v("miss_log_odds", miss_log_odds,
       FieldSpec{0.0, 10.0, "", "log-odds subtracted in the cells a beam crosses"});
     v("max_log_odds", max_log_odds,
-      FieldSpec{0.1, 50.0, "", "a cell's log-odds are clamped to +- this"});
+      FieldSpec{0.1, 30.0, "", "a cell's log-odds are clamped to +- this"});
     v("occupied_probability", occupied_probability,
       FieldSpec{0.51, 0.99, "", "a cell above this probability is occupied"});
     v("free_probability", free_probability,
       FieldSpec{0.0, 0.49, "", "a cell below this probability is free"});
     v("max_range_m", max_range_m,
       FieldSpec{0.5, 200.0, "m", "farther returns: free up to this range, no hit"});
+    v("no_return_free_m", no_return_free_m,
+      FieldSpec{0.0, 200.0, "m", "beams without a return: free up to this range (0: skipped)"});
+    v("scan_every_m", scan_every_m,
+      FieldSpec{0.0, 100.0, "m", "from a log, cast a scan after this much travel (0: every scan)"});
+    v("scan_every_rad", scan_every_rad,
+      FieldSpec{0.0, 6.3, "rad", "... or after this much turning"});
     v("vehicle_margin_m", vehicle_margin_m,
       FieldSpec{0.0, 2.0, "m", "occupied cells within this of a map vehicle become unknown"});
   }

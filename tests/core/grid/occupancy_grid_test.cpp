@@ -120,6 +120,15 @@ TEST(OccupancyGrid, AReturnBeyondMaxRangeClearsUpToItAndHitsNothing) {
   EXPECT_EQ(g.count(GridMap::kOccupied), 0);
 }
 
+TEST(OccupancyGrid, ABeamWithoutAReturnClearsUpToItsFreeEndIncluded) {
+  const GridOptions o;
+  OccupancyGrid grid(Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 1), o);
+  grid.add_scan({0.0, 0.0}, {}, {Eigen::Vector2d(3.02, 0.02)});
+  EXPECT_FLOAT_EQ(grid.log_odds({1.02, 0.02}), static_cast<float>(-o.miss_log_odds));
+  EXPECT_FLOAT_EQ(grid.log_odds({3.02, 0.02}), static_cast<float>(-o.miss_log_odds));
+  EXPECT_FLOAT_EQ(grid.log_odds({3.07, 0.02}), 0.0f);
+}
+
 TEST(OccupancyGrid, ALargeAreaGetsCoarserCellsAnchoredAtTheWorldOrigin) {
   const GridOptions o;
   const OccupancyGrid big(Eigen::Vector2d(-500, -500), Eigen::Vector2d(500, 500), o);
