@@ -26,10 +26,10 @@ struct GridOptions {
   // returns are sparse and their bearing error grows with range).
   double max_range_m = 25.0;
   // Beams without a return are free up to this range (0: skipped). Open space ahead gives none
-  // (a drive aisle, the street): skipped, the robot's own path stays unknown. Glass and black
-  // paint give none too, so not further: a car's cells are taken out anyway, a glass wall was
-  // never seen.
-  double no_return_free_m = 8.0;
+  // (a drive aisle, the street): skipped, the robot's own path stays unknown. Windows give none
+  // too: at 8 m freiburg-079's grid grew spikes of free space beyond its outer walls and lost
+  // 30 % of its occupied cells, at 4 m 15 %.
+  double no_return_free_m = 4.0;
   // From a log, a scan is cast when the robot moved at least scan_every_m or turned at least
   // scan_every_rad since the last scan cast (the first is): consecutive scans of a slow drive
   // see the same cells, and casting each of them took 10 % of a run on the 20,000-scan garage.

@@ -76,8 +76,7 @@ void OccupancyGrid::clear_ray(int64_t x0, int64_t y0, const Eigen::Vector2d& end
   const bool inside = index(x0, y0) >= 0 && index(x1, y1) >= 0;
   int64_t err = dx + dy, x = x0, y = y0, c = y0 * cols_ + x0;
   for (int64_t k = 0; k < steps; ++k) {
-    if ((inside || index(x, y) >= 0) && stamp_[static_cast<size_t>(c)] != scan_)
-      update(c, -miss_);
+    if ((inside || index(x, y) >= 0) && stamp_[static_cast<size_t>(c)] != scan_) update(c, -miss_);
     const int64_t e2 = 2 * err;
     if (e2 >= dy) {
       err += dy;

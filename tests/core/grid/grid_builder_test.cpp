@@ -137,12 +137,12 @@ TEST(GridBuilder, ALogsScansArePlacedByTheTrajectoryAtTheirTimesOnceTheRobotMove
   EXPECT_EQ(g.grid.at({0.5, 3.2}), GridMap::kUnknown);
   EXPECT_EQ(g.grid.at({0.5, 1.5}), GridMap::kFree);
   EXPECT_EQ(g.grid.at({0.5, -0.2}), GridMap::kUnknown);
-  // Beam 0 (along +x) has no return: free up to no_return_free_m (8 m) from each sensor.
-  EXPECT_EQ(g.grid.at({5.0, 0.025}), GridMap::kFree);
-  EXPECT_EQ(g.grid.at({8.6, 0.025}), GridMap::kUnknown);
+  // Beam 0 (along +x) has no return: free up to no_return_free_m (4 m) from each sensor.
+  EXPECT_EQ(g.grid.at({3.5, 0.025}), GridMap::kFree);
+  EXPECT_EQ(g.grid.at({4.6, 0.025}), GridMap::kUnknown);
   o.no_return_free_m = 0.0;
   VectorSource skipped(records);
-  EXPECT_EQ(grid_from_log(skipped, t, {}, o).grid.at({5.0, 0.025}), GridMap::kUnknown);
+  EXPECT_EQ(grid_from_log(skipped, t, {}, o).grid.at({3.5, 0.025}), GridMap::kUnknown);
 
   o.scan_every_m = 0.0;
   VectorSource all(records);
