@@ -179,7 +179,8 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"odometry_rotation_scale_error", refinement.odometry_rotation_scale_error},
         {"odometry_heading_drift_rad_per_m", refinement.odometry_heading_drift_rad_per_m},
         {"ms", refinement.elapsed_ms},
-        {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}}};
+        {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
+        {"duplicates_merged", refinement.duplicates_merged}};
     const LoopClosureSearch& l = refinement.loops;
     j["loop_closure"] = {{"candidates", l.candidates},
                          {"accepted", refinement.closures.size()},

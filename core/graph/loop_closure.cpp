@@ -62,6 +62,7 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
     ScanMatchOptions window = m;
     window.linear_search_window_m =
         grown(o.search_window_m, travel[i] - travel[static_cast<size_t>(best)]);
+    window.search_floor_score = o.search_floor_score;
     const ScanMatchResult r = ScanMatcher(window).match(*points[i], poses[i], submap);
     const auto refuse = [&](int& count, const char* reason) {
       ++count;
@@ -85,9 +86,13 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
       refuse(out.low_score, "low_score");
       continue;
     }
-    // Uniqueness: the best pose around this one at least ambiguity_distance_m from it.
+    // Uniqueness: the best pose around this one at least ambiguity_distance_m from it. Only an
+    // alternative above max_ambiguity of the match refuses it, so the search starts there (one
+    // below it scores 0, which decides the same).
+    ScanMatchOptions away = ambiguity;
+    away.search_floor_score = o.max_ambiguity * r.search_score;
     const SearchResult alt =
-        correlative_search_away(submap.grid(), points[i]->matched, r.pose, ambiguity,
+        correlative_search_away(submap.grid(), points[i]->matched, r.pose, away,
                                 r.pose.translation(), o.ambiguity_distance_m);
     const double ratio = r.search_score > 0.0 ? alt.score / r.search_score : 1.0;
     if (ratio > o.max_ambiguity) {

@@ -24,7 +24,7 @@ struct LoopClosure {
   Pose2 measured;                        // pose of `to` in the frame of `from`
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // of measured, from's frame
   double score = 0.0;                                        // refined match score
-  double ambiguity = 0.0;                                    // second-best / best search score
+  double ambiguity = 0.0;  // second-best / best search score (0: none above loop.max_ambiguity)
 };
 
 // A candidate the search refused (or the graph dropped), for drawing.

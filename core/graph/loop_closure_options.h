@@ -27,6 +27,11 @@ struct LoopClosureOptions {
   double search_window_rad = 0.35;  // +- in heading (20 deg)
   // Acceptance: the refined match explains this share of the points ...
   double min_score = 0.6;
+  // The search skips poses whose lattice score is at most this (the refinement rarely adds 0.1
+  // to a lattice pose's score, so these would be refused below min_score anyway). On the big
+  // garage (seed 1) the search took 8.0 s instead of 15-24 s, with the same 957 closures, and
+  // the 16 laps' trajectories byte for byte the same (the closures too but for ambiguity).
+  double search_floor_score = 0.5;
   // ... and is unique: the best match at least ambiguity_distance_m away from it, within
   // +-ambiguity_window_m of it, scores below max_ambiguity times its search score. A row of cars
   // repeating every 2.5 m scores about the same one bay off, so a closure there is refused
@@ -70,6 +75,8 @@ struct LoopClosureOptions {
     v("search_window_rad", search_window_rad,
       FieldSpec{0.0, 3.1416, "rad", "closure search window +- in heading"});
     v("min_score", min_score, FieldSpec{0.0, 1.0, "", "closure matches scoring less are refused"});
+    v("search_floor_score", search_floor_score,
+      FieldSpec{0.0, 1.0, "", "closure search: lattice poses scoring at most this are skipped"});
     v("ambiguity_distance_m", ambiguity_distance_m,
       FieldSpec{0.05, 20.0, "m", "the second-best match is sought at least this far away"});
     v("ambiguity_window_m", ambiguity_window_m,

@@ -3,7 +3,8 @@
 // final pose graph used, one per line, header
 // `from_scan,to_scan,from_t_s,to_t_s,x_m,y_m,theta_rad,score,ambiguity`: the two scans' indices
 // in the log and times, the pose of the later robot pose in the earlier one's frame (metres,
-// radians), the match score in [0, 1] and the second-best / best score ratio.
+// radians), the match score in [0, 1] and the second-best / best score ratio (0 when no
+// alternative reaches loop.max_ambiguity of the best: the search does not look below it).
 #include <iosfwd>
 #include <string>
 #include <vector>

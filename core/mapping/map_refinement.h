@@ -59,6 +59,7 @@ struct MapRefinement {
   // dropped as structure before the refinement ran again.
   int audited = 0;
   int audit_dropped = 0;
+  int duplicates_merged = 0;  // vehicles merged into another afterwards (duplicate_vehicles.h)
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and

@@ -47,6 +47,9 @@ struct MappingOptions {
   // odometry's, or the odometry fused step by step with the scan links when the motion factors'
   // solution from the latter is cheaper by more than this share (map_refinement.cpp).
   double refine_fused_start_margin = 0.01;
+  // After the refinement, vehicles whose boxes overlap by more than this (f, eq. 2) are one
+  // (duplicate_vehicles.h) and the refinement runs again with one of them (< 0: off).
+  double refine_duplicate_overlap = 0.3;
 
   template <class V>
   void visit(V& v) {
@@ -89,6 +92,9 @@ struct MappingOptions {
     v("refine_fused_start_margin", refine_fused_start_margin,
       FieldSpec{0.0, 1.0, "",
                 "refinement: start from odometry fused with scan links if this much cheaper"});
+    v("refine_duplicate_overlap", refine_duplicate_overlap,
+      FieldSpec{-1.0, 1.0, "",
+                "refinement: vehicles overlapping more than this afterwards are one (-1 = off)"});
   }
 };
 

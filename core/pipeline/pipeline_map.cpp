@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "core/graph/loop_closure.h"
+#include "core/mapping/duplicate_vehicles.h"
 #include "core/mapping/map_audit.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
@@ -20,6 +21,18 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 // Whether the map-level audit (map_audit.h) runs at the end.
 bool audits(const Params& p) {
   return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
+}
+
+// The audit's scans: every step's kept points at `step_poses`, with the step's time.
+std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
+                                   const std::vector<Pose2>& step_poses,
+                                   const Trajectory& trajectory) {
+  std::vector<AuditScan> scans;
+  scans.reserve(steps.size());
+  for (size_t i = 0; i < steps.size(); ++i)
+    scans.push_back({steps[i]->scan_points, steps[i]->sensor_in_robot.translation(), step_poses[i],
+                     trajectory[static_cast<size_t>(steps[i]->scan)].t_s});
+  return scans;
 }
 
 }  // namespace
@@ -129,11 +142,7 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   if (audits(params_) && !map.vehicles.empty()) {
     // The map-level audit (map_audit.h) with the refined path; the vehicles it drops were
     // structure, whose observations bent the path: the refinement runs again without them.
-    std::vector<AuditScan> scans;
-    scans.reserve(steps_.size());
-    for (size_t i = 0; i < steps_.size(); ++i)
-      scans.push_back({steps_[i]->scan_points, steps_[i]->sensor_in_robot.translation(),
-                       r.step_poses[i], map.trajectory[static_cast<size_t>(steps_[i]->scan)].t_s});
+    const std::vector<AuditScan> scans = audit_scans(steps_, r.step_poses, map.trajectory);
     std::vector<AuditedVehicle> boxes;
     for (size_t j = 0; j < map.vehicles.size(); ++j) {
       const MapVehicle& v = map.vehicles[j];
@@ -155,6 +164,27 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     }
     r.audited = static_cast<int>(audit.size());
     r.audit_dropped = dropped;
+  }
+  if (params_.mapping.refine_duplicate_overlap >= 0.0 && map.vehicles.size() > 1) {
+    // Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses. The
+    // refinement runs again from its own solution, so the duplicate's observations go to the
+    // vehicle that stays.
+    std::vector<MapVehicle> refined = map.vehicles;
+    for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
+    const double overlap = params_.mapping.refine_duplicate_overlap;
+    merge_duplicate_vehicles(refined, overlap);
+    const int merged = static_cast<int>(map.vehicles.size() - refined.size());
+    if (merged > 0) {
+      std::vector<Pose2> start;
+      for (const MapVehicle& v : refined) start.push_back(v.pose);
+      const MapRefinement before = r;
+      r = refine_map(steps_, before.step_poses, start, params_.slam, params_.mapping, closures,
+                     params_.loop);
+      r.audited = before.audited;
+      r.audit_dropped = before.audit_dropped;
+      map.vehicles = std::move(refined);
+    }
+    r.duplicates_merged = merged;
   }
   // The closures the graph dropped are refused candidates too (for drawing).
   for (const LoopClosure& c : closures) {

@@ -21,7 +21,10 @@ class Search {
  public:
   Search(const DistanceGrid& grid, const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
          const ScanMatchOptions& o)
-      : grid_(grid), guess_(guess), n_(static_cast<int>(points.size())) {
+      : grid_(grid),
+        guess_(guess),
+        n_(static_cast<int>(points.size())),
+        best_(o.search_floor_score > 0.0 ? o.search_floor_score : -1.0) {
     const double res = grid.resolution_m();
     w_ = static_cast<int>(std::floor(o.linear_search_window_m / res + 1e-9));
     const int na = o.angular_search_step_rad > 0.0
@@ -144,7 +147,7 @@ class Search {
   std::vector<int> angles_;
   std::vector<double> thetas_;
   std::vector<std::vector<Eigen::Vector2i>> cells_;
-  double best_ = -1.0, best_raw_ = 0.0;
+  double best_, best_raw_ = 0.0;  // best_ starts at the floor: only better poses are searched
   int best_angle_ = -1, best_dx_ = 0, best_dy_ = 0;
   int nodes_ = 0;
   Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();

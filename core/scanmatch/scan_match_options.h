@@ -26,7 +26,10 @@ struct ScanMatchOptions {
   double angular_search_step_rad = 0.0175;  // heading step of the search (1 deg; the
                                             // refinement resolves below it)
   int coarse_factor = 4;                    // coarse search cell = this many fine cells
-  double kernel_sigma_m = 0.1;              // score of a point at distance d: exp(-d^2 / 2 s^2)
+  // Poses scoring at most this are not searched (0: all): where a match below it is refused
+  // anyway (loop closure), the branch-and-bound prunes them from the start.
+  double search_floor_score = 0.0;
+  double kernel_sigma_m = 0.1;  // score of a point at distance d: exp(-d^2 / 2 s^2)
   // Refinement (core/scanmatch/scan_refinement.h).
   int refine_iterations = 12;  // Gauss-Newton iterations at most
   double huber_m = 0.05;       // residuals beyond this are down-weighted
@@ -74,6 +77,8 @@ struct ScanMatchOptions {
     v("huber_m", huber_m, FieldSpec{0.001, 1.0, "m", "refinement robust loss threshold"});
     v("min_sigma_m", min_sigma_m,
       FieldSpec{0.001, 1.0, "m", "floor of the residual std used for the covariance"});
+    v("search_floor_score", search_floor_score,
+      FieldSpec{0.0, 1.0, "", "correlative search: poses scoring at most this are skipped"});
     v("min_score", min_score, FieldSpec{0.0, 1.0, "", "matches scoring less are rejected"});
     v("min_constraint", min_constraint,
       FieldSpec{0.0, 1.0, "", "weakest direction's information per point (degeneracy)"});

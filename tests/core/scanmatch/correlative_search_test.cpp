@@ -68,6 +68,31 @@ TEST(CorrelativeSearch, StaysInsideTheWindow) {
   EXPECT_GT((r.pose.translation() - a.translation()).norm(), 0.5);
 }
 
+TEST(CorrelativeSearch, AFloorBelowTheOptimumFindsItWithLessWorkAndOneAboveFindsNothing) {
+  ScanMatchOptions o;
+  o.linear_search_window_m = 2.0;  // a loop closure's window, where most of the work is pruned
+  o.angular_search_window_rad = 0.35;
+  const test::World w = test::car_park();
+  const Pose2 a(2.0, 1.0, 0.4), b = a * Pose2(0.5, -0.2, 0.1);
+  LocalSubmap submap(o);
+  submap.insert(extract_scan_points(test::cast(w, a), o), a);
+  const std::vector<Eigen::Vector2d> pts = extract_scan_points(test::cast(w, b), o).matched;
+  const Pose2 guess = b * Pose2(0.2, 0.1, 0.03);
+  const SearchResult all = correlative_search(submap.grid(), pts, guess, o);
+  ASSERT_GT(all.score, 0.5);
+  o.search_floor_score = all.score - 0.05;
+  const SearchResult floored = correlative_search(submap.grid(), pts, guess, o);
+  EXPECT_EQ(floored.score, all.score);
+  EXPECT_EQ(floored.pose.x, all.pose.x);
+  EXPECT_EQ(floored.pose.theta, all.pose.theta);
+  EXPECT_LT(floored.nodes, all.nodes);
+  // Nothing scores above a floor over the optimum: score 0 at the guess.
+  o.search_floor_score = all.score + 0.01;
+  const SearchResult none = correlative_search(submap.grid(), pts, guess, o);
+  EXPECT_EQ(none.score, 0.0);
+  EXPECT_DOUBLE_EQ(none.pose.x, guess.x);
+}
+
 TEST(CorrelativeSearch, NothingToSearchGivesTheGuess) {
   const ScanMatchOptions o;
   const LocalSubmap submap(o);
