@@ -28,6 +28,8 @@ inline QColor rejected_match() { return QColor(220, 30, 30); }
 inline QColor loop_accepted() { return QColor(0, 170, 90); }
 inline QColor loop_refused() { return QColor(225, 60, 60, 150); }
 inline QColor submap_origin() { return QColor(40, 50, 150); }
+// The occupancy grid's occupied cells (the static structure, under everything).
+inline QColor grid_occupied() { return QColor(120, 110, 100); }
 inline QColor background() { return QColor(250, 250, 247); }
 inline QColor measure() { return QColor(230, 0, 230); }
 

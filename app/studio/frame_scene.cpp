@@ -3,6 +3,7 @@
 #include "app/studio/gps_overlay.h"
 #include "widgets/palette.h"
 #include "widgets/scene/detection_layers.h"
+#include "widgets/scene/grid_layer.h"
 #include "widgets/scene/match_layers.h"
 #include "widgets/scene/slam_layers.h"
 #include "widgets/scene/tree_layers.h"
@@ -75,6 +76,12 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
     shown_link_ = f->scan_link.get();
     set_layer(view, LayerId::kScanMatch, [&](PolyBuilder& b, double z) {
       if (f->scan_link) add_scan_link(b, *f->scan_link, z);
+    });
+  }
+  if (f->grid.get() != shown_grid_) {
+    shown_grid_ = f->grid.get();
+    set_layer(view, LayerId::kGrid, [&](PolyBuilder& b, double z) {
+      if (f->grid) add_grid(b, *f->grid, z);
     });
   }
   if (f->loop_closures.get() != shown_loops_) {

@@ -17,6 +17,7 @@ class FrameScene {
     shown_map_ = nullptr;
     shown_link_ = nullptr;
     shown_loops_ = nullptr;
+    shown_grid_ = nullptr;
   }
   // The world rectangle covering everything shown since the last reset (scans, robot, map);
   // false when nothing was shown.
@@ -34,6 +35,7 @@ class FrameScene {
   const void* shown_map_ = nullptr;    // the map drawn (identity only, never dereferenced)
   const void* shown_link_ = nullptr;   // ... the scan link
   const void* shown_loops_ = nullptr;  // ... the loop closures
+  const void* shown_grid_ = nullptr;   // ... the occupancy grid
   Eigen::Vector2d extent_lo_{0.0, 0.0}, extent_hi_{0.0, 0.0};
 };
 

@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <exception>
 
+#include "core/grid/grid_builder.h"
 #include "core/io/gps.h"
 #include "core/io/log_open.h"
 
@@ -208,6 +209,14 @@ bool PipelineWorker::advance_to(int index) {
     auto last = std::make_shared<Frame>(*frame);
     MapRefinement refinement;
     VehicleMap map = runner_.build_map(log_.name, &refinement);
+    // The occupancy grid along the refined trajectory, from the steps' kept surfaces (the
+    // studio's log is in memory, not a source to read again as `parkmap run` does).
+    const GridOptions& grid = runner_.pipeline().params().grid;
+    if (grid.enabled) {
+      if (auto g = grid_from_steps(runner_.pipeline().refinement_steps(), map.trajectory,
+                                   map.vehicles, grid))
+        last->grid = std::make_shared<const GridMap>(std::move(*g));
+    }
     map.trajectory.clear();  // a Frame's map carries no trajectory (frame.h)
     last->map = std::make_shared<const VehicleMap>(std::move(map));
     if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);

@@ -166,8 +166,9 @@ QWidget* ScreenshotSet::stage(const QString& name, QString* error) {
   }
   if (name == "final_map.png") {
     if (!show(scans_ - 1, error)) return nullptr;
-    w_.apply_layers({LayerId::kMap, LayerId::kMeanTrajectory, LayerId::kBestTrajectory,
-                     LayerId::kHistory, LayerId::kRobot});
+    // The static structure as the occupancy grid, not the decaying past scans.
+    w_.apply_layers({LayerId::kGrid, LayerId::kMap, LayerId::kMeanTrajectory,
+                     LayerId::kBestTrajectory, LayerId::kRobot});
     w_.fit_to_map();
     return &w_;
   }

@@ -23,6 +23,8 @@
 
 namespace parkmap {
 
+struct GridMap;  // core/grid/grid_map.h (OpenCV): only a pointer here
+
 struct StageTimings {
   double detect_ms = 0.0;  // clustering, segmentation, histogram, gating (section 3)
   double slam_ms = 0.0;    // rescue (4.1) and the FastSLAM step (2, 4)
@@ -84,6 +86,10 @@ struct Frame {
   // The loop closures of the refinement (Pipeline::build_map), accepted and refused, with the
   // submaps' origins; null on every frame but one carrying the refined map.
   std::shared_ptr<const LoopClosureView> loop_closures;
+  // The final map's occupancy grid (core/grid/grid_builder.h: the steps' surfaces along the
+  // refined trajectory, vehicles taken out); set with the refined map on a log's last scan,
+  // null elsewhere and with grid.enabled false.
+  std::shared_ptr<const GridMap> grid;
 
   SharedPath mean_trajectory;  // weighted mean pose at every scan so far
   SharedPath best_trajectory;  // the best particle's path (its ancestry) so far

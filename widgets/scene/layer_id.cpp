@@ -6,6 +6,7 @@ namespace parkmap {
 
 const std::array<LayerInfo, kLayerCount>& layer_infos() {
   static const std::array<LayerInfo, kLayerCount> kInfos = {{
+      {LayerId::kGrid, "grid", "Occupancy grid (structure)", -0.005},
       {LayerId::kHistory, "history", "Past scans", 0.00},
       {LayerId::kMap, "map", "Merged map (vehicles, trees)", 0.01},
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
@@ -74,6 +75,8 @@ QColor layer_color(LayerId id) {
       return palette::matched_scan();
     case LayerId::kLoopClosures:
       return palette::loop_accepted();
+    case LayerId::kGrid:
+      return palette::grid_occupied();
   }
   return palette::scan_points();
 }

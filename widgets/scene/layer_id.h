@@ -25,9 +25,10 @@ enum class LayerId {
   kGps,             // GPS fixes aligned to the trajectory (Victoria Park)
   kScanMatch,       // the last update step's scan link: submap (faint) and matched scan
   kLoopClosures,    // the refinement's loop closures (accepted, refused) and submap origins
+  kGrid,            // the final map's occupancy grid: the static structure's occupied cells
 };
 
-inline constexpr int kLayerCount = 16;
+inline constexpr int kLayerCount = 17;
 
 struct LayerInfo {
   LayerId id;

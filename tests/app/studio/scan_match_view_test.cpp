@@ -10,6 +10,7 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
+#include "core/grid/grid_map.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
 #include "tests/widgets/gui_test_env.h"
@@ -98,7 +99,7 @@ TEST(StudioScanMatch, RejectedMatchesAreMarkedOnTheTimelineAndTheLayerDrawsTheMa
   EXPECT_GT(w.stats_view()->match_plot()->sample_count(0), 0);
 }
 
-TEST(StudioScanMatch, TheDemoLogsLastScanDrawsTheLoopClosures) {
+TEST(StudioScanMatch, TheDemoLogsLastScanDrawsTheLoopClosuresAndTheGrid) {
   PARKMAP_REQUIRE_DISPLAY();
   MainWindow w(/*persist_settings=*/false);
   w.resize(1200, 800);
@@ -122,6 +123,13 @@ TEST(StudioScanMatch, TheDemoLogsLastScanDrawsTheLoopClosures) {
   EXPECT_TRUE(w.stats_view()
                   ->value("closures")
                   .contains(QString("%1 accepted").arg(loops.accepted_count())));
+  // The occupancy grid under the map: a point per occupied cell.
+  ASSERT_TRUE(f->pipeline->grid);
+  const int occupied = f->pipeline->grid->count(GridMap::kOccupied);
+  EXPECT_GT(occupied, 1000);
+  vtkPolyData* grid = w.scene_view()->layer(LayerId::kGrid).data();
+  ASSERT_NE(grid, nullptr);
+  EXPECT_EQ(grid->GetNumberOfVerts(), static_cast<vtkIdType>(occupied));
 }
 
 }  // namespace
