@@ -35,6 +35,59 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
   return scans;
 }
 
+// The map-level audit (map_audit.h) with the refined path `r`: the vehicles it drops were
+// structure, whose observations bent the path, so the refinement runs again without them (from
+// the same start as `r`: the filter's `poses` and the vehicles' `initial` poses).
+void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
+               const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
+               VehicleMap& map, MapRefinement& r) {
+  if (map.vehicles.empty()) return;
+  const std::vector<AuditScan> scans = audit_scans(steps, r.step_poses, map.trajectory);
+  std::vector<AuditedVehicle> boxes;
+  for (size_t j = 0; j < map.vehicles.size(); ++j) {
+    const MapVehicle& v = map.vehicles[j];
+    boxes.push_back({{r.vehicles[j], v.length_m, v.width_m}, v.first_seen_s, v.last_seen_s});
+  }
+  const std::vector<VehicleAudit> audit = audit_vehicles(boxes, scans, params.structure);
+  std::vector<MapVehicle> kept;
+  std::vector<Pose2> kept_initial;
+  for (size_t j = 0; j < audit.size(); ++j) {
+    if (!audit[j].keep) continue;
+    kept.push_back(map.vehicles[j]);
+    kept_initial.push_back(initial[j]);
+  }
+  const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
+  if (dropped > 0) {
+    map.vehicles = std::move(kept);
+    r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop);
+  }
+  r.audited = static_cast<int>(audit.size());
+  r.audit_dropped = dropped;
+}
+
+// Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses of `r`. The
+// refinement runs again from its own solution, so the duplicate's observations go to the
+// vehicle that stays.
+void merge_duplicates(const RefinementSteps& steps, const Params& params,
+                      const std::vector<LoopClosure>& closures, VehicleMap& map, MapRefinement& r) {
+  if (map.vehicles.size() < 2) return;
+  std::vector<MapVehicle> refined = map.vehicles;
+  for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
+  merge_duplicate_vehicles(refined, params.mapping.refine_duplicate_overlap);
+  const int merged = static_cast<int>(map.vehicles.size() - refined.size());
+  if (merged > 0) {
+    std::vector<Pose2> start;
+    for (const MapVehicle& v : refined) start.push_back(v.pose);
+    const MapRefinement before = r;
+    r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
+                   params.loop);
+    r.audited = before.audited;
+    r.audit_dropped = before.audit_dropped;
+    map.vehicles = std::move(refined);
+  }
+  r.duplicates_merged = merged;
+}
+
 }  // namespace
 
 Trajectory Pipeline::smoothed_trajectory() const {
@@ -139,53 +192,9 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   }
   MapRefinement r =
       refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures, params_.loop);
-  if (audits(params_) && !map.vehicles.empty()) {
-    // The map-level audit (map_audit.h) with the refined path; the vehicles it drops were
-    // structure, whose observations bent the path: the refinement runs again without them.
-    const std::vector<AuditScan> scans = audit_scans(steps_, r.step_poses, map.trajectory);
-    std::vector<AuditedVehicle> boxes;
-    for (size_t j = 0; j < map.vehicles.size(); ++j) {
-      const MapVehicle& v = map.vehicles[j];
-      boxes.push_back({{r.vehicles[j], v.length_m, v.width_m}, v.first_seen_s, v.last_seen_s});
-    }
-    const std::vector<VehicleAudit> audit = audit_vehicles(boxes, scans, params_.structure);
-    std::vector<MapVehicle> kept;
-    std::vector<Pose2> kept_initial;
-    for (size_t j = 0; j < audit.size(); ++j) {
-      if (!audit[j].keep) continue;
-      kept.push_back(map.vehicles[j]);
-      kept_initial.push_back(vehicles[j]);
-    }
-    const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
-    if (dropped > 0) {
-      map.vehicles = std::move(kept);
-      r = refine_map(steps_, poses, kept_initial, params_.slam, params_.mapping, closures,
-                     params_.loop);
-    }
-    r.audited = static_cast<int>(audit.size());
-    r.audit_dropped = dropped;
-  }
-  if (params_.mapping.refine_duplicate_overlap >= 0.0 && map.vehicles.size() > 1) {
-    // Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses. The
-    // refinement runs again from its own solution, so the duplicate's observations go to the
-    // vehicle that stays.
-    std::vector<MapVehicle> refined = map.vehicles;
-    for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
-    const double overlap = params_.mapping.refine_duplicate_overlap;
-    merge_duplicate_vehicles(refined, overlap);
-    const int merged = static_cast<int>(map.vehicles.size() - refined.size());
-    if (merged > 0) {
-      std::vector<Pose2> start;
-      for (const MapVehicle& v : refined) start.push_back(v.pose);
-      const MapRefinement before = r;
-      r = refine_map(steps_, before.step_poses, start, params_.slam, params_.mapping, closures,
-                     params_.loop);
-      r.audited = before.audited;
-      r.audit_dropped = before.audit_dropped;
-      map.vehicles = std::move(refined);
-    }
-    r.duplicates_merged = merged;
-  }
+  if (audits(params_)) audit_map(steps_, params_, poses, vehicles, closures, map, r);
+  if (params_.mapping.refine_duplicate_overlap >= 0.0)
+    merge_duplicates(steps_, params_, closures, map, r);
   // The closures the graph dropped are refused candidates too (for drawing).
   for (const LoopClosure& c : closures) {
     const bool kept = std::any_of(r.closures.begin(), r.closures.end(), [&](const LoopClosure& k) {
