@@ -21,23 +21,13 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "core/io/map_json.h"
 
 namespace parkmap::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const Argv& argv) {
-  std::ostringstream out, err;
-  const int rc = run_cli(argv, out, err);
-  return {rc, out.str(), err.str()};
-}
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
@@ -47,13 +37,6 @@ std::string flaser(int n, double range, double t) {
   std::string s = "FLASER " + std::to_string(n);
   for (int i = 0; i < n; ++i) s += " " + std::to_string(range);
   return s + " 0 0 0 0 0 0 " + std::to_string(t) + " host " + std::to_string(t) + "\n";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class BadInputCli : public ::testing::Test {
@@ -85,9 +68,9 @@ class BadInputCli : public ::testing::Test {
 TEST_F(BadInputCli, TruncatedGzipLogExits2NamingFileAndLine) {
   std::string text;
   for (int i = 0; i < 300; ++i) text += flaser(180, 2.0 + 0.01 * (i % 7), i);
-  const std::string gz = slurp(write_gzip("full.log.gz", text));
+  const std::string gz = file_bytes(write_gzip("full.log.gz", text));
   const std::string cut = write("cut.log.gz", gz.substr(0, gz.size() * 2 / 3));
-  const Result r = run({"info", cut});
+  const CliResult r = run_captured({"info", cut});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, "parkmap info: " + cut + ":")) << r.err;
   EXPECT_TRUE(contains(r.err, "gzip data ends unexpectedly (truncated file)")) << r.err;
@@ -96,7 +79,7 @@ TEST_F(BadInputCli, TruncatedGzipLogExits2NamingFileAndLine) {
 TEST_F(BadInputCli, TruncatedPlainLogReportsTheCutLineAndExits0) {
   const std::string text = flaser(180, 2, 1) + flaser(180, 2, 2) + flaser(180, 2, 3);
   const std::string log = write("cut.log", text.substr(0, text.size() - 300));
-  const Result r = run({"info", log});
+  const CliResult r = run_captured({"info", log});
   EXPECT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_TRUE(contains(r.out, "scans:                  2\n")) << r.out;
   EXPECT_TRUE(contains(r.err, "skipped 1 malformed record(s)")) << r.err;
@@ -107,23 +90,23 @@ TEST_F(BadInputCli, BinaryGarbageAndEmptyFilesExit2) {
   std::string garbage;
   for (int i = 0; i < 10000; ++i) garbage += static_cast<char>((i * 31 + 7) % 256);
   const std::string bin = write("garbage.bin", garbage);
-  Result r = run({"info", bin});
+  CliResult r = run_captured({"info", bin});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, bin + ":")) << r.err;
   EXPECT_TRUE(contains(r.err, "unknown log format")) << r.err;
   const std::string empty = write("empty.log", "");
-  r = run({"info", empty});
+  r = run_captured({"info", empty});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, empty)) << r.err;
 }
 
 TEST_F(BadInputCli, MissingFileExits3AndAFolderThatIsNoDataSetExits2) {
-  Result r = run({"info", (dir_ / "absent.log").string()});
+  CliResult r = run_captured({"info", (dir_ / "absent.log").string()});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_TRUE(contains(r.err, (dir_ / "absent.log").string())) << r.err;
   // A folder can be a log (the extracted Victoria Park data set): this one is not.
   fs::create_directories(dir_ / "folder");
-  r = run({"info", (dir_ / "folder").string()});
+  r = run_captured({"info", (dir_ / "folder").string()});
   EXPECT_EQ(r.rc, kExitBadInput) << r.err;
   EXPECT_TRUE(
       contains(r.err, (dir_ / "folder").string() + ": folder is not the Victoria Park data set"))
@@ -135,7 +118,7 @@ TEST_F(BadInputCli, NanRangesAndGarbageLinesAreSkippedWithTheirLines) {
   nan_line.replace(nan_line.find("2.000000"), 8, "nan");
   const std::string log =
       write("nan.log", flaser(180, 2, 1) + nan_line + "\x01\x02\xff\xfe\n" + flaser(180, 2, 3));
-  const Result r = run({"info", log});
+  const CliResult r = run_captured({"info", log});
   EXPECT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_TRUE(contains(r.out, "scans:                  2\n")) << r.out;
   EXPECT_TRUE(contains(r.err, log + ":2: range 1 of 180 is 'nan', expected a number")) << r.err;
@@ -145,7 +128,7 @@ TEST_F(BadInputCli, NanRangesAndGarbageLinesAreSkippedWithTheirLines) {
 TEST_F(BadInputCli, BeamCountChangesAndBackwardTimesAreReportedInTheSummary) {
   const std::string log = write("mixed.log", flaser(180, 2, 10) + flaser(361, 2, 11) +
                                                  flaser(180, 2, 10.5) + flaser(180, 2, 12));
-  const Result r = run({"info", log});
+  const CliResult r = run_captured({"info", log});
   EXPECT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_TRUE(contains(r.out, "beams:                  180..361 (changes)\n")) << r.out;
   EXPECT_TRUE(contains(r.out, "synthesized timestamps: 1\n")) << r.out;
@@ -155,19 +138,19 @@ TEST_F(BadInputCli, BeamCountChangesAndBackwardTimesAreReportedInTheSummary) {
 TEST_F(BadInputCli, ParamsOfTheWrongTypeOutOfRangeOrNotJsonExit2) {
   const std::string p =
       write("p.json", R"({"slam": {"particles": "many"}, "vehicle": {"width_m": 99}})");
-  Result r = run({"params", "--check", p});
+  CliResult r = run_captured({"params", "--check", p});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, p + ": invalid parameters:")) << r.err;
   EXPECT_TRUE(contains(r.err, "slam.particles: expected an integer, got string \"many\"")) << r.err;
   EXPECT_TRUE(contains(r.err, "vehicle.width_m: 99 is out of range")) << r.err;
   // A number no double holds (found by fuzzing: escaped as an undocumented exception).
   const std::string big = write("big.json", R"({"vehicle": {"length_m": -1e400}})");
-  r = run({"params", "--check", big});
+  r = run_captured({"params", "--check", big});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, big + " @byte ")) << r.err;
   EXPECT_TRUE(contains(r.err, "number overflow")) << r.err;
   const std::string broken = write("broken.json", "{\"vehicle\": [");
-  r = run({"params", "--check", broken});
+  r = run_captured({"params", "--check", broken});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_TRUE(contains(r.err, broken + " @byte ")) << r.err;
 }
@@ -227,18 +210,18 @@ std::string export_over_a_spoiled_folder(const fs::path& root,
                                          const std::function<std::string()>& spoil) {
   const fs::path out = root / "out";
   save_map_file((root / "old.json").string(), two_vehicles(0.0));
-  if (run({"export", (root / "old.json").string(), "--out", out.string()}).rc != kExitOk)
+  if (run_captured({"export", (root / "old.json").string(), "--out", out.string()}).rc != kExitOk)
     return "the first export failed";
   std::map<std::string, std::string> before;
-  for (const auto& e : fs::directory_iterator(out)) before[e.path().filename()] = slurp(e.path());
+  for (const auto& e : fs::directory_iterator(out)) before[e.path().filename()] = file_bytes(e.path());
   if (before.size() != 5) return "expected 5 exported files, got " + std::to_string(before.size());
   save_map_file((root / "new.json").string(), two_vehicles(3.0));
   if (const std::string why = spoil(); !why.empty()) return why;
-  const Result r = run({"export", (root / "new.json").string(), "--out", out.string()});
+  const CliResult r = run_captured({"export", (root / "new.json").string(), "--out", out.string()});
   if (r.rc != kExitIo) return "expected exit 3, got " + std::to_string(r.rc) + ": " + r.err;
   if (!contains(r.err, "cannot write " + out.string() + "/")) return "no file named: " + r.err;
   std::map<std::string, std::string> after;
-  for (const auto& e : fs::directory_iterator(out)) after[e.path().filename()] = slurp(e.path());
+  for (const auto& e : fs::directory_iterator(out)) after[e.path().filename()] = file_bytes(e.path());
   if (after != before) return "the old files changed or a temporary file was left: " + r.err;
   return "";
 }

@@ -13,30 +13,13 @@
 #include "core/io/export_style.h"
 #include "core/io/map_extent.h"
 #include "core/io/map_json.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const Argv& argv) {
-  std::ostringstream out, err;
-  const int rc = run_cli(argv, out, err);
-  return {rc, out.str(), err.str()};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A folder with run/map.json (two vehicles) and run/trajectory.csv (straight along x, 1 m/s).
 class ExportCli : public ::testing::Test {
@@ -70,7 +53,7 @@ class ExportCli : public ::testing::Test {
 };
 
 TEST_F(ExportCli, WritesEveryFormatByDefault) {
-  const Result r = run({"export", map_path(), "--out", out_dir().string()});
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("exported 2 vehicles, 21 trajectory poses, 0 scan points"),
             std::string::npos)
@@ -82,27 +65,27 @@ TEST_F(ExportCli, WritesEveryFormatByDefault) {
   // map.json reads back to the same document; the CSV has a row per vehicle.
   EXPECT_EQ(map_to_json(load_map_file((out_dir() / "map.json").string())),
             map_to_json(load_map_file(map_path())));
-  const std::string csv = slurp(out_dir() / "vehicles.csv");
+  const std::string csv = file_bytes(out_dir() / "vehicles.csv");
   EXPECT_EQ(csv.rfind(std::string(kVehiclesCsvHeader) + "\n1,5,4.1,0,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
-  EXPECT_NE(slurp(out_dir() / "map.svg").find("id=\"trajectory\""), std::string::npos);
+  EXPECT_NE(file_bytes(out_dir() / "map.svg").find("id=\"trajectory\""), std::string::npos);
   // Extent x [-3, 23], y [-9.25, 8] (vehicles reach y = 5 and -6.25; 3 m margin) at 20 px/m.
   const cv::Mat png = cv::imread((out_dir() / "map.png").string());
   EXPECT_EQ(png.cols, 520);
   EXPECT_EQ(png.rows, 345);
-  const auto geo = nlohmann::json::parse(slurp(out_dir() / "map.geojson"));
+  const auto geo = nlohmann::json::parse(file_bytes(out_dir() / "map.geojson"));
   EXPECT_EQ(geo["features"].size(), 3u);  // two vehicles and the trajectory
   EXPECT_EQ(geo["features"][0]["geometry"]["coordinates"][0][0][0], 7.25);  // local metres
 }
 
 TEST_F(ExportCli, SelectedFormatsResolutionAndOrigin) {
-  const Result r = run({"export", map_path(), "--out", out_dir().string(), "--formats",
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--formats",
                         "png,geojson", "--png-px-per-m", "5", "--origin", "48.85,2.35,90"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_FALSE(fs::exists(out_dir() / "map.json"));
   EXPECT_FALSE(fs::exists(out_dir() / "map.svg"));
   EXPECT_EQ(cv::imread((out_dir() / "map.png").string()).cols, 130);  // 26 m at 5 px/m
-  const auto geo = nlohmann::json::parse(slurp(out_dir() / "map.geojson"));
+  const auto geo = nlohmann::json::parse(file_bytes(out_dir() / "map.geojson"));
   // Heading 90: local x points east. Vehicle 1's first corner (7.25, 3.2) is east and north.
   const auto& p = geo["features"][0]["geometry"]["coordinates"][0][0];
   EXPECT_GT(p[0].get<double>(), 2.35);
@@ -129,11 +112,11 @@ TEST_F(ExportCli, ScanPointsFromALogAlongTheTrajectory) {
       w.write(rec);
     }
   }
-  const Result r = run({"export", map_path(), "--out", out_dir().string(), "--formats", "svg",
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--formats", "svg",
                         "--scan-points", log.string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("11 scan points"), std::string::npos) << r.out;
-  const std::string svg = slurp(out_dir() / "map.svg");
+  const std::string svg = file_bytes(out_dir() / "map.svg");
   const size_t path = svg.find("id=\"scan-points\"");
   ASSERT_NE(path, std::string::npos);
   const size_t d = svg.find(" d=\"", path) + 4;
@@ -145,7 +128,7 @@ TEST_F(ExportCli, ScanPointsFromALogAlongTheTrajectory) {
 
 TEST_F(ExportCli, ScanPointsNeedATrajectory) {
   fs::remove(root_ / "run" / "trajectory.csv");
-  const Result r = run({"export", map_path(), "--out", out_dir().string(), "--scan-points",
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--scan-points",
                         (root_ / "whatever.log").string()});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find("--scan-points needs the trajectory"), std::string::npos) << r.err;
@@ -159,11 +142,11 @@ TEST_F(ExportCli, UsageErrors) {
                            Argv{"export", map_path(), "--out", out, "--origin", "95,5,0"},
                            Argv{"export", map_path(), "--out", out, "--png-px-per-m", "0"},
                            Argv{"export", map_path(), "--out", out, "--png-px-per-m", "900"}}) {
-    const Result r = run(argv);
+    const CliResult r = run_captured(argv);
     EXPECT_EQ(r.rc, kExitUsage) << argv.back() << ": " << r.err;
     EXPECT_NE(r.err.find("Usage: parkmap export"), std::string::npos);
   }
-  EXPECT_NE(run({"export", map_path(), "--out", out, "--formats", "json,tiff"}).err.find("'tiff'"),
+  EXPECT_NE(run_captured({"export", map_path(), "--out", out, "--formats", "json,tiff"}).err.find("'tiff'"),
             std::string::npos);
   // 900 px/m would make a 23,400 px wide PNG: refused before anything is written.
   EXPECT_FALSE(fs::exists(out_dir()));
@@ -171,20 +154,20 @@ TEST_F(ExportCli, UsageErrors) {
 
 TEST_F(ExportCli, BadInputAndIoFailures) {
   const std::string out = out_dir().string();
-  Result r = run({"export", (root_ / "absent.json").string(), "--out", out});
+  CliResult r = run_captured({"export", (root_ / "absent.json").string(), "--out", out});
   EXPECT_EQ(r.rc, kExitIo) << r.err;
   std::ofstream(root_ / "bad.json") << "{\"format\": \"something else\"}";
-  r = run({"export", (root_ / "bad.json").string(), "--out", out});
+  r = run_captured({"export", (root_ / "bad.json").string(), "--out", out});
   EXPECT_EQ(r.rc, kExitBadInput) << r.err;
   EXPECT_NE(r.err.find("bad.json"), std::string::npos);
   // A malformed trajectory line is skipped and reported with its line number.
   std::ofstream(root_ / "run" / "trajectory.csv", std::ios::app) << "21,oops\n";
-  r = run({"export", map_path(), "--out", out, "--formats", "csv"});
+  r = run_captured({"export", map_path(), "--out", out, "--formats", "csv"});
   EXPECT_EQ(r.rc, kExitOk);
   EXPECT_NE(r.err.find("trajectory.csv:23: expected 4 numbers"), std::string::npos) << r.err;
   // The output folder cannot be created under a regular file (even by root).
   std::ofstream(root_ / "file") << "x";
-  r = run({"export", map_path(), "--out", (root_ / "file" / "out").string()});
+  r = run_captured({"export", map_path(), "--out", (root_ / "file" / "out").string()});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find((root_ / "file" / "out").string()), std::string::npos) << r.err;
 }
@@ -193,7 +176,7 @@ TEST_F(ExportCli, AFailedFormatLeavesTheOldFileAndTheOthersAreWritten) {
   fs::create_directories(out_dir());
   // map.svg is a folder: its rename must fail; the old folder stays, the rest is written.
   fs::create_directories(out_dir() / "map.svg" / "keep");
-  const Result r = run({"export", map_path(), "--out", out_dir().string()});
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string()});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find("cannot write " + (out_dir() / "map.svg").string()), std::string::npos)
       << r.err;
@@ -235,7 +218,7 @@ TEST_F(ExportCli, TreeMapWritesTreesCsvAndTreeElements) {
   b.diameter_m = 0.8;
   map.trees = {a, b};
   save_map_file(map_path(), map);
-  const Result r = run({"export", map_path(), "--out", out_dir().string()});
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("exported 0 vehicles, 2 trees, 21 trajectory poses"), std::string::npos)
       << r.out;
@@ -244,14 +227,14 @@ TEST_F(ExportCli, TreeMapWritesTreesCsvAndTreeElements) {
     EXPECT_NE(r.out.find("wrote " + (out_dir() / f).string()), std::string::npos) << f;
   }
   EXPECT_EQ(load_map_file((out_dir() / "map.json").string()).trees.size(), 2u);
-  const auto rows = csv_rows(slurp(out_dir() / "trees.csv"));
+  const auto rows = csv_rows(file_bytes(out_dir() / "trees.csv"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1],
             (std::vector<std::string>{"3", "4", "2.5", "0.5", "0.1", "0.1", "7", "0", "0"}));
   EXPECT_EQ(rows[2][0], "9");
   // Extent x [-3, 23], y [-6.4, 5.75] (the trajectory, tree 9's disc reaches y = -3.4, tree 3's
   // 2.75; 3 m margin): tree 3 at pixel ((4 + 3) * 10, (5.75 - 2.5) * 10) in map.svg.
-  const std::string svg = slurp(out_dir() / "map.svg");
+  const std::string svg = file_bytes(out_dir() / "map.svg");
   EXPECT_NE(svg.find("<circle id=\"tree-3\" cx=\"70.00\" cy=\"32.50\" r=\"2.50\"/>"),
             std::string::npos)
       << svg;
@@ -261,7 +244,7 @@ TEST_F(ExportCli, TreeMapWritesTreesCsvAndTreeElements) {
                        export_style::kTreeFill.r);
   EXPECT_EQ(png.at<cv::Vec3b>(65, 140), fill);   // tree 3: ((4 + 3) * 20, (5.75 - 2.5) * 20)
   EXPECT_EQ(png.at<cv::Vec3b>(175, 360), fill);  // tree 9: ((15 + 3) * 20, (5.75 + 3) * 20)
-  const auto geo = nlohmann::json::parse(slurp(out_dir() / "map.geojson"));
+  const auto geo = nlohmann::json::parse(file_bytes(out_dir() / "map.geojson"));
   ASSERT_EQ(geo["features"].size(), 3u);  // two trees and the trajectory
   EXPECT_EQ(geo["features"][1]["geometry"]["coordinates"], nlohmann::json::parse("[15, -3]"));
   EXPECT_EQ(geo["features"][1]["properties"]["kind"], "tree");

@@ -22,6 +22,7 @@
 #include "core/io/map_json.h"
 #include "core/io/trajectory_csv.h"
 #include "tests/core/io/png_export_colours.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
@@ -34,13 +35,6 @@ int run(const Argv& argv, std::string* text) {
   const int rc = run_cli(argv, out, err);
   *text = out.str() + err.str();
   return rc;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Victoria Park, Sydney (the park's position; the log's GPS is in local metres).
@@ -95,7 +89,7 @@ TEST_F(ExportVictoriaPark, EveryFormatIsWritten) {
 }
 
 TEST_F(ExportVictoriaPark, TreesCsvRowsAreTheTrees) {
-  std::istringstream in(slurp(dir_ / "out" / "trees.csv"));
+  std::istringstream in(file_bytes(dir_ / "out" / "trees.csv"));
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line, kTreesCsvHeader);
@@ -120,7 +114,7 @@ TEST_F(ExportVictoriaPark, TreesCsvRowsAreTheTrees) {
 }
 
 TEST_F(ExportVictoriaPark, SvgHasACircleAtEveryTreesPixel) {
-  const std::string svg = slurp(dir_ / "out" / "map.svg");
+  const std::string svg = file_bytes(dir_ / "out" / "map.svg");
   const PixelMapping px{map_extent(map_, {}, 3.0), 10.0};  // the default SVG scale
   size_t circles = 0;
   for (size_t at = svg.find("<circle "); at != std::string::npos;
@@ -181,7 +175,7 @@ TEST_F(ExportVictoriaPark, PngIsTreeColouredAtTheTreesOnly) {
 }
 
 TEST_F(ExportVictoriaPark, GeoJsonHasAPointPerTreeInWgs84) {
-  const auto geo = nlohmann::json::parse(slurp(dir_ / "out" / "map.geojson"));
+  const auto geo = nlohmann::json::parse(file_bytes(dir_ / "out" / "map.geojson"));
   ASSERT_EQ(geo["features"].size(), map_.trees.size() + 1);  // the trees and the trajectory
   EXPECT_EQ(geo["parkmap_frame"]["origin_lat_deg"], kOrigin.lat_deg);
   for (size_t k = 0; k < map_.trees.size(); ++k) {

@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "core/io/grid_files.h"
 #include "core/io/map_json.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
@@ -21,33 +22,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const Argv& argv) {
-  std::ostringstream out, err;
-  const int rc = run_cli(argv, out, err);
-  return {rc, out.str(), err.str()};
-}
-
-std::string bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 class GridCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = fs::path(test::binary_dir()) / ("grid_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    ASSERT_EQ(run({"simulate", "--preset", "street", "--seed", "4", "--scans", "300", "--out",
+    ASSERT_EQ(run_captured({"simulate", "--preset", "street", "--seed", "4", "--scans", "300", "--out",
                    log(), "--truth", (dir_ / "s.truth.json").string()})
                   .rc,
               kExitOk);
-    const Result r = run({"run", log(), "--out", (dir_ / "run").string(), "--particles", "30"});
+    const CliResult r = run_captured({"run", log(), "--out", (dir_ / "run").string(), "--particles", "30"});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -87,7 +72,7 @@ TEST_F(GridCli, RunWritesAGridOfTheStreetAlongItsTrajectory) {
     for (double along = -2.0; along <= 2.0; along += 0.1)
       EXPECT_NE(g.at(v.pose.transform({along, 0.0})), GridMap::kOccupied) << v.id;
   }
-  const auto stats = nlohmann::json::parse(bytes(run_dir() / "stats.json"));
+  const auto stats = nlohmann::json::parse(file_bytes(run_dir() / "stats.json"));
   EXPECT_EQ(stats.at("grid").at("from").get<std::string>(), "log");
   EXPECT_EQ(stats.at("grid").at("cols").get<int>(), g.cols());
 }
@@ -95,36 +80,36 @@ TEST_F(GridCli, RunWritesAGridOfTheStreetAlongItsTrajectory) {
 TEST_F(GridCli, GridEnabledOffWritesNone) {
   std::ofstream(dir_ / "no_grid.json") << R"({"grid": {"enabled": false}})";
   const fs::path b = dir_ / "no_grid";
-  const Result r = run({"run", log(), "--out", b.string(), "--particles", "30", "--params",
+  const CliResult r = run_captured({"run", log(), "--out", b.string(), "--particles", "30", "--params",
                         (dir_ / "no_grid.json").string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_FALSE(fs::exists(b / "grid.yaml"));
   EXPECT_FALSE(fs::exists(b / "grid.png"));
   EXPECT_TRUE(fs::exists(b / "map.json"));
-  EXPECT_FALSE(nlohmann::json::parse(bytes(b / "stats.json")).contains("grid"));
+  EXPECT_FALSE(nlohmann::json::parse(file_bytes(b / "stats.json")).contains("grid"));
 }
 
 TEST_F(GridCli, ExportWritesAndDrawsTheGridBesideTheMap) {
   const fs::path out = dir_ / "export";
-  const Result r = run({"export", (run_dir() / "map.json").string(), "--out", out.string()});
+  const CliResult r = run_captured({"export", (run_dir() / "map.json").string(), "--out", out.string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("wrote " + (out / "grid.png").string()), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("wrote " + (out / "grid.yaml").string()), std::string::npos) << r.out;
-  EXPECT_EQ(bytes(out / "grid.png"), bytes(run_dir() / "grid.png"));
-  EXPECT_EQ(bytes(out / "grid.yaml"), bytes(run_dir() / "grid.yaml"));
-  EXPECT_NE(bytes(out / "map.svg").find("<image id=\"grid\""), std::string::npos);
+  EXPECT_EQ(file_bytes(out / "grid.png"), file_bytes(run_dir() / "grid.png"));
+  EXPECT_EQ(file_bytes(out / "grid.yaml"), file_bytes(run_dir() / "grid.yaml"));
+  EXPECT_NE(file_bytes(out / "map.svg").find("<image id=\"grid\""), std::string::npos);
 
   const fs::path plain = dir_ / "export_plain";
   ASSERT_EQ(
-      run({"export", (run_dir() / "map.json").string(), "--out", plain.string(), "--no-grid"}).rc,
+      run_captured({"export", (run_dir() / "map.json").string(), "--out", plain.string(), "--no-grid"}).rc,
       kExitOk);
   EXPECT_FALSE(fs::exists(plain / "grid.yaml"));
-  EXPECT_EQ(bytes(plain / "map.svg").find("<image id=\"grid\""), std::string::npos);
+  EXPECT_EQ(file_bytes(plain / "map.svg").find("<image id=\"grid\""), std::string::npos);
 }
 
 TEST_F(GridCli, ExportBuildsTheGridFromTheLog) {
   const fs::path out = dir_ / "export_log";
-  const Result r = run({"export", (run_dir() / "map.json").string(), "--out", out.string(),
+  const CliResult r = run_captured({"export", (run_dir() / "map.json").string(), "--out", out.string(),
                         "--formats", "grid,png", "--log", log()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const GridMap g = load_grid_files((out / "grid.yaml").string());
@@ -141,28 +126,28 @@ TEST_F(GridCli, AMissingOrMalformedGridIsAnErrorNamingTheFile) {
   const fs::path bare = dir_ / "bare";
   fs::create_directories(bare);
   fs::copy_file(run_dir() / "map.json", bare / "map.json", fs::copy_options::overwrite_existing);
-  Result r = run({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string(),
+  CliResult r = run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string(),
                   "--formats", "grid"});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find("no " + (bare / "grid.yaml").string()), std::string::npos) << r.err;
   // Without a grid the default formats still export.
-  EXPECT_EQ(run({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string()}).rc,
+  EXPECT_EQ(run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string()}).rc,
             kExitOk);
 
   std::ofstream(bare / "grid.yaml") << "image: grid.png\nresolution: 5cm\norigin: [0, 0, 0]\n";
-  r = run(
+  r = run_captured(
       {"export", (bare / "map.json").string(), "--out", (dir_ / "y").string(), "--formats", "svg"});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find((bare / "grid.yaml").string() + ":2: resolution"), std::string::npos)
       << r.err;
   // Formats that draw no grid do not read it.
-  EXPECT_EQ(run({"export", (bare / "map.json").string(), "--out", (dir_ / "y").string(),
+  EXPECT_EQ(run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "y").string(),
                  "--formats", "csv"})
                 .rc,
             kExitOk);
 
   std::ofstream(bare / "grid.yaml") << "image: grid.png\nresolution: 0.05\norigin: [0, 0, 0]\n";
-  r = run({"export", (bare / "map.json").string(), "--out", (dir_ / "z").string()});
+  r = run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "z").string()});
   EXPECT_NE(r.rc, kExitOk);
   EXPECT_NE(r.err.find((bare / "grid.png").string()), std::string::npos) << r.err;
 }

@@ -15,23 +15,13 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/io/map_json.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const Argv& argv) {
-  std::ostringstream out, err;
-  const int rc = run_cli(argv, out, err);
-  return {rc, out.str(), err.str()};
-}
 
 class InspectCli : public ::testing::Test {
  protected:
@@ -40,10 +30,10 @@ class InspectCli : public ::testing::Test {
     dir_ = fs::path(test::binary_dir()) / ("inspect_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    Result r = run({"simulate", "--preset", "surface-lot", "--seed", "1", "--scans", "300", "--out",
+    CliResult r = run_captured({"simulate", "--preset", "surface-lot", "--seed", "1", "--scans", "300", "--out",
                     log(), "--truth", (dir_ / "lot.truth.json").string()});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
-    r = run({"run", log(), "--particles", "20", "--seed", "1", "--out", outdir().string()});
+    r = run_captured({"run", log(), "--particles", "20", "--seed", "1", "--out", outdir().string()});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -62,7 +52,7 @@ fs::path InspectCli::dir_;
 
 TEST_F(InspectCli, WritesASheetSizedForTheMapsVehicles) {
   const fs::path sheet = dir_ / "sheets" / "lot.png";  // the folder is created
-  const Result r = run({"inspect", outdir().string(), "--log", log(), "--contact-sheet",
+  const CliResult r = run_captured({"inspect", outdir().string(), "--log", log(), "--contact-sheet",
                         sheet.string(), "--tile-px", "100", "--scale-bar"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("wrote " + sheet.string()), std::string::npos) << r.out;
@@ -93,7 +83,7 @@ TEST_F(InspectCli, ColumnsAndClassesFromMapJson) {
   }
   std::ofstream(copy / "map.json") << j.dump();
   const fs::path sheet = dir_ / "classes.png";
-  const Result r = run({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string(),
+  const CliResult r = run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string(),
                         "--tile-px", "80", "--columns", "1", "--radius-m", "4", "--no-scale-bar"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const cv::Mat png = cv::imread(sheet.string());
@@ -107,8 +97,8 @@ TEST_F(InspectCli, AMapWithoutVehiclesGivesTheEmptySheet) {
   map.vehicles.clear();
   save_map_file((copy / "map.json").string(), map);
   const fs::path sheet = dir_ / "empty.png";
-  const Result r =
-      run({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string()});
+  const CliResult r =
+      run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const cv::Mat png = cv::imread(sheet.string());
   EXPECT_EQ(png.cols, 200);
@@ -118,19 +108,19 @@ TEST_F(InspectCli, AMapWithoutVehiclesGivesTheEmptySheet) {
 TEST_F(InspectCli, MissingOutdirOrMapJsonIsNamed) {
   const std::string sheet = (dir_ / "never.png").string();
   const fs::path absent = dir_ / "absent";
-  Result r = run({"inspect", absent.string(), "--log", log(), "--contact-sheet", sheet});
+  CliResult r = run_captured({"inspect", absent.string(), "--log", log(), "--contact-sheet", sheet});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find(absent.string() + ": no such folder"), std::string::npos) << r.err;
   const fs::path copy = copy_of_run("no-map");
   fs::remove(copy / "map.json");
-  r = run({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet});
+  r = run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find((copy / "map.json").string() + ": no such file"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("parkmap run"), std::string::npos) << r.err;
   fs::remove(copy / "trajectory.csv");
   save_map_file((copy / "map.json").string(), VehicleMap{});
-  r = run({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet});
+  r = run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find((copy / "trajectory.csv").string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(sheet));
@@ -138,7 +128,7 @@ TEST_F(InspectCli, MissingOutdirOrMapJsonIsNamed) {
 
 TEST_F(InspectCli, ANonexistentLogIsNamed) {
   const std::string missing = (dir_ / "missing.log").string();
-  const Result r = run({"inspect", outdir().string(), "--log", missing, "--contact-sheet",
+  const CliResult r = run_captured({"inspect", outdir().string(), "--log", missing, "--contact-sheet",
                         (dir_ / "never.png").string()});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
@@ -152,7 +142,7 @@ TEST_F(InspectCli, ATrajectoryShorterThanTheLogIsBadInput) {
   std::string line;
   for (int i = 0; i <= 100 && std::getline(in, line); ++i) cut << line << "\n";
   cut.close();
-  const Result r = run(
+  const CliResult r = run_captured(
       {"inspect", copy.string(), "--log", log(), "--contact-sheet", (dir_ / "never.png").string()});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find(log() + ": "), std::string::npos) << r.err;
@@ -171,12 +161,12 @@ TEST_F(InspectCli, UsageErrors) {
         Argv{"inspect", o, "--log", l, "--contact-sheet", s, "--columns", "-2"},
         Argv{"inspect", o, "--log", l, "--contact-sheet", s, "--radius-m", "0"},
         Argv{"inspect", o, "--log", l, "--contact-sheet", s, "--scale-bar", "--no-scale-bar"}}) {
-    const Result r = run(argv);
+    const CliResult r = run_captured(argv);
     EXPECT_EQ(r.rc, kExitUsage) << argv.back() << ": " << r.err;
     EXPECT_NE(r.err.find("Usage: parkmap inspect"), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(s));
-  const Result help = run({"--help"});
+  const CliResult help = run_captured({"--help"});
   EXPECT_NE(help.out.find("inspect OUTDIR --log LOG --contact-sheet SHEET.png"), std::string::npos);
 }
 

@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "core/io/map_json.h"
 #include "core/io/trajectory_csv.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
@@ -27,11 +28,6 @@ int run(const Argv& argv, std::string* out_text = nullptr, std::string* err_text
   if (out_text) *out_text = out.str();
   if (err_text) *err_text = err.str();
   return rc;
-}
-
-std::string bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string first_line(const fs::path& path) {
@@ -84,7 +80,7 @@ TEST_F(RunCommand, WritesAMapTrajectoriesAndStatsThatAreWellFormed) {
     EXPECT_EQ(t.size(), 400u);
   }
 
-  const auto stats = nlohmann::json::parse(bytes(out / "stats.json"));
+  const auto stats = nlohmann::json::parse(file_bytes(out / "stats.json"));
   EXPECT_EQ(stats.at("scans").get<int>(), 400);
   EXPECT_EQ(stats.at("particles").get<int>(), 40);
   EXPECT_EQ(stats.at("seed").get<int>(), 3);
@@ -106,9 +102,9 @@ TEST_F(RunCommand, TheSameSeedGivesTheSameOutputs) {
   ASSERT_EQ(run({"run", log(), "--out", b.string(), "--particles", "30", "--seed", "7"}), kExitOk);
   ASSERT_EQ(run({"run", log(), "--out", c.string(), "--particles", "30", "--seed", "8"}), kExitOk);
   for (const char* name : {"map.json", "trajectory.csv", "trajectory_best.csv", "closures.csv"}) {
-    EXPECT_EQ(bytes(a / name), bytes(b / name)) << name;
+    EXPECT_EQ(file_bytes(a / name), file_bytes(b / name)) << name;
   }
-  EXPECT_NE(bytes(a / "trajectory.csv"), bytes(c / "trajectory.csv"));
+  EXPECT_NE(file_bytes(a / "trajectory.csv"), file_bytes(c / "trajectory.csv"));
 }
 
 TEST_F(RunCommand, EvalPrintsMapAndTrajectoryFigures) {

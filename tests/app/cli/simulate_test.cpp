@@ -12,6 +12,7 @@
 #include "core/sim/presets.h"
 #include "core/sim/simulator.h"
 #include "core/sim/truth.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
@@ -25,11 +26,6 @@ int run(const Argv& argv, std::string* out_text = nullptr, std::string* err_text
   if (out_text) *out_text = out.str();
   if (err_text) *err_text = err.str();
   return rc;
-}
-
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 class SimulateCli : public ::testing::Test {
@@ -52,7 +48,7 @@ TEST_F(SimulateCli, WritesALogTheReadersReadAndATruthThatMatchesIt) {
                 &out),
             kExitOk);
   EXPECT_NE(out.find("300 scans x 181 beams"), std::string::npos) << out;
-  EXPECT_EQ(bytes(path("s.log.gz")).substr(0, 2), "\x1f\x8b");  // gzip
+  EXPECT_EQ(file_bytes(path("s.log.gz")).substr(0, 2), "\x1f\x8b");  // gzip
   const Truth truth = load_truth_file(path("s.truth.json"));
   ASSERT_EQ(truth.trajectory.size(), 300u);
   EXPECT_FALSE(truth.vehicles.empty());
@@ -95,7 +91,7 @@ TEST_F(SimulateCli, NoiselessLogEndpointsLieOnTheTruthVehicles) {
   ASSERT_EQ(run({"simulate", "--preset", "garage", "--scans", "200", "--noiseless", "--sim-options",
                  path("still.json"), "--out", path("g.log"), "--truth", path("g.json")}),
             kExitOk);
-  EXPECT_NE(bytes(path("g.log")).substr(0, 1), "\x1f");  // plain text without .gz
+  EXPECT_NE(file_bytes(path("g.log")).substr(0, 1), "\x1f");  // plain text without .gz
   const Truth truth = load_truth_file(path("g.json"));
   auto log = open_log(path("g.log"));
   size_t k = 0;
@@ -128,10 +124,10 @@ TEST_F(SimulateCli, SameSeedSameBytesOtherSeedOtherBytes) {
              path(std::string(name) + ".log.gz"), "--truth", path(std::string(name) + ".json")}),
         kExitOk);
   }
-  EXPECT_EQ(bytes(path("a5.log.gz")), bytes(path("a5b.log.gz")));
-  EXPECT_EQ(bytes(path("a5.json")), bytes(path("a5b.json")));
-  EXPECT_NE(bytes(path("a5.log.gz")), bytes(path("a6.log.gz")));
-  EXPECT_NE(bytes(path("a5.json")), bytes(path("a6.json")));
+  EXPECT_EQ(file_bytes(path("a5.log.gz")), file_bytes(path("a5b.log.gz")));
+  EXPECT_EQ(file_bytes(path("a5.json")), file_bytes(path("a5b.json")));
+  EXPECT_NE(file_bytes(path("a5.log.gz")), file_bytes(path("a6.log.gz")));
+  EXPECT_NE(file_bytes(path("a5.json")), file_bytes(path("a6.json")));
 }
 
 TEST_F(SimulateCli, LayoutFileDurationAndResolution) {
@@ -161,7 +157,7 @@ TEST_F(SimulateCli, ListsPresetsAndWritesTheLayoutUsed) {
   ASSERT_EQ(run({"simulate", "--layout", path("lot.json"), "--scans", "5", "--out", path("y.log"),
                  "--truth", path("y.json")}),
             kExitOk);
-  EXPECT_EQ(bytes(path("x.json")), bytes(path("y.json")));
+  EXPECT_EQ(file_bytes(path("x.json")), file_bytes(path("y.json")));
 }
 
 TEST_F(SimulateCli, UsageInputAndIoErrorsHaveTheirExitCodes) {

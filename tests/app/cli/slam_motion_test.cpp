@@ -17,6 +17,7 @@
 #include "core/io/trajectory_csv.h"
 #include "core/mapping/trajectory_ate.h"
 #include "core/sim/truth.h"
+#include "tests/app/cli/cli_test_helpers.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {
@@ -29,11 +30,6 @@ int run(const Argv& argv, std::string* err_text = nullptr) {
   const int rc = run_cli(argv, out, err);
   if (err_text) *err_text = err.str();
   return rc;
-}
-
-std::string bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 class SlamMotion : public ::testing::Test {
@@ -74,11 +70,11 @@ TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
   ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--params",
                  (golden / "papers_method.json").string(), "--out", o.string()}),
             kExitOk);
-  EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(golden / "motion_odometry_trajectory.csv"));
-  const auto map = nlohmann::json::parse(bytes(o / "map.json"));
-  const auto vehicles = nlohmann::json::parse(bytes(golden / "motion_odometry_vehicles.json"));
+  EXPECT_EQ(file_bytes(o / "trajectory.csv"), file_bytes(golden / "motion_odometry_trajectory.csv"));
+  const auto map = nlohmann::json::parse(file_bytes(o / "map.json"));
+  const auto vehicles = nlohmann::json::parse(file_bytes(golden / "motion_odometry_vehicles.json"));
   EXPECT_EQ(map.at("vehicles"), vehicles);
-  const auto stats = nlohmann::json::parse(bytes(o / "stats.json"));
+  const auto stats = nlohmann::json::parse(file_bytes(o / "stats.json"));
   EXPECT_EQ(stats.at("scan_matching").at("matches"), 0);
 }
 
@@ -91,7 +87,7 @@ TEST_F(SlamMotion, LaserOnlyScanMatchingTracksFarBetterThanTheRandomWalk) {
   const double e_walk = rmse(walk), e_laser = rmse(laser);
   EXPECT_LT(e_laser, 0.3) << "random walk " << e_walk;
   EXPECT_LT(e_laser, 0.5 * e_walk);
-  const auto stats = nlohmann::json::parse(bytes(laser / "stats.json")).at("scan_matching");
+  const auto stats = nlohmann::json::parse(file_bytes(laser / "stats.json")).at("scan_matching");
   EXPECT_EQ(stats.at("matches"), 300);  // laser only: every scan
   EXPECT_GT(stats.at("used").get<int>(), 280);
   EXPECT_GE(stats.at("rejected").at("empty_submap").get<int>(), 1);  // the first scan
@@ -111,7 +107,7 @@ TEST_F(SlamMotion, FusedBeatsTheOdometryAlone) {
       run({"run", log(), "--motion", "fused", "--params", filter_only, "--out", fused.string()}),
       kExitOk);
   EXPECT_LT(rmse(fused), rmse(odo));
-  const auto stats = nlohmann::json::parse(bytes(fused / "stats.json")).at("scan_matching");
+  const auto stats = nlohmann::json::parse(file_bytes(fused / "stats.json")).at("scan_matching");
   EXPECT_GT(stats.at("matches").get<int>(), 10);  // at update steps only
   EXPECT_LT(stats.at("matches").get<int>(), 300);
 }
@@ -122,8 +118,8 @@ TEST_F(SlamMotion, TheDefaultIsThePapersMotionWhereTheLogHasOdometry) {
   const fs::path o = out("default"), odometry = out("default_odometry");
   ASSERT_EQ(run({"run", log(), "--out", o.string()}), kExitOk);
   ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--out", odometry.string()}), kExitOk);
-  EXPECT_EQ(bytes(o / "trajectory.csv"), bytes(odometry / "trajectory.csv"));
-  const auto stats = nlohmann::json::parse(bytes(o / "stats.json")).at("scan_matching");
+  EXPECT_EQ(file_bytes(o / "trajectory.csv"), file_bytes(odometry / "trajectory.csv"));
+  const auto stats = nlohmann::json::parse(file_bytes(o / "stats.json")).at("scan_matching");
   EXPECT_EQ(stats.at("matches"), 0);
 }
 
