@@ -117,9 +117,7 @@ void OccupancyGrid::add_scan(const Eigen::Vector2d& sensor_m,
 }
 
 float OccupancyGrid::log_odds(const Eigen::Vector2d& p) const {
-  const auto ix = static_cast<int64_t>(std::floor((p.x() - origin_m_.x()) / resolution_m_));
-  const auto iy = static_cast<int64_t>(std::floor((p.y() - origin_m_.y()) / resolution_m_));
-  const int64_t c = index(ix, iy);
+  const int64_t c = index(cell_x(p.x()), cell_y(p.y()));
   return c < 0 ? 0.0f : static_cast<float>(log_odds_[static_cast<size_t>(c)] / kScale);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
@@ -20,18 +21,6 @@ namespace {
 
 constexpr double kOccupiedThresh = 0.65;
 constexpr double kFreeThresh = 0.196;
-
-std::string folder_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
-std::string stem_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.find_last_of('.');
-  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
 
 // Micrometres are far below any cell; rounding keeps "-12.35" from printing as
 // "-12.350000000000001".
@@ -119,8 +108,9 @@ GridYaml parse_yaml(const std::string& path) {
 }  // namespace
 
 std::vector<std::string> save_grid_files(const std::string& yaml_path, const GridMap& grid) {
-  const std::string image_name = stem_of(yaml_path) + ".png";
-  const std::string image_path = folder_of(yaml_path) + image_name;
+  const std::filesystem::path yaml(yaml_path);
+  const std::string image_name = yaml.stem().string() + ".png";
+  const std::string image_path = (yaml.parent_path() / image_name).string();
   save_png_image(image_path, grid.image);
   write_file_atomically(yaml_path, [&](std::ostream& out) {
     out << "image: " << image_name << "\nresolution: ";
@@ -137,7 +127,9 @@ std::vector<std::string> save_grid_files(const std::string& yaml_path, const Gri
 
 GridMap load_grid_files(const std::string& yaml_path) {
   const GridYaml y = parse_yaml(yaml_path);
-  const std::string image_path = y.image.front() == '/' ? y.image : folder_of(yaml_path) + y.image;
+  // Relative to the YAML's folder (an absolute name stays as it is).
+  const std::string image_path =
+      (std::filesystem::path(yaml_path).parent_path() / y.image).string();
   std::ifstream in(image_path, std::ios::binary);
   if (!in) throw IoError("cannot open grid image " + image_path + " (named by " + yaml_path + ")");
   const std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)),
