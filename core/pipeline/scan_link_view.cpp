@@ -17,11 +17,8 @@ std::shared_ptr<const ScanLinkView> make_scan_link_view(int64_t scan, const Scan
   // The submap's frame drifts from the world frame (it is the laser odometry's): anchor it at
   // the match, so the matched pose lands on the filter's.
   const PoseFrame to_world(world_pose * match.pose.inverse());
-  const std::vector<Eigen::Vector2d> all = submap.points(inserted ? 1 : 0);
-  const size_t stride = all.size() / ScanLinkView::kMaxSubmapPoints + 1;
-  v->submap_world.reserve(all.size() / stride + 1);
-  for (size_t i = 0; i < all.size(); i += stride)
-    v->submap_world.push_back(to_world.transform(all[i]));
+  v->submap_world = submap.points(inserted ? 1 : 0, ScanLinkView::kMaxSubmapPoints);
+  for (Eigen::Vector2d& p : v->submap_world) p = to_world.transform(p);
   return v;
 }
 

@@ -57,10 +57,21 @@ void LocalSubmap::insert(const ScanPoints& scan, const Pose2& pose) {
   for (const Eigen::Vector2d& p : scan.returns) world.push_back(frame.transform(p));
 }
 
-std::vector<Eigen::Vector2d> LocalSubmap::points(size_t skip_newest) const {
+std::vector<Eigen::Vector2d> LocalSubmap::points(size_t skip_newest, size_t max_points) const {
+  const size_t scans = returns_.size() - std::min(skip_newest, returns_.size());
+  size_t n = 0;
+  for (size_t i = 0; i < scans; ++i) n += returns_[i].size();
+  // Thinned while collecting: the studio's view asks for 1500 of up to ~7000 per update step.
+  const size_t stride = max_points == SIZE_MAX || max_points == 0 ? 1 : n / max_points + 1;
   std::vector<Eigen::Vector2d> out;
-  const size_t n = returns_.size() - std::min(skip_newest, returns_.size());
-  for (size_t i = 0; i < n; ++i) out.insert(out.end(), returns_[i].begin(), returns_[i].end());
+  out.reserve(n / stride + 1);
+  size_t k = 0;      // index of the next return to keep, over all the scans' returns
+  size_t first = 0;  // index of this scan's first return
+  for (size_t i = 0; i < scans; ++i) {
+    const auto& r = returns_[i];
+    for (; k < first + r.size(); k += stride) out.push_back(r[k - first]);
+    first += r.size();
+  }
   return out;
 }
 

@@ -6,6 +6,7 @@
 // between submap_scans / 2 and submap_scans of the latest scans (fewer only at the start), its
 // size stays bounded as the robot travels, and no scan has to be removed from a grid.
 // Not thread-safe for writes; const methods may be called concurrently.
+#include <cstdint>
 #include <deque>
 #include <vector>
 
@@ -32,8 +33,9 @@ class LocalSubmap {
   // Scans inserted into grid(), and their poses and returns (world frame), oldest first.
   int scan_count() const { return counts_[older_]; }
   const std::deque<Pose2>& poses() const { return poses_; }
-  // World-frame returns of the scans in grid() but the newest `skip_newest`, for drawing.
-  std::vector<Eigen::Vector2d> points(size_t skip_newest = 0) const;
+  // World-frame returns of the scans in grid() but the newest `skip_newest`, for drawing: every
+  // one, or with `max_points` every k-th (k = n / max_points + 1, oldest first) of their n.
+  std::vector<Eigen::Vector2d> points(size_t skip_newest = 0, size_t max_points = SIZE_MAX) const;
 
  private:
   ScanMatchOptions options_;
