@@ -182,15 +182,11 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
         {"duplicates_merged", refinement.duplicates_merged}};
     const LoopClosureSearch& l = refinement.loops;
+    nlohmann::json rejected = nlohmann::json::object();
+    for (const char* reason : LoopClosureSearch::kReasons) rejected[reason] = l.refused_for(reason);
     j["loop_closure"] = {{"candidates", l.candidates},
                          {"accepted", refinement.closures.size()},
-                         {"rejected",
-                          {{"low_score", l.low_score},
-                           {"ambiguous", l.ambiguous},
-                           {"degenerate", l.degenerate},
-                           {"too_few_points", l.too_few_points},
-                           {"unconfirmed", l.unconfirmed},
-                           {"inconsistent", l.inconsistent}}},
+                         {"rejected", rejected},
                          {"search_ms", l.ms}};
   }
   if (pipeline.params().grid.enabled) write_grid(dir, pipeline, map, log, j, err);

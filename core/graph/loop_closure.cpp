@@ -64,26 +64,25 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
         grown(o.search_window_m, travel[i] - travel[static_cast<size_t>(best)]);
     window.search_floor_score = o.search_floor_score;
     const ScanMatchResult r = ScanMatcher(window).match(*points[i], poses[i], submap);
-    const auto refuse = [&](int& count, const char* reason) {
-      ++count;
+    const auto refuse = [&](const char* reason) {
       out.refused.push_back({best, static_cast<int>(i), -1, -1, r.score, reason});
     };
     switch (r.status) {
       case ScanMatchStatus::kTooFewPoints:
       case ScanMatchStatus::kEmptySubmap:
-        refuse(out.too_few_points, "too_few_points");
+        refuse("too_few_points");
         continue;
       case ScanMatchStatus::kLowScore:
-        refuse(out.low_score, "low_score");
+        refuse("low_score");
         continue;
       case ScanMatchStatus::kDegenerate:
-        refuse(out.degenerate, "degenerate");
+        refuse("degenerate");
         continue;
       case ScanMatchStatus::kAccepted:
         break;
     }
     if (r.score < o.min_score) {
-      refuse(out.low_score, "low_score");
+      refuse("low_score");
       continue;
     }
     // Uniqueness: the best pose around this one at least ambiguity_distance_m from it. Only an
@@ -96,7 +95,7 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
                                 r.pose.translation(), o.ambiguity_distance_m);
     const double ratio = r.search_score > 0.0 ? alt.score / r.search_score : 1.0;
     if (ratio > o.max_ambiguity) {
-      refuse(out.ambiguous, "ambiguous");
+      refuse("ambiguous");
       continue;
     }
     LoopClosure c;
@@ -136,7 +135,6 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
         out.refused.push_back({a.from, a.to, -1, -1, a.score, "unconfirmed"});
       }
     }
-    out.unconfirmed = static_cast<int>(out.accepted.size() - confirmed.size());
     out.accepted = std::move(confirmed);
   }
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

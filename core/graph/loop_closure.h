@@ -6,8 +6,11 @@
 // a bay away must score clearly worse). Frames: poses in the world frame, points in the robot
 // frame. Pure function of its inputs.
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -33,34 +36,34 @@ struct LoopCandidate {
   int to = 0;                            // the newer step
   int64_t from_scan = -1, to_scan = -1;  // their scans in the log (set by the pipeline)
   double score = 0.0;                    // refined match score (0 when nothing was matched)
-  // One of "low_score", "ambiguous", "degenerate", "too_few_points", "unconfirmed",
-  // "inconsistent" (the counts below).
+  // Why (LoopClosureSearch::kReasons): "low_score" (score below min_score, or too few points
+  // near surfaces), "ambiguous" (the second-best match scores too close), "degenerate" (the
+  // geometry leaves a direction unconstrained), "too_few_points" (the scan has too few usable
+  // returns), "unconfirmed" (no other closure implies the same correction), "inconsistent"
+  // (dropped by the graph; added by the pipeline).
   const char* reason = "";
 };
 
 struct LoopClosureSearch {
-  std::vector<LoopClosure> accepted;
-  int candidates = 0;      // matches tried
-  int low_score = 0;       // refused: score below min_score (or too few points near surfaces)
-  int ambiguous = 0;       // refused: the second-best match scores too close
-  int degenerate = 0;      // refused: the geometry leaves a direction unconstrained
-  int too_few_points = 0;  // refused: the scan has too few usable returns
-  int unconfirmed = 0;     // refused: no other closure implies the same correction
-  int inconsistent = 0;    // dropped by the graph (set by the refinement)
-  double ms = 0.0;         // time of the search
-  // Each refusal counted above but `inconsistent`, in search order (the pipeline adds those).
-  std::vector<LoopCandidate> refused;
+  static constexpr std::array<const char*, 6> kReasons = {
+      "low_score", "ambiguous", "degenerate", "too_few_points", "unconfirmed", "inconsistent"};
 
-  // Adds another search's counts and time (not its closures or refused candidates).
-  void add_counts(const LoopClosureSearch& o) {
+  std::vector<LoopClosure> accepted;
+  int candidates = 0;                  // matches tried
+  double ms = 0.0;                     // time of the search
+  std::vector<LoopCandidate> refused;  // each refusal, in search order
+
+  // The refusals for `reason` (one of kReasons).
+  int refused_for(std::string_view reason) const {
+    return static_cast<int>(
+        std::count_if(refused.begin(), refused.end(),
+                      [&](const LoopCandidate& c) { return c.reason == reason; }));
+  }
+  // Adds another search's candidates, time and refusals (not its closures).
+  void merge(const LoopClosureSearch& o) {
     candidates += o.candidates;
-    low_score += o.low_score;
-    ambiguous += o.ambiguous;
-    degenerate += o.degenerate;
-    too_few_points += o.too_few_points;
-    unconfirmed += o.unconfirmed;
-    inconsistent += o.inconsistent;
     ms += o.ms;
+    refused.insert(refused.end(), o.refused.begin(), o.refused.end());
   }
 };
 

@@ -184,8 +184,7 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
           motion_only_path(steps_, poses, params_.slam, params_.mapping, closures, params_.loop);
       const LoopClosureSearch found =
           find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
-      loops.add_counts(found);
-      loops.refused.insert(loops.refused.end(), found.refused.begin(), found.refused.end());
+      loops.merge(found);
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
       if (found.accepted.empty()) break;
     }
@@ -211,7 +210,6 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     c.from_scan = scan_of(c.from);
     c.to_scan = scan_of(c.to);
   }
-  loops.inconsistent = r.closures_dropped;
   r.loops = std::move(loops);
   for (size_t j = 0; j < map.vehicles.size(); ++j) map.vehicles[j].pose = r.vehicles[j];
   // Scans between two steps move with the step before them (the correction is rigid).

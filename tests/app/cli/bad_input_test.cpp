@@ -21,8 +21,8 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
-#include "tests/app/cli/cli_test_helpers.h"
 #include "core/io/map_json.h"
+#include "tests/app/cli/cli_test_helpers.h"
 
 namespace parkmap::cli {
 namespace {
@@ -213,7 +213,8 @@ std::string export_over_a_spoiled_folder(const fs::path& root,
   if (run_captured({"export", (root / "old.json").string(), "--out", out.string()}).rc != kExitOk)
     return "the first export failed";
   std::map<std::string, std::string> before;
-  for (const auto& e : fs::directory_iterator(out)) before[e.path().filename()] = file_bytes(e.path());
+  for (const auto& e : fs::directory_iterator(out))
+    before[e.path().filename()] = file_bytes(e.path());
   if (before.size() != 5) return "expected 5 exported files, got " + std::to_string(before.size());
   save_map_file((root / "new.json").string(), two_vehicles(3.0));
   if (const std::string why = spoil(); !why.empty()) return why;
@@ -221,7 +222,8 @@ std::string export_over_a_spoiled_folder(const fs::path& root,
   if (r.rc != kExitIo) return "expected exit 3, got " + std::to_string(r.rc) + ": " + r.err;
   if (!contains(r.err, "cannot write " + out.string() + "/")) return "no file named: " + r.err;
   std::map<std::string, std::string> after;
-  for (const auto& e : fs::directory_iterator(out)) after[e.path().filename()] = file_bytes(e.path());
+  for (const auto& e : fs::directory_iterator(out))
+    after[e.path().filename()] = file_bytes(e.path());
   if (after != before) return "the old files changed or a temporary file was left: " + r.err;
   return "";
 }

@@ -79,8 +79,9 @@ TEST_F(ExportCli, WritesEveryFormatByDefault) {
 }
 
 TEST_F(ExportCli, SelectedFormatsResolutionAndOrigin) {
-  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--formats",
-                        "png,geojson", "--png-px-per-m", "5", "--origin", "48.85,2.35,90"});
+  const CliResult r =
+      run_captured({"export", map_path(), "--out", out_dir().string(), "--formats", "png,geojson",
+                    "--png-px-per-m", "5", "--origin", "48.85,2.35,90"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_FALSE(fs::exists(out_dir() / "map.json"));
   EXPECT_FALSE(fs::exists(out_dir() / "map.svg"));
@@ -112,8 +113,8 @@ TEST_F(ExportCli, ScanPointsFromALogAlongTheTrajectory) {
       w.write(rec);
     }
   }
-  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--formats", "svg",
-                        "--scan-points", log.string()});
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--formats",
+                                    "svg", "--scan-points", log.string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("11 scan points"), std::string::npos) << r.out;
   const std::string svg = file_bytes(out_dir() / "map.svg");
@@ -128,8 +129,8 @@ TEST_F(ExportCli, ScanPointsFromALogAlongTheTrajectory) {
 
 TEST_F(ExportCli, ScanPointsNeedATrajectory) {
   fs::remove(root_ / "run" / "trajectory.csv");
-  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(), "--scan-points",
-                        (root_ / "whatever.log").string()});
+  const CliResult r = run_captured({"export", map_path(), "--out", out_dir().string(),
+                                    "--scan-points", (root_ / "whatever.log").string()});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find("--scan-points needs the trajectory"), std::string::npos) << r.err;
 }
@@ -146,7 +147,8 @@ TEST_F(ExportCli, UsageErrors) {
     EXPECT_EQ(r.rc, kExitUsage) << argv.back() << ": " << r.err;
     EXPECT_NE(r.err.find("Usage: parkmap export"), std::string::npos);
   }
-  EXPECT_NE(run_captured({"export", map_path(), "--out", out, "--formats", "json,tiff"}).err.find("'tiff'"),
+  EXPECT_NE(run_captured({"export", map_path(), "--out", out, "--formats", "json,tiff"})
+                .err.find("'tiff'"),
             std::string::npos);
   // 900 px/m would make a 23,400 px wide PNG: refused before anything is written.
   EXPECT_FALSE(fs::exists(out_dir()));

@@ -21,8 +21,8 @@
 #include "core/io/map_extent.h"
 #include "core/io/map_json.h"
 #include "core/io/trajectory_csv.h"
-#include "tests/core/io/png_export_colours.h"
 #include "tests/app/cli/cli_test_helpers.h"
+#include "tests/core/io/png_export_colours.h"
 #include "tests/test_paths.h"
 
 namespace parkmap::cli {

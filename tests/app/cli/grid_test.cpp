@@ -28,11 +28,12 @@ class GridCli : public ::testing::Test {
     dir_ = fs::path(test::binary_dir()) / ("grid_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    ASSERT_EQ(run_captured({"simulate", "--preset", "street", "--seed", "4", "--scans", "300", "--out",
-                   log(), "--truth", (dir_ / "s.truth.json").string()})
+    ASSERT_EQ(run_captured({"simulate", "--preset", "street", "--seed", "4", "--scans", "300",
+                            "--out", log(), "--truth", (dir_ / "s.truth.json").string()})
                   .rc,
               kExitOk);
-    const CliResult r = run_captured({"run", log(), "--out", (dir_ / "run").string(), "--particles", "30"});
+    const CliResult r =
+        run_captured({"run", log(), "--out", (dir_ / "run").string(), "--particles", "30"});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -80,8 +81,8 @@ TEST_F(GridCli, RunWritesAGridOfTheStreetAlongItsTrajectory) {
 TEST_F(GridCli, GridEnabledOffWritesNone) {
   std::ofstream(dir_ / "no_grid.json") << R"({"grid": {"enabled": false}})";
   const fs::path b = dir_ / "no_grid";
-  const CliResult r = run_captured({"run", log(), "--out", b.string(), "--particles", "30", "--params",
-                        (dir_ / "no_grid.json").string()});
+  const CliResult r = run_captured({"run", log(), "--out", b.string(), "--particles", "30",
+                                    "--params", (dir_ / "no_grid.json").string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_FALSE(fs::exists(b / "grid.yaml"));
   EXPECT_FALSE(fs::exists(b / "grid.png"));
@@ -91,7 +92,8 @@ TEST_F(GridCli, GridEnabledOffWritesNone) {
 
 TEST_F(GridCli, ExportWritesAndDrawsTheGridBesideTheMap) {
   const fs::path out = dir_ / "export";
-  const CliResult r = run_captured({"export", (run_dir() / "map.json").string(), "--out", out.string()});
+  const CliResult r =
+      run_captured({"export", (run_dir() / "map.json").string(), "--out", out.string()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("wrote " + (out / "grid.png").string()), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("wrote " + (out / "grid.yaml").string()), std::string::npos) << r.out;
@@ -100,17 +102,18 @@ TEST_F(GridCli, ExportWritesAndDrawsTheGridBesideTheMap) {
   EXPECT_NE(file_bytes(out / "map.svg").find("<image id=\"grid\""), std::string::npos);
 
   const fs::path plain = dir_ / "export_plain";
-  ASSERT_EQ(
-      run_captured({"export", (run_dir() / "map.json").string(), "--out", plain.string(), "--no-grid"}).rc,
-      kExitOk);
+  ASSERT_EQ(run_captured(
+                {"export", (run_dir() / "map.json").string(), "--out", plain.string(), "--no-grid"})
+                .rc,
+            kExitOk);
   EXPECT_FALSE(fs::exists(plain / "grid.yaml"));
   EXPECT_EQ(file_bytes(plain / "map.svg").find("<image id=\"grid\""), std::string::npos);
 }
 
 TEST_F(GridCli, ExportBuildsTheGridFromTheLog) {
   const fs::path out = dir_ / "export_log";
-  const CliResult r = run_captured({"export", (run_dir() / "map.json").string(), "--out", out.string(),
-                        "--formats", "grid,png", "--log", log()});
+  const CliResult r = run_captured({"export", (run_dir() / "map.json").string(), "--out",
+                                    out.string(), "--formats", "grid,png", "--log", log()});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const GridMap g = load_grid_files((out / "grid.yaml").string());
   const GridMap from_run = load_grid_files((run_dir() / "grid.yaml").string());
@@ -126,13 +129,14 @@ TEST_F(GridCli, AMissingOrMalformedGridIsAnErrorNamingTheFile) {
   const fs::path bare = dir_ / "bare";
   fs::create_directories(bare);
   fs::copy_file(run_dir() / "map.json", bare / "map.json", fs::copy_options::overwrite_existing);
-  CliResult r = run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string(),
-                  "--formats", "grid"});
+  CliResult r = run_captured({"export", (bare / "map.json").string(), "--out",
+                              (dir_ / "x").string(), "--formats", "grid"});
   EXPECT_EQ(r.rc, kExitBadInput);
   EXPECT_NE(r.err.find("no " + (bare / "grid.yaml").string()), std::string::npos) << r.err;
   // Without a grid the default formats still export.
-  EXPECT_EQ(run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string()}).rc,
-            kExitOk);
+  EXPECT_EQ(
+      run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "x").string()}).rc,
+      kExitOk);
 
   std::ofstream(bare / "grid.yaml") << "image: grid.png\nresolution: 5cm\norigin: [0, 0, 0]\n";
   r = run_captured(
@@ -142,7 +146,7 @@ TEST_F(GridCli, AMissingOrMalformedGridIsAnErrorNamingTheFile) {
       << r.err;
   // Formats that draw no grid do not read it.
   EXPECT_EQ(run_captured({"export", (bare / "map.json").string(), "--out", (dir_ / "y").string(),
-                 "--formats", "csv"})
+                          "--formats", "csv"})
                 .rc,
             kExitOk);
 

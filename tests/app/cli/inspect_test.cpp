@@ -30,10 +30,12 @@ class InspectCli : public ::testing::Test {
     dir_ = fs::path(test::binary_dir()) / ("inspect_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    CliResult r = run_captured({"simulate", "--preset", "surface-lot", "--seed", "1", "--scans", "300", "--out",
-                    log(), "--truth", (dir_ / "lot.truth.json").string()});
+    CliResult r =
+        run_captured({"simulate", "--preset", "surface-lot", "--seed", "1", "--scans", "300",
+                      "--out", log(), "--truth", (dir_ / "lot.truth.json").string()});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
-    r = run_captured({"run", log(), "--particles", "20", "--seed", "1", "--out", outdir().string()});
+    r = run_captured(
+        {"run", log(), "--particles", "20", "--seed", "1", "--out", outdir().string()});
     ASSERT_EQ(r.rc, kExitOk) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -53,7 +55,7 @@ fs::path InspectCli::dir_;
 TEST_F(InspectCli, WritesASheetSizedForTheMapsVehicles) {
   const fs::path sheet = dir_ / "sheets" / "lot.png";  // the folder is created
   const CliResult r = run_captured({"inspect", outdir().string(), "--log", log(), "--contact-sheet",
-                        sheet.string(), "--tile-px", "100", "--scale-bar"});
+                                    sheet.string(), "--tile-px", "100", "--scale-bar"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   EXPECT_NE(r.out.find("wrote " + sheet.string()), std::string::npos) << r.out;
   const size_t n = load_map_file((outdir() / "map.json").string()).vehicles.size();
@@ -83,8 +85,9 @@ TEST_F(InspectCli, ColumnsAndClassesFromMapJson) {
   }
   std::ofstream(copy / "map.json") << j.dump();
   const fs::path sheet = dir_ / "classes.png";
-  const CliResult r = run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string(),
-                        "--tile-px", "80", "--columns", "1", "--radius-m", "4", "--no-scale-bar"});
+  const CliResult r =
+      run_captured({"inspect", copy.string(), "--log", log(), "--contact-sheet", sheet.string(),
+                    "--tile-px", "80", "--columns", "1", "--radius-m", "4", "--no-scale-bar"});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const cv::Mat png = cv::imread(sheet.string());
   EXPECT_EQ(png.cols, 80);
@@ -108,7 +111,8 @@ TEST_F(InspectCli, AMapWithoutVehiclesGivesTheEmptySheet) {
 TEST_F(InspectCli, MissingOutdirOrMapJsonIsNamed) {
   const std::string sheet = (dir_ / "never.png").string();
   const fs::path absent = dir_ / "absent";
-  CliResult r = run_captured({"inspect", absent.string(), "--log", log(), "--contact-sheet", sheet});
+  CliResult r =
+      run_captured({"inspect", absent.string(), "--log", log(), "--contact-sheet", sheet});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find(absent.string() + ": no such folder"), std::string::npos) << r.err;
   const fs::path copy = copy_of_run("no-map");
@@ -128,8 +132,8 @@ TEST_F(InspectCli, MissingOutdirOrMapJsonIsNamed) {
 
 TEST_F(InspectCli, ANonexistentLogIsNamed) {
   const std::string missing = (dir_ / "missing.log").string();
-  const CliResult r = run_captured({"inspect", outdir().string(), "--log", missing, "--contact-sheet",
-                        (dir_ / "never.png").string()});
+  const CliResult r = run_captured({"inspect", outdir().string(), "--log", missing,
+                                    "--contact-sheet", (dir_ / "never.png").string()});
   EXPECT_EQ(r.rc, kExitIo);
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
 }

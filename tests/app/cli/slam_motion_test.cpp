@@ -70,7 +70,8 @@ TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
   ASSERT_EQ(run({"run", log(), "--motion", "odometry", "--params",
                  (golden / "papers_method.json").string(), "--out", o.string()}),
             kExitOk);
-  EXPECT_EQ(file_bytes(o / "trajectory.csv"), file_bytes(golden / "motion_odometry_trajectory.csv"));
+  EXPECT_EQ(file_bytes(o / "trajectory.csv"),
+            file_bytes(golden / "motion_odometry_trajectory.csv"));
   const auto map = nlohmann::json::parse(file_bytes(o / "map.json"));
   const auto vehicles = nlohmann::json::parse(file_bytes(golden / "motion_odometry_vehicles.json"));
   EXPECT_EQ(map.at("vehicles"), vehicles);

@@ -67,8 +67,9 @@ TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
   const double end_error = (estimate.back().translation() - truth.back().translation()).norm();
   ASSERT_GT(end_error, 0.5) << "the estimate must need the closure";
   const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
-  ASSERT_GE(found.accepted.size(), 2u) << "candidates " << found.candidates << " low score "
-                                       << found.low_score << " ambiguous " << found.ambiguous;
+  ASSERT_GE(found.accepted.size(), 2u)
+      << "candidates " << found.candidates << " low score " << found.refused_for("low_score")
+      << " ambiguous " << found.refused_for("ambiguous");
   for (const LoopClosure& c : found.accepted) {
     const Pose2 t = truth[static_cast<size_t>(c.from)].between(truth[static_cast<size_t>(c.to)]);
     EXPECT_NEAR(c.measured.x, t.x, 0.05) << c.from << " -> " << c.to;
@@ -106,17 +107,17 @@ TEST(LoopClosure, AClosureNeedsAnotherThatConfirmsIt) {
   sparse.every_m = 25.0;
   const LoopClosureSearch alone = find_loop_closures(points, estimate, so, sparse);
   EXPECT_TRUE(alone.accepted.empty());
-  EXPECT_GT(alone.unconfirmed, 0);
+  EXPECT_GT(alone.refused_for("unconfirmed"), 0);
   // Each refused candidate is kept with its steps and reason (the studio draws them).
   EXPECT_EQ(std::count_if(alone.refused.begin(), alone.refused.end(),
                           [](const LoopCandidate& c) {
                             return std::string(c.reason) == "unconfirmed" && c.from < c.to &&
                                    c.score > 0.0;
                           }),
-            alone.unconfirmed);
+            alone.refused_for("unconfirmed"));
   sparse.confirm_travel_m = 0.0;
   const LoopClosureSearch unchecked = find_loop_closures(points, estimate, so, sparse);
-  EXPECT_EQ(static_cast<int>(unchecked.accepted.size()), alone.unconfirmed);
+  EXPECT_EQ(static_cast<int>(unchecked.accepted.size()), alone.refused_for("unconfirmed"));
 }
 
 // Two rows of identical cars every 2.5 m, 600 m long: from the middle no end is in range, so
@@ -138,15 +139,16 @@ TEST(LoopClosure, RefusesEveryClosureInRowsThatRepeatEveryBay) {
     const LoopClosureSearch found = find_loop_closures(points, estimate, so, LoopClosureOptions{});
     EXPECT_GT(found.candidates, 5) << offset_m;
     EXPECT_TRUE(found.accepted.empty()) << offset_m << ": " << found.accepted.size();
-    EXPECT_GT(found.ambiguous, 0) << offset_m;
-    EXPECT_EQ(static_cast<int>(found.refused.size()), found.low_score + found.ambiguous +
-                                                          found.degenerate + found.too_few_points +
-                                                          found.unconfirmed)
+    EXPECT_GT(found.refused_for("ambiguous"), 0) << offset_m;
+    EXPECT_EQ(static_cast<int>(found.refused.size()),
+              found.refused_for("low_score") + found.refused_for("ambiguous") +
+                  found.refused_for("degenerate") + found.refused_for("too_few_points") +
+                  found.refused_for("unconfirmed"))
         << offset_m;
     EXPECT_EQ(
         std::count_if(found.refused.begin(), found.refused.end(),
                       [](const LoopCandidate& c) { return std::string(c.reason) == "ambiguous"; }),
-        found.ambiguous)
+        found.refused_for("ambiguous"))
         << offset_m;
   }
 }
