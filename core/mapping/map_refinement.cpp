@@ -286,15 +286,17 @@ std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<Pose2>& initial_poses,
                                     const SlamOptions& slam, const MappingOptions& options,
                                     const std::vector<LoopClosure>& closures,
-                                    const LoopClosureOptions& loop) {
+                                    const LoopClosureOptions& loop, bool* fused_start) {
+  if (fused_start) *fused_start = false;
   if (steps.size() < 2 || steps.size() != initial_poses.size()) return initial_poses;
-  return solve_motion_only(steps, initial_poses, slam, options, closures, loop)->poses();
+  return solve_motion_only(steps, initial_poses, slam, options, closures, loop, fused_start)
+      ->poses();
 }
 
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options, const std::vector<LoopClosure>& closures,
-                         const LoopClosureOptions& loop) {
+                         const LoopClosureOptions& loop, std::optional<bool> fused_start) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
@@ -309,7 +311,9 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
     // Nothing but the motion factors: without scan links and closures their solution is the
     // dead-reckoned path.
     if (options.refine_from_odometry) {
-      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop);
+      bool fused = false;
+      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused);
+      out.fused_start = fused;
       out.step_poses = p->poses();
       out.closures = p->closures();
       out.closures_dropped = p->closures_dropped();
@@ -319,15 +323,18 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   }
   // The second start: the dead-reckoned path whose motion-only solution won
   // (solve_motion_only), from which the vehicles are placed.
-  bool fused_start = false;
-  if (options.refine_from_odometry)
-    solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused_start);
+  if (options.refine_from_odometry && !fused_start) {
+    bool fused = false;
+    solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused);
+    fused_start = fused;
+  }
+  out.fused_start = fused_start.value_or(false);
   auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
     auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles,
                                              closures, loop);
     if (from_odometry) {
       problem->associate();  // with the filter's path, to place the vehicles from the new one
-      problem->restart_from(problem->motion_chain(fused_start), Vec3::Zero());
+      problem->restart_from(problem->motion_chain(*fused_start), Vec3::Zero());
     }
     for (int pass = 0; pass < options.refine_passes; ++pass) {
       problem->associate();

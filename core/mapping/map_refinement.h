@@ -19,6 +19,7 @@
 //
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
+#include <optional>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -55,6 +56,9 @@ struct MapRefinement {
   LoopClosureSearch loops;
   std::vector<LoopClosure> closures;
   int closures_dropped = 0;
+  // The dead-reckoned start was the odometry fused with the scan links (refine_map's
+  // fused_start).
+  bool fused_start = false;
   // The map-level audit (map_audit.h; set by the caller that ran it): vehicles audited and
   // dropped as structure before the refinement ran again.
   int audited = 0;
@@ -71,18 +75,26 @@ struct MapRefinement {
 // Pure function.
 // `closures` (loop_closure.h; between steps, by index) are robust factors too; one whose
 // residual exceeds loop.max_chi2 after a solve is dropped and the graph solved again.
+// `fused_start`: which dead-reckoned path the motion factors start from (the odometry's, or the
+// odometry fused with the scan links; map_refinement.cpp), when already decided for the same
+// steps, initial poses and closures (motion_only_path's, or an earlier MapRefinement's): the
+// vehicles do not enter that decision, so a second refinement without some of them need not
+// solve the motion factors twice again. nullopt: decided here.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options,
                          const std::vector<LoopClosure>& closures = {},
-                         const LoopClosureOptions& loop = {});
+                         const LoopClosureOptions& loop = {},
+                         std::optional<bool> fused_start = std::nullopt);
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
-// dead-reckoned path: what loop detection searches from. One pose per step.
+// dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`
+// (optional) receives which dead-reckoned path it was solved from.
 std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<Pose2>& initial_poses,
                                     const SlamOptions& slam, const MappingOptions& options,
                                     const std::vector<LoopClosure>& closures = {},
-                                    const LoopClosureOptions& loop = {});
+                                    const LoopClosureOptions& loop = {},
+                                    bool* fused_start = nullptr);
 
 }  // namespace parkmap

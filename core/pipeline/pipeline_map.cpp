@@ -59,7 +59,8 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
   if (dropped > 0) {
     map.vehicles = std::move(kept);
-    r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop);
+    r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
+                   r.fused_start);
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -175,22 +176,26 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   // links), then again from that path corrected by the closures found.
   std::vector<LoopClosure> closures;
   LoopClosureSearch loops;
+  // The motion factors' choice of start, when their last solve had the final closures.
+  std::optional<bool> fused_start;
   if (params_.loop.enabled && scan_links_) {
     std::vector<std::shared_ptr<const ScanPoints>> points;
     points.reserve(steps_.size());
     for (const auto& s : steps_) points.push_back(s->scan_points);
     for (int round = 0; round < params_.loop.rounds; ++round) {
-      const std::vector<Pose2> path =
-          motion_only_path(steps_, poses, params_.slam, params_.mapping, closures, params_.loop);
+      bool fused = false;
+      const std::vector<Pose2> path = motion_only_path(steps_, poses, params_.slam, params_.mapping,
+                                                       closures, params_.loop, &fused);
       const LoopClosureSearch found =
           find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
       loops.merge(found);
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
+      fused_start = found.accepted.empty() ? std::optional<bool>(fused) : std::nullopt;
       if (found.accepted.empty()) break;
     }
   }
-  MapRefinement r =
-      refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures, params_.loop);
+  MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures,
+                               params_.loop, fused_start);
   if (audits(params_)) audit_map(steps_, params_, poses, vehicles, closures, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
     merge_duplicates(steps_, params_, closures, map, r);
