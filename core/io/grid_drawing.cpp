@@ -1,12 +1,11 @@
 #include "core/io/grid_drawing.h"
 
-#include <array>
-#include <charconv>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/diagnostic.h"
 #include "core/io/export_style.h"
+#include "core/io/text_fields.h"
 
 namespace parkmap {
 
@@ -46,13 +45,6 @@ std::string base64(const std::vector<uchar>& bytes) {
   return s;
 }
 
-std::string num(double v) {
-  std::array<char, 48> buf{};
-  const auto res =
-      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, 2);
-  return std::string(buf.data(), res.ptr);
-}
-
 }  // namespace
 
 MapExtent drawn_extent(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
@@ -83,9 +75,10 @@ std::string grid_svg_element(const PixelMapping& px, const GridMap& grid) {
   std::vector<uchar> png;
   if (!cv::imencode(".png", coloured(grid), png)) throw IoError("grid: PNG encoding failed");
   const Eigen::Vector2d top_left = px.to_px({grid.origin_m.x(), grid.max_corner_m().y()});
-  return "<image id=\"grid\" x=\"" + num(top_left.x()) + "\" y=\"" + num(top_left.y()) +
-         "\" width=\"" + num(grid.width_m() * px.px_per_m) + "\" height=\"" +
-         num(grid.height_m() * px.px_per_m) +
+  return "<image id=\"grid\" x=\"" + fixed_decimals(top_left.x()) + "\" y=\"" +
+         fixed_decimals(top_left.y()) + "\" width=\"" +
+         fixed_decimals(grid.width_m() * px.px_per_m) + "\" height=\"" +
+         fixed_decimals(grid.height_m() * px.px_per_m) +
          "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
          "xmlns:xlink=\"http://www.w3.org/1999/xlink\" xlink:href=\"data:image/png;base64," +
          base64(png) + "\"/>\n";

@@ -2,8 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -14,23 +12,13 @@
 #include "core/io/export_style.h"
 #include "core/io/grid_drawing.h"
 #include "core/io/map_extent.h"
+#include "core/io/text_fields.h"
 
 namespace parkmap {
 
 namespace {
 
 namespace style = export_style;
-
-// Fixed-point with `decimals` digits, independent of the C locale (the studio's Qt sets it).
-std::string num(double v, int decimals = 2) {
-  std::array<char, 48> buf{};
-  const auto res =
-      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, decimals);
-  std::string s(buf.data(), res.ptr);
-  // "-0.00" reads oddly; a value that rounds to zero is written as zero.
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
 
 std::string xml_escape(const std::string& s) {
   std::string r;
@@ -61,7 +49,8 @@ std::string xml_escape(const std::string& s) {
 
 // Tick label: as many decimals as the step needs.
 std::string metres(double v, double step_m) {
-  return num(v, step_m >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step_m) - 1e-9)));
+  return fixed_decimals(
+      v, step_m >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step_m) - 1e-9)));
 }
 
 void write_scan_points(std::ostream& o, const PixelMapping& px,
@@ -77,8 +66,9 @@ void write_scan_points(std::ostream& o, const PixelMapping& px,
     // Exact cell key for |ix|, |iy| < 2^31 (cells of >= 5 cm: up to 100,000 km).
     if (!seen.insert((ix << 32) ^ (iy & 0xffffffff)).second) continue;
     const Eigen::Vector2d q = px.to_px(p);
-    o << 'M' << num(q.x() - 0.5 * side_px) << ' ' << num(q.y() - 0.5 * side_px) << 'h'
-      << num(side_px) << 'v' << num(side_px) << 'h' << num(-side_px) << 'z';
+    o << 'M' << fixed_decimals(q.x() - 0.5 * side_px) << ' '
+      << fixed_decimals(q.y() - 0.5 * side_px) << 'h' << fixed_decimals(side_px) << 'v'
+      << fixed_decimals(side_px) << 'h' << fixed_decimals(-side_px) << 'z';
   }
   o << "\"/>\n";
 }
@@ -89,7 +79,7 @@ void write_trajectory(std::ostream& o, const PixelMapping& px, const Trajectory&
     << "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"";
   for (size_t i = 0; i < trajectory.size(); ++i) {
     const Eigen::Vector2d q = px.to_px(trajectory[i].pose.translation());
-    o << (i ? " " : "") << num(q.x()) << ',' << num(q.y());
+    o << (i ? " " : "") << fixed_decimals(q.x()) << ',' << fixed_decimals(q.y());
   }
   o << "\"/>\n";
 }
@@ -101,14 +91,16 @@ void write_vehicles(std::ostream& o, const PixelMapping& px, const VehicleMap& m
     const Eigen::Vector2d c = px.to_px(v.pose.translation());
     const double l = v.length_m * px.px_per_m, w = v.width_m * px.px_per_m;
     // World angles are counter-clockwise with y up; SVG's rotate() is clockwise on screen.
-    o << "<g id=\"vehicle-" << v.id << "\"><rect x=\"" << num(-0.5 * l) << "\" y=\""
-      << num(-0.5 * w) << "\" width=\"" << num(l) << "\" height=\"" << num(w)
-      << "\" transform=\"translate(" << num(c.x()) << ' ' << num(c.y()) << ") rotate("
-      << num(-rad2deg(v.pose.theta), 3) << ")\"/>";
+    o << "<g id=\"vehicle-" << v.id << "\"><rect x=\"" << fixed_decimals(-0.5 * l) << "\" y=\""
+      << fixed_decimals(-0.5 * w) << "\" width=\"" << fixed_decimals(l) << "\" height=\""
+      << fixed_decimals(w) << "\" transform=\"translate(" << fixed_decimals(c.x()) << ' '
+      << fixed_decimals(c.y()) << ") rotate(" << fixed_decimals(-rad2deg(v.pose.theta), 3)
+      << ")\"/>";
     if (draw_ids) {
       const double font_px = std::clamp(0.6 * w, 4.0, 14.0);
-      o << "<text x=\"" << num(c.x()) << "\" y=\"" << num(c.y() + 0.35 * font_px)
-        << "\" font-size=\"" << num(font_px, 1) << "\" fill=\"" << style::kText.hex()
+      o << "<text x=\"" << fixed_decimals(c.x()) << "\" y=\""
+        << fixed_decimals(c.y() + 0.35 * font_px) << "\" font-size=\"" << fixed_decimals(font_px, 1)
+        << "\" fill=\"" << style::kText.hex()
         << "\" stroke=\"none\" text-anchor=\"middle\" font-family=\"sans-serif\">" << v.id
         << "</text>";
     }
@@ -134,9 +126,10 @@ void write_trees(std::ostream& o, const PixelMapping& px, const VehicleMap& map,
       const Eigen::Vector2d major = eig.eigenvectors().col(1);
       const Eigen::Vector2d c = px.to_px(t.position);
       // World angles are counter-clockwise with y up; SVG's rotate() is clockwise on screen.
-      o << "<ellipse id=\"tree-" << t.id << "-2sigma\" cx=\"0\" cy=\"0\" rx=\"" << num(rx)
-        << "\" ry=\"" << num(ry) << "\" transform=\"translate(" << num(c.x()) << ' ' << num(c.y())
-        << ") rotate(" << num(-rad2deg(normalize_axis(std::atan2(major.y(), major.x()))), 3)
+      o << "<ellipse id=\"tree-" << t.id << "-2sigma\" cx=\"0\" cy=\"0\" rx=\""
+        << fixed_decimals(rx) << "\" ry=\"" << fixed_decimals(ry) << "\" transform=\"translate("
+        << fixed_decimals(c.x()) << ' ' << fixed_decimals(c.y()) << ") rotate("
+        << fixed_decimals(-rad2deg(normalize_axis(std::atan2(major.y(), major.x()))), 3)
         << ")\"/>\n";
     }
     o << "</g>\n";
@@ -146,8 +139,8 @@ void write_trees(std::ostream& o, const PixelMapping& px, const VehicleMap& map,
   for (const auto& t : map.trees) {
     const Eigen::Vector2d c = px.to_px(t.position);
     const double r = std::max(style::kTreeMinRadiusPx, 0.5 * t.diameter_m * px.px_per_m);
-    o << "<circle id=\"tree-" << t.id << "\" cx=\"" << num(c.x()) << "\" cy=\"" << num(c.y())
-      << "\" r=\"" << num(r) << "\"/>\n";
+    o << "<circle id=\"tree-" << t.id << "\" cx=\"" << fixed_decimals(c.x()) << "\" cy=\""
+      << fixed_decimals(c.y()) << "\" r=\"" << fixed_decimals(r) << "\"/>\n";
   }
   o << "</g>\n";
 }
@@ -161,29 +154,32 @@ void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
   const Eigen::Vector2d o0 = px.to_px({0.0, 0.0}), ox = px.to_px({step, 0.0}),
                         oy = px.to_px({0.0, step});
   o << "<g id=\"axes\" stroke-width=\"1.5\" font-size=\"11\" font-family=\"sans-serif\">\n"
-    << "<line x1=\"" << num(o0.x()) << "\" y1=\"" << num(o0.y()) << "\" x2=\"" << num(ox.x())
-    << "\" y2=\"" << num(ox.y()) << "\" stroke=\"" << style::kAxisX.hex() << "\"/>"
-    << "<text x=\"" << num(ox.x() + 3) << "\" y=\"" << num(ox.y() + 4) << "\" fill=\""
-    << style::kAxisX.hex() << "\">x</text>\n"
-    << "<line x1=\"" << num(o0.x()) << "\" y1=\"" << num(o0.y()) << "\" x2=\"" << num(oy.x())
-    << "\" y2=\"" << num(oy.y()) << "\" stroke=\"" << style::kAxisY.hex() << "\"/>"
-    << "<text x=\"" << num(oy.x() - 3) << "\" y=\"" << num(oy.y() - 4) << "\" fill=\""
-    << style::kAxisY.hex() << "\">y</text>\n";
+    << "<line x1=\"" << fixed_decimals(o0.x()) << "\" y1=\"" << fixed_decimals(o0.y()) << "\" x2=\""
+    << fixed_decimals(ox.x()) << "\" y2=\"" << fixed_decimals(ox.y()) << "\" stroke=\""
+    << style::kAxisX.hex() << "\"/>"
+    << "<text x=\"" << fixed_decimals(ox.x() + 3) << "\" y=\"" << fixed_decimals(ox.y() + 4)
+    << "\" fill=\"" << style::kAxisX.hex() << "\">x</text>\n"
+    << "<line x1=\"" << fixed_decimals(o0.x()) << "\" y1=\"" << fixed_decimals(o0.y()) << "\" x2=\""
+    << fixed_decimals(oy.x()) << "\" y2=\"" << fixed_decimals(oy.y()) << "\" stroke=\""
+    << style::kAxisY.hex() << "\"/>"
+    << "<text x=\"" << fixed_decimals(oy.x() - 3) << "\" y=\"" << fixed_decimals(oy.y() - 4)
+    << "\" fill=\"" << style::kAxisY.hex() << "\">y</text>\n";
   // Coordinate ticks (metres) along the bottom and left edges, none in the corners.
   o << "<g stroke=\"" << text << "\" stroke-width=\"1\" fill=\"" << text << "\">\n";
   for (double x = std::ceil(e.min_x_m / step) * step; x <= e.max_x_m; x += step) {
     const double u = px.to_px({x, 0.0}).x();
     if (u < 20.0 || u > w - 10.0) continue;  // keep the corners free for the other axis' labels
-    o << "<line x1=\"" << num(u) << "\" y1=\"" << num(h) << "\" x2=\"" << num(u) << "\" y2=\""
-      << num(h - 5) << "\"/><text x=\"" << num(u) << "\" y=\"" << num(h - 7)
+    o << "<line x1=\"" << fixed_decimals(u) << "\" y1=\"" << fixed_decimals(h) << "\" x2=\""
+      << fixed_decimals(u) << "\" y2=\"" << fixed_decimals(h - 5) << "\"/><text x=\""
+      << fixed_decimals(u) << "\" y=\"" << fixed_decimals(h - 7)
       << "\" stroke=\"none\" font-size=\"9\" text-anchor=\"middle\">" << metres(x, step)
       << "</text>\n";
   }
   for (double y = std::ceil(e.min_y_m / step) * step; y <= e.max_y_m; y += step) {
     const double v = px.to_px({0.0, y}).y();
     if (v < 12.0 || v > h - 20.0) continue;
-    o << "<line x1=\"0\" y1=\"" << num(v) << "\" x2=\"5\" y2=\"" << num(v)
-      << "\"/><text x=\"7\" y=\"" << num(v + 3) << "\" stroke=\"none\" font-size=\"9\">"
+    o << "<line x1=\"0\" y1=\"" << fixed_decimals(v) << "\" x2=\"5\" y2=\"" << fixed_decimals(v)
+      << "\"/><text x=\"7\" y=\"" << fixed_decimals(v + 3) << "\" stroke=\"none\" font-size=\"9\">"
       << metres(y, step) << "</text>\n";
   }
   o << "</g>\n</g>\n";
@@ -191,9 +187,10 @@ void write_axes_and_scale(std::ostream& o, const PixelMapping& px) {
   const double bar_m = nice_length_m(0.25 * e.width_m());
   const double x1 = w - 10.0, x0 = x1 - bar_m * px.px_per_m, y = h - 22.0;
   o << "<g id=\"scale-bar\" stroke=\"" << text << "\" stroke-width=\"2\" fill=\"" << text
-    << "\" font-size=\"11\" font-family=\"sans-serif\"><path fill=\"none\" d=\"M" << num(x0) << ' '
-    << num(y - 4) << "V" << num(y) << "H" << num(x1) << "V" << num(y - 4) << "\"/><text x=\""
-    << num(0.5 * (x0 + x1)) << "\" y=\"" << num(y - 6)
+    << "\" font-size=\"11\" font-family=\"sans-serif\"><path fill=\"none\" d=\"M"
+    << fixed_decimals(x0) << ' ' << fixed_decimals(y - 4) << "V" << fixed_decimals(y) << "H"
+    << fixed_decimals(x1) << "V" << fixed_decimals(y - 4) << "\"/><text x=\""
+    << fixed_decimals(0.5 * (x0 + x1)) << "\" y=\"" << fixed_decimals(y - 6)
     << "\" stroke=\"none\" text-anchor=\"middle\">" << length_label(bar_m) << " m</text></g>\n";
 }
 
@@ -213,16 +210,18 @@ std::string landmark_count(const VehicleMap& map) {
 std::string map_to_svg(const VehicleMap& map, const std::vector<Eigen::Vector2d>& scan_points,
                        const ExportOptions& options) {
   const PixelMapping px{drawn_extent(map, scan_points, options), options.svg_px_per_m};
-  const std::string w = num(px.width_px()), h = num(px.height_px());
+  const std::string w = fixed_decimals(px.width_px()), h = fixed_decimals(px.height_px());
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << w << "\" height=\""
     << h << "\" viewBox=\"0 0 " << w << ' ' << h << "\">\n"
     << "<title>parkmap map" << (map.source_log.empty() ? "" : " of " + xml_escape(map.source_log))
     << ": " << landmark_count(map) << "</title>\n"
-    << "<desc>World frame: origin = pose of the first scan, x right, y up; " << num(px.px_per_m)
-    << " px per metre; visible x [" << num(px.extent.min_x_m) << ", " << num(px.extent.max_x_m)
-    << "] m, y [" << num(px.extent.min_y_m) << ", " << num(px.extent.max_y_m) << "] m</desc>\n"
+    << "<desc>World frame: origin = pose of the first scan, x right, y up; "
+    << fixed_decimals(px.px_per_m) << " px per metre; visible x ["
+    << fixed_decimals(px.extent.min_x_m) << ", " << fixed_decimals(px.extent.max_x_m) << "] m, y ["
+    << fixed_decimals(px.extent.min_y_m) << ", " << fixed_decimals(px.extent.max_y_m)
+    << "] m</desc>\n"
     << "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" << w << "\" height=\"" << h
     << "\" fill=\"" << export_style::kBackground.hex() << "\"/>\n";
   if (options.grid) o << grid_svg_element(px, *options.grid);

@@ -1,10 +1,12 @@
 #pragma once
 // Splitting a text line into whitespace-separated fields and parsing numbers without copies
 // (std::from_chars: locale-independent, no allocation). Used by every text log reader; and
-// writing a number in the shortest form that reads back the same, for the CSV writers.
+// writing a number in the shortest form that reads back the same, for the CSV writers, or with
+// fixed decimals, for the SVG ones.
 #include <charconv>
 #include <cmath>
 #include <ostream>
+#include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -17,6 +19,16 @@ inline void write_shortest(std::ostream& out, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.write(buf, r.ptr - buf);
+}
+
+// Fixed-point with `decimals` digits, independent of the C locale (the studio's Qt sets it); a
+// value that rounds to zero is written as zero ("-0.00" reads oddly). For the SVG writers.
+inline std::string fixed_decimals(double v, int decimals = 2) {
+  char buf[48];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  std::string s(buf, r.ptr);
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
 }
 
 inline bool is_field_space(char c) {
