@@ -28,6 +28,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
 #include "app/cli/serial_args.h"
 #include "app/cli/serial_source.h"
 #include "app/cli/stop_signal.h"
@@ -49,42 +50,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// "[=========>          ]  45%  1234/2740 scans  2100 scans/s" redrawn in place, or without a
-// known total "1234 scans  2100 scans/s".
-class ProgressBar {
- public:
-  ProgressBar(std::ostream* err, int64_t total) : err_(err), total_(total), start_(Clock::now()) {}
-  void update(int64_t done, bool final = false) {
-    if (!err_) return;
-    const auto now = Clock::now();
-    if (!final && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - start_).count();
-    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
-    char line[160];
-    if (total_ > 0) {
-      const int width = 30;
-      const double f = std::min(1.0, static_cast<double>(done) / static_cast<double>(total_));
-      std::string bar(static_cast<size_t>(width), ' ');
-      const int filled = static_cast<int>(f * width);
-      for (int i = 0; i < filled; ++i) bar[static_cast<size_t>(i)] = '=';
-      if (filled < width) bar[static_cast<size_t>(filled)] = '>';
-      std::snprintf(line, sizeof line, "\r[%s] %3d%%  %lld/%lld scans  %.0f scans/s", bar.c_str(),
-                    static_cast<int>(f * 100.0), static_cast<long long>(done),
-                    static_cast<long long>(total_), rate);
-    } else {
-      std::snprintf(line, sizeof line, "\r%lld scans  %.0f scans/s", static_cast<long long>(done),
-                    rate);
-    }
-    *err_ << line << (final ? "\n" : "") << std::flush;
-  }
-
- private:
-  std::ostream* err_;
-  int64_t total_;
-  Clock::time_point start_, last_{};
-};
 
 int64_t count_scans(const std::string& log) {
   auto source = open_log(log);

@@ -14,6 +14,7 @@ struct Command {
   const char* name;
   const char* synopsis;  // one line for `parkmap --help`
   int (*run)(const Argv& args, std::ostream& out, std::ostream& err);
+  const char* details = nullptr;  // more for `parkmap <cmd> --help` (what it computes), or none
 };
 
 // All commands in the order `--help` lists them.
@@ -35,6 +36,7 @@ int cmd_inspect(const Argv&, std::ostream&, std::ostream&);
 int cmd_record(const Argv&, std::ostream&, std::ostream&);
 int cmd_convert(const Argv&, std::ostream&, std::ostream&);
 int cmd_params(const Argv&, std::ostream&, std::ostream&);
+int cmd_tune(const Argv&, std::ostream&, std::ostream&);
 
 // Prints "parkmap <cmd>: not implemented yet" and returns kExitUsage (placeholder for
 // subcommands whose issue is still open).

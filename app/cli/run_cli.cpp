@@ -6,6 +6,27 @@
 
 namespace parkmap::cli {
 
+namespace {
+
+const char* const kTuneDetails =
+    "Searches the options of a set for the highest objective on the logs with their truth\n"
+    "(simulator truth.json files, one per LOG in order) by CMA-ES (pagmo2), from --params\n"
+    "(default: the defaults), in --budget trials (default 200, the start included).\n"
+    "  --tune detection (default): the 12 detection options (histogram.peak_threshold,\n"
+    "     gating.*, histogram.sigma_*, structure.side_continuation_m) scored on stage-2\n"
+    "     detection per scan, as eval-detect counts it, pooled over the logs.\n"
+    "  --tune slam: 10 filter and map options scored on the final map, as `eval --log`\n"
+    "     counts it (recall over the vehicles seen from two sides in two scans); all: both.\n"
+    "Objective: F1 = 2PR/(P+R) of precision P and recall R, less W x (floor - P) when P is\n"
+    "below the precision floor (--precision-floor, default 0.97; --floor-penalty W, default 1).\n"
+    "Each trial runs on --jobs threads (default: every core). --validate logs are scored at\n"
+    "the start and at the best only, apart from the tuned ones (to show overfitting).\n"
+    "Writes BEST.json (passes `params --check`), DIR/trials.csv (every trial: objective, F1,\n"
+    "precision, recall and each option's value) and DIR/tune.png (objective by trial); DIR is\n"
+    "--out, default BEST.json's folder. Ctrl-C ends the search and keeps the best so far.\n";
+
+}  // namespace
+
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"info", "info LOG [--json]              summary of a log", cmd_info},
@@ -54,6 +75,12 @@ const std::vector<Command>& commands() {
        cmd_convert},
       {"params", "params --defaults | --table | --check FILE  default parameters, table, check",
        cmd_params},
+      {"tune",
+       "tune LOG... --truth TRUTH... [--validate LOG:TRUTH ...] [--tune detection|slam|all] "
+       "[--budget N] [--jobs J] [--params F] [--seed S] [--every N] [--precision-floor P] "
+       "[--floor-penalty W] [--sigma S] [--out DIR] --params-out BEST.json  search options "
+       "against truth",
+       cmd_tune, kTuneDetails},
   };
   return all;
 }
@@ -91,6 +118,7 @@ int run_cli(const Argv& argv, std::ostream& out, std::ostream& err) {
     for (const auto& a : rest) {
       if (a == "--help" || a == "-h") {
         out << "Usage: parkmap " << c.synopsis << "\n";
+        if (c.details) out << "\n" << c.details;
         return kExitOk;
       }
       if (a == "--version") {

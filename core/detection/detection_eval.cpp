@@ -115,7 +115,14 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const std::vector<OrientedBox>& vehicles,
                           const DetectionMatchOptions& options, DetectionEval& eval,
                           DetectionErrors* errors) {
-  const std::vector<bool> seen = seen_vehicles(scan, vehicles, options);
+  accumulate_detection(seen_vehicles(scan, vehicles, options), detection, vehicles, options, eval,
+                       errors);
+}
+
+void accumulate_detection(const std::vector<bool>& seen, const Detection& detection,
+                          const std::vector<OrientedBox>& vehicles,
+                          const DetectionMatchOptions& options, DetectionEval& eval,
+                          DetectionErrors* errors) {
   std::vector<const OrientedBox*> all, accepted;
   std::vector<int> accepted_index;
   std::vector<OrientedBox> peaks;  // stage 1 is judged on the histogram peak itself

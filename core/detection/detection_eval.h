@@ -73,5 +73,11 @@ void accumulate_detection(const LaserScan& scan, const Detection& detection,
                           const std::vector<OrientedBox>& vehicles,
                           const DetectionMatchOptions& options, DetectionEval& eval,
                           DetectionErrors* errors = nullptr);
+// The same with `seen` = seen_vehicles(scan, vehicles, options) computed beforehand: it does not
+// depend on the detection, so a tune that scores many detections of one scan computes it once.
+void accumulate_detection(const std::vector<bool>& seen, const Detection& detection,
+                          const std::vector<OrientedBox>& vehicles,
+                          const DetectionMatchOptions& options, DetectionEval& eval,
+                          DetectionErrors* errors = nullptr);
 
 }  // namespace parkmap
