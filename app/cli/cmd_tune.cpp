@@ -157,6 +157,8 @@ int cmd_tune(const Argv& argv, std::ostream& out, std::ostream& err) {
   fs::create_directories(dir, ec);
   if (ec) throw IoError("cannot create " + dir.string() + ": " + ec.message());
 
+  // From here on Ctrl-C ends the search (a request while the logs load ends it at once).
+  const StopSignalScope stop_scope;
   TuneEvaluator tuned(*set, objective, static_cast<int>(every));
   TuneEvaluator validation(*set, objective, static_cast<int>(every));
   std::vector<std::pair<std::string, std::string>> pairs;
@@ -169,7 +171,6 @@ int cmd_tune(const Argv& argv, std::ostream& out, std::ostream& err) {
       << (validation.logs() ? ", " + std::to_string(validation.logs()) + " validation log(s)" : "")
       << "\n";
 
-  const StopSignalScope stop_scope;
   const std::function<bool()> stop = [] { return stop_requested(); };
   const bool tty = &err == &std::cerr && isatty(STDERR_FILENO);
   ProgressBar bar(tty ? &err : nullptr, budget, "trials");

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "app/cli/args.h"
 #include "core/io/params_json.h"
@@ -114,6 +116,26 @@ TEST_F(TuneCli, RefusesBadArguments) {
   EXPECT_NE(missing.err.find("none.log"), std::string::npos) << missing.err;
   EXPECT_EQ(rc({"tune", g, "--truth", p("g1.log"), "--params-out", out}), kExitBadInput);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Ctrl-C (SIGINT) ends the search with the trials so far written and the best kept.
+TEST_F(TuneCli, SigintKeepsTheBestSoFar) {
+  CliResult r{-1, "", ""};
+  std::thread tune([&] {
+    r = run_captured({"tune", p("g1.log"), "--truth", p("g1.truth.json"), "--params", p("bad.json"),
+                      "--budget", "100000", "--params-out", p("int/best.json")});
+  });
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  kill(getpid(), SIGINT);
+  tune.join();
+  ASSERT_EQ(r.rc, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("stopped after "), std::string::npos) << r.out;
+  std::istringstream csv(file_bytes(p("int/trials.csv")));
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_GE(lines, 2);  // the header and at least the start
+  EXPECT_LT(lines, 100001);
+  EXPECT_NO_THROW(load_params_file(p("int/best.json")));
 }
 
 TEST(TuneHelp, StatesTheObjective) {
