@@ -29,6 +29,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/saved_map_args.h"
 #include "app/cli/serial_args.h"
 #include "app/cli/serial_source.h"
 #include "app/cli/stop_signal.h"
@@ -39,10 +40,12 @@
 #include "core/io/loop_closures_csv.h"
 #include "core/io/map_json.h"
 #include "core/io/params_json.h"
+#include "core/io/structure_csv.h"
 #include "core/io/trajectory_csv.h"
 #include "core/pipeline/motion_source.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/run_stats.h"
+#include "core/revisit/structure_points.h"
 #include "core/sim/odometry_model.h"
 
 namespace parkmap::cli {
@@ -114,6 +117,14 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                      const std::optional<std::string>& log, std::ostream& err) {
   MapRefinement refinement;
   const VehicleMap map = pipeline.build_map(name, &refinement);
+  if (!refinement.saved_map_refused.empty()) {
+    char scores[160];
+    std::snprintf(scores, sizeof scores, " (best match score %.2f; another place %.2f)",
+                  refinement.saved_map_relocalise_score, refinement.saved_map_alternative_score);
+    throw InputError(
+        "--map: the start was not found in the saved map: " + refinement.saved_map_refused +
+        scores + "; nothing written. Give it with --initial-pose X,Y,THETA");
+  }
   save_map_file((dir / "map.json").string(), map);
   save_trajectory_csv((dir / "trajectory.csv").string(), map.trajectory);
   if (refinement.steps > 0)
@@ -146,6 +157,16 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"ms", refinement.elapsed_ms},
         {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
         {"duplicates_merged", refinement.duplicates_merged}};
+    if (const auto& t = refinement.saved_map_transform) {
+      j["saved_map"] = {
+          {"steps", refinement.saved_map_steps}, {"localised", refinement.saved_map_priors},
+          {"gated", refinement.saved_map_gated}, {"mean_score", refinement.saved_map_score},
+          {"transform", {t->x, t->y, t->theta}}, {"relocalised", refinement.saved_map_relocalised}};
+      if (refinement.saved_map_relocalised) {
+        j["saved_map"]["relocalise_score"] = refinement.saved_map_relocalise_score;
+        j["saved_map"]["alternative_score"] = refinement.saved_map_alternative_score;
+      }
+    }
     const LoopClosureSearch& l = refinement.loops;
     nlohmann::json rejected = nlohmann::json::object();
     for (const char* reason : LoopClosureSearch::kReasons) rejected[reason] = l.refused_for(reason);
@@ -155,6 +176,13 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                          {"search_ms", l.ms}};
   }
   if (pipeline.params().grid.enabled) write_grid(dir, pipeline, map, log, j, err);
+  // What a later visit localises against (run --map): the steps' returns along the final path.
+  const std::vector<Eigen::Vector2d> structure =
+      structure_points(pipeline.refinement_steps(), map.trajectory);
+  if (!structure.empty()) {
+    save_structure_csv((dir / "structure.csv").string(), structure);
+    j["structure_points"] = structure.size();
+  }
   write_file_atomically((dir / "stats.json").string(),
                         [&](std::ostream& out) { out << j.dump(2) << "\n"; });
   return map.vehicles.size() + map.trees.size();
@@ -200,7 +228,7 @@ class ReferenceOdometry {
 int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::set<std::string> value_options = serial_value_options();
   value_options.insert({"port", "out", "params", "particles", "seed", "landmarks", "motion",
-                        "max-scans", "duration", "odometry-from-reference"});
+                        "max-scans", "duration", "odometry-from-reference", "map", "initial-pose"});
   const Args args(argv, value_options, {"ignore-odometry"});
   const auto port = args.value("port");
   if (port ? !args.positionals().empty() : args.positionals().size() != 1) {
@@ -226,6 +254,10 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::optional<ReferenceOdometry> reference_odometry;
   if (const auto v = args.value("odometry-from-reference"))
     reference_odometry.emplace(reference_odometry_options(*v), static_cast<uint64_t>(seed));
+
+  const auto saved_map = saved_map_from_args(args, params.scanmatch);
+  if (saved_map && !params.mapping.refine_scan_links)
+    throw UsageError("--map needs mapping.refine_scan_links (the steps' scans are matched)");
 
   StopSignalScope signals;
   std::unique_ptr<ScanSource> source;
@@ -258,6 +290,7 @@ int cmd_run(const Argv& argv, std::ostream& out, std::ostream& err) {
   ProgressBar bar(tty ? &err : nullptr, total);
 
   Pipeline pipeline(params);
+  if (saved_map) pipeline.localise_in(saved_map);
   RunStats stats;
   const auto start = Clock::now();
   while (!stop_requested() && (max_scans == 0 || pipeline.scans() < max_scans)) {

@@ -47,7 +47,8 @@ const std::vector<Command>& commands() {
        "[--motion odometry|scan_matching|fused|auto] [--ignore-odometry] "
        "[--odometry-from-reference SCALE,BIAS,NOISE] [--max-scans K] [--duration S] [--baud B] "
        "[--variant V] [--units cm|mm] "
-       "[--odom-udp PORT] [--connect-tries N] --out DIR",
+       "[--odom-udp PORT] [--connect-tries N] [--map PREV/map.json [--initial-pose X,Y,THETA]] "
+       "--out DIR",
        cmd_run},
       {"eval", "eval OUTDIR TRUTH [--log LOG] [--json]  map and trajectory accuracy", cmd_eval},
       {"eval-traj",

@@ -37,14 +37,18 @@ class Problem {
  public:
   Problem(const RefinementSteps& steps, const SlamOptions& slam, const MappingOptions& o,
           std::vector<Pose2> poses, std::vector<Pose2> vehicles,
-          const std::vector<LoopClosure>& closures, const LoopClosureOptions& loop)
+          const std::vector<LoopClosure>& closures, const LoopClosureOptions& loop,
+          const std::vector<PosePrior>& priors)
       : steps_(steps),
         slam_(slam),
         o_(o),
         loop_(loop),
         poses_(std::move(poses)),
         vehicles_(std::move(vehicles)),
-        closures_(closures) {
+        closures_(closures),
+        priors_(priors) {
+    std::erase_if(
+        priors_, [&](const PosePrior& p) { return p.step < 0 || size_t(p.step) >= poses_.size(); });
     std::erase_if(closures_, [&](const LoopClosure& c) {
       return c.from < 0 || c.to <= c.from || static_cast<size_t>(c.to) >= poses_.size();
     });
@@ -194,7 +198,15 @@ class Problem {
   PoseGraph graph(std::vector<int>* closure_factors = nullptr) const {
     PoseGraph g;
     for (const Pose2& p : poses_) g.add_pose(p);
-    g.fix_pose(0);
+    if (priors_.empty()) {
+      g.fix_pose(0);
+    } else {
+      // A saved map's frame (issue 20): its priors anchor the path, the first pose included.
+      const int origin = g.add_pose(Pose2());
+      g.fix_pose(origin);
+      for (const PosePrior& p : priors_)
+        g.add_motion(origin, p.step, p.pose, p.covariance, o_.refine_huber);
+    }
     for (const Pose2& v : vehicles_) g.add_vehicle(v);
     // The calibration's prior: zero, within a few per cent (held at zero when off).
     if (o_.refine_odometry_calibration) g.enable_calibration(Vec3(0.05, 0.05, 0.01), calibration_);
@@ -240,6 +252,7 @@ class Problem {
   std::vector<Pose2> poses_;
   std::vector<Pose2> vehicles_;
   std::vector<LoopClosure> closures_;
+  std::vector<PosePrior> priors_;
   int dropped_ = 0;
   std::vector<Pose2> motion_;
   std::vector<Mat3> motion_cov_;
@@ -257,14 +270,13 @@ class Problem {
 // fused one's 0.04 m. Where the two end within the margin the odometry's is kept: on
 // freiburg-campus with an exact odometry the fused start ended 0.4 % cheaper and 2.6 m off it
 // (the scan links' noise outdoors is more than their covariance says). *fused tells which won.
-std::unique_ptr<Problem> solve_motion_only(const RefinementSteps& steps,
-                                           const std::vector<Pose2>& initial_poses,
-                                           const SlamOptions& slam, const MappingOptions& options,
-                                           const std::vector<LoopClosure>& closures,
-                                           const LoopClosureOptions& loop, bool* fused = nullptr) {
+std::unique_ptr<Problem> solve_motion_only(
+    const RefinementSteps& steps, const std::vector<Pose2>& initial_poses, const SlamOptions& slam,
+    const MappingOptions& options, const std::vector<LoopClosure>& closures,
+    const LoopClosureOptions& loop, const std::vector<PosePrior>& priors, bool* fused = nullptr) {
   auto solve_from = [&](bool from_fused) {
     auto p = std::make_unique<Problem>(steps, slam, options, initial_poses, std::vector<Pose2>{},
-                                       closures, loop);
+                                       closures, loop, priors);
     p->restart_from(p->motion_chain(from_fused), Vec3::Zero());
     p->solve();
     return p;
@@ -286,17 +298,19 @@ std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<Pose2>& initial_poses,
                                     const SlamOptions& slam, const MappingOptions& options,
                                     const std::vector<LoopClosure>& closures,
-                                    const LoopClosureOptions& loop, bool* fused_start) {
+                                    const LoopClosureOptions& loop, bool* fused_start,
+                                    const std::vector<PosePrior>& priors) {
   if (fused_start) *fused_start = false;
   if (steps.size() < 2 || steps.size() != initial_poses.size()) return initial_poses;
-  return solve_motion_only(steps, initial_poses, slam, options, closures, loop, fused_start)
+  return solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, fused_start)
       ->poses();
 }
 
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options, const std::vector<LoopClosure>& closures,
-                         const LoopClosureOptions& loop, std::optional<bool> fused_start) {
+                         const LoopClosureOptions& loop, std::optional<bool> fused_start,
+                         const std::vector<PosePrior>& priors) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
@@ -312,7 +326,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
     // dead-reckoned path.
     if (options.refine_from_odometry) {
       bool fused = false;
-      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused);
+      const auto p =
+          solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, &fused);
       out.fused_start = fused;
       out.step_poses = p->poses();
       out.closures = p->closures();
@@ -325,13 +340,13 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   // (solve_motion_only), from which the vehicles are placed.
   if (options.refine_from_odometry && !fused_start) {
     bool fused = false;
-    solve_motion_only(steps, initial_poses, slam, options, closures, loop, &fused);
+    solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, &fused);
     fused_start = fused;
   }
   out.fused_start = fused_start.value_or(false);
   auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
     auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles,
-                                             closures, loop);
+                                             closures, loop, priors);
     if (from_odometry) {
       problem->associate();  // with the filter's path, to place the vehicles from the new one
       problem->restart_from(problem->motion_chain(*fused_start), Vec3::Zero());

@@ -20,11 +20,13 @@
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/geometry/pose2.h"
 #include "core/graph/loop_closure.h"
 #include "core/mapping/mapping_options.h"
+#include "core/mapping/pose_prior.h"
 #include "core/mapping/refinement_step.h"
 #include "core/slam/slam_options.h"
 
@@ -64,6 +66,18 @@ struct MapRefinement {
   int audited = 0;
   int audit_dropped = 0;
   int duplicates_merged = 0;  // vehicles merged into another afterwards (duplicate_vehicles.h)
+  // A run localised in a saved map (issue 20; set by the caller): steps tried, priors (matches
+  // against the saved structure used), matches refused by the gate and the priors' mean score.
+  // The run's frame -> the saved map's (nullopt: the start was not found; see refused).
+  std::optional<Pose2> saved_map_transform;
+  bool saved_map_relocalised = false;  // the start was unknown and found by relocalisation
+  double saved_map_relocalise_score = 0.0;
+  double saved_map_alternative_score = 0.0;  // the best pose 1 m or more from it
+  std::string saved_map_refused;             // why the unknown start was not found ("" if found)
+  int saved_map_steps = 0;
+  int saved_map_priors = 0;
+  int saved_map_gated = 0;  // accepted matches the tracking's gate refused
+  double saved_map_score = 0.0;
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and
@@ -80,12 +94,15 @@ struct MapRefinement {
 // steps, initial poses and closures (motion_only_path's, or an earlier MapRefinement's): the
 // vehicles do not enter that decision, so a second refinement without some of them need not
 // solve the motion factors twice again. nullopt: decided here.
+// `priors` (pose_prior.h; a saved map's, issue 20): absolute robust factors on step poses; with
+// any, the first step is not held fixed.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options,
                          const std::vector<LoopClosure>& closures = {},
                          const LoopClosureOptions& loop = {},
-                         std::optional<bool> fused_start = std::nullopt);
+                         std::optional<bool> fused_start = std::nullopt,
+                         const std::vector<PosePrior>& priors = {});
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
 // dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`
@@ -95,6 +112,7 @@ std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const SlamOptions& slam, const MappingOptions& options,
                                     const std::vector<LoopClosure>& closures = {},
                                     const LoopClosureOptions& loop = {},
-                                    bool* fused_start = nullptr);
+                                    bool* fused_start = nullptr,
+                                    const std::vector<PosePrior>& priors = {});
 
 }  // namespace parkmap

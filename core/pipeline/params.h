@@ -10,6 +10,7 @@
 #include "core/grid/grid_options.h"
 #include "core/mapping/mapping_options.h"
 #include "core/pipeline/pipeline_options.h"
+#include "core/revisit/revisit_options.h"
 #include "core/scan/segmentation_options.h"
 #include "core/scanmatch/scan_match_options.h"
 #include "core/slam/slam_options.h"
@@ -29,6 +30,7 @@ struct Params {
   ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
   LoopClosureOptions loop;     // loop closure in the refinement's pose graph (issue 18)
   GridOptions grid;            // the occupancy grid of the static structure (issue 18)
+  RevisitOptions revisit;      // a later visit localised in a saved map (issue 20)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>
@@ -45,6 +47,7 @@ struct Params {
     v.group("scanmatch", scanmatch);
     v.group("loop", loop);
     v.group("grid", grid);
+    v.group("revisit", revisit);
   }
 };
 

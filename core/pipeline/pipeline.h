@@ -26,6 +26,7 @@
 #include "core/pipeline/params.h"
 #include "core/pipeline/scan_links.h"
 #include "core/pipeline/structure_context.h"
+#include "core/revisit/saved_map_structure.h"
 #include "core/slam/fast_slam.h"
 
 namespace parkmap {
@@ -48,6 +49,14 @@ class Pipeline {
   // step's observations (map_refinement.h); `refinement` (optional) receives its report.
   VehicleMap build_map(const std::string& source_log = "",
                        MapRefinement* refinement = nullptr) const;
+
+  // A later visit (issue 20): call before the first step. The final map and trajectory come out
+  // in `saved`'s frame: the run starts at saved->initial_pose there, and its refinement is
+  // anchored by matching every update step's scan against the saved structure
+  // (core/revisit/map_localisation.h). The filter itself, and the frames it streams, stay in
+  // the run's own frame (first pose at the origin). Needs mapping.refine_scan_links (the steps'
+  // scan points).
+  void localise_in(std::shared_ptr<const SavedMapStructure> saved) { saved_ = std::move(saved); }
 
   const Params& params() const { return params_; }
   const FastSlam& slam() const { return slam_; }
@@ -115,6 +124,7 @@ class Pipeline {
   std::shared_ptr<const Frame> last_;
   // Every update step's observations, for the refinement of the final map (map_refinement.h).
   RefinementSteps steps_;
+  std::shared_ptr<const SavedMapStructure> saved_;  // a saved map to localise in (issue 20)
 };
 
 }  // namespace parkmap

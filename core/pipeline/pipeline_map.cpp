@@ -10,6 +10,7 @@
 #include "core/mapping/map_refinement.h"
 #include "core/pipeline/motion_source.h"
 #include "core/pipeline/pipeline.h"
+#include "core/revisit/saved_map_start.h"
 
 namespace parkmap {
 namespace {
@@ -40,7 +41,7 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
 // the same start as `r`: the filter's `poses` and the vehicles' `initial` poses).
 void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
                const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
-               VehicleMap& map, MapRefinement& r) {
+               const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
   if (map.vehicles.empty()) return;
   const std::vector<AuditScan> scans = audit_scans(steps, r.step_poses, map.trajectory);
   std::vector<AuditedVehicle> boxes;
@@ -60,7 +61,7 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   if (dropped > 0) {
     map.vehicles = std::move(kept);
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start);
+                   r.fused_start, priors);
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -70,7 +71,8 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
 // refinement runs again from its own solution, so the duplicate's observations go to the
 // vehicle that stays.
 void merge_duplicates(const RefinementSteps& steps, const Params& params,
-                      const std::vector<LoopClosure>& closures, VehicleMap& map, MapRefinement& r) {
+                      const std::vector<LoopClosure>& closures,
+                      const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
   if (map.vehicles.size() < 2) return;
   std::vector<MapVehicle> refined = map.vehicles;
   for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
@@ -81,7 +83,7 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     for (const MapVehicle& v : refined) start.push_back(v.pose);
     const MapRefinement before = r;
     r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop);
+                   params.loop, std::nullopt, priors);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;
     map.vehicles = std::move(refined);
@@ -148,7 +150,8 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   if (scan_links_) {
     const std::optional<Pose2> linked_odometry = s.linked ? s.odometry : std::optional<Pose2>();
     s.scan_link = scan_links_->link(scan, linked_odometry, mean_trajectory_.back().pose);
-    if (params_.loop.enabled || audits(params_)) s.scan_points = scan_links_->last_points();
+    if (params_.loop.enabled || audits(params_) || saved_)
+      s.scan_points = scan_links_->last_points();
     scan_link_ = make_scan_link_view(scans_, scan_links_->last_match(), s.scan_link.has_value(),
                                      *scan_links_->last_points(), scan_links_->submap(),
                                      scan_links_->last_in_submap(), mean_trajectory_.back().pose);
@@ -172,6 +175,22 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   poses.reserve(steps_.size());
   for (const auto& s : steps_) poses.push_back(map.trajectory[static_cast<size_t>(s->scan)].pose);
   for (const MapVehicle& v : map.vehicles) vehicles.push_back(v.pose);
+  // `poses` stay in the run's frame (the correction of the scans between steps below is
+  // measured from them); the refinement starts from `start`, in the world frame of the output:
+  // the run's, or a saved map's (issue 20), where the steps are localised first.
+  std::vector<Pose2> start = poses;
+  std::vector<PosePrior> priors;
+  SavedMapStart saved;
+  if (saved_) {
+    saved = start_in_saved_map(steps_, poses, *saved_, params_);
+    // Not found (an unknown start refused as ambiguous): the caller reports it; the run's own
+    // frame stays.
+    if (saved.transform) {
+      for (Pose2& p : start) p = *saved.transform * p;
+      for (Pose2& v : vehicles) v = *saved.transform * v;
+      priors = saved.localisation.priors;
+    }
+  }
   // Loop closures (issue 18), searched from the path of the motion factors (odometry and scan
   // links), then again from that path corrected by the closures found.
   std::vector<LoopClosure> closures;
@@ -184,8 +203,8 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     for (const auto& s : steps_) points.push_back(s->scan_points);
     for (int round = 0; round < params_.loop.rounds; ++round) {
       bool fused = false;
-      const std::vector<Pose2> path = motion_only_path(steps_, poses, params_.slam, params_.mapping,
-                                                       closures, params_.loop, &fused);
+      const std::vector<Pose2> path = motion_only_path(steps_, start, params_.slam, params_.mapping,
+                                                       closures, params_.loop, &fused, priors);
       const LoopClosureSearch found =
           find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
       loops.merge(found);
@@ -194,11 +213,22 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
       if (found.accepted.empty()) break;
     }
   }
-  MapRefinement r = refine_map(steps_, poses, vehicles, params_.slam, params_.mapping, closures,
-                               params_.loop, fused_start);
-  if (audits(params_)) audit_map(steps_, params_, poses, vehicles, closures, map, r);
+  MapRefinement r = refine_map(steps_, start, vehicles, params_.slam, params_.mapping, closures,
+                               params_.loop, fused_start, priors);
+  if (audits(params_)) audit_map(steps_, params_, start, vehicles, closures, priors, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
-    merge_duplicates(steps_, params_, closures, map, r);
+    merge_duplicates(steps_, params_, closures, priors, map, r);
+  if (saved_) {
+    r.saved_map_transform = saved.transform;
+    r.saved_map_relocalised = saved.relocalised;
+    r.saved_map_relocalise_score = saved.relocalisation.score;
+    r.saved_map_alternative_score = saved.relocalisation.alternative_score;
+    r.saved_map_refused = saved.relocalisation.refused;
+    r.saved_map_steps = saved.localisation.steps;
+    r.saved_map_priors = static_cast<int>(saved.localisation.priors.size());
+    r.saved_map_gated = saved.localisation.gated;
+    r.saved_map_score = saved.localisation.mean_score;
+  }
   // The closures the graph dropped are refused candidates too (for drawing).
   for (const LoopClosure& c : closures) {
     const bool kept = std::any_of(r.closures.begin(), r.closures.end(), [&](const LoopClosure& k) {
@@ -231,12 +261,27 @@ VehicleMap Pipeline::build_map(const std::string& source_log, MapRefinement* ref
   VehicleMap map = *merge_map();
   map.source_log = source_log;
   map.trajectory = smoothed_trajectory();
+  MapRefinement r;
   if (!trees_ && params_.mapping.refine_passes > 0) {
     const auto t0 = std::chrono::steady_clock::now();
-    MapRefinement r = refine(map);
+    r = refine(map);
     r.elapsed_ms = ms_since(t0);
-    if (refinement) *refinement = std::move(r);
   }
+  // In a saved map's frame without a refinement to localise (too short a run, or refinement
+  // off): the run's frame moved to the given start; an unknown one cannot be found.
+  if (saved_ && r.steps == 0) {
+    if (saved_->initial_pose) {
+      for (MapVehicle& v : map.vehicles) {
+        v.pose = *saved_->initial_pose * v.pose;
+        v.pose.theta = normalize_axis(v.pose.theta);
+      }
+      for (TimedPose& p : map.trajectory) p.pose = *saved_->initial_pose * p.pose;
+      r.saved_map_transform = saved_->initial_pose;
+    } else {
+      r.saved_map_refused = "too short a run to relocalise";
+    }
+  }
+  if (refinement) *refinement = std::move(r);
   return map;
 }
 
