@@ -78,6 +78,9 @@ find_package(Ceres 2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# WGS84 <-> local frame of the GeoJSON export (core/geometry/geodetic.cpp): Debian
+# libgeographiclib-dev. Its FindGeographicLib.cmake sets no target; its pkg-config file does.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

@@ -1,60 +1,58 @@
 #include "core/geometry/geodetic.h"
 
-#include <Eigen/Geometry>
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
 
 #include "core/geometry/angle.h"
+
+// The ellipsoid maths is GeographicLib's (Karney; Debian libgeographiclib-dev): its geocentric
+// conversion is exact to a few nanometres everywhere, including near the poles and the centre,
+// where a hand-written iteration needs care. This file only maps the local map frame onto the
+// east-north plane and fixes the conventions of geodetic.h.
 
 namespace parkmap {
 
 namespace {
 
-constexpr double kE2 = kWgs84F * (2.0 - kWgs84F);  // first eccentricity squared
+// GeographicLib returns longitudes in [-180, 180]; geodetic.h promises (-180, 180].
+double wrap_lon_deg(double lon_deg) { return lon_deg <= -180.0 ? lon_deg + 360.0 : lon_deg; }
 
-// Prime vertical radius of curvature at latitude phi.
-double prime_vertical_radius(double phi_rad) {
-  const double s = std::sin(phi_rad);
-  return kWgs84A_m / std::sqrt(1.0 - kE2 * s * s);
+const GeographicLib::Geocentric& wgs84() {
+  // The same ellipsoid as kWgs84A_m / kWgs84F (NIMA TR8350.2); construction is cheap, but one
+  // shared const instance is also thread-safe (Geocentric's methods are const).
+  static const GeographicLib::Geocentric earth(kWgs84A_m, kWgs84F);
+  return earth;
 }
 
-// Rows: the east, north and up unit vectors at the origin, in ECEF.
-Eigen::Matrix3d ecef_to_enu_rotation(const LatLon& origin) {
-  const double phi = deg2rad(origin.lat_deg), lam = deg2rad(origin.lon_deg);
-  const double sp = std::sin(phi), cp = std::cos(phi), sl = std::sin(lam), cl = std::cos(lam);
-  Eigen::Matrix3d r;
-  r << -sl, cl, 0.0,           //
-      -sp * cl, -sp * sl, cp,  //
-      cp * cl, cp * sl, sp;
-  return r;
+GeographicLib::LocalCartesian tangent_plane(const GeoOrigin& o) {
+  return GeographicLib::LocalCartesian(o.lat_deg, o.lon_deg, 0.0, wgs84());
+}
+
+// The point of the ellipsoid below the tangent-plane point (east, north, up = 0).
+LatLon from_tangent_plane(const GeographicLib::LocalCartesian& plane, const Eigen::Vector2d& en) {
+  LatLon p;
+  double h = 0.0;
+  plane.Reverse(en.x(), en.y(), 0.0, p.lat_deg, p.lon_deg, h);
+  p.lon_deg = wrap_lon_deg(p.lon_deg);
+  return p;
 }
 
 }  // namespace
 
 Eigen::Vector3d geodetic_to_ecef(const LatLon& p, double h_m) {
-  const double phi = deg2rad(p.lat_deg), lam = deg2rad(p.lon_deg);
-  const double n = prime_vertical_radius(phi);
-  return {(n + h_m) * std::cos(phi) * std::cos(lam), (n + h_m) * std::cos(phi) * std::sin(lam),
-          (n * (1.0 - kE2) + h_m) * std::sin(phi)};
+  Eigen::Vector3d e;
+  wgs84().Forward(p.lat_deg, p.lon_deg, h_m, e.x(), e.y(), e.z());
+  return e;
 }
 
 LatLon ecef_to_geodetic(const Eigen::Vector3d& e, double* h_m) {
-  const double p = std::hypot(e.x(), e.y());
-  const double lam = std::atan2(e.y(), e.x());
-  // Fixed-point iteration on latitude (Heiskanen & Moritz, Physical Geodesy, 5-36): it converges
-  // quadratically near the surface; a few steps reach machine precision.
-  double phi = std::atan2(e.z(), p * (1.0 - kE2));
+  LatLon p;
   double h = 0.0;
-  for (int k = 0; k < 10; ++k) {
-    const double n = prime_vertical_radius(phi);
-    const double sp = std::sin(phi), cp = std::cos(phi);
-    h = cp > 0.5 ? p / cp - n : e.z() / sp - n * (1.0 - kE2);
-    const double next = std::atan2(e.z(), p * (1.0 - kE2 * n / (n + h)));
-    const bool done = std::abs(next - phi) < 1e-14;
-    phi = next;
-    if (done) break;
-  }
+  wgs84().Reverse(e.x(), e.y(), e.z(), p.lat_deg, p.lon_deg, h);
+  p.lon_deg = wrap_lon_deg(p.lon_deg);
   if (h_m) *h_m = h;
-  return {rad2deg(phi), rad2deg(normalize_angle(lam))};
+  return p;
 }
 
 Eigen::Vector2d local_to_east_north(const GeoOrigin& o, const Eigen::Vector2d& l) {
@@ -71,27 +69,23 @@ Eigen::Vector2d east_north_to_local(const GeoOrigin& o, const Eigen::Vector2d& e
 }
 
 LatLon local_to_wgs84(const GeoOrigin& o, const Eigen::Vector2d& local_m) {
-  const LatLon origin{o.lat_deg, o.lon_deg};
-  const Eigen::Vector2d en = local_to_east_north(o, local_m);
-  const Eigen::Vector3d ecef = geodetic_to_ecef(origin) + ecef_to_enu_rotation(origin).transpose() *
-                                                              Eigen::Vector3d(en.x(), en.y(), 0.0);
-  return ecef_to_geodetic(ecef);
+  return from_tangent_plane(tangent_plane(o), local_to_east_north(o, local_m));
 }
 
 Eigen::Vector2d wgs84_to_local(const GeoOrigin& o, const LatLon& p) {
-  const LatLon origin{o.lat_deg, o.lon_deg};
-  const Eigen::Matrix3d r = ecef_to_enu_rotation(origin);
-  const Eigen::Vector3d o_ecef = geodetic_to_ecef(origin);
+  const GeographicLib::LocalCartesian plane = tangent_plane(o);
   auto orthogonal = [&](const LatLon& q) -> Eigen::Vector2d {
-    return east_north_to_local(o, (r * (geodetic_to_ecef(q) - o_ecef)).head<2>());
+    double e = 0.0, n = 0.0, u = 0.0;
+    plane.Forward(q.lat_deg, q.lon_deg, 0.0, e, n, u);
+    return {e, n};
   };
-  // The orthogonal projection onto the tangent plane is not exactly the inverse of the
-  // projection along the ellipsoid normal used by local_to_wgs84 (they differ by ~1e-5 m at
-  // 1 km); two Newton-like corrections make the pair inverse to < 1e-9 m.
+  // LocalCartesian::Forward projects orthogonally onto the tangent plane, which is not exactly
+  // the inverse of the projection along the ellipsoid normal used by local_to_wgs84 (they
+  // differ by ~1e-5 m at 1 km); two Newton-like corrections make the pair inverse to < 1e-9 m.
   const Eigen::Vector2d target = orthogonal(p);
-  Eigen::Vector2d l = target;
-  for (int k = 0; k < 3; ++k) l += target - orthogonal(local_to_wgs84(o, l));
-  return l;
+  Eigen::Vector2d en = target;
+  for (int k = 0; k < 3; ++k) en += target - orthogonal(from_tangent_plane(plane, en));
+  return east_north_to_local(o, en);
 }
 
 }  // namespace parkmap

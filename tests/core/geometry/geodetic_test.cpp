@@ -3,6 +3,7 @@
 #include "core/geometry/angle.h"
 
 #include <gtest/gtest.h>
+#include <GeographicLib/Constants.hpp>
 
 namespace parkmap {
 namespace {
@@ -15,6 +16,18 @@ namespace {
 constexpr double kDegLonEquator_m = 111319.4908;
 constexpr double kDegLat45_m = 111131.777;
 constexpr double kDegLon45_m = 78846.835;
+
+TEST(Geodetic, EllipsoidIsGeographicLibsWgs84) {
+  // geodetic.h's public constants and the ellipsoid GeographicLib computes with are one.
+  EXPECT_EQ(kWgs84A_m, GeographicLib::Constants::WGS84_a());
+  EXPECT_EQ(kWgs84F, GeographicLib::Constants::WGS84_f());
+}
+
+TEST(Geodetic, LongitudeIsInTheHalfOpenRange) {
+  // (-180, 180]: the antimeridian is +180, never -180.
+  EXPECT_EQ(ecef_to_geodetic(geodetic_to_ecef({10.0, 180.0})).lon_deg, 180.0);
+  EXPECT_EQ(ecef_to_geodetic(geodetic_to_ecef({10.0, -180.0})).lon_deg, 180.0);
+}
 
 TEST(Geodetic, EcefOfKnownPoints) {
   const Eigen::Vector3d e0 = geodetic_to_ecef({0.0, 0.0});
