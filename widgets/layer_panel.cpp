@@ -58,4 +58,10 @@ LayerPanel::LayerPanel(SceneView* scene, QWidget* parent) : QWidget(parent) {
   column->addStretch(1);
 }
 
+void LayerPanel::set_applicable(LayerId id, const QString& why) {
+  QCheckBox* box = boxes_[static_cast<size_t>(id)];
+  box->setVisible(why.isEmpty());
+  box->setToolTip(why.isEmpty() ? tr("--layers name: %1").arg(box->objectName()) : why);
+}
+
 }  // namespace parkmap

@@ -22,6 +22,9 @@ class LayerPanel : public QWidget {
  public:
   explicit LayerPanel(SceneView* scene, QWidget* parent = nullptr);
   QCheckBox* check_box(LayerId id) const { return boxes_[static_cast<size_t>(id)]; }
+  // A layer that does not apply to the open log (`why` not empty) is left out of the list (and
+  // the scene does not draw it: SceneView::set_layer_applicable); empty `why` lists it again.
+  void set_applicable(LayerId id, const QString& why);
 
  private:
   std::array<QCheckBox*, kLayerCount> boxes_{};

@@ -62,6 +62,7 @@ void ParamPanel::build() {
     if (f.group != current_group) {
       current_group = f.group;
       auto* box = new QGroupBox(QString::fromStdString(f.group), content);
+      groups_[f.group] = box;
       grid = new QGridLayout(box);
       grid->setColumnStretch(1, 1);
       groups->addWidget(box);
@@ -77,6 +78,8 @@ void ParamPanel::build() {
     label->setToolTip(tip);
     grid->addWidget(label, r, 0);
     Editor& e = editors_[i];
+    e.label = label;
+    e.tip = tip;
     const int idx = static_cast<int>(i);
     if (f.type == ParamField::Type::kBool) {
       e.check = new QCheckBox(grid->parentWidget());
@@ -116,6 +119,46 @@ void ParamPanel::build() {
   }
   groups->addStretch(1);
   for (size_t i = 0; i < fields.size(); ++i) show_value(static_cast<int>(i));
+}
+
+void ParamPanel::set_inapplicable(const std::map<std::string, QString>& why) {
+  const auto& fields = model_.fields();
+  std::map<std::string, std::pair<int, QString>> off_in_group;  // group -> (count, a reason)
+  std::map<std::string, int> in_group;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    const Editor& e = editors_[i];
+    const auto it = why.find(fields[i].dotted());
+    const bool on = it == why.end();
+    const QString tip = on ? e.tip : it->second + QStringLiteral("\n\n") + e.tip;
+    ++in_group[fields[i].group];
+    if (!on) {
+      auto& g = off_in_group[fields[i].group];
+      ++g.first;
+      g.second = it->second;
+    }
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{e.label, e.slider, e.dspin, e.ispin, e.check}) {
+      if (!w) continue;
+      w->setEnabled(on);
+      w->setToolTip(tip);
+    }
+  }
+  for (const auto& [group, box] : groups_) {
+    const auto off = off_in_group.find(group);
+    const bool all_off = off != off_in_group.end() && off->second.first == in_group[group];
+    box->setEnabled(!all_off);
+    box->setTitle(all_off ? tr("%1 (no effect on this log)").arg(QString::fromStdString(group))
+                          : QString::fromStdString(group));
+    box->setToolTip(all_off ? off->second.second : QString());
+  }
+}
+
+bool ParamPanel::field_enabled(const std::string& dotted) const {
+  const auto i = model_.find(dotted);
+  if (!i) return false;
+  const Editor& e = editors_[static_cast<size_t>(*i)];
+  const QWidget* w = e.slider ? static_cast<QWidget*>(e.slider) : e.check;
+  return w && w->isEnabledTo(this);
 }
 
 void ParamPanel::show_value(int i) {

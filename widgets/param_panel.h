@@ -5,12 +5,16 @@
 // defaults. GUI thread only.
 #include <QString>
 #include <QWidget>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "widgets/param_model.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
 class QSlider;
 class QSpinBox;
 
@@ -34,6 +38,13 @@ class ParamPanel : public QWidget {
   bool save_preset(const QString& path, QString* error) const;
   void reset_to_defaults() { set_params(Params{}); }
 
+  // Disables the editors of the fields in `why` (dotted name -> why it has no effect, shown as
+  // their tooltip) and enables every other; a group whose fields all have no effect is
+  // disabled as a whole, its title saying so. The values stay (a preset keeps them).
+  void set_inapplicable(const std::map<std::string, QString>& why);
+  // Whether a field's editors are enabled (false for unknown names).
+  bool field_enabled(const std::string& dotted) const;
+
   // The editors of a field, for tests (null when the field has no such editor).
   QSlider* slider(const std::string& dotted) const;
   QCheckBox* check_box(const std::string& dotted) const;
@@ -45,6 +56,8 @@ class ParamPanel : public QWidget {
 
  private:
   struct Editor {
+    QLabel* label = nullptr;
+    QString tip;  // the field's own tooltip (meaning, name, range)
     QSlider* slider = nullptr;
     QDoubleSpinBox* dspin = nullptr;
     QSpinBox* ispin = nullptr;
@@ -58,6 +71,7 @@ class ParamPanel : public QWidget {
 
   ParamModel model_;
   std::vector<Editor> editors_;
+  std::map<std::string, QGroupBox*> groups_;
   bool updating_ = false;
 };
 

@@ -24,6 +24,7 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent) {
   // small per-layer z of layer_infos() makes the order hold in the top-down view too.
   for (const auto& info : layer_infos()) {
     auto layer = std::make_unique<SceneLayer>(info.id);
+    layer->set_visible(info.on_by_default);
     renderer()->AddActor(layer->actor());
     layers_[slot(info.id)] = std::move(layer);
   }
@@ -80,7 +81,7 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
     renderer()->AddActor2D(a);
     pool.push_back(a);
   }
-  const bool visible = layer_visible(id);
+  const bool visible = layer_drawn(id);
   for (size_t i = 0; i < pool.size(); ++i) {
     if (i < labels.size()) {
       pool[i]->SetInput(labels[i].text.c_str());
@@ -98,12 +99,23 @@ int SceneView::label_count(LayerId id) const { return labels_used_[slot(id)]; }
 void SceneView::set_layer_visible(LayerId id, bool visible) {
   if (layer(id).visible() == visible) return;
   layer(id).set_visible(visible);
-  auto& pool = labels_[slot(id)];
-  for (size_t i = 0; i < pool.size(); ++i) {
-    pool[i]->SetVisibility(visible && static_cast<int>(i) < labels_used_[slot(id)]);
-  }
+  show_labels(id);
   request_render();
   emit layer_visibility_changed(id, visible);
+}
+
+void SceneView::set_layer_applicable(LayerId id, bool applicable) {
+  if (layer(id).applicable() == applicable) return;
+  layer(id).set_applicable(applicable);
+  show_labels(id);
+  request_render();
+}
+
+void SceneView::show_labels(LayerId id) {
+  auto& pool = labels_[slot(id)];
+  for (size_t i = 0; i < pool.size(); ++i) {
+    pool[i]->SetVisibility(layer(id).drawn() && static_cast<int>(i) < labels_used_[slot(id)]);
+  }
 }
 
 bool SceneView::layer_visible(LayerId id) const { return layer(id).visible(); }

@@ -25,8 +25,14 @@ class SceneView : public VtkView {
   const SceneLayer& layer(LayerId id) const;
   void set_layer_data(LayerId id, vtkSmartPointer<vtkPolyData> poly);
 
+  // The user's choice of a layer (menus, legend, --layers); kept while a layer does not apply.
   void set_layer_visible(LayerId id, bool visible);
   bool layer_visible(LayerId id) const;
+  // Whether a layer applies to the open log (false: not drawn, whatever its visibility).
+  void set_layer_applicable(LayerId id, bool applicable);
+  bool layer_applicable(LayerId id) const { return layer(id).applicable(); }
+  // Visible and applicable: what the view draws.
+  bool layer_drawn(LayerId id) const { return layer(id).drawn(); }
 
   // Text labels of a layer (map vehicle ids), shown with the layer.
   void set_layer_labels(LayerId id, const std::vector<SceneLabel>& labels);
@@ -44,6 +50,8 @@ class SceneView : public VtkView {
   void prepare_render(bool interactive) override;
 
  private:
+  void show_labels(LayerId id);  // a layer's labels follow whether it is drawn
+
   std::array<std::unique_ptr<SceneLayer>, kLayerCount> layers_;  // indexed by LayerId
   std::unique_ptr<SceneLayer> overlay_;
   // Label actors per layer, reused between frames (grown as needed, extra ones hidden).

@@ -9,6 +9,17 @@
 
 namespace parkmap {
 
+double TimePlot::top_of(std::vector<double> ys) {
+  if (ys.empty()) return 0.0;
+  const double max = *std::max_element(ys.begin(), ys.end());
+  // A few outliers (the first scan's warm-up takes 100 times a typical one) would flatten the
+  // rest to the floor: above twice the 99th percentile the scale stops and they are clipped.
+  const auto k = static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(ys.size() - 1));
+  std::nth_element(ys.begin(), ys.begin() + k, ys.end());
+  const double robust = 2.0 * ys[static_cast<size_t>(k)];
+  return 1.1 * (robust > 0.0 ? std::min(max, robust) : max);
+}
+
 TimePlot::TimePlot(const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
   // Three plots share the statistics dock with its read-outs, above the layers' legend.
   setMinimumSize(200, 85);
@@ -47,14 +58,16 @@ void TimePlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette::background());
   const QRectF area = QRectF(rect()).adjusted(44, 18, -8, -16);
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y1 = 0.0;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  std::vector<double> ys;
   for (const auto& s : series_) {
     for (const auto& q : s.samples) {
       x0 = std::min(x0, q.x());
       x1 = std::max(x1, q.x());
-      y1 = std::max(y1, q.y());
+      ys.push_back(q.y());
     }
   }
+  const double y1 = top_of(ys);
   p.setPen(palette::robot());
   QString legend = title_;
   for (const auto& s : series_) {
@@ -65,8 +78,13 @@ void TimePlot::paintEvent(QPaintEvent*) {
   p.drawText(QRectF(4, 2, width() - 8, 16), Qt::AlignLeft | Qt::AlignVCenter, legend);
   p.setPen(QColor(150, 150, 150));
   p.drawRect(area);
-  if (!(x1 > x0) || !(y1 > 0.0)) return;
-  y1 *= 1.1;
+  if (!(x1 > x0)) {
+    // Fewer than two samples: say so instead of an empty frame that looks like a failure.
+    p.setPen(QColor(120, 120, 120));
+    p.drawText(area, Qt::AlignCenter, empty_text_);
+    return;
+  }
+  if (!(y1 > 0.0)) return;
   p.setPen(palette::robot());
   p.drawText(QRectF(0, area.top() - 6, 40, 12), Qt::AlignRight | Qt::AlignVCenter,
              QString::number(y1, 'g', 3));
@@ -80,7 +98,7 @@ void TimePlot::paintEvent(QPaintEvent*) {
     bool first = true;
     for (const auto& q : s.samples) {
       const QPointF pt(area.left() + (q.x() - x0) / (x1 - x0) * area.width(),
-                       area.bottom() - q.y() / y1 * area.height());
+                       area.bottom() - std::min(q.y(), y1) / y1 * area.height());
       if (first) {
         path.moveTo(pt);
         first = false;

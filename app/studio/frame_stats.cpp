@@ -5,6 +5,11 @@
 
 namespace parkmap::studio {
 
+namespace {
+// Samples drawn per series at most (TimePlot's default capacity).
+constexpr int64_t kPlotSamples = 2000;
+}  // namespace
+
 void RateMeter::add(int index) {
   const double now = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
   if (!recent_.empty() && index < recent_.back().second) recent_.clear();  // seek backwards
@@ -35,23 +40,10 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
                        .arg(d->hypotheses.size())
                        .arg(d->accepted_count()));
   }
-  TimePlot* timing = view.timing_plot();
-  TimePlot* neff = view.neff_plot();
-  if (detect_series_ < 0) {
-    detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
-    slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
-    map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
-    neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
-    match_series_ = view.match_plot()->add_series(QObject::tr("score"), palette::matched_scan());
-  }
-  const double t = frame.t_s - frame.t0_s;
-  timing->add_sample(detect_series_, t, frame.detect_ms);
+  plot_history(view, frame);
   const Frame* f = frame.pipeline.get();
   if (!f) return;
-  timing->add_sample(slam_series_, t, f->timings.slam_ms);
-  timing->add_sample(map_series_, t, f->timings.map_ms);
-  neff->add_sample(neff_series_, t, f->neff);
-  show_matching(view, *f, t);
+  show_matching(view, *f);
   view.set_value(QObject::tr("timings"), QObject::tr("detect %1, slam %2, map %3, total %4 ms")
                                              .arg(f->timings.detect_ms, 0, 'f', 2)
                                              .arg(f->timings.slam_ms, 0, 'f', 2)
@@ -87,7 +79,47 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
   }
 }
 
-void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
+void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
+  TimePlot* timing = view.timing_plot();
+  TimePlot* neff = view.neff_plot();
+  TimePlot* match = view.match_plot();
+  if (detect_series_ < 0) {
+    detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
+    slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
+    map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
+    neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
+    match_series_ = match->add_series(QObject::tr("score"), palette::matched_scan());
+    for (TimePlot* p : {timing, neff, match})
+      p->set_empty_text(QObject::tr("no samples up to this scan"));
+  }
+  const RunHistory* h = frame.history.get();
+  const uint64_t generation = h ? h->generation() : 0;
+  if (h != plotted_history_ || generation != plotted_generation_ || frame.index < plotted_to_) {
+    for (TimePlot* p : {timing, neff, match}) p->clear();
+    plotted_history_ = h;
+    plotted_generation_ = generation;
+    plotted_to_ = -1;
+    plotted_link_ = -1;
+  }
+  if (!h || frame.index <= plotted_to_) return;
+  // Only the tail the plots keep is worth drawing (a long log after a seek to its end).
+  const int64_t first = std::max<int64_t>(plotted_to_ + 1, frame.index + 1 - kPlotSamples);
+  for (const RunSample& s : h->samples(first, frame.index)) {
+    if (!s.valid) continue;
+    timing->add_sample(detect_series_, s.t_s, s.detect_ms);
+    timing->add_sample(slam_series_, s.t_s, s.slam_ms);
+    timing->add_sample(map_series_, s.t_s, s.map_ms);
+    neff->add_sample(neff_series_, s.t_s, s.neff);
+    // One point per update step: the scan link changes only there.
+    if (s.link_scan >= 0 && s.link_scan != plotted_link_) {
+      plotted_link_ = s.link_scan;
+      match->add_sample(match_series_, s.t_s, s.link_score);
+    }
+  }
+  plotted_to_ = frame.index;
+}
+
+void FrameStats::show_matching(StatsView& view, const Frame& f) {
   const ScanLinkView* link = f.scan_link.get();
   const size_t rejected = f.rejected_links ? f.rejected_links->size() : 0;
   if (!link) {
@@ -103,10 +135,6 @@ void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
                                                   .arg(outcome)
                                                   .arg(link->scan)
                                                   .arg(rejected));
-    if (link->scan != plotted_link_) {
-      plotted_link_ = link->scan;
-      view.match_plot()->add_sample(match_series_, t, link->match.score);
-    }
   }
   if (const LoopClosureView* loops = f.loop_closures.get()) {
     const int accepted = loops->accepted_count();

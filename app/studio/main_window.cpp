@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/recent_files.h"
 #include "app/studio/serial_live_session.h"
 #include "widgets/histogram_view.h"
 #include "widgets/histogram_volume_view.h"
@@ -246,6 +247,10 @@ void MainWindow::apply_layers(const std::vector<LayerId>& visible) {
 void MainWindow::on_log_opened(const QString& name, int scans, double duration_s,
                                const QString& summary) {
   setWindowTitle(QStringLiteral("%1 - parkmap-studio").arg(name));
+  if (persist_ && !log_path_.isEmpty()) {
+    QSettings s;
+    RecentFiles(s).add(log_path_);
+  }
   statusBar()->showMessage(tr("%1: %2").arg(name, summary), 10000);
   playback_->set_range(scans, 0.0, duration_s);
   shown_scan_count_ = scans;
@@ -306,6 +311,8 @@ bool MainWindow::redraw_if_newer() {
 }
 
 void MainWindow::show_frame(const StudioFrame& frame) {
+  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty()};
+  if (!traits_applied_ || traits != traits_) apply_log_traits(traits);
   frame_scene_.show(*scene_, frame);
   if (fit_pending_) {
     fit_to_frame();
@@ -329,6 +336,21 @@ void MainWindow::show_frame(const StudioFrame& frame) {
     stats_clock_.start();
     frame_stats_.show(*stats_, frame);
   }
+}
+
+void MainWindow::apply_log_traits(const LogTraits& traits) {
+  traits_ = traits;
+  traits_applied_ = true;
+  for (const auto& info : layer_infos()) {
+    const QString why = layer_inapplicable_reason(info.id, traits);
+    scene_->set_layer_applicable(info.id, why.isEmpty());
+    layers_->set_applicable(info.id, why);
+    if (QAction* a = layer_action(info.id)) {
+      a->setEnabled(why.isEmpty());
+      a->setToolTip(why);
+    }
+  }
+  params_->set_inapplicable(inapplicable_params(traits.landmarks));
 }
 
 void MainWindow::fit_to_frame() {

@@ -7,12 +7,14 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QThread>
+#include <array>
 #include <memory>
 
 #include "app/studio/frame_mailbox.h"
 #include "app/studio/frame_marks.h"
 #include "app/studio/frame_scene.h"
 #include "app/studio/frame_stats.h"
+#include "app/studio/log_applicability.h"
 #include "app/studio/serial_settings.h"
 #include "app/studio/state_export.h"
 #include "app/studio/studio_options.h"
@@ -95,6 +97,19 @@ class MainWindow : public QMainWindow {
   // The frame on screen (null before the first).
   std::shared_ptr<const StudioFrame> shown_frame() const { return shown_; }
 
+  LayerPanel* layer_panel() const { return layers_; }
+  // View > Layers' action of a layer (disabled, with a tooltip, when it does not apply).
+  QAction* layer_action(LayerId id) const { return layer_actions_[static_cast<size_t>(id)]; }
+  // What the shown log holds; its layers and parameters that do not apply are hidden or
+  // disabled (log_applicability.h). Applied when a frame of another kind of log is shown.
+  const LogTraits& log_traits() const { return traits_; }
+  void apply_log_traits(const LogTraits& traits);
+  // File > Open recent (filled from QSettings when it opens; fill_recent_menu() does it now).
+  QMenu* recent_menu() const { return recent_menu_; }
+  void fill_recent_menu();
+  // Help > Keyboard shortcuts: a non-modal dialog listing them (shortcuts_dialog.h).
+  void show_shortcuts();
+
  signals:
   void frame_shown(int index);
   void log_opened(QString name, int scans);
@@ -133,7 +148,11 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QAction* measure_action_ = nullptr;
   QTimer* redraw_timer_ = nullptr;
-  QMenu* live_menu_ = nullptr;         // built by build_menus()
+  QMenu* live_menu_ = nullptr;                         // built by build_menus()
+  QMenu* recent_menu_ = nullptr;                       // built by build_menus()
+  std::array<QAction*, kLayerCount> layer_actions_{};  // built by build_menus()
+  LogTraits traits_;
+  bool traits_applied_ = false;
   SerialLiveSession* live_ = nullptr;  // destroyed before the worker
   StateExportRequest last_export_;     // the export dialog's last choices
   FrameScene frame_scene_;

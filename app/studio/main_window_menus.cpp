@@ -6,9 +6,13 @@
 #include <QShortcut>
 #include <QStatusBar>
 
+#include <QFileInfo>
+
 #include "app/studio/export_dialog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/recent_files.h"
+#include "app/studio/shortcuts_dialog.h"
 #include "widgets/param_panel.h"
 #include "widgets/playback_bar.h"
 #include "widgets/scene_view.h"
@@ -24,16 +28,8 @@ void MainWindow::build_menus() {
                                      tr("Logs (*.log *.gz *.zip *.txt *.pklog);;All files (*)"));
     if (!path.isEmpty()) open_log(path);
   });
-  QMenu* recent = file->addMenu(tr("Open &recent"));
-  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
-    recent->clear();
-    const QString last = QSettings().value("files/last_log").toString();
-    if (last.isEmpty()) {
-      recent->addAction(tr("(none)"))->setEnabled(false);
-    } else {
-      recent->addAction(last, this, [this, last] { open_log(last); });
-    }
-  });
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fill_recent_menu);
   file->addSeparator();
   file->addAction(tr("&Load parameters..."), this, [this] {
     QSettings s;
@@ -62,9 +58,11 @@ void MainWindow::build_menus() {
     scene_->set_camera_mode(on ? VtkView::CameraMode::kOrbit3D : VtkView::CameraMode::kTopDown2D);
   });
   QMenu* layers = view->addMenu(tr("&Layers"));
+  layers->setToolTipsVisible(true);  // a disabled layer says why it does not apply
   for (const auto& info : layer_infos()) {
     auto* a = layers->addAction(
         QString::fromUtf8(info.label.data(), static_cast<int>(info.label.size())));
+    layer_actions_[static_cast<size_t>(info.id)] = a;
     a->setCheckable(true);
     a->setChecked(scene_->layer_visible(info.id));
     const LayerId id = info.id;
@@ -81,6 +79,44 @@ void MainWindow::build_menus() {
   measure_action_->setShortcut(QKeySequence(Qt::Key_M));
   measure_action_->setCheckable(true);
   connect(measure_action_, &QAction::toggled, this, &MainWindow::set_measuring);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keyboard shortcuts"), QKeySequence::HelpContents, this,
+                  &MainWindow::show_shortcuts);
+}
+
+void MainWindow::fill_recent_menu() {
+  recent_menu_->clear();
+  QSettings s;
+  RecentFiles recent(s);
+  const QStringList dropped = recent.drop_missing();
+  if (!dropped.isEmpty()) {
+    statusBar()->showMessage(
+        tr("Removed from the recent files (not found): %1").arg(dropped.join(QStringLiteral(", "))),
+        15000);
+  }
+  const QStringList paths = recent.paths();
+  if (paths.isEmpty()) recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  for (int i = 0; i < paths.size(); ++i) {
+    const QString path = paths[i];
+    const QFileInfo info(path);
+    auto* a = recent_menu_->addAction(
+        QStringLiteral("&%1 %2  (%3)").arg(i + 1).arg(info.fileName(), info.absolutePath()), this,
+        [this, path] { open_log(path); });
+    a->setData(path);
+  }
+  if (paths.isEmpty()) return;
+  recent_menu_->addSeparator();
+  recent_menu_->addAction(tr("Clear the list"), this, [] {
+    QSettings settings;
+    RecentFiles(settings).clear();
+  });
+}
+
+void MainWindow::show_shortcuts() {
+  auto* dialog = new ShortcutsDialog(window_shortcuts(*this), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();  // not modal: does not block tests or headless runs
 }
 
 void MainWindow::show_export_dialog() {
@@ -96,16 +132,21 @@ void MainWindow::show_export_dialog() {
 }
 
 void MainWindow::build_shortcuts() {
-  auto add = [this](QKeySequence key, auto fn) {
+  auto add = [this](QKeySequence key, const QString& what, auto fn) {
     auto* sc = new QShortcut(key, this);
     sc->setContext(Qt::WindowShortcut);
+    sc->setProperty(kShortcutDescription, what);  // listed by Help > Keyboard shortcuts
     connect(sc, &QShortcut::activated, this, fn);
   };
-  add(QKeySequence(Qt::Key_Space), [this] { playback_->playing() ? pause() : play(); });
-  add(QKeySequence(Qt::Key_Right), [this] { emit playback_->step_requested(1); });
-  add(QKeySequence(Qt::Key_Left), [this] { emit playback_->step_requested(-1); });
-  add(QKeySequence(Qt::SHIFT | Qt::Key_Right), [this] { emit playback_->step_requested(10); });
-  add(QKeySequence(Qt::SHIFT | Qt::Key_Left), [this] { emit playback_->step_requested(-10); });
+  add(QKeySequence(Qt::Key_Space), tr("Play / pause"),
+      [this] { playback_->playing() ? pause() : play(); });
+  add(QKeySequence(Qt::Key_Right), tr("Next scan"), [this] { emit playback_->step_requested(1); });
+  add(QKeySequence(Qt::Key_Left), tr("Previous scan"),
+      [this] { emit playback_->step_requested(-1); });
+  add(QKeySequence(Qt::SHIFT | Qt::Key_Right), tr("10 scans forward"),
+      [this] { emit playback_->step_requested(10); });
+  add(QKeySequence(Qt::SHIFT | Qt::Key_Left), tr("10 scans back"),
+      [this] { emit playback_->step_requested(-10); });
 }
 
 }  // namespace parkmap::studio

@@ -15,6 +15,7 @@ void PipelineRunner::reset(const Params& params) {
   pipeline_.emplace(params);
   checkpoints_.clear();
   recent_.clear();
+  history_->reset();
 }
 
 std::shared_ptr<const Frame> PipelineRunner::recent(int index) const {
@@ -51,6 +52,7 @@ std::shared_ptr<const Frame> PipelineRunner::frame_at(
     const ScanRecord& r = *log.records[static_cast<size_t>(i)];
     last = pipeline_->step(r.scan, r.odometry);
     ++steps_total_;
+    history_->set(i, run_sample(*last, log.records.front()->scan.t_s));
     recent_.push_back(last);
     if (recent_.size() > kRecentFrames) recent_.pop_front();
     const int done = static_cast<int>(i) + 1 - start;

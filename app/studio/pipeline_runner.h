@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "app/studio/loaded_log.h"
+#include "app/studio/run_history.h"
 #include "core/pipeline/pipeline.h"
 
 namespace parkmap::studio {
@@ -37,6 +38,8 @@ class PipelineRunner {
   // Pipeline steps taken since construction (every reset and re-run included).
   int64_t steps_total() const { return steps_total_; }
   const Pipeline& pipeline() const { return *pipeline_; }
+  // A sample per scan stepped since the last reset (shared with the UI thread: thread-safe).
+  std::shared_ptr<const RunHistory> history() const { return history_; }
   // The merged map of the scans stepped so far (section 4), with the mean trajectory;
   // `refinement` (optional) receives the refinement's report (Pipeline::build_map).
   VehicleMap build_map(const std::string& source_log, MapRefinement* refinement = nullptr) const {
@@ -52,6 +55,7 @@ class PipelineRunner {
   std::map<int64_t, Pipeline> checkpoints_;  // position -> state before stepping that scan
   std::deque<std::shared_ptr<const Frame>> recent_;
   int64_t steps_total_ = 0;
+  std::shared_ptr<RunHistory> history_ = std::make_shared<RunHistory>();
 };
 
 }  // namespace parkmap::studio

@@ -256,7 +256,10 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
   f->vehicle = runner_.params().vehicle;
+  f->landmarks =
+      runner_.params().pipeline.landmarks == 1 ? LandmarkKind::kTrees : LandmarkKind::kVehicles;
   f->gps = log_.gps;
+  f->history = runner_.history();
   f->robot_world = frame ? frame->mean_pose : log_.odometry_world[i];
   f->sensor_world = frame ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
   f->detection = frame ? frame->detection : nullptr;

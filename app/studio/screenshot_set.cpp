@@ -40,12 +40,6 @@ void hypothesis_bounds(const StudioFrame& f, Eigen::Vector2d& lo, Eigen::Vector2
   if (!any) scan_bounds(f, lo, hi);
 }
 
-std::vector<LayerId> all_layers() {
-  std::vector<LayerId> v;
-  for (const auto& i : layer_infos()) v.push_back(i.id);
-  return v;
-}
-
 }  // namespace
 
 const std::vector<QString>& screenshot_set_names() {
@@ -89,7 +83,7 @@ bool ScreenshotSet::choose_frame(QString* error) {
 QWidget* ScreenshotSet::stage(const QString& name, QString* error) {
   if (name == "overview.png") {
     if (!show(best_, error)) return nullptr;
-    w_.apply_layers(options_.layers ? *options_.layers : all_layers());
+    w_.apply_layers(options_.layers ? *options_.layers : default_layers());
     w_.fit_to_frame();
     return &w_;
   }

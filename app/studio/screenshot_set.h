@@ -1,6 +1,6 @@
 #pragma once
 // --screenshots DIR: the README set of the real window, written by one headless run:
-//   overview.png     the whole window on a busy scan (all layers)
+//   overview.png     the whole window on a busy scan (the default layers, or --layers)
 //   gating.png       the scene zoomed on that scan's hypotheses: accepted and rejected gating
 //                    boxes with the segments and the scan
 //   histogram.png    the pose-histogram heat map of that scan (max over theta, peaks marked)

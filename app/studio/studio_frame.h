@@ -3,11 +3,13 @@
 // pipeline runs) the pipeline's Frame. Immutable once published; shared between threads.
 #include <memory>
 
+#include "app/studio/run_history.h"
 #include "core/detection/detection.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/geometry/pose2.h"
 #include "core/io/gps.h"
 #include "core/io/scan_record.h"
+#include "core/landmark/landmark_kind.h"
 #include "core/pipeline/frame.h"
 
 namespace parkmap::studio {
@@ -30,6 +32,10 @@ struct StudioFrame {
   double detect_ms = 0.0;                 // time the pipeline's detection took
   std::shared_ptr<const Frame> pipeline;  // the pipeline's frame (SLAM, map); may be null
   VehicleModelOptions vehicle;            // the vehicle size the pipeline assumed
+  // What the pipeline maps on this log (pipeline.landmarks resolved for the log).
+  LandmarkKind landmarks = LandmarkKind::kVehicles;
+  // The run's per-scan samples so far (statistics plots); shared, thread-safe, still growing.
+  std::shared_ptr<const RunHistory> history;
   // The log's GPS fixes (null without GPS), shared by every frame of the log.
   std::shared_ptr<const std::vector<GpsFix>> gps;
 };

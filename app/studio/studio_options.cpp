@@ -49,7 +49,11 @@ std::string studio_usage() {
         "                     instead of the current scan\n"
         "  --layers L,...     visible scene layers:";
   for (const auto& info : layer_infos()) os << ' ' << info.name;
-  os << "\n"
+  os << "\n                     (default: all but";
+  for (const auto& info : layer_infos()) {
+    if (!info.on_by_default) os << ' ' << info.name;
+  }
+  os << ")\n"
         "  --screenshots DIR  write the README screenshot set into DIR and exit\n"
         "  --help, --version\n";
   return os.str();

@@ -34,7 +34,7 @@ struct StudioOptions {
   QSize size{1600, 1000};       // window size for screenshots
   bool fit_map = false;         // --screenshot frames the whole map so far, not the scan
   std::string screenshots_dir;  // write the README set and exit
-  std::optional<std::vector<LayerId>> layers;  // visible scene layers (default: all)
+  std::optional<std::vector<LayerId>> layers;  // visible scene layers (default: default_layers())
   bool help = false;
   bool version = false;
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
+#include <QGroupBox>
 #include <QSignalSpy>
 #include <QSlider>
 
@@ -75,6 +76,46 @@ TEST(ParamPanel, PresetsRoundTripAndResetToDefaults) {
   EXPECT_FALSE(panel.load_preset(bad, &error));
   EXPECT_TRUE(error.contains("gating.support_threshold")) << error.toStdString();
   EXPECT_DOUBLE_EQ(panel.params().gating.support_threshold, 0.42);
+}
+
+TEST(ParamPanel, FieldsWithoutEffectAreDisabledAndSayWhy) {
+  PARKMAP_REQUIRE_DISPLAY();
+  ParamPanel panel;
+  std::map<std::string, QString> off;
+  for (const auto& f : panel.model().fields()) {
+    if (f.group == "tree") off[f.dotted()] = "trees only";
+  }
+  off["slam.association_radius_m"] = "replaced";
+  panel.set_inapplicable(off);
+  EXPECT_FALSE(panel.field_enabled("tree.max_range_m"));
+  EXPECT_FALSE(panel.field_enabled("slam.association_radius_m"));
+  EXPECT_TRUE(panel.field_enabled("slam.particles"));
+  EXPECT_TRUE(panel.field_enabled("histogram.peak_threshold"));
+  EXPECT_FALSE(panel.field_enabled("no.such_field"));
+  QSlider* radius = panel.slider("slam.association_radius_m");
+  ASSERT_NE(radius, nullptr);
+  EXPECT_TRUE(radius->toolTip().startsWith("replaced")) << radius->toolTip().toStdString();
+  EXPECT_TRUE(radius->toolTip().contains("slam.association_radius_m"));  // its own tip follows
+  // A group with no field in effect says so in its title; a partly affected one does not.
+  QGroupBox* tree = nullptr;
+  QGroupBox* slam = nullptr;
+  for (QGroupBox* g : panel.findChildren<QGroupBox*>()) {
+    if (g->title().startsWith("tree")) tree = g;
+    if (g->title().startsWith("slam")) slam = g;
+  }
+  ASSERT_TRUE(tree && slam);
+  EXPECT_FALSE(tree->isEnabled());
+  EXPECT_TRUE(tree->title().contains("no effect")) << tree->title().toStdString();
+  EXPECT_TRUE(slam->isEnabled());
+  EXPECT_EQ(slam->title(), QString("slam"));
+  // Applicable again: everything back, values untouched.
+  const double radius_value = panel.params().slam.association_radius_m;
+  panel.set_inapplicable({});
+  EXPECT_TRUE(panel.field_enabled("tree.max_range_m"));
+  EXPECT_TRUE(tree->isEnabled());
+  EXPECT_EQ(tree->title(), QString("tree"));
+  EXPECT_FALSE(radius->toolTip().startsWith("replaced"));
+  EXPECT_DOUBLE_EQ(panel.params().slam.association_radius_m, radius_value);
 }
 
 }  // namespace

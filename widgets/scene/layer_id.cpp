@@ -12,8 +12,8 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
       {LayerId::kScanMatch, "scan-match", "Scan match", 0.025},
       {LayerId::kSegments, "segments", "Segments", 0.03},
-      {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04},
-      {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05},
+      {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04, false},
+      {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05, false},
       {LayerId::kAccepted, "accepted", "Accepted (gating boxes)", 0.06},
       {LayerId::kTrunks, "trunks", "Tree trunks (this scan)", 0.065},
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
@@ -32,6 +32,14 @@ const LayerInfo& layer_info(LayerId id) {
     if (info.id == id) return info;
   }
   return layer_infos().front();
+}
+
+std::vector<LayerId> default_layers() {
+  std::vector<LayerId> out;
+  for (const auto& info : layer_infos()) {
+    if (info.on_by_default) out.push_back(info.id);
+  }
+  return out;
 }
 
 std::optional<LayerId> layer_from_name(std::string_view name) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace parkmap {
 
@@ -35,11 +36,17 @@ struct LayerInfo {
   std::string_view name;   // command-line name
   std::string_view label;  // legend / menu label
   double z_m;              // draw height: later layers over earlier ones in the top-down view
+  // Shown when the studio starts: the layers that read at a glance. The others (stage-1
+  // hypotheses and rejected boxes, which outnumber the accepted ones several times and hide
+  // them) are one click away in the legend.
+  bool on_by_default = true;
 };
 
 // In draw order.
 const std::array<LayerInfo, kLayerCount>& layer_infos();
 const LayerInfo& layer_info(LayerId id);
+// The layers with on_by_default, in draw order.
+std::vector<LayerId> default_layers();
 std::optional<LayerId> layer_from_name(std::string_view name);
 // The legend colour of a layer (from widgets/palette.h).
 QColor layer_color(LayerId id);

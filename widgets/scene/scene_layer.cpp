@@ -78,8 +78,14 @@ void SceneLayer::set_coarse(bool coarse) {
   if (actor_->GetMapper() != want) actor_->SetMapper(want);
 }
 
-void SceneLayer::set_visible(bool visible) { actor_->SetVisibility(visible); }
-bool SceneLayer::visible() const { return actor_->GetVisibility() != 0; }
+void SceneLayer::set_visible(bool visible) {
+  visible_ = visible;
+  actor_->SetVisibility(drawn());
+}
+void SceneLayer::set_applicable(bool applicable) {
+  applicable_ = applicable;
+  actor_->SetVisibility(drawn());
+}
 void SceneLayer::set_point_size(double px) {
   actor_->GetProperty()->SetPointSize(static_cast<float>(px));
 }

@@ -34,8 +34,13 @@ class SceneLayer {
   void set_coarse(bool coarse);
   bool coarse() const { return coarse_; }
 
+  // Visibility is the user's choice (visible) and whether the layer applies to the open log
+  // (applicable, e.g. no GPS layer without GPS fixes); the actor is drawn when both hold.
   void set_visible(bool visible);
-  bool visible() const;
+  bool visible() const { return visible_; }
+  void set_applicable(bool applicable);
+  bool applicable() const { return applicable_; }
+  bool drawn() const { return visible_ && applicable_; }
   void set_point_size(double px);
   void set_line_width(double px);
 
@@ -49,6 +54,8 @@ class SceneLayer {
   // A mapper of its own keeps the decimated copy's GPU buffers across switches.
   vtkSmartPointer<vtkPolyDataMapper> lod_mapper_;
   bool coarse_ = false;
+  bool visible_ = true;
+  bool applicable_ = true;
 };
 
 }  // namespace parkmap
