@@ -63,9 +63,13 @@ if(PARKMAP_BUILD_STUDIO)
   set(PARKMAP_TEST_PCH ${PARKMAP_TEST_PCH} ${PARKMAP_QT_PCH})
   parkmap_add_test_group(widgets parkmap_widgets_tests widgets ${gui_libs})
   parkmap_add_test_group(app parkmap_app_tests app/studio ${gui_libs})
-  # The studio live test drives the parkmap-lms-sim executable on a pseudo-terminal.
+  # The studio live test drives the parkmap-lms-sim executable on a pseudo-terminal; the truth
+  # test compares with the parkmap executable's eval-detect.
   if(TARGET parkmap_app_tests AND TARGET parkmap-lms-sim)
     add_dependencies(parkmap_app_tests parkmap-lms-sim)
+  endif()
+  if(TARGET parkmap_app_tests AND TARGET parkmap)
+    add_dependencies(parkmap_app_tests parkmap)
   endif()
   parkmap_add_test_group(serial parkmap_serial_tests app/serial ${gui_libs})
 endif()

@@ -32,6 +32,11 @@ inline QColor submap_origin() { return QColor(40, 50, 150); }
 inline QColor grid_occupied() { return QColor(120, 110, 100); }
 inline QColor background() { return QColor(250, 250, 247); }
 inline QColor measure() { return QColor(230, 0, 230); }
+// Against a ground truth: accepted boxes that match a truth vehicle, accepted boxes that match
+// none (false), and seen truth vehicles no accepted box matches (missed, dashed).
+inline QColor truth_matched() { return QColor(0, 110, 255); }
+inline QColor truth_false() { return QColor(235, 0, 120); }
+inline QColor truth_missed() { return QColor(235, 0, 120); }
 
 // Distinct colours for clusters, cycling.
 QColor cluster(int index);

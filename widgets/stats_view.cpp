@@ -20,6 +20,14 @@ StatsView::StatsView(QWidget* parent) : QWidget(parent) {
   match_ = new TimePlot(tr("scan-match score"), this);
   column->addWidget(timing_, 1);
   column->addWidget(match_, 1);
+  truth_ = new TimePlot(tr("vs truth, running"), this);
+  truth_->setVisible(false);  // shown with a truth (set_truth_plot_visible)
+  column->addWidget(truth_, 1);
+}
+
+void StatsView::set_truth_plot_visible(bool on) {
+  // isHidden, not isVisible: the panel itself may not be shown yet.
+  if (truth_->isHidden() == on) truth_->setVisible(on);
 }
 
 void StatsView::set_value(const QString& key, const QString& text) {

@@ -1,7 +1,7 @@
 #pragma once
 // StatsView: the statistics panel: named read-outs (scan index and time, per-stage timings,
-// rate, Neff, landmark and vehicle counts, scan match) above plots of Neff, the timings and the
-// scan-match score over time.
+// rate, Neff, landmark and vehicle counts, scan match, scores against a truth) above plots of
+// Neff, the timings, the scan-match score and (with a truth) the running scores over time.
 // GUI thread only.
 #include <QString>
 #include <QWidget>
@@ -26,6 +26,9 @@ class StatsView : public QWidget {
   TimePlot* neff_plot() const { return neff_; }
   TimePlot* timing_plot() const { return timing_; }
   TimePlot* match_plot() const { return match_; }
+  // Running precision, recall and centre error against a ground truth; hidden until shown.
+  TimePlot* truth_plot() const { return truth_; }
+  void set_truth_plot_visible(bool on);
 
  private:
   QFormLayout* form_ = nullptr;
@@ -33,6 +36,7 @@ class StatsView : public QWidget {
   TimePlot* neff_ = nullptr;
   TimePlot* timing_ = nullptr;
   TimePlot* match_ = nullptr;
+  TimePlot* truth_ = nullptr;
 };
 
 }  // namespace parkmap

@@ -21,8 +21,8 @@ double TimePlot::top_of(std::vector<double> ys) {
 }
 
 TimePlot::TimePlot(const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
-  // Three plots share the statistics dock with its read-outs, above the layers' legend.
-  setMinimumSize(200, 85);
+  // Up to four plots share the statistics dock with its read-outs, below the layers' legend.
+  setMinimumSize(200, 56);
 }
 
 int TimePlot::add_series(const QString& name, const QColor& color) {

@@ -7,6 +7,7 @@
 #include "widgets/scene/match_layers.h"
 #include "widgets/scene/slam_layers.h"
 #include "widgets/scene/tree_layers.h"
+#include "widgets/scene/truth_layers.h"
 
 namespace parkmap::studio {
 
@@ -54,6 +55,10 @@ void FrameScene::show(SceneView& view, const StudioFrame& frame) {
             [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, true, z); });
   set_layer(view, LayerId::kRejected,
             [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, false, z); });
+  set_layer(view, LayerId::kTruth, [&](PolyBuilder& b, double z) {
+    if (frame.score)
+      add_truth_scores(b, *det, frame.score->vehicles, frame.score->errors, sensor, z);
+  });
 }
 
 void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {

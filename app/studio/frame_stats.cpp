@@ -41,6 +41,7 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
                        .arg(d->accepted_count()));
   }
   plot_history(view, frame);
+  show_truth(view, frame);
   const Frame* f = frame.pipeline.get();
   if (!f) return;
   show_matching(view, *f);
@@ -83,29 +84,48 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
   TimePlot* timing = view.timing_plot();
   TimePlot* neff = view.neff_plot();
   TimePlot* match = view.match_plot();
+  TimePlot* truth = view.truth_plot();
   if (detect_series_ < 0) {
     detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
     slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
     map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
     neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
     match_series_ = match->add_series(QObject::tr("score"), palette::matched_scan());
-    for (TimePlot* p : {timing, neff, match})
+    precision_series_ = truth->add_series(QObject::tr("precision"), palette::truth_matched());
+    recall_series_ = truth->add_series(QObject::tr("recall"), palette::truth_false());
+    centre_series_ = truth->add_series(QObject::tr("centre err m"), palette::robot());
+    for (TimePlot* p : {timing, neff, match, truth})
       p->set_empty_text(QObject::tr("no samples up to this scan"));
   }
   const RunHistory* h = frame.history.get();
   const uint64_t generation = h ? h->generation() : 0;
   if (h != plotted_history_ || generation != plotted_generation_ || frame.index < plotted_to_) {
-    for (TimePlot* p : {timing, neff, match}) p->clear();
+    for (TimePlot* p : {timing, neff, match, truth}) p->clear();
+    run1_ = run2_ = StageStats{};
+    run_scans_ = 0;
     plotted_history_ = h;
     plotted_generation_ = generation;
     plotted_to_ = -1;
     plotted_link_ = -1;
   }
   if (!h || frame.index <= plotted_to_) return;
-  // Only the tail the plots keep is worth drawing (a long log after a seek to its end).
-  const int64_t first = std::max<int64_t>(plotted_to_ + 1, frame.index + 1 - kPlotSamples);
-  for (const RunSample& s : h->samples(first, frame.index)) {
-    if (!s.valid) continue;
+  // Only the tail the plots keep is worth drawing (a long log after a seek to its end); the
+  // running scores need every scan.
+  const int64_t first_plotted = frame.index + 1 - kPlotSamples;
+  int64_t i = plotted_to_ + 1;
+  for (const RunSample& s : h->samples(plotted_to_ + 1, frame.index)) {
+    const bool plot = i++ >= first_plotted;
+    if (s.scored) {
+      add_stage(run1_, s.stage1);
+      add_stage(run2_, s.stage2);
+      ++run_scans_;
+      if (plot) {
+        truth->add_sample(precision_series_, s.t_s, run2_.precision());
+        truth->add_sample(recall_series_, s.t_s, run2_.recall());
+        truth->add_sample(centre_series_, s.t_s, run2_.mean_centre_err_m());
+      }
+    }
+    if (!s.valid || !plot) continue;
     timing->add_sample(detect_series_, s.t_s, s.detect_ms);
     timing->add_sample(slam_series_, s.t_s, s.slam_ms);
     timing->add_sample(map_series_, s.t_s, s.map_ms);
@@ -117,6 +137,37 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
     }
   }
   plotted_to_ = frame.index;
+}
+
+void FrameStats::show_truth(StatsView& view, const StudioFrame& frame) {
+  view.set_truth_plot_visible(frame.truth != nullptr);
+  if (!frame.truth) {
+    view.set_value(QObject::tr("truth"), QObject::tr("none (File > Open truth...)"));
+    return;
+  }
+  view.set_value(QObject::tr("truth"),
+                 QObject::tr("%1 vehicles, matched within 0.4 m and 8 deg (as eval-detect)")
+                     .arg(frame.truth->vehicles.size()));
+  auto scores = [](const StageStats& s) {
+    return QObject::tr("P %1 R %2 centre %3 m")
+        .arg(s.precision(), 0, 'f', 3)
+        .arg(s.recall(), 0, 'f', 3)
+        .arg(s.mean_centre_err_m(), 0, 'f', 3);
+  };
+  if (const ScanScore* s = frame.score.get()) {
+    view.set_value(QObject::tr("this scan"), QObject::tr("%1: %2 matched, %3 missed, %4 false")
+                                                 .arg(scores(s->eval.stage2))
+                                                 .arg(s->errors.matched.size())
+                                                 .arg(s->errors.missed.size())
+                                                 .arg(s->errors.false_accepted.size()));
+  } else {
+    view.set_value(QObject::tr("this scan"), QObject::tr("not scored (no truth pose or no "
+                                                         "vehicle detection)"));
+  }
+  view.set_value(QObject::tr("run so far"),
+                 frame.detection_is_current
+                     ? QObject::tr("%1 over %2 scans").arg(scores(run2_)).arg(run_scans_)
+                     : QObject::tr("re-running with the new options..."));
 }
 
 void FrameStats::show_matching(StatsView& view, const Frame& f) {

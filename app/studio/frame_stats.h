@@ -25,18 +25,30 @@ class RateMeter {
 // The read-outs and plots for `frame`. The plots show the run's history (frame.history) from
 // its first scan up to the frame's scan: after a seek or a re-run they are redrawn from the
 // history, while playing they are extended by the scans stepped since the last call.
+//
+// With a truth (frame.truth) it also shows this scan's scores (of the boxes drawn), the running
+// scores of stage 2 from the first scan to this one (summed from the history: what
+// `parkmap eval-detect` prints over the same scans and options) and plots them.
 class FrameStats {
  public:
   void show(StatsView& view, const StudioFrame& frame);
+  // The running totals shown (stages 1 and 2; scans scored), up to the last frame shown.
+  const StageStats& running_stage1() const { return run1_; }
+  const StageStats& running_stage2() const { return run2_; }
+  int64_t running_scans() const { return run_scans_; }
 
  private:
   void plot_history(StatsView& view, const StudioFrame& frame);
+  void show_truth(StatsView& view, const StudioFrame& frame);
   // The scan link's outcome and the loop closures.
   void show_matching(StatsView& view, const Frame& f);
 
   RateMeter rate_;
   int detect_series_ = -1, slam_series_ = -1, map_series_ = -1, neff_series_ = -1;
   int match_series_ = -1;
+  int precision_series_ = -1, recall_series_ = -1, centre_series_ = -1;
+  StageStats run1_, run2_;
+  int64_t run_scans_ = 0;
   const RunHistory* plotted_history_ = nullptr;  // identity only
   uint64_t plotted_generation_ = 0;
   int64_t plotted_to_ = -1;    // the last scan plotted

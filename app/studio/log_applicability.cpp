@@ -10,7 +10,7 @@ namespace {
 
 bool vehicle_detection_layer(LayerId id) {
   return id == LayerId::kSegments || id == LayerId::kHypotheses || id == LayerId::kAccepted ||
-         id == LayerId::kRejected;
+         id == LayerId::kRejected || id == LayerId::kTruth;
 }
 
 // Groups read only by the vehicle detector and the vehicle map (core/pipeline/pipeline.cpp
@@ -30,6 +30,8 @@ LandmarkKind resolved_landmarks(const Params& params, LandmarkKind suggested) {
 QString layer_inapplicable_reason(LayerId id, const LogTraits& traits) {
   const bool trees = traits.landmarks == LandmarkKind::kTrees;
   if (id == LayerId::kGps && !traits.has_gps) return QObject::tr("This log has no GPS fixes.");
+  if (id == LayerId::kTruth && !traits.has_truth)
+    return QObject::tr("No ground truth: File > Open truth, or NAME.truth.json beside NAME.log.");
   if (id == LayerId::kTrunks && !trees)
     return QObject::tr("This log maps vehicles, not tree trunks (pipeline.landmarks).");
   if (vehicle_detection_layer(id) && trees)

@@ -16,6 +16,7 @@ namespace parkmap::studio {
 struct LogTraits {
   LandmarkKind landmarks = LandmarkKind::kVehicles;  // what the pipeline maps on this log
   bool has_gps = false;                              // the log carries GPS fixes
+  bool has_truth = false;                            // a ground truth is loaded
   bool operator==(const LogTraits&) const = default;
 };
 

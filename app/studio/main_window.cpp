@@ -121,6 +121,9 @@ void MainWindow::build_docks() {
   layers_scroll->setWidget(layers_);
   layers_scroll->setWidgetResizable(true);
   layers_scroll->setFrameShape(QFrame::NoFrame);
+  // Enough of the legend to read at a glance when the statistics below grow (four plots with
+  // a truth).
+  layers_scroll->setMinimumHeight(130);
   dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
   stats_ = new StatsView(this);
   dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
@@ -155,6 +158,13 @@ void MainWindow::connect_worker() {
     emit failed(msg);
   });
   connect(worker_, &PipelineWorker::playing_changed, playback_, &PlaybackBar::set_playing);
+  connect(worker_, &PipelineWorker::truth_loaded, this, [this](const QString& name, int vehicles) {
+    statusBar()->showMessage(
+        tr("Truth %1: %2 vehicles; scores in the statistics panel").arg(name).arg(vehicles), 10000);
+    emit truth_loaded(name, vehicles);
+  });
+  connect(worker_, &PipelineWorker::truth_failed, this,
+          [this](const QString& msg) { show_warning(tr("Open truth"), msg); });
   connect(worker_, &PipelineWorker::log_loading, this, [this](const QString& name) {
     statusBar()->showMessage(tr("Reading %1 ...").arg(name));
   });
@@ -199,6 +209,11 @@ void MainWindow::open_log(const QString& path) {
     s.setValue("files/last_log", path);
     s.setValue("files/last_log_dir", QFileInfo(path).absolutePath());
   }
+}
+
+void MainWindow::open_truth(const QString& path) {
+  worker_->interrupt();
+  worker_->post([w = worker_, path] { w->load_truth(path); });
 }
 
 void MainWindow::connect_live(const SerialSettings& settings) { live_->connect_to(settings); }
@@ -311,7 +326,7 @@ bool MainWindow::redraw_if_newer() {
 }
 
 void MainWindow::show_frame(const StudioFrame& frame) {
-  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty()};
+  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty(), frame.truth != nullptr};
   if (!traits_applied_ || traits != traits_) apply_log_traits(traits);
   frame_scene_.show(*scene_, frame);
   if (fit_pending_) {

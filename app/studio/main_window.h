@@ -64,6 +64,10 @@ class MainWindow : public QMainWindow {
   void show_histogram_tab(int index);
 
   void open_log(const QString& path);
+  // Scores the log against a truth file (File > Open truth; NAME.truth.json beside NAME.log is
+  // loaded with the log): matched/false/missed boxes in the truth layer, scores in the
+  // statistics panel.
+  void open_truth(const QString& path);
   void seek(int index);
   void play();
   void pause();
@@ -113,6 +117,7 @@ class MainWindow : public QMainWindow {
  signals:
   void frame_shown(int index);
   void log_opened(QString name, int scans);
+  void truth_loaded(QString name, int vehicles);
   void failed(QString message);
   void exported(const StateExportResult& result);
 

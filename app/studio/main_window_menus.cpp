@@ -28,6 +28,13 @@ void MainWindow::build_menus() {
                                      tr("Logs (*.log *.gz *.zip *.txt *.pklog);;All files (*)"));
     if (!path.isEmpty()) open_log(path);
   });
+  file->addAction(tr("Open &truth..."), this, [this] {
+    QSettings s;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open truth"), s.value("files/last_log_dir").toString(),
+        tr("Truth (*.truth.json *.json);;All files (*)"));
+    if (!path.isEmpty()) open_truth(path);
+  });
   recent_menu_ = file->addMenu(tr("Open &recent"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fill_recent_menu);
   file->addSeparator();

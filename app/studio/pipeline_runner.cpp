@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "app/studio/truth_score.h"
+
 namespace parkmap::studio {
 
 namespace {
@@ -16,6 +18,12 @@ void PipelineRunner::reset(const Params& params) {
   checkpoints_.clear();
   recent_.clear();
   history_->reset();
+  scorer_.reset();
+}
+
+void PipelineRunner::set_truth(std::shared_ptr<const Truth> truth) {
+  truth_ = std::move(truth);
+  reset(params_);
 }
 
 std::shared_ptr<const Frame> PipelineRunner::recent(int index) const {
@@ -52,7 +60,20 @@ std::shared_ptr<const Frame> PipelineRunner::frame_at(
     const ScanRecord& r = *log.records[static_cast<size_t>(i)];
     last = pipeline_->step(r.scan, r.odometry);
     ++steps_total_;
-    history_->set(i, run_sample(*last, log.records.front()->scan.t_s));
+    RunSample sample = run_sample(*last, log.records.front()->scan.t_s);
+    if (truth_ && params_.pipeline.landmarks != 1) {
+      if (!scorer_) {
+        scorer_ =
+            std::make_unique<VehicleDetector>(params_.vehicle, params_.segmentation,
+                                              params_.histogram, params_.gating, params_.structure);
+      }
+      if (const auto s = score_scan(*truth_, r.scan, scorer_->detect(r.scan))) {
+        sample.scored = true;
+        sample.stage1 = s->eval.stage1;
+        sample.stage2 = s->eval.stage2;
+      }
+    }
+    history_->set(i, sample);
     recent_.push_back(last);
     if (recent_.size() > kRecentFrames) recent_.pop_front();
     const int done = static_cast<int>(i) + 1 - start;

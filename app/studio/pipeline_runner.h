@@ -12,7 +12,9 @@
 
 #include "app/studio/loaded_log.h"
 #include "app/studio/run_history.h"
+#include "core/detection/vehicle_detector.h"
 #include "core/pipeline/pipeline.h"
+#include "core/sim/truth.h"
 
 namespace parkmap::studio {
 
@@ -26,6 +28,12 @@ class PipelineRunner {
   // A fresh pipeline with `params` (drops checkpoints and kept frames).
   void reset(const Params& params);
   const Params& params() const { return params_; }
+  // Scores every scan stepped from now on against `truth` (null: none) into the history: the
+  // vehicle detector alone with params().vehicle .. structure on the scan, as
+  // `parkmap eval-detect` runs it (the pipeline's own detection also rejects by the structure
+  // of earlier scans). Not on tree logs. Starts a fresh run like reset().
+  void set_truth(std::shared_ptr<const Truth> truth);
+  const std::shared_ptr<const Truth>& truth() const { return truth_; }
 
   // The frame of scan `index` of `log`. `keep_going(done, total)` is called every few scans of
   // a long catch-up; returning false stops it (then nullptr is returned; the state stays
@@ -56,6 +64,8 @@ class PipelineRunner {
   std::deque<std::shared_ptr<const Frame>> recent_;
   int64_t steps_total_ = 0;
   std::shared_ptr<RunHistory> history_ = std::make_shared<RunHistory>();
+  std::shared_ptr<const Truth> truth_;
+  std::unique_ptr<VehicleDetector> scorer_;  // built on first use with params_
 };
 
 }  // namespace parkmap::studio

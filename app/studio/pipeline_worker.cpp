@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 #include <QTimer>
+#include <cstring>
 #include <exception>
 
 #include "core/grid/grid_builder.h"
@@ -67,13 +68,43 @@ void PipelineWorker::open_log(const QString& path) {
   live_ = false;
   current_ = -1;
   runner_.reset(pipeline_params());
+  truth_ = nullptr;
+  runner_.set_truth(nullptr);
   rerun_pending_ = false;
   QString summary =
       QStringLiteral("%1 scans, %2 s").arg(log_.size()).arg(log_.duration_s(), 0, 'f', 1);
   if (log_.stats.skipped > 0)
     summary += QStringLiteral(", %1 malformed lines skipped").arg(log_.stats.skipped);
   emit log_opened(QString::fromStdString(log_.name), log_.size(), log_.duration_s(), summary);
-  advance_to(0);
+  const QString truth = truth_beside(path);
+  if (!truth.isEmpty()) {
+    load_truth(truth);  // shows scan 0
+  } else {
+    advance_to(0);
+  }
+}
+
+void PipelineWorker::load_truth(const QString& path) {
+  try {
+    truth_ = std::make_shared<const Truth>(load_truth_file(path.toStdString()));
+  } catch (const std::exception& e) {
+    // Not `failed`: the log itself is fine and plays on without scores.
+    emit truth_failed(QString::fromStdString(e.what()));
+    if (current_ < 0 && !log_.records.empty()) advance_to(0);
+    return;
+  }
+  runner_.set_truth(truth_);
+  emit truth_loaded(QFileInfo(path).fileName(), static_cast<int>(truth_->vehicles.size()));
+  if (!log_.records.empty()) advance_to(std::max(current_, 0));
+}
+
+QString truth_beside(const QString& log_path) {
+  QString stem = log_path;
+  for (const char* ext : {".gz", ".log"}) {
+    if (stem.endsWith(QLatin1String(ext), Qt::CaseInsensitive)) stem.chop(int(std::strlen(ext)));
+  }
+  const QString truth = stem + QStringLiteral(".truth.json");
+  return QFileInfo::exists(truth) ? truth : QString();
 }
 
 void PipelineWorker::open_live(const QString& name) {
@@ -82,6 +113,8 @@ void PipelineWorker::open_live(const QString& name) {
   log_.name = name.toStdString();
   live_ = true;
   current_ = -1;
+  truth_ = nullptr;
+  runner_.set_truth(nullptr);
   runner_.reset(pipeline_params());
   emit log_opened(name, 0, 0.0, QStringLiteral("live"));
 }
@@ -274,6 +307,12 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
     last_inspect_s_ = now;
     f->detection = inspect(f->record->scan);
     f->detection_is_current = !rerun_pending_;
+  }
+  f->truth = truth_;
+  if (truth_ && vehicles && f->detection) {
+    // The boxes drawn, scored: with the current options at once after a slider change.
+    if (auto s = score_scan(*truth_, f->record->scan, *f->detection))
+      f->score = std::make_shared<const ScanScore>(std::move(*s));
   }
   shown_frame_ = std::move(frame);
   mailbox_->publish(std::move(f));

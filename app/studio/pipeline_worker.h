@@ -58,6 +58,10 @@ class PipelineWorker : public QObject {
   // Starts an empty live log (e.g. a serial scanner) fed by push_record(); it follows the
   // newest scan while playing.
   void open_live(const QString& name);
+  // Scores the open log's detections against a truth file (core/sim/truth.h) from now on and
+  // re-runs the log to the scan on screen; open_log() loads NAME.truth.json beside NAME.log
+  // (or NAME.log.gz) by itself. Emits truth_loaded, or truth_failed naming the file.
+  void load_truth(const QString& path);
   void push_record(ScanRecord record);
 
   void seek(int index);
@@ -85,6 +89,8 @@ class PipelineWorker : public QObject {
  signals:
   void log_loading(QString name);
   void log_opened(QString name, int scans, double duration_s, QString summary);
+  void truth_loaded(QString name, int vehicles);
+  void truth_failed(QString message);
   void failed(QString message);
   void playing_changed(bool playing);
   // A long computation (catching up to a scrub position) has done `done` of `total` scans.
@@ -119,6 +125,10 @@ class PipelineWorker : public QObject {
   std::unique_ptr<VehicleDetector> detector_;  // the inspection detector (keeps the histogram)
   double last_inspect_s_ = -1.0;
   std::shared_ptr<const Frame> shown_frame_;
+  std::shared_ptr<const Truth> truth_;
 };
+
+// NAME.truth.json beside NAME.log, NAME.log.gz or NAME.gz (empty when there is none).
+QString truth_beside(const QString& log_path);
 
 }  // namespace parkmap::studio

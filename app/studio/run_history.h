@@ -8,6 +8,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/detection/detection_eval.h"
 #include "core/pipeline/frame.h"
 
 namespace parkmap::studio {
@@ -19,6 +20,10 @@ struct RunSample {
   int64_t link_scan = -1;   // the scan of the last scan link (-1: none yet)
   double link_score = 0.0;  // its match score
   bool valid = false;       // false: this scan was not stepped since the last reset
+  // Against a truth (PipelineRunner::set_truth): this scan's detection scores, as
+  // `parkmap eval-detect` counts them (truth_score.h); summed over scans they are its totals.
+  bool scored = false;
+  StageStats stage1, stage2;
 };
 
 // The sample of a pipeline frame; `t0_s`: the log's first scan time.

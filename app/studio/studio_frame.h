@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/studio/run_history.h"
+#include "app/studio/truth_score.h"
 #include "core/detection/detection.h"
 #include "core/detection/vehicle_model_options.h"
 #include "core/geometry/pose2.h"
@@ -36,6 +37,11 @@ struct StudioFrame {
   LandmarkKind landmarks = LandmarkKind::kVehicles;
   // The run's per-scan samples so far (statistics plots); shared, thread-safe, still growing.
   std::shared_ptr<const RunHistory> history;
+  // The ground truth of the log (null without one; File > Open truth or NAME.truth.json beside
+  // NAME.log) and this scan's `detection` scored against it (null without a truth, on a tree
+  // log, or when the truth has no pose at this scan's time).
+  std::shared_ptr<const Truth> truth;
+  std::shared_ptr<const ScanScore> score;
   // The log's GPS fixes (null without GPS), shared by every frame of the log.
   std::shared_ptr<const std::vector<GpsFix>> gps;
 };

@@ -15,6 +15,7 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04, false},
       {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05, false},
       {LayerId::kAccepted, "accepted", "Accepted (gating boxes)", 0.06},
+      {LayerId::kTruth, "truth", "Truth: matched, false, missed", 0.062},
       {LayerId::kTrunks, "trunks", "Tree trunks (this scan)", 0.065},
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
@@ -85,6 +86,8 @@ QColor layer_color(LayerId id) {
       return palette::loop_accepted();
     case LayerId::kGrid:
       return palette::grid_occupied();
+    case LayerId::kTruth:
+      return palette::truth_matched();
   }
   return palette::scan_points();
 }

@@ -27,9 +27,10 @@ enum class LayerId {
   kScanMatch,       // the last update step's scan link: submap (faint) and matched scan
   kLoopClosures,    // the refinement's loop closures (accepted, refused) and submap origins
   kGrid,            // the final map's occupancy grid: the static structure's occupied cells
+  kTruth,           // detection against a ground truth: matched, false, missed (dashed) boxes
 };
 
-inline constexpr int kLayerCount = 17;
+inline constexpr int kLayerCount = 18;
 
 struct LayerInfo {
   LayerId id;

@@ -14,6 +14,9 @@ TEST(LogApplicability, LayersOfAVehicleLogWithoutGps) {
   const LogTraits vehicles{LandmarkKind::kVehicles, false};
   EXPECT_FALSE(layer_inapplicable_reason(LayerId::kTrunks, vehicles).isEmpty());
   EXPECT_TRUE(layer_inapplicable_reason(LayerId::kGps, vehicles).contains("GPS"));
+  EXPECT_TRUE(layer_inapplicable_reason(LayerId::kTruth, vehicles).contains("Open truth"));
+  EXPECT_TRUE(
+      layer_inapplicable_reason(LayerId::kTruth, {LandmarkKind::kVehicles, false, true}).isEmpty());
   for (const LayerId id : {LayerId::kAccepted, LayerId::kRejected, LayerId::kHypotheses,
                            LayerId::kSegments, LayerId::kMap, LayerId::kScan, LayerId::kGrid})
     EXPECT_TRUE(layer_inapplicable_reason(id, vehicles).isEmpty()) << layer_info(id).name;
@@ -23,8 +26,8 @@ TEST(LogApplicability, LayersOfATreeLogWithGps) {
   const LogTraits trees{LandmarkKind::kTrees, true};
   EXPECT_TRUE(layer_inapplicable_reason(LayerId::kTrunks, trees).isEmpty());
   EXPECT_TRUE(layer_inapplicable_reason(LayerId::kGps, trees).isEmpty());
-  for (const LayerId id :
-       {LayerId::kAccepted, LayerId::kRejected, LayerId::kHypotheses, LayerId::kSegments})
+  for (const LayerId id : {LayerId::kAccepted, LayerId::kRejected, LayerId::kHypotheses,
+                           LayerId::kSegments, LayerId::kTruth})
     EXPECT_FALSE(layer_inapplicable_reason(id, trees).isEmpty()) << layer_info(id).name;
   EXPECT_TRUE(layer_inapplicable_reason(LayerId::kMap, trees).isEmpty());
 }

@@ -1,0 +1,28 @@
+#include "app/studio/truth_score.h"
+
+#include "core/io/scan_points_export.h"
+
+namespace parkmap::studio {
+
+std::optional<ScanScore> score_scan(const Truth& truth, const LaserScan& scan,
+                                    const Detection& detection,
+                                    const DetectionMatchOptions& options) {
+  // The same pose look-up and frame change as cmd_eval_detect.cpp, so the sums agree.
+  const std::optional<Pose2> robot = pose_at(truth.trajectory, scan.t_s);
+  if (!robot) return std::nullopt;
+  ScanScore s;
+  s.vehicles = vehicles_in_sensor_frame(truth.vehicles, *robot, scan.sensor_in_robot);
+  accumulate_detection(scan, detection, s.vehicles, options, s.eval, &s.errors);
+  return s;
+}
+
+void add_stage(StageStats& total, const StageStats& s) {
+  total.hypotheses += s.hypotheses;
+  total.matched += s.matched;
+  total.seen += s.seen;
+  total.seen_matched += s.seen_matched;
+  total.sum_centre_err_m += s.sum_centre_err_m;
+  total.sum_axis_err_rad += s.sum_axis_err_rad;
+}
+
+}  // namespace parkmap::studio
