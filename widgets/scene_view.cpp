@@ -45,6 +45,7 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent) {
   layer(LayerId::kLoopClosures).set_line_width(3.0);
   layer(LayerId::kGrid).set_point_size(2.0);
   layer(LayerId::kTruth).set_line_width(3.0);
+  layer(LayerId::kTruthPath).set_line_width(3.0);
   overlay_ = std::make_unique<SceneLayer>(LayerId::kRobot);
   overlay_->set_line_width(2.0);
   renderer()->AddActor(overlay_->actor());

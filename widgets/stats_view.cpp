@@ -20,7 +20,7 @@ StatsView::StatsView(QWidget* parent) : QWidget(parent) {
   match_ = new TimePlot(tr("scan-match score"), this);
   column->addWidget(timing_, 1);
   column->addWidget(match_, 1);
-  truth_ = new TimePlot(tr("vs truth, running"), this);
+  truth_ = new TimePlot(tr("vs truth (run)"), this);
   truth_->setVisible(false);  // shown with a truth (set_truth_plot_visible)
   column->addWidget(truth_, 1);
 }

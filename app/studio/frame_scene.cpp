@@ -12,6 +12,9 @@
 namespace parkmap::studio {
 
 namespace {
+// The trajectory error at which the truth path's colour saturates (the legend says 0-1 m).
+constexpr double kPathErrorScale_m = 1.0;
+
 double z_of(LayerId id) { return layer_info(id).z_m; }
 
 template <class F>
@@ -68,6 +71,18 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
             [&](PolyBuilder& b, double z) { add_particles(b, f->particles, 0.8, z); });
   set_layer(view, LayerId::kMeanTrajectory, [&](PolyBuilder& b, double z) {
     add_path(b, f->mean_trajectory, palette::mean_trajectory(), z);
+  });
+  set_layer(view, LayerId::kTruthPath, [&](PolyBuilder& b, double z) {
+    if (!frame.truth) return;
+    std::vector<Eigen::Vector2d> points;
+    std::vector<double> errors;
+    points.reserve(f->mean_trajectory.size());
+    errors.reserve(f->mean_trajectory.size());
+    f->mean_trajectory.for_each([&](const TimedPose& p) {
+      points.push_back(p.pose.translation());
+      errors.push_back(position_error_m(*frame.truth, p));
+    });
+    add_error_path(b, points, errors, kPathErrorScale_m, z);
   });
   set_layer(view, LayerId::kBestTrajectory, [&](PolyBuilder& b, double z) {
     add_path(b, f->best_trajectory, palette::best_trajectory(), z);

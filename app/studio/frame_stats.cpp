@@ -91,9 +91,11 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
     map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
     neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
     match_series_ = match->add_series(QObject::tr("score"), palette::matched_scan());
-    precision_series_ = truth->add_series(QObject::tr("precision"), palette::truth_matched());
-    recall_series_ = truth->add_series(QObject::tr("recall"), palette::truth_false());
-    centre_series_ = truth->add_series(QObject::tr("centre err m"), palette::robot());
+    // Short names: the legend line is as wide as the dock.
+    precision_series_ = truth->add_series(QObject::tr("P"), palette::truth_matched());
+    recall_series_ = truth->add_series(QObject::tr("R"), palette::truth_false());
+    centre_series_ = truth->add_series(QObject::tr("centre m"), palette::robot());
+    path_series_ = truth->add_series(QObject::tr("path m"), palette::mean_trajectory());
     for (TimePlot* p : {timing, neff, match, truth})
       p->set_empty_text(QObject::tr("no samples up to this scan"));
   }
@@ -103,6 +105,9 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
     for (TimePlot* p : {timing, neff, match, truth}) p->clear();
     run1_ = run2_ = StageStats{};
     run_scans_ = 0;
+    path_sq_sum_ = 0.0;
+    path_count_ = 0;
+    path_last_m_ = -1.0;
     plotted_history_ = h;
     plotted_generation_ = generation;
     plotted_to_ = -1;
@@ -112,9 +117,19 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
   // Only the tail the plots keep is worth drawing (a long log after a seek to its end); the
   // running scores need every scan.
   const int64_t first_plotted = frame.index + 1 - kPlotSamples;
+  // A jump past what the plots keep: the old samples would be joined to the new by a line.
+  if (first_plotted > plotted_to_ + 1) {
+    for (TimePlot* p : {timing, neff, match, truth}) p->clear();
+  }
   int64_t i = plotted_to_ + 1;
   for (const RunSample& s : h->samples(plotted_to_ + 1, frame.index)) {
     const bool plot = i++ >= first_plotted;
+    if (s.valid && s.path_error_m >= 0.0) {
+      path_sq_sum_ += s.path_error_m * s.path_error_m;
+      ++path_count_;
+      path_last_m_ = s.path_error_m;
+      if (plot) truth->add_sample(path_series_, s.t_s, s.path_error_m);
+    }
     if (s.scored) {
       add_stage(run1_, s.stage1);
       add_stage(run2_, s.stage2);
@@ -164,6 +179,11 @@ void FrameStats::show_truth(StatsView& view, const StudioFrame& frame) {
     view.set_value(QObject::tr("this scan"), QObject::tr("not scored (no truth pose or no "
                                                          "vehicle detection)"));
   }
+  view.set_value(QObject::tr("trajectory"),
+                 path_count_ ? QObject::tr("%1 m from the truth now, rms %2 m so far")
+                                   .arg(path_last_m_, 0, 'f', 3)
+                                   .arg(path_rms_m(), 0, 'f', 3)
+                             : QObject::tr("no truth pose yet"));
   view.set_value(QObject::tr("run so far"),
                  frame.detection_is_current
                      ? QObject::tr("%1 over %2 scans").arg(scores(run2_)).arg(run_scans_)

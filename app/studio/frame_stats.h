@@ -1,6 +1,7 @@
 #pragma once
 // Fills the statistics panel from the frame on screen.
 #include <QElapsedTimer>
+#include <cmath>
 #include <deque>
 
 #include "app/studio/studio_frame.h"
@@ -28,7 +29,8 @@ class RateMeter {
 //
 // With a truth (frame.truth) it also shows this scan's scores (of the boxes drawn), the running
 // scores of stage 2 from the first scan to this one (summed from the history: what
-// `parkmap eval-detect` prints over the same scans and options) and plots them.
+// `parkmap eval-detect` prints over the same scans and options), the mean trajectory's
+// distance to the truth trajectory (now and rms so far) and plots them.
 class FrameStats {
  public:
   void show(StatsView& view, const StudioFrame& frame);
@@ -36,6 +38,10 @@ class FrameStats {
   const StageStats& running_stage1() const { return run1_; }
   const StageStats& running_stage2() const { return run2_; }
   int64_t running_scans() const { return run_scans_; }
+  // The rms distance of the mean trajectory to the truth so far (0 without a truth pose).
+  double path_rms_m() const {
+    return path_count_ ? std::sqrt(path_sq_sum_ / static_cast<double>(path_count_)) : 0.0;
+  }
 
  private:
   void plot_history(StatsView& view, const StudioFrame& frame);
@@ -46,9 +52,12 @@ class FrameStats {
   RateMeter rate_;
   int detect_series_ = -1, slam_series_ = -1, map_series_ = -1, neff_series_ = -1;
   int match_series_ = -1;
-  int precision_series_ = -1, recall_series_ = -1, centre_series_ = -1;
+  int precision_series_ = -1, recall_series_ = -1, centre_series_ = -1, path_series_ = -1;
   StageStats run1_, run2_;
   int64_t run_scans_ = 0;
+  double path_sq_sum_ = 0.0;  // squared trajectory errors summed over the scans with one
+  int64_t path_count_ = 0;
+  double path_last_m_ = -1.0;
   const RunHistory* plotted_history_ = nullptr;  // identity only
   uint64_t plotted_generation_ = 0;
   int64_t plotted_to_ = -1;    // the last scan plotted

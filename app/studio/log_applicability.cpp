@@ -30,7 +30,7 @@ LandmarkKind resolved_landmarks(const Params& params, LandmarkKind suggested) {
 QString layer_inapplicable_reason(LayerId id, const LogTraits& traits) {
   const bool trees = traits.landmarks == LandmarkKind::kTrees;
   if (id == LayerId::kGps && !traits.has_gps) return QObject::tr("This log has no GPS fixes.");
-  if (id == LayerId::kTruth && !traits.has_truth)
+  if ((id == LayerId::kTruth || id == LayerId::kTruthPath) && !traits.has_truth)
     return QObject::tr("No ground truth: File > Open truth, or NAME.truth.json beside NAME.log.");
   if (id == LayerId::kTrunks && !trees)
     return QObject::tr("This log maps vehicles, not tree trunks (pipeline.landmarks).");

@@ -61,6 +61,7 @@ std::shared_ptr<const Frame> PipelineRunner::frame_at(
     last = pipeline_->step(r.scan, r.odometry);
     ++steps_total_;
     RunSample sample = run_sample(*last, log.records.front()->scan.t_s);
+    if (truth_) sample.path_error_m = position_error_m(*truth_, {last->t_s, last->mean_pose});
     if (truth_ && params_.pipeline.landmarks != 1) {
       if (!scorer_) {
         scorer_ =

@@ -24,6 +24,7 @@ struct RunSample {
   // `parkmap eval-detect` counts them (truth_score.h); summed over scans they are its totals.
   bool scored = false;
   StageStats stage1, stage2;
+  double path_error_m = -1.0;  // the mean pose's distance to the truth pose (-1: none)
 };
 
 // The sample of a pipeline frame; `t0_s`: the log's first scan time.

@@ -16,6 +16,11 @@ std::optional<ScanScore> score_scan(const Truth& truth, const LaserScan& scan,
   return s;
 }
 
+double position_error_m(const Truth& truth, const TimedPose& p) {
+  const std::optional<Pose2> t = pose_at(truth.trajectory, p.t_s);
+  return t ? (t->translation() - p.pose.translation()).norm() : -1.0;
+}
+
 void add_stage(StageStats& total, const StageStats& s) {
   total.hypotheses += s.hypotheses;
   total.matched += s.matched;

@@ -20,6 +20,7 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
       {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kTruthPath, "truth-path", "Trajectory error vs truth (0-1 m)", 0.091},
       {LayerId::kLoopClosures, "loop-closures", "Loop closures", 0.092},
       {LayerId::kGps, "gps", "GPS fixes (aligned)", 0.095},
       {LayerId::kParticles, "particles", "Particles", 0.10},
@@ -88,6 +89,8 @@ QColor layer_color(LayerId id) {
       return palette::grid_occupied();
     case LayerId::kTruth:
       return palette::truth_matched();
+    case LayerId::kTruthPath:
+      return palette::heat(0.7);
   }
   return palette::scan_points();
 }

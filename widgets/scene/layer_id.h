@@ -28,9 +28,10 @@ enum class LayerId {
   kLoopClosures,    // the refinement's loop closures (accepted, refused) and submap origins
   kGrid,            // the final map's occupancy grid: the static structure's occupied cells
   kTruth,           // detection against a ground truth: matched, false, missed (dashed) boxes
+  kTruthPath,       // the mean trajectory coloured by its distance to the truth trajectory
 };
 
-inline constexpr int kLayerCount = 18;
+inline constexpr int kLayerCount = 19;
 
 struct LayerInfo {
   LayerId id;

@@ -1,5 +1,6 @@
 #include "widgets/scene/truth_layers.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -22,6 +23,16 @@ void add_dashed_box(PolyBuilder& out, const OrientedBox& box, const QColor& colo
       const double s = 2.0 * dash_m * k;
       out.add_line(a + s * dir, a + std::min(s + dash_m, len) * dir, color, z);
     }
+  }
+}
+
+void add_error_path(PolyBuilder& out, const std::vector<Eigen::Vector2d>& points,
+                    const std::vector<double>& error_m, double full_scale_m, double z) {
+  const size_t n = std::min(points.size(), error_m.size());
+  for (size_t i = 1; i < n; ++i) {
+    if (error_m[i] < 0.0) continue;
+    const double u = std::clamp(error_m[i] / full_scale_m, 0.0, 1.0);
+    out.add_line(points[i - 1], points[i], palette::heat(u), z);
   }
 }
 

@@ -17,6 +17,12 @@ void add_truth_scores(PolyBuilder& out, const Detection& d,
                       const std::vector<OrientedBox>& truth_vehicles, const DetectionErrors& errors,
                       const Pose2& sensor_world, double z);
 
+// A path (world frame) coloured by its error against a truth: each segment in palette::heat of
+// its end's error over `full_scale_m` (dark: none, bright: full scale or more); segments
+// ending where the error is unknown (negative) are left out.
+void add_error_path(PolyBuilder& out, const std::vector<Eigen::Vector2d>& points,
+                    const std::vector<double>& error_m, double full_scale_m, double z);
+
 // A box outline (world frame) as dashes of `dash_m` with gaps of the same length.
 void add_dashed_box(PolyBuilder& out, const OrientedBox& box, const QColor& color, double dash_m,
                     double z);

@@ -63,7 +63,7 @@ TEST_F(WindowTrips, AVehicleLogHidesTreeAndGpsLayersAndTreeParameters) {
   open(w);
   EXPECT_EQ(w.log_traits().landmarks, LandmarkKind::kVehicles);
   EXPECT_FALSE(w.log_traits().has_gps);
-  for (const LayerId id : {LayerId::kTrunks, LayerId::kGps, LayerId::kTruth}) {
+  for (const LayerId id : {LayerId::kTrunks, LayerId::kGps, LayerId::kTruth, LayerId::kTruthPath}) {
     SCOPED_TRACE(std::string(layer_info(id).name));
     EXPECT_TRUE(w.scene_view()->layer_visible(id));  // on by default, but ...
     EXPECT_FALSE(w.scene_view()->layer_drawn(id));   // ... not drawn

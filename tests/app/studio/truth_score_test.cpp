@@ -67,6 +67,15 @@ void expect_stage_equal(const StageStats& studio, const nlohmann::json& cli, con
   EXPECT_NEAR(studio.mean_centre_err_m(), cli.at("centre_err_m").get<double>(), 1e-9);
 }
 
+TEST(TruthScore, PositionErrorAgainstTheTruthTrajectory) {
+  Truth truth;
+  truth.trajectory = {{10.0, Pose2(0.0, 0.0, 0.0)}, {11.0, Pose2(2.0, 0.0, 0.0)}};
+  // Halfway in time the truth is at (1, 0); a pose at (1, 0.3) is 0.3 m off.
+  EXPECT_NEAR(position_error_m(truth, {10.5, Pose2(1.0, 0.3, 1.0)}), 0.3, 1e-12);
+  EXPECT_NEAR(position_error_m(truth, {10.0, Pose2(3.0, 4.0, 0.0)}), 5.0, 1e-12);
+  EXPECT_EQ(position_error_m(truth, {20.0, Pose2()}), -1.0);  // no truth pose then
+}
+
 TEST(TruthBeside, FindsNameTruthJsonBesideTheLog) {
   const std::string dir = test::temp_dir("truth_beside");
   for (const char* name : {"/a.truth.json", "/b.truth.json"}) {
@@ -111,6 +120,13 @@ TEST_F(TruthInTheStudio, RunningScoresEqualEvalDetect) {
   EXPECT_TRUE(view.value("this scan").contains("matched")) << view.value("this scan").toStdString();
   EXPECT_FALSE(view.truth_plot()->isHidden());
   EXPECT_EQ(view.truth_plot()->sample_count(0), 240);
+  // The trajectory against the truth: the frames coincide at the start, the run drifts a
+  // little (a simulated garage lap with odometry noise).
+  const auto samples = last->history->samples(0, 239);
+  EXPECT_LT(samples.front().path_error_m, 0.05);
+  EXPECT_GT(stats.path_rms_m(), 0.0);
+  EXPECT_LT(stats.path_rms_m(), 2.0);
+  EXPECT_TRUE(view.value("trajectory").contains("rms")) << view.value("trajectory").toStdString();
 }
 
 TEST_F(TruthInTheStudio, AnOptionChangeRescoresTheScanAtOnceAndTheRunAfterTheRerun) {

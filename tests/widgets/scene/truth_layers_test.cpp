@@ -33,5 +33,12 @@ TEST(TruthLayers, DashesCoverHalfOfEachSide) {
   EXPECT_EQ(b.line_count(), 2 * (4 + 2));  // 2.4 / 0.6 and 1.2 / 0.6 dashes
 }
 
+TEST(TruthLayers, ErrorPathSkipsUnknownErrors) {
+  PolyBuilder b;
+  const std::vector<Eigen::Vector2d> pts = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  add_error_path(b, pts, {0.0, 0.2, -1.0, 3.0}, 1.0, 0.0);
+  EXPECT_EQ(b.line_count(), 2);  // the segment into the unknown error is left out
+}
+
 }  // namespace
 }  // namespace parkmap
