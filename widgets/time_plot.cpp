@@ -22,7 +22,7 @@ double TimePlot::top_of(std::vector<double> ys) {
 
 TimePlot::TimePlot(const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
   // Up to four plots share the statistics dock with its read-outs, below the layers' legend.
-  setMinimumSize(200, 56);
+  setMinimumSize(200, 46);
 }
 
 int TimePlot::add_series(const QString& name, const QColor& color) {

@@ -14,6 +14,7 @@ namespace parkmap::studio {
 namespace {
 // The trajectory error at which the truth path's colour saturates (the legend says 0-1 m).
 constexpr double kPathErrorScale_m = 1.0;
+constexpr size_t kPathErrorPoints = 2000;
 
 double z_of(LayerId id) { return layer_info(id).z_m; }
 
@@ -74,11 +75,17 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
   });
   set_layer(view, LayerId::kTruthPath, [&](PolyBuilder& b, double z) {
     if (!frame.truth) return;
+    // Rebuilt every frame like the trajectory: at most kPathErrorPoints poses (a stride),
+    // always ending at the newest.
+    const size_t n = f->mean_trajectory.size();
+    const size_t stride = std::max<size_t>(1, (n + kPathErrorPoints - 1) / kPathErrorPoints);
     std::vector<Eigen::Vector2d> points;
     std::vector<double> errors;
-    points.reserve(f->mean_trajectory.size());
-    errors.reserve(f->mean_trajectory.size());
+    points.reserve(n / stride + 2);
+    errors.reserve(n / stride + 2);
+    size_t i = 0;
     f->mean_trajectory.for_each([&](const TimedPose& p) {
+      if (i++ % stride != 0 && i != n) return;
       points.push_back(p.pose.translation());
       errors.push_back(position_error_m(*frame.truth, p));
     });

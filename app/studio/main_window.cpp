@@ -123,10 +123,14 @@ void MainWindow::build_docks() {
   layers_scroll->setFrameShape(QFrame::NoFrame);
   // Enough of the legend to read at a glance when the statistics below grow (four plots with
   // a truth).
-  layers_scroll->setMinimumHeight(130);
-  dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
+  layers_scroll->setMinimumHeight(90);
+  QDockWidget* layers_dock =
+      dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
   stats_ = new StatsView(this);
-  dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
+  QDockWidget* stats_dock = dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
+  // The statistics (up to 17 read-outs and four plots) need more of the height than the legend,
+  // which scrolls (a saved layout overrides this).
+  resizeDocks({layers_dock, stats_dock}, {1, 4}, Qt::Vertical);
   params_ = new ParamPanel(this);
   params_->setMinimumWidth(360);
   dock(tr("Parameters"), "dock_params", params_, Qt::RightDockWidgetArea);
