@@ -10,14 +10,19 @@
 #include <QProcess>
 #include <nlohmann/json.hpp>
 
+#include <vtkPolyData.h>
+
 #include "app/studio/frame_stats.h"
+#include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/screenshot.h"
 #include "core/io/params_json.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulated_log.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
 #include "tests/widgets/gui_test_env.h"
+#include "widgets/scene_view.h"
 #include "widgets/stats_view.h"
 #include "widgets/time_plot.h"
 
@@ -157,6 +162,49 @@ TEST_F(TruthInTheStudio, AnOptionChangeRescoresTheScanAtOnceAndTheRunAfterTheRer
     accepted += s.stage2.hypotheses;
   }
   EXPECT_EQ(accepted, 0);
+}
+
+TEST_F(TruthInTheStudio, TheWindowShowsTheTruthLayersAndPlot) {
+  PARKMAP_REQUIRE_DISPLAY();
+  MainWindow w(false);
+  w.resize(1200, 800);
+  w.show();
+  w.open_log(QString::fromStdString(dir_ + "/garage.log"));
+  QString error;
+  ASSERT_TRUE(wait_for_frame(w, 0, 20000, &error)) << error.toStdString();
+  w.seek(120);
+  ASSERT_TRUE(wait_for_frame(w, 120, 20000, &error)) << error.toStdString();
+  EXPECT_TRUE(w.log_traits().has_truth);
+  EXPECT_TRUE(w.scene_view()->layer_drawn(LayerId::kTruth));
+  EXPECT_TRUE(w.scene_view()->layer_drawn(LayerId::kTruthPath));
+  EXPECT_GT(w.scene_view()->layer(LayerId::kTruthPath).data()->GetNumberOfCells(), 100);
+  EXPECT_FALSE(w.stats_view()->truth_plot()->isHidden());
+  EXPECT_TRUE(w.stats_view()->value("run so far").contains("over 121 scans"))
+      << w.stats_view()->value("run so far").toStdString();
+}
+
+TEST(TruthInTheStudioErrors, ABadTruthFileIsReportedAndTheLogStillPlays) {
+  const std::string dir = test::temp_dir("bad_truth");
+  test::write_room_log(dir + "/room.log", 20);
+  {
+    QFile f(QString::fromStdString(dir + "/room.truth.json"));
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"parkmap.truth/1\", \"vehicles\": [");
+  }
+  auto mailbox = std::make_shared<FrameMailbox>();
+  PipelineWorker w(mailbox);
+  QStringList truth_errors, failures;
+  QObject::connect(&w, &PipelineWorker::truth_failed, [&](const QString& m) { truth_errors << m; });
+  QObject::connect(&w, &PipelineWorker::failed, [&](const QString& m) { failures << m; });
+  w.open_log(QString::fromStdString(dir + "/room.log"));
+  ASSERT_EQ(truth_errors.size(), 1);
+  EXPECT_TRUE(truth_errors.front().contains("room.truth.json"))
+      << truth_errors.front().toStdString();
+  EXPECT_TRUE(failures.isEmpty());
+  const auto f = mailbox->latest().first;
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->index, 0);
+  EXPECT_FALSE(f->truth);
 }
 
 }  // namespace
