@@ -7,10 +7,15 @@
 #include "widgets/scene/match_layers.h"
 #include "widgets/scene/slam_layers.h"
 #include "widgets/scene/tree_layers.h"
+#include "widgets/scene/truth_layers.h"
 
 namespace parkmap::studio {
 
 namespace {
+// The trajectory error at which the truth path's colour saturates (the legend says 0-1 m).
+constexpr double kPathErrorScale_m = 1.0;
+constexpr size_t kPathErrorPoints = 2000;
+
 double z_of(LayerId id) { return layer_info(id).z_m; }
 
 template <class F>
@@ -54,6 +59,10 @@ void FrameScene::show(SceneView& view, const StudioFrame& frame) {
             [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, true, z); });
   set_layer(view, LayerId::kRejected,
             [&](PolyBuilder& b, double z) { add_gating_boxes(b, *det, sensor, false, z); });
+  set_layer(view, LayerId::kTruth, [&](PolyBuilder& b, double z) {
+    if (frame.score)
+      add_truth_scores(b, *det, frame.score->vehicles, frame.score->errors, sensor, z);
+  });
 }
 
 void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
@@ -63,6 +72,24 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
             [&](PolyBuilder& b, double z) { add_particles(b, f->particles, 0.8, z); });
   set_layer(view, LayerId::kMeanTrajectory, [&](PolyBuilder& b, double z) {
     add_path(b, f->mean_trajectory, palette::mean_trajectory(), z);
+  });
+  set_layer(view, LayerId::kTruthPath, [&](PolyBuilder& b, double z) {
+    if (!frame.truth) return;
+    // Rebuilt every frame like the trajectory: at most kPathErrorPoints poses (a stride),
+    // always ending at the newest.
+    const size_t n = f->mean_trajectory.size();
+    const size_t stride = std::max<size_t>(1, (n + kPathErrorPoints - 1) / kPathErrorPoints);
+    std::vector<Eigen::Vector2d> points;
+    std::vector<double> errors;
+    points.reserve(n / stride + 2);
+    errors.reserve(n / stride + 2);
+    size_t i = 0;
+    f->mean_trajectory.for_each([&](const TimedPose& p) {
+      if (i++ % stride != 0 && i != n) return;
+      points.push_back(p.pose.translation());
+      errors.push_back(position_error_m(*frame.truth, p));
+    });
+    add_error_path(b, points, errors, kPathErrorScale_m, z);
   });
   set_layer(view, LayerId::kBestTrajectory, [&](PolyBuilder& b, double z) {
     add_path(b, f->best_trajectory, palette::best_trajectory(), z);

@@ -12,13 +12,15 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
       {LayerId::kScanMatch, "scan-match", "Scan match", 0.025},
       {LayerId::kSegments, "segments", "Segments", 0.03},
-      {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04},
-      {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05},
+      {LayerId::kHypotheses, "hypotheses", "Stage-1 hypotheses", 0.04, false},
+      {LayerId::kRejected, "rejected", "Rejected (gating boxes)", 0.05, false},
       {LayerId::kAccepted, "accepted", "Accepted (gating boxes)", 0.06},
+      {LayerId::kTruth, "truth", "Truth: matched, false, missed", 0.062},
       {LayerId::kTrunks, "trunks", "Tree trunks (this scan)", 0.065},
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
       {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kTruthPath, "truth-path", "Trajectory error vs truth (0-1 m)", 0.091},
       {LayerId::kLoopClosures, "loop-closures", "Loop closures", 0.092},
       {LayerId::kGps, "gps", "GPS fixes (aligned)", 0.095},
       {LayerId::kParticles, "particles", "Particles", 0.10},
@@ -32,6 +34,14 @@ const LayerInfo& layer_info(LayerId id) {
     if (info.id == id) return info;
   }
   return layer_infos().front();
+}
+
+std::vector<LayerId> default_layers() {
+  std::vector<LayerId> out;
+  for (const auto& info : layer_infos()) {
+    if (info.on_by_default) out.push_back(info.id);
+  }
+  return out;
 }
 
 std::optional<LayerId> layer_from_name(std::string_view name) {
@@ -77,6 +87,10 @@ QColor layer_color(LayerId id) {
       return palette::loop_accepted();
     case LayerId::kGrid:
       return palette::grid_occupied();
+    case LayerId::kTruth:
+      return palette::truth_matched();
+    case LayerId::kTruthPath:
+      return palette::heat(0.7);
   }
   return palette::scan_points();
 }
