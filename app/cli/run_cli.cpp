@@ -12,7 +12,9 @@ const std::vector<Command>& commands() {
       {"simulate",
        "simulate --preset NAME|--layout FILE [--seed S] --out LOG --truth TRUTH "
        "[--scans N|--duration S] [--resolution-deg 0.5|1] [--sim-options FILE] [--noiseless] "
-       "[--perfect-odometry] [--write-layout FILE] | simulate --list-presets",
+       "[--perfect-odometry] [--write-layout FILE] [--revisit-of TRUTH1 [--churn F] [--churn-seed "
+       "S]] "
+       "| simulate --list-presets",
        cmd_simulate},
       {"detect",
        "detect LOG --scan K [--json] [--params F] | detect LOG --out DIR [--every N] [--params F]",

@@ -43,9 +43,11 @@ void write_log(std::ostream& out, Simulator& sim, Truth& truth, SimulatedLogSumm
 
 SimulatedLogSummary write_simulated_log(const Layout& layout, const SimOptions& options,
                                         uint64_t seed, const std::string& log_path,
-                                        const std::string& truth_path, const std::string& origin) {
-  Simulator sim(layout, options, seed);
+                                        const std::string& truth_path, const std::string& origin,
+                                        const RevisitScene* revisit) {
+  Simulator sim(layout, options, seed, revisit ? &revisit->scene : nullptr);
   Truth truth = sim.truth_vehicles();
+  if (revisit) truth.revisit = revisit->record;
   SimulatedLogSummary summary;
   summary.scans = sim.total_scans();
   summary.vehicles = truth.vehicles.size();

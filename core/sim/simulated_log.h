@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/sim/layout.h"
+#include "core/sim/revisit.h"
 #include "core/sim/sim_options.h"
 
 namespace parkmap {
@@ -21,9 +22,12 @@ struct SimulatedLogSummary {
 
 // Throws InputError for unusable options/layouts, IoError when a file cannot be written (then
 // neither file is left half-written). `origin` is written in the log's header comment.
+// With `revisit`, its scene is simulated (the seed drives the scanner and odometry) and its
+// record goes into the truth (truth.h "revisit").
 SimulatedLogSummary write_simulated_log(const Layout& layout, const SimOptions& options,
                                         uint64_t seed, const std::string& log_path,
                                         const std::string& truth_path,
-                                        const std::string& origin = "");
+                                        const std::string& origin = "",
+                                        const RevisitScene* revisit = nullptr);
 
 }  // namespace parkmap

@@ -11,7 +11,7 @@
 namespace parkmap {
 
 struct Simulator::Impl {
-  Impl(const Layout& layout, const SimOptions& options, uint64_t seed)
+  Impl(const Layout& layout, const SimOptions& options, uint64_t seed, const Scene* given)
       : opts(options),
         drive(layout.path),
         scanner(options),
@@ -20,7 +20,7 @@ struct Simulator::Impl {
         name(layout.name) {
     // World frame = true robot pose at the first scan's timestamp (DESIGN.md conventions).
     world_in_layout = drive.pose_at_time(scanner.mean_offset_s());
-    scene = in_frame(build_scene(layout, seed), world_in_layout);
+    scene = in_frame(given ? *given : build_scene(layout, seed), world_in_layout);
     caster = std::make_unique<RayCaster>(scene);
     kerb_visible.assign(scene.kerbs.size(), 1);
     const double period = scanner.scan_period_s();
@@ -72,8 +72,9 @@ struct Simulator::Impl {
   Pose2 previous_truth;
 };
 
-Simulator::Simulator(const Layout& layout, const SimOptions& options, uint64_t seed)
-    : impl_(std::make_unique<Impl>(layout, options, seed)) {}
+Simulator::Simulator(const Layout& layout, const SimOptions& options, uint64_t seed,
+                     const Scene* scene_in_layout)
+    : impl_(std::make_unique<Impl>(layout, options, seed, scene_in_layout)) {}
 Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
@@ -92,8 +93,14 @@ Truth Simulator::truth_vehicles() const {
   for (const auto& c : impl_->scene.cars) {
     t.vehicles.push_back(c.box);
     t.classes.push_back(c.vehicle_class);
+    t.dark.push_back(c.dark ? 1 : 0);
   }
+  for (const auto& b : impl_->scene.bays) t.bays.push_back({b.box, b.row, b.index, b.car});
   return t;
+}
+
+Pose2 Simulator::world_in_layout(const Layout& layout, const SimOptions& options) {
+  return Drive(layout.path).pose_at_time(LmsScanner(options).mean_offset_s());
 }
 
 SimulatedRun simulate(const Layout& layout, const SimOptions& options, uint64_t seed) {

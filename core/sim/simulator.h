@@ -35,7 +35,10 @@ struct SimulatedRun {
 class Simulator {
  public:
   // Throws InputError when the options or the layout's path are unusable (names the field).
-  Simulator(const Layout& layout, const SimOptions& options, uint64_t seed);
+  // `scene_in_layout` (layout frame) replaces the scene drawn from the layout for `seed`
+  // (a revisit, revisit.h); the seed then drives the scanner and odometry only.
+  Simulator(const Layout& layout, const SimOptions& options, uint64_t seed,
+            const Scene* scene_in_layout = nullptr);
   ~Simulator();
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
@@ -47,8 +50,14 @@ class Simulator {
   double scan_period_s() const;
   // The scene in the world frame (what truth vehicles, walls and pillars are).
   const Scene& scene() const;
-  // Truth vehicles (world frame) and no trajectory.
+  // Truth vehicles and bays (world frame) and no trajectory.
   Truth truth_vehicles() const;
+
+  // Where the world frame (the true robot pose at the first scan) sits in the layout frame:
+  // the drive's pose at the first scan's mean beam time. It depends on the layout's path and
+  // the scanner timing of `options` only, not on a seed: two visits simulated with the same
+  // layout and options share their world frame.
+  static Pose2 world_in_layout(const Layout& layout, const SimOptions& options);
 
  private:
   struct Impl;
