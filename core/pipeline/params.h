@@ -10,7 +10,7 @@
 #include "core/grid/grid_options.h"
 #include "core/mapping/mapping_options.h"
 #include "core/pipeline/pipeline_options.h"
-#include "core/revisit/revisit_options.h"
+#include "core/revisit/map_localisation_options.h"
 #include "core/scan/segmentation_options.h"
 #include "core/scanmatch/scan_match_options.h"
 #include "core/slam/slam_options.h"
@@ -25,12 +25,12 @@ struct Params {
   StructureOptions structure;  // structure is not a vehicle (issue 19, beyond the paper)
   SlamOptions slam;
   MappingOptions mapping;
-  PipelineOptions pipeline;    // issue 10: the landmark kind
-  TreeOptions tree;            // tree-trunk landmarks (issue 10)
-  ScanMatchOptions scanmatch;  // laser odometry as the motion (issue 17, slam.motion)
-  LoopClosureOptions loop;     // loop closure in the refinement's pose graph (issue 18)
-  GridOptions grid;            // the occupancy grid of the static structure (issue 18)
-  RevisitOptions revisit;      // a later visit localised in a saved map (issue 20)
+  PipelineOptions pipeline;        // issue 10: the landmark kind
+  TreeOptions tree;                // tree-trunk landmarks (issue 10)
+  ScanMatchOptions scanmatch;      // laser odometry as the motion (issue 17, slam.motion)
+  LoopClosureOptions loop;         // loop closure in the refinement's pose graph (issue 18)
+  GridOptions grid;                // the occupancy grid of the static structure (issue 18)
+  MapLocalisationOptions revisit;  // a later visit localised in a saved map (issue 20)
 
   // Calls v.group("name", options) for each module in a fixed order.
   template <class V>

@@ -11,7 +11,7 @@ namespace parkmap {
 
 MapLocalisation localise_steps(const RefinementSteps& steps, const std::vector<Pose2>& path,
                                const SavedMapStructure& saved, const ScanMatchOptions& options,
-                               const SlamOptions& slam, const RevisitOptions& revisit) {
+                               const SlamOptions& slam, const MapLocalisationOptions& revisit) {
   MapLocalisation out;
   if (steps.empty() || steps.size() != path.size()) return out;
   const ScanMatcher matcher(options);

@@ -7,7 +7,7 @@
 #include "core/geometry/pose2.h"
 #include "core/mapping/pose_prior.h"
 #include "core/mapping/refinement_step.h"
-#include "core/revisit/revisit_options.h"
+#include "core/revisit/map_localisation_options.h"
 #include "core/revisit/saved_map_structure.h"
 #include "core/scanmatch/scan_match_options.h"
 #include "core/slam/slam_options.h"
@@ -32,6 +32,6 @@ struct MapLocalisation {
 // Pure function.
 MapLocalisation localise_steps(const RefinementSteps& steps, const std::vector<Pose2>& path,
                                const SavedMapStructure& saved, const ScanMatchOptions& options,
-                               const SlamOptions& slam, const RevisitOptions& revisit);
+                               const SlamOptions& slam, const MapLocalisationOptions& revisit);
 
 }  // namespace parkmap

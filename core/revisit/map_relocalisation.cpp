@@ -32,14 +32,15 @@ std::vector<Eigen::Vector2d> start_points(const RefinementSteps& steps,
   return kept;
 }
 
-// The start's points are thinned to this many: the search scores each at every lattice pose.
-constexpr int kMaxPoints = 400;
+// The start's points are thinned to this many: the search scores each at every lattice pose
+// (150 of a 15 m drive are ~1 per 0.3 m of surface, plenty to tell places apart).
+constexpr int kMaxPoints = 150;
 
 }  // namespace
 
 Relocalisation relocalise(const RefinementSteps& steps, const std::vector<Pose2>& path,
                           const SavedMapStructure& saved, const ScanMatchOptions& options,
-                          const RevisitOptions& r) {
+                          const MapLocalisationOptions& r) {
   Relocalisation out;
   if (steps.empty() || steps.size() != path.size()) {
     out.refused = "too few points";
@@ -61,6 +62,9 @@ Relocalisation relocalise(const RefinementSteps& steps, const std::vector<Pose2>
   ScanMatchOptions wide = options;
   wide.linear_search_window_m = 0.5 * std::max(hi.x() - lo.x(), hi.y() - lo.y());
   wide.angular_search_window_rad = kPi;
+  // Headings two matcher steps apart: the refinement below recovers the last degree, and the
+  // whole-map search costs in proportion to the headings tried.
+  wide.angular_search_step_rad = 2.0 * options.angular_search_step_rad;
   // Only poses explaining more than half the points are worth descending to.
   wide.search_floor_score = 0.5 * r.relocalise_min_score;
   const Pose2 guess(centre.x(), centre.y(), 0.0);

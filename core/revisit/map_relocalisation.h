@@ -9,7 +9,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/mapping/refinement_step.h"
-#include "core/revisit/revisit_options.h"
+#include "core/revisit/map_localisation_options.h"
 #include "core/revisit/saved_map_structure.h"
 #include "core/scanmatch/scan_match_options.h"
 
@@ -29,6 +29,6 @@ struct Relocalisation {
 // Pure function; seconds for a car park (the search covers the whole grid).
 Relocalisation relocalise(const RefinementSteps& steps, const std::vector<Pose2>& path,
                           const SavedMapStructure& saved, const ScanMatchOptions& options,
-                          const RevisitOptions& revisit);
+                          const MapLocalisationOptions& revisit);
 
 }  // namespace parkmap

@@ -6,7 +6,7 @@
 
 namespace parkmap {
 
-struct RevisitOptions {
+struct MapLocalisationOptions {
   // Tracking: the start's uncertainty (the given --initial-pose, or the saved map's origin) ...
   double initial_sigma_m = 0.3;
   double initial_sigma_rad = 0.1;
