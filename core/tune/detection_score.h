@@ -42,6 +42,9 @@ DetectionEval score_detection(const std::vector<DetectionCase>& cases, const Par
 struct TuneObjectiveOptions {
   double precision_floor = 0.97;
   double floor_penalty = 1.0;
+  // slam and all only (tune_evaluator.h): less this x the trajectory RMSE in metres, so that
+  // of two maps alike within the match tolerance (0.5 m) the one on the better path wins.
+  double trajectory_weight_per_m = 0.1;
 };
 double f1_score(double precision, double recall);
 double tune_objective(double precision, double recall, const TuneObjectiveOptions& options);

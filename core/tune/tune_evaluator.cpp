@@ -45,7 +45,8 @@ TuneScore TuneEvaluator::score(const Params& params, int jobs,
     s.trajectory_rmse_m = poses ? std::sqrt(sum_sq / double(poses)) : 0.0;
   }
   s.f1 = f1_score(s.precision, s.recall);
-  s.objective = tune_objective(s.precision, s.recall, objective_);
+  s.objective = tune_objective(s.precision, s.recall, objective_) -
+                objective_.trajectory_weight_per_m * s.trajectory_rmse_m;
   return s;
 }
 

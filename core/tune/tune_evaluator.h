@@ -6,7 +6,8 @@
 //   - slam, all: the final map, as `parkmap eval --log` counts it (map_eval.h; recall over the
 //     truth vehicles seen from two sides in two scans), pooled over the logs (mapping_score.h).
 // Either way the value is tune_objective(precision, recall): F1 less the shortfall of precision
-// below the floor. Thread-safe for concurrent score() calls (the cases are read only).
+// below the floor; for slam and all also less trajectory_weight_per_m x the trajectory RMSE.
+// Thread-safe for concurrent score() calls (the cases are read only).
 #include <functional>
 #include <memory>
 #include <string>

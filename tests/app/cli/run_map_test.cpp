@@ -53,7 +53,8 @@ class RunMapCli : public ::testing::Test {
 
 TEST_F(RunMapCli, TheRevisitComesOutInTheSavedFrame) {
   EXPECT_FALSE(file_bytes(p("r1/structure.csv")).empty());
-  const CliResult r = run_captured({"run", p("v2.log"), "--map", p("r1/map.json"), "--out", p("r2")});
+  const CliResult r =
+      run_captured({"run", p("v2.log"), "--map", p("r1/map.json"), "--out", p("r2")});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const auto s = stats("r2").at("saved_map");
   EXPECT_GT(s.at("localised").get<int>(), 0.8 * s.at("steps").get<int>()) << s.dump();
@@ -64,8 +65,8 @@ TEST_F(RunMapCli, TheRevisitComesOutInTheSavedFrame) {
 }
 
 TEST_F(RunMapCli, AnUnknownStartIsFoundAndReported) {
-  const CliResult r = run_captured(
-      {"run", p("v2.log"), "--map", p("r1/map.json"), "--initial-pose", "unknown", "--out", p("ru")});
+  const CliResult r = run_captured({"run", p("v2.log"), "--map", p("r1/map.json"), "--initial-pose",
+                                    "unknown", "--out", p("ru")});
   ASSERT_EQ(r.rc, kExitOk) << r.err;
   const auto s = stats("ru").at("saved_map");
   EXPECT_TRUE(s.at("relocalised").get<bool>());
@@ -93,8 +94,7 @@ TEST_F(RunMapCli, BadSavedMapsAndPosesAreRefused) {
   EXPECT_EQ(rc({"run", v2, "--initial-pose", "1,2,0", "--out", p("x")}).rc, kExitUsage);
   EXPECT_EQ(rc({"run", v2, "--map", p("r1/map.json"), "--initial-pose", "1,2", "--out", p("x")}).rc,
             kExitUsage);
-  const CliResult not_a_map =
-      rc({"run", v2, "--map", p("v1.truth.json"), "--out", p("x")});
+  const CliResult not_a_map = rc({"run", v2, "--map", p("v1.truth.json"), "--out", p("x")});
   EXPECT_EQ(not_a_map.rc, kExitBadInput);
   EXPECT_NE(not_a_map.err.find("v1.truth.json"), std::string::npos) << not_a_map.err;
   fs::create_directories(p("bare"));

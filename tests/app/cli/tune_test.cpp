@@ -118,6 +118,24 @@ TEST_F(TuneCli, RefusesBadArguments) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// --tune slam scores the final map and its path: the trials carry the trajectory's error.
+TEST_F(TuneCli, ASlamTuneScoresTheMapAndItsPath) {
+  const CliResult r = run_captured({"tune", p("g1.log"), "--truth", p("g1.truth.json"), "--tune",
+                                    "slam", "--budget", "6", "--params-out", p("slam/best.json")});
+  ASSERT_EQ(r.rc, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("10 options (slam)"), std::string::npos) << r.out;
+  const double rmse = field(r.out, "start ", "trajectory_rmse_m");
+  EXPECT_GT(rmse, 0.0);
+  EXPECT_LT(rmse, 0.5);
+  // objective = F1 - 0.1 x RMSE (precision above the floor here).
+  EXPECT_NEAR(field(r.out, "start ", "objective"), field(r.out, "start ", "f1") - 0.1 * rmse,
+              0.002);
+  std::istringstream csv(file_bytes(p("slam/trials.csv")));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",slam.obs_sigma_xy_m,"), std::string::npos) << header;
+}
+
 // Ctrl-C (SIGINT) ends the search with the trials so far written and the best kept.
 TEST_F(TuneCli, SigintKeepsTheBestSoFar) {
   CliResult r{-1, "", ""};

@@ -1,8 +1,8 @@
 // A later visit localised in a saved map (issue 20 item 1): two simulated visits of the garage
 // (the same path on the same schedule; the second a revisit with churn 0.3 and its own scanner
-// and odometry noise), the first run's surfaces as the saved structure. Known answers: the second run's path agrees with the first's at every scan
-// (the saved frame), in any frame the saved map is moved to, and an unknown start is found, or
-// refused where the map repeats.
+// and odometry noise), the first run's surfaces as the saved structure. Known answers: the second
+// run's path agrees with the first's at every scan (the saved frame), in any frame the saved map is
+// moved to, and an unknown start is found, or refused where the map repeats.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
