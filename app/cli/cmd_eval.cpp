@@ -15,6 +15,7 @@
 #include "core/io/map_json.h"
 #include "core/io/trajectory_csv.h"
 #include "core/mapping/map_eval.h"
+#include "core/mapping/size_eval.h"
 #include "core/sim/truth.h"
 
 namespace parkmap::cli {
@@ -80,6 +81,7 @@ int cmd_eval(const Argv& argv, std::ostream& out, std::ostream& err) {
   const auto best = trajectory_eval(dir / "trajectory_best.csv", truth, err);
   const auto odom = trajectory_eval(dir / "trajectory_odom.csv", truth, err);
   if (!mean) throw IoError("cannot open " + (dir / "trajectory.csv").string());
+  const SizeEval size = evaluate_sizes(map.vehicles, truth, m.pairs);
 
   if (args.flag("json")) {
     auto traj = [](const std::optional<TrajectoryEval>& t) -> nlohmann::json {
@@ -101,6 +103,18 @@ int cmd_eval(const Argv& argv, std::ostream& out, std::ostream& err) {
           {"considered", m.truth_considered},
           {"recall_of",
            args.value("log") ? "seen from two sides in >= 2 scans" : "all truth vehicles"}}},
+        {"size",
+         {{"matched", size.matched},
+          {"length_measured", size.length_measured},
+          {"length_rmse_m", size.length_rmse_m},
+          {"width_measured", size.width_measured},
+          {"width_rmse_m", size.width_rmse_m},
+          {"vans", size.vans},
+          {"vans_measured", size.vans_measured},
+          {"van_length_rmse_m", size.van_length_rmse_m},
+          {"class_accuracy", size.class_accuracy()},
+          {"class_unknown", size.class_unknown},
+          {"van_class_accuracy", size.van_accuracy()}}},
         {"trajectory", traj(mean)},
         {"trajectory_best", traj(best)},
         {"odometry", traj(odom)}};
@@ -120,6 +134,14 @@ int cmd_eval(const Argv& argv, std::ostream& out, std::ostream& err) {
     if (mean->rmse_m > 0.0) out << " improvement=" << num(odom->rmse_m / mean->rmse_m, 1) << "x";
   }
   out << "\n";
+  out << "size length_rmse_m=" << num(size.length_rmse_m, 3) << " (measured "
+      << size.length_measured << " of " << size.matched
+      << ") width_rmse_m=" << num(size.width_rmse_m, 3) << " (measured " << size.width_measured
+      << ") van_length_rmse_m=" << num(size.van_length_rmse_m, 3) << " (measured "
+      << size.vans_measured << " of " << size.vans
+      << " vans) class_accuracy=" << num(size.class_accuracy(), 3)
+      << " unknown=" << size.class_unknown << " van_class_accuracy=" << num(size.van_accuracy(), 3)
+      << "\n";
   return kExitOk;
 }
 

@@ -32,7 +32,9 @@ void write_vehicles_csv(std::ostream& out, const VehicleMap& map) {
         << ',' << number(v.length_m) << ',' << number(v.width_m) << ',' << number(v.support) << ','
         << v.observations << ',' << number(v.first_seen_s) << ',' << number(v.last_seen_s) << ','
         << number(v.cov(0, 0)) << ',' << number(v.cov(0, 1)) << ',' << number(v.cov(0, 2)) << ','
-        << number(v.cov(1, 1)) << ',' << number(v.cov(1, 2)) << ',' << number(v.cov(2, 2)) << "\n";
+        << number(v.cov(1, 1)) << ',' << number(v.cov(1, 2)) << ',' << number(v.cov(2, 2)) << ','
+        << number(v.length_std_m) << ',' << number(v.width_std_m) << ',' << to_string(v.size_class)
+        << "\n";
   }
 }
 

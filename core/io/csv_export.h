@@ -26,7 +26,8 @@ namespace parkmap {
 
 inline constexpr const char* kVehiclesCsvHeader =
     "id,x_m,y_m,theta_rad,length_m,width_m,support,observations,first_seen_s,last_seen_s,"
-    "cov_xx_m2,cov_xy_m2,cov_xtheta_m_rad,cov_yy_m2,cov_ytheta_m_rad,cov_thetatheta_rad2";
+    "cov_xx_m2,cov_xy_m2,cov_xtheta_m_rad,cov_yy_m2,cov_ytheta_m_rad,cov_thetatheta_rad2,"
+    "length_std_m,width_std_m,class";
 inline constexpr const char* kTreesCsvHeader =
     "id,x_m,y_m,diameter_m,sigma_x_m,sigma_y_m,observations,first_seen_s,last_seen_s";
 inline constexpr const char* kTreesCsvName = "trees.csv";

@@ -23,6 +23,11 @@ json map_to_json(const VehicleMap& map) {
                         {"theta_rad", v.pose.theta},
                         {"length_m", v.length_m},
                         {"width_m", v.width_m},
+                        {"length_std_m", v.length_std_m},
+                        {"width_std_m", v.width_std_m},
+                        {"length_measured", v.length_measured},
+                        {"width_measured", v.width_measured},
+                        {"class", to_string(v.size_class)},
                         {"cov", cov},
                         {"support", v.support},
                         {"observations", v.observations},
@@ -82,6 +87,16 @@ VehicleMap map_from_json(const json& j, const std::string& what) {
       v.pose.theta = jv.at("theta_rad").get<double>();
       v.length_m = jv.value("length_m", map.params.vehicle.length_m);
       v.width_m = jv.value("width_m", map.params.vehicle.width_m);
+      // Sizes and classes (issue 19): optional, maps written before them read as unmeasured.
+      v.length_std_m = jv.value("length_std_m", 0.0);
+      v.width_std_m = jv.value("width_std_m", 0.0);
+      v.length_measured = jv.value("length_measured", false);
+      v.width_measured = jv.value("width_measured", false);
+      if (jv.contains("class")) {
+        const auto c = parse_size_class(jv.at("class").get<std::string>());
+        if (!c) fail(where + ".class: expected \"car\", \"van\" or \"unknown\"");
+        v.size_class = *c;
+      }
       if (jv.contains("cov")) {
         const auto& c = jv.at("cov");
         if (!c.is_array() || c.size() != 9) fail(where + ".cov: expected 9 numbers");

@@ -25,6 +25,9 @@ struct LandmarkObservation {
   bool width_measured = false;
   // Noise of z once re-centred with the landmark's length (zero: same as `noise`).
   Eigen::Matrix3d noise_sized = Eigen::Matrix3d::Zero();
+  // slam.use_landmark_size: the filter re-centres the view with the landmark's size. Without
+  // it the sizes above only feed the landmark's measured size, for the map (issue 19).
+  bool recentre = false;
   bool may_create = true;  // false: only updates an existing landmark (a rescued one, 4.1)
   int source = -1;         // index of the hypothesis in Detection::hypotheses, for reports
 };

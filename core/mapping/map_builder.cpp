@@ -49,6 +49,8 @@ MergedLandmark combine(std::span<const Member> group) {
       best_w = e.weight;
       m.observations = e.lm->observations;
       m.log_odds = e.lm->log_odds;
+      m.length = {e.lm->length_m, e.lm->length_m2, e.lm->length_samples};
+      m.width = {e.lm->width_m, e.lm->width_m2, e.lm->width_samples};
     }
   }
   m.weight = w_total;
@@ -146,7 +148,7 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
 }
 
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,
-                                        const VehicleModelOptions& vehicle) {
+                                        const VehicleModelOptions& vehicle, bool measured_size) {
   std::vector<MapVehicle> out;
   out.reserve(merged.size());
   for (const MergedLandmark& m : merged) {
@@ -154,8 +156,17 @@ std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merge
     v.id = m.id;
     v.pose = Pose2(m.mean.x(), m.mean.y(), 0.0);
     v.pose.theta = normalize_axis(m.mean.z());
-    v.length_m = vehicle.length_m;
-    v.width_m = vehicle.width_m;
+    // Its own size where it was measured (issue 19 part 2), the model's otherwise.
+    const VehicleSizeEstimate size = measured_size
+                                         ? estimate_vehicle_size(m.length, m.width, vehicle)
+                                         : estimate_vehicle_size({}, {}, vehicle);
+    v.length_m = size.length_m;
+    v.width_m = size.width_m;
+    v.length_std_m = size.length_std_m;
+    v.width_std_m = size.width_std_m;
+    v.length_measured = size.length_measured;
+    v.width_measured = size.width_measured;
+    v.size_class = size.size_class;
     v.cov = m.cov;
     v.support = m.support;
     v.observations = m.observations;

@@ -18,6 +18,7 @@
 #include "core/detection/vehicle_model_options.h"
 #include "core/mapping/mapping_options.h"
 #include "core/mapping/vehicle_map.h"
+#include "core/mapping/vehicle_size_estimate.h"
 #include "core/slam/fast_slam.h"
 
 namespace parkmap {
@@ -34,6 +35,8 @@ struct MergedLandmark {
   double log_odds = 0.0;  // of the group's most likely particle
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;
+  // The measured lengths and widths of the group's most likely particle's landmark.
+  SizeSamples length, width;
 };
 
 // Steps 1-3. Particles with identical maps (shared versions) are visited once. Cost
@@ -42,8 +45,10 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
                                                       const LandmarkShape& shape,
                                                       const MappingOptions& options);
 
-// The merged landmarks as map vehicles of the assumed size (ids kept).
+// The merged landmarks as map vehicles (ids kept) of their measured size (measured_size) or
+// of the assumed one.
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,
-                                        const VehicleModelOptions& vehicle);
+                                        const VehicleModelOptions& vehicle,
+                                        bool measured_size = true);
 
 }  // namespace parkmap

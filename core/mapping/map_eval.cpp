@@ -36,6 +36,7 @@ MapEval evaluate_map(const std::vector<MapVehicle>& map, const std::vector<Orien
     if (map_used[p.m] || truth_used[p.t]) continue;
     map_used[p.m] = truth_used[p.t] = true;
     ++e.matched;
+    e.pairs.emplace_back(static_cast<int>(p.m), static_cast<int>(p.t));
     e.matched_considered += counts(p.t) ? 1 : 0;
     se += p.d * p.d;
     const double da = axis_diff(map[p.m].pose.theta, truth[p.t].pose.theta);

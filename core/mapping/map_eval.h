@@ -8,6 +8,7 @@
 //   - trajectory: absolute position error (RMSE and max) of each estimated pose against the
 //     truth pose at its time (linear interpolation), both in the world frame of the first
 //     scan, so no alignment is applied.
+#include <utility>
 #include <vector>
 
 #include "core/geometry/angle.h"
@@ -32,6 +33,7 @@ struct MapEval {
   int matched_considered = 0;
   double centre_rmse_m = 0.0;
   double axis_rmse_rad = 0.0;
+  std::vector<std::pair<int, int>> pairs;  // the matches: (map index, truth index)
   double precision() const { return map_vehicles ? double(matched) / map_vehicles : 1.0; }
   double recall() const {
     return truth_considered ? double(matched_considered) / truth_considered : 1.0;

@@ -50,6 +50,9 @@ struct MappingOptions {
   // After the refinement, vehicles whose boxes overlap by more than this (f, eq. 2) are one
   // (duplicate_vehicles.h) and the refinement runs again with one of them (< 0: off).
   double refine_duplicate_overlap = 0.3;
+  // Map vehicles carry the size the detector measured and a class (vehicle_size_estimate.h,
+  // issue 19); false: every one the model size, class unknown (the paper).
+  bool measured_size = true;
 
   template <class V>
   void visit(V& v) {
@@ -95,6 +98,8 @@ struct MappingOptions {
     v("refine_duplicate_overlap", refine_duplicate_overlap,
       FieldSpec{-1.0, 1.0, "",
                 "refinement: vehicles overlapping more than this afterwards are one (-1 = off)"});
+    v("measured_size", measured_size,
+      FieldSpec{0, 1, "", "map vehicles carry their measured length, width and class"});
   }
 };
 

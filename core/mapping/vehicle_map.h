@@ -7,6 +7,7 @@
 
 #include "core/geometry/oriented_box.h"
 #include "core/geometry/timed_pose.h"
+#include "core/mapping/vehicle_size_estimate.h"
 #include "core/pipeline/params.h"
 
 namespace parkmap {
@@ -14,8 +15,15 @@ namespace parkmap {
 struct MapVehicle {
   int id = 0;
   Pose2 pose;  // centre and long axis; theta in (-pi/2, pi/2]
+  // Its size (vehicle_size_estimate.h): measured where the detector saw both ends (long sides),
+  // else the model's; the std of that estimate; its class from the measured length.
   double length_m = 4.5;
   double width_m = 1.8;
+  double length_std_m = 0.0;
+  double width_std_m = 0.0;
+  bool length_measured = false;
+  bool width_measured = false;
+  SizeClass size_class = SizeClass::kUnknown;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // over (x, y, theta)
   double support = 0.0;                           // best vehicle support seen (eq. 1, normalised)
   int observations = 0;

@@ -99,7 +99,7 @@ std::shared_ptr<const VehicleMap> Pipeline::merge_map() const {
   if (trees_) {
     map->trees = to_map_trees(merged);
   } else {
-    map->vehicles = to_map_vehicles(merged, params_.vehicle);
+    map->vehicles = to_map_vehicles(merged, params_.vehicle, params_.mapping.measured_size);
   }
   map->params = params_;
   map->source_scans = scans_;

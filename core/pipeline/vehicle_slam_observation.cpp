@@ -66,15 +66,17 @@ LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int sou
     return n;
   };
   ob.noise = noise(along);
-  if (o.use_landmark_size) {
-    ob.anchor_x = view.short_side ? seen.anchor_x : 0;
-    ob.anchor_y = view.long_side ? seen.anchor_y : 0;
-    ob.length_m = h.box.length_m;
-    ob.width_m = h.box.width_m;
-    ob.length_measured = seen.length_measured;
-    ob.width_measured = seen.width_measured;
-    if (view.along == AlongFix::kModelLength) ob.noise_sized = noise(o.obs_sigma_along_measured_m);
-  }
+  // The sizes this view measured: the landmark averages them for the map (vehicle_size.h);
+  // with use_landmark_size the filter also re-centres views with them.
+  ob.anchor_x = view.short_side ? seen.anchor_x : 0;
+  ob.anchor_y = view.long_side ? seen.anchor_y : 0;
+  ob.length_m = h.box.length_m;
+  ob.width_m = h.box.width_m;
+  ob.length_measured = seen.length_measured;
+  ob.width_measured = seen.width_measured;
+  ob.recentre = o.use_landmark_size;
+  if (o.use_landmark_size && view.along == AlongFix::kModelLength)
+    ob.noise_sized = noise(o.obs_sigma_along_measured_m);
   ob.support = h.support;
   ob.source = source;
   return ob;

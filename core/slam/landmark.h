@@ -28,6 +28,9 @@ struct Landmark {
   double width_m = 0.0;
   int length_samples = 0;
   int width_samples = 0;
+  // ... and the sums of their squared deviations from those means (Welford), for the map's std.
+  double length_m2 = 0.0;
+  double width_m2 = 0.0;
   // The view (bearing from the landmark to the sensor, world frame, and range) of the last
   // observation the filter used (landmark_decorrelation.h).
   double view_bearing_rad = 0.0;

@@ -16,9 +16,10 @@ namespace parkmap {
 
 // Whether `ob` changes with the landmark's size; if so, `z` and `noise` are set to it as it
 // would have been with that size (sensor frame). No change where the size was measured, no side
-// was seen or the landmark has no size yet.
+// was seen, the landmark has no size yet, or the view is not to be re-centred (ob.recentre).
 inline bool size_corrected(const LandmarkObservation& ob, const Landmark& lm, Eigen::Vector3d& z,
                            Eigen::Matrix3d& noise) {
+  if (!ob.recentre) return false;
   const bool along = ob.anchor_x != 0 && !ob.length_measured && lm.length_samples > 0;
   const bool across = ob.anchor_y != 0 && !ob.width_measured && lm.width_samples > 0;
   if (!along && !across) return false;
@@ -32,13 +33,17 @@ inline bool size_corrected(const LandmarkObservation& ob, const Landmark& lm, Ei
   return true;
 }
 
-// Adds the sizes `ob` measured to the landmark's means.
+// Adds the sizes `ob` measured to the landmark's means (and squared deviations, Welford).
 inline void add_measured_size(Landmark& lm, const LandmarkObservation& ob) {
   if (ob.length_measured && ob.anchor_x != 0) {
-    lm.length_m += (ob.length_m - lm.length_m) / static_cast<double>(++lm.length_samples);
+    const double d = ob.length_m - lm.length_m;
+    lm.length_m += d / static_cast<double>(++lm.length_samples);
+    lm.length_m2 += d * (ob.length_m - lm.length_m);
   }
   if (ob.width_measured && ob.anchor_y != 0) {
-    lm.width_m += (ob.width_m - lm.width_m) / static_cast<double>(++lm.width_samples);
+    const double d = ob.width_m - lm.width_m;
+    lm.width_m += d / static_cast<double>(++lm.width_samples);
+    lm.width_m2 += d * (ob.width_m - lm.width_m);
   }
 }
 

@@ -74,7 +74,14 @@ TEST_F(SlamMotion, OdometryMotionReproducesThePreviousOutputsByteForByte) {
             file_bytes(golden / "motion_odometry_trajectory.csv"));
   const auto map = nlohmann::json::parse(file_bytes(o / "map.json"));
   const auto vehicles = nlohmann::json::parse(file_bytes(golden / "motion_odometry_vehicles.json"));
-  EXPECT_EQ(map.at("vehicles"), vehicles);
+  // Every field the golden file has, unchanged; map.json has gained fields since (a vehicle's
+  // size estimate and class, issue 19), which the paper's method leaves at the model's.
+  ASSERT_EQ(map.at("vehicles").size(), vehicles.size());
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    for (const auto& [key, value] : vehicles[i].items())
+      EXPECT_EQ(map.at("vehicles")[i].at(key), value) << "vehicle " << i << " " << key;
+    EXPECT_EQ(map.at("vehicles")[i].at("class"), "unknown");
+  }
   const auto stats = nlohmann::json::parse(file_bytes(o / "stats.json"));
   EXPECT_EQ(stats.at("scan_matching").at("matches"), 0);
 }

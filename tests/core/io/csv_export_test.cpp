@@ -30,11 +30,12 @@ TEST(VehiclesCsv, HeaderAndOneRowPerVehicleReadBackExactly) {
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line,
             "id,x_m,y_m,theta_rad,length_m,width_m,support,observations,first_seen_s,last_seen_s,"
-            "cov_xx_m2,cov_xy_m2,cov_xtheta_m_rad,cov_yy_m2,cov_ytheta_m_rad,cov_thetatheta_rad2");
+            "cov_xx_m2,cov_xy_m2,cov_xtheta_m_rad,cov_yy_m2,cov_ytheta_m_rad,cov_thetatheta_rad2,"
+            "length_std_m,width_std_m,class");
   for (const auto& v : map.vehicles) {
     ASSERT_TRUE(std::getline(in, line));
     const auto c = split(line, ',');
-    ASSERT_EQ(c.size(), 16u) << line;
+    ASSERT_EQ(c.size(), 19u) << line;
     EXPECT_EQ(std::stoi(c[0]), v.id);
     // Shortest round-trip formatting: strtod gives back the very same doubles.
     EXPECT_EQ(std::stod(c[1]), v.pose.x);
@@ -52,6 +53,9 @@ TEST(VehiclesCsv, HeaderAndOneRowPerVehicleReadBackExactly) {
     EXPECT_EQ(std::stod(c[13]), v.cov(1, 1));
     EXPECT_EQ(std::stod(c[14]), v.cov(1, 2));
     EXPECT_EQ(std::stod(c[15]), v.cov(2, 2));
+    EXPECT_EQ(std::stod(c[16]), v.length_std_m);
+    EXPECT_EQ(std::stod(c[17]), v.width_std_m);
+    EXPECT_EQ(c[18], to_string(v.size_class));
   }
   EXPECT_FALSE(std::getline(in, line)) << "unexpected extra line: " << line;
 }
@@ -64,11 +68,15 @@ TEST(VehiclesCsv, KnownRowText) {
   v.cov(0, 0) = 0.01;
   v.cov(2, 2) = 1e-4;
   v.observations = 3;
+  v.length_m = 5.75;
+  v.length_std_m = 0.125;
+  v.width_std_m = 0.2;
+  v.size_class = SizeClass::kVan;
   map.vehicles.push_back(v);
   std::ostringstream out;
   write_vehicles_csv(out, map);
   EXPECT_EQ(out.str().substr(out.str().find('\n') + 1),
-            "4,1.25,-2,0.5,4.5,1.8,0,3,0,0,0.01,0,0,0,0,1e-04\n");
+            "4,1.25,-2,0.5,5.75,1.8,0,3,0,0,0.01,0,0,0,0,1e-04,0.125,0.2,van\n");
 }
 
 TEST(VehiclesCsv, EmptyMapIsJustTheHeader) {

@@ -95,9 +95,16 @@ TEST(VehicleSlamObservation, SaysWhichSidesAnchoredTheCentre) {
   EXPECT_TRUE(visible_sides(hypothesis(4.1, true), model).length_measured);
   EXPECT_EQ(visible_sides(hypothesis(4.5, false), model).anchor_x, 0);
   SlamOptions o;
+  // The sizes are always passed on (the map's measured size); only use_landmark_size
+  // re-centres with them.
+  const auto plain = vehicle_slam_observation(hypothesis(4.5, true), 0, 1.0, o, model);
+  EXPECT_EQ(plain.anchor_x, 1);
+  EXPECT_FALSE(plain.recentre);
+  EXPECT_EQ(plain.noise_sized(0, 0), 0.0);
   o.use_landmark_size = true;
   o.obs_sigma_along_measured_m = 0.06;
   const auto ob = vehicle_slam_observation(hypothesis(4.5, true), 0, 1.0, o, model);
+  EXPECT_TRUE(ob.recentre);
   EXPECT_EQ(ob.anchor_x, 1);
   EXPECT_EQ(ob.anchor_y, -1);
   EXPECT_DOUBLE_EQ(ob.length_m, 4.5);

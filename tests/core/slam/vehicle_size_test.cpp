@@ -16,7 +16,27 @@ LandmarkObservation one_end_view(double theta) {
   ob.anchor_x = 1;  // the +x end (along theta) was seen, the model length assumed
   ob.length_m = 4.5;
   ob.width_m = 1.8;
+  ob.recentre = true;  // slam.use_landmark_size
   return ob;
+}
+
+// Without slam.use_landmark_size a view is never re-centred (the paper's fixed model), though
+// its measured sizes still reach the landmark for the map.
+TEST(VehicleSize, ViewsAreNotRecentredWithoutLandmarkSizes) {
+  Landmark lm;
+  lm.length_m = 5.0;
+  lm.length_samples = 1;
+  LandmarkObservation ob = one_end_view(0.0);
+  ob.recentre = false;
+  Eigen::Vector3d z;
+  Eigen::Matrix3d noise;
+  EXPECT_FALSE(size_corrected(ob, lm, z, noise));
+  ob.length_measured = true;
+  ob.length_m = 5.4;
+  add_measured_size(lm, ob);
+  EXPECT_EQ(lm.length_samples, 2);
+  EXPECT_NEAR(lm.length_m, 5.2, 1e-12);
+  EXPECT_NEAR(lm.length_m2, 0.08, 1e-12);  // (5 - 5.2)^2 + (5.4 - 5.2)^2
 }
 
 TEST(VehicleSize, ModelSizeViewsAreRecentredFromTheSeenEnd) {

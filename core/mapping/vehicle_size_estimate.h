@@ -1,0 +1,49 @@
+#pragma once
+// A map vehicle's own size and class (issue 19 part 2, beyond the paper's one model size): the
+// lengths and widths the detector measured in the views that showed both ends (both long sides)
+// of the vehicle, averaged per landmark (vehicle_size.h), with a prior where none was measured.
+#include <optional>
+#include <string>
+
+#include "core/detection/vehicle_model_options.h"
+
+namespace parkmap {
+
+// "car", "van" (or SUV: a long vehicle) and "unknown" (no length measured: a vehicle seen from
+// one end or one side only).
+enum class SizeClass { kUnknown, kCar, kVan };
+const char* to_string(SizeClass c);
+std::optional<SizeClass> parse_size_class(const std::string& name);
+
+// Running mean and sum of squared deviations (Welford) of one dimension's measurements.
+struct SizeSamples {
+  double mean_m = 0.0;
+  double m2 = 0.0;  // sum of squared deviations from the mean, m^2
+  int n = 0;
+  void add(double x_m) {
+    const double d = x_m - mean_m;
+    mean_m += d / static_cast<double>(++n);
+    m2 += d * (x_m - mean_m);
+  }
+};
+
+struct VehicleSizeEstimate {
+  double length_m = 0.0, width_m = 0.0;
+  double length_std_m = 0.0, width_std_m = 0.0;  // of the estimate, not of the fleet
+  bool length_measured = false, width_measured = false;
+  SizeClass size_class = SizeClass::kUnknown;
+};
+
+// The std of a measured dimension is that of the mean of its n samples (their spread over
+// sqrt(n); none with one sample) with a floor of kSizeFloorStd_m, the detector's resolution on
+// a side's end. An unmeasured one is the model's (vehicle.length_m, width_m) with the spread of
+// the fleet it stands for (kUnmeasured*Std_m). Class: a measured length of at least 5.3 m
+// (the simulator's van threshold, vehicle_class.h) is a van, a shorter one a car; without a
+// length, unknown.
+inline constexpr double kSizeFloorStd_m = 0.1;
+inline constexpr double kUnmeasuredLengthStd_m = 0.6;  // cars 3.5-5.2 m, vans to 6.5 m
+inline constexpr double kUnmeasuredWidthStd_m = 0.2;   // 1.6-2.3 m
+VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeSamples& width,
+                                          const VehicleModelOptions& model);
+
+}  // namespace parkmap
