@@ -6,8 +6,9 @@ add_library(parkmap_app_qt STATIC ${PARKMAP_APP_QT_SOURCES})
 parkmap_precompile(parkmap_app_qt ${PARKMAP_CORE_PCH} ${PARKMAP_QT_PCH})
 set_target_properties(parkmap_app_qt PROPERTIES AUTOMOC ON)
 target_include_directories(parkmap_app_qt PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(parkmap_app_qt PUBLIC parkmap_widgets Qt6::SerialPort Qt6::Network Qt6::Svg
-                      PRIVATE parkmap_warnings)
+# parkmap_tune: Tools > Tune runs the search of `parkmap tune` (CMA-ES, app/tune).
+target_link_libraries(parkmap_app_qt PUBLIC parkmap_widgets parkmap_tune Qt6::SerialPort
+                      Qt6::Network Qt6::Svg PRIVATE parkmap_warnings)
 # The source tree's resources/ (bundled demo log) for runs from the build tree.
 target_compile_definitions(parkmap_app_qt PRIVATE PARKMAP_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 

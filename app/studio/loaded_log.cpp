@@ -32,6 +32,11 @@ void append_record(LoadedLog& log, ScanRecord record) {
   log.records.push_back(std::make_shared<const ScanRecord>(std::move(record)));
 }
 
+std::optional<ScanRecord> LoadedLogSource::next() {
+  if (i_ >= end_ || i_ >= log_.size()) return std::nullopt;
+  return *log_.records[static_cast<size_t>(i_++)];
+}
+
 LoadedLog load_all(ScanSource& source, const std::function<bool(int)>& progress) {
   LoadedLog log;
   log.name = source.name();

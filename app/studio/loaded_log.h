@@ -3,6 +3,7 @@
 // stream; the studio keeps the records, which are small next to the frames they produce).
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,5 +41,22 @@ LoadedLog load_all(ScanSource& source, const std::function<bool(int)>& progress 
 
 // Appends one record (live sources), computing its world odometry pose.
 void append_record(LoadedLog& log, ScanRecord record);
+
+// The records [0, last] of a loaded log read again as a ScanSource (an export's scan points, a
+// tune's cases). Keeps a reference: `log` must outlive it.
+class LoadedLogSource : public ScanSource {
+ public:
+  LoadedLogSource(const LoadedLog& log, int last) : log_(log), end_(last + 1) {}
+  explicit LoadedLogSource(const LoadedLog& log) : LoadedLogSource(log, log.size() - 1) {}
+  std::optional<ScanRecord> next() override;
+  const ReadStats& stats() const override { return log_.stats; }
+  std::string name() const override { return log_.name; }
+  LandmarkKind suggested_landmarks() const override { return log_.suggested_landmarks; }
+
+ private:
+  const LoadedLog& log_;
+  int end_;
+  int i_ = 0;
+};
 
 }  // namespace parkmap::studio

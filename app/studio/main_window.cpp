@@ -20,6 +20,7 @@
 #include "app/studio/pipeline_worker.h"
 #include "app/studio/recent_files.h"
 #include "app/studio/serial_live_session.h"
+#include "app/studio/tune_dialog.h"
 #include "widgets/histogram_view.h"
 #include "widgets/histogram_volume_view.h"
 #include "widgets/layer_panel.h"
@@ -370,6 +371,7 @@ void MainWindow::apply_log_traits(const LogTraits& traits) {
     }
   }
   params_->set_inapplicable(inapplicable_params(traits.landmarks));
+  update_tune_actions();
 }
 
 void MainWindow::fit_to_frame() {
@@ -385,6 +387,8 @@ void MainWindow::fit_to_map() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // A running tune stops (its thread is joined when the dialog, a child, is destroyed).
+  if (tune_dialog_) tune_dialog_->session()->cancel();
   if (persist_) {
     QSettings s;
     s.setValue("window/geometry", saveGeometry());

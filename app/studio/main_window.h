@@ -15,6 +15,7 @@
 #include "app/studio/frame_scene.h"
 #include "app/studio/frame_stats.h"
 #include "app/studio/log_applicability.h"
+#include "app/studio/params_undo.h"
 #include "app/studio/serial_settings.h"
 #include "app/studio/state_export.h"
 #include "app/studio/studio_options.h"
@@ -42,6 +43,8 @@ namespace parkmap::studio {
 
 class PipelineWorker;
 class SerialLiveSession;
+class TuneDialog;
+struct TuneRequest;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -114,6 +117,20 @@ class MainWindow : public QMainWindow {
   // Help > Keyboard shortcuts: a non-modal dialog listing them (shortcuts_dialog.h).
   void show_shortcuts();
 
+  // Tools > Tune... (main_window_tune.cpp): the non-modal tune dialog (created on first use);
+  // the action is disabled, its tooltip saying why, while no truth is loaded.
+  TuneDialog* show_tune_dialog();
+  TuneDialog* tune_dialog() const { return tune_dialog_; }
+  QAction* tune_action() const { return tune_action_; }
+  QAction* undo_tune_action() const { return undo_tune_action_; }
+  // Starts the dialog's search on copies of the open log and truth (taken in the worker's
+  // thread) from the parameters panel's values.
+  void start_tune(const TuneRequest& request);
+  // Apply: the panel takes `params` (the pipeline re-runs); the params it had are kept for
+  // undo_tuned_params(), which restores them (one step per apply).
+  void apply_tuned_params(const Params& params);
+  void undo_tuned_params();
+
  signals:
   void frame_shown(int index);
   void log_opened(QString name, int scans);
@@ -128,7 +145,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_docks();
-  void build_menus();  // main_window_menus.cpp
+  void build_menus();                     // main_window_menus.cpp
+  void build_tune_actions(QMenu* tools);  // main_window_tune.cpp
+  void update_tune_actions();
   void build_shortcuts();
   void connect_worker();
   void on_log_opened(const QString& name, int scans, double duration_s, const QString& summary);
@@ -156,6 +175,10 @@ class MainWindow : public QMainWindow {
   QMenu* live_menu_ = nullptr;                         // built by build_menus()
   QMenu* recent_menu_ = nullptr;                       // built by build_menus()
   std::array<QAction*, kLayerCount> layer_actions_{};  // built by build_menus()
+  QAction* tune_action_ = nullptr;                     // built by build_tune_actions()
+  QAction* undo_tune_action_ = nullptr;                // built by build_tune_actions()
+  TuneDialog* tune_dialog_ = nullptr;  // a child: its search stops when the window goes
+  ParamsUndo params_undo_;
   LogTraits traits_;
   bool traits_applied_ = false;
   SerialLiveSession* live_ = nullptr;  // destroyed before the worker

@@ -86,6 +86,7 @@ void MainWindow::build_menus() {
   measure_action_->setShortcut(QKeySequence(Qt::Key_M));
   measure_action_->setCheckable(true);
   connect(measure_action_, &QAction::toggled, this, &MainWindow::set_measuring);
+  build_tune_actions(tools);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts"), QKeySequence::HelpContents, this,

@@ -69,6 +69,7 @@ void PipelineWorker::open_log(const QString& path) {
   current_ = -1;
   runner_.reset(pipeline_params());
   truth_ = nullptr;
+  truth_name_.clear();
   runner_.set_truth(nullptr);
   rerun_pending_ = false;
   QString summary =
@@ -93,6 +94,7 @@ void PipelineWorker::load_truth(const QString& path) {
     if (current_ < 0 && !log_.records.empty()) advance_to(0);
     return;
   }
+  truth_name_ = QFileInfo(path).fileName();
   runner_.set_truth(truth_);
   emit truth_loaded(QFileInfo(path).fileName(), static_cast<int>(truth_->vehicles.size()));
   if (!log_.records.empty()) advance_to(std::max(current_, 0));
@@ -114,6 +116,7 @@ void PipelineWorker::open_live(const QString& name) {
   live_ = true;
   current_ = -1;
   truth_ = nullptr;
+  truth_name_.clear();
   runner_.set_truth(nullptr);
   runner_.reset(pipeline_params());
   emit log_opened(name, 0, 0.0, QStringLiteral("live"));

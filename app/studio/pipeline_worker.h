@@ -85,6 +85,11 @@ class PipelineWorker : public QObject {
   bool playing() const { return playing_; }
   const Params& params() const { return params_; }
   bool rerun_pending() const { return rerun_pending_; }
+  // The open log and its truth (null: none) with the truth file's name, for a tune's snapshot
+  // (Tools > Tune: copies taken in the worker's thread).
+  const LoadedLog& log() const { return log_; }
+  const std::shared_ptr<const Truth>& truth() const { return truth_; }
+  const QString& truth_name() const { return truth_name_; }
 
  signals:
   void log_loading(QString name);
@@ -126,6 +131,7 @@ class PipelineWorker : public QObject {
   double last_inspect_s_ = -1.0;
   std::shared_ptr<const Frame> shown_frame_;
   std::shared_ptr<const Truth> truth_;
+  QString truth_name_;
 };
 
 // NAME.truth.json beside NAME.log, NAME.log.gz or NAME.gz (empty when there is none).

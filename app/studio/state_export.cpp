@@ -15,27 +15,6 @@
 
 namespace parkmap::studio {
 
-namespace {
-
-// The loaded records [0, last] as a ScanSource, for world_scan_points().
-class RecordsSource : public ScanSource {
- public:
-  RecordsSource(const LoadedLog& log, int last) : log_(log), end_(last + 1) {}
-  std::optional<ScanRecord> next() override {
-    if (i_ >= end_) return std::nullopt;
-    return *log_.records[static_cast<size_t>(i_++)];
-  }
-  const ReadStats& stats() const override { return log_.stats; }
-  std::string name() const override { return log_.name; }
-
- private:
-  const LoadedLog& log_;
-  int end_;
-  int i_ = 0;
-};
-
-}  // namespace
-
 QString StateExportResult::summary() const {
   QString dir = written.isEmpty() ? QString() : QFileInfo(written.front()).absolutePath();
   QString s = trees > 0 && vehicles == 0
@@ -59,7 +38,7 @@ const std::vector<std::pair<QString, QString>>& state_export_formats() {
 std::vector<Eigen::Vector2d> state_scan_points(const LoadedLog& log, int last_index,
                                                const Trajectory& trajectory) {
   if (log.records.empty() || trajectory.empty()) return {};
-  RecordsSource source(log, std::clamp(last_index, 0, log.size() - 1));
+  LoadedLogSource source(log, std::clamp(last_index, 0, log.size() - 1));
   return world_scan_points(source, trajectory).points;
 }
 
