@@ -12,9 +12,6 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "widgets/palette.h"
-#include "widgets/time_plot.h"
-
 namespace parkmap::studio {
 
 namespace {
@@ -66,11 +63,7 @@ TuneDialog::TuneDialog(QWidget* parent) : QDialog(parent) {
   progress_->setRange(0, 1);
   progress_->setValue(0);
   best_ = new QLabel(tr("Start a search on the open log and its truth."), this);
-  plot_ = new TimePlot(tr("objective by trial"), this);
-  plot_->add_series(tr("trial"), palette::hypothesis_stage1());
-  plot_->add_series(tr("best"), palette::accepted_box());
-  plot_->set_empty_text(tr("no trials yet"));
-  plot_->setMinimumHeight(120);
+  plot_ = new TrialPlot(this);
   result_ = new QLabel(this);
   result_->setWordWrap(true);
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -107,7 +100,7 @@ TuneDialog::TuneDialog(QWidget* parent) : QDialog(parent) {
   undo_->setEnabled(false);
 
   connect(start_, &QPushButton::clicked, this, [this] {
-    plot_->clear();
+    plot_->reset(budget_->value());
     result_->clear();
     moved_->clear();
     progress_->setRange(0, budget_->value());
@@ -174,8 +167,7 @@ void TuneDialog::on_progress(int done, int budget, double objective, double best
                      .arg(start, 0, 'f', 3)
                      .arg(done)
                      .arg(budget));
-  plot_->add_sample(0, done, objective);
-  plot_->add_sample(1, done, best);
+  plot_->add_trial(objective);
 }
 
 void TuneDialog::on_finished() {

@@ -8,6 +8,7 @@
 // cancels a running search. GUI thread only.
 #include <QDialog>
 
+#include "app/studio/trial_plot.h"
 #include "app/studio/tune_session.h"
 
 class QComboBox;
@@ -17,10 +18,6 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
-
-namespace parkmap {
-class TimePlot;
-}
 
 namespace parkmap::studio {
 
@@ -46,7 +43,7 @@ class TuneDialog : public QDialog {
   QLabel* best_label() const { return best_; }
   QLabel* result_label() const { return result_; }
   QPlainTextEdit* moved_list() const { return moved_; }
-  TimePlot* plot() const { return plot_; }
+  TrialPlot* plot() const { return plot_; }
 
  signals:
   // Start clicked: the window snapshots the open log and truth and calls session()->start().
@@ -76,7 +73,7 @@ class TuneDialog : public QDialog {
   QLabel* best_ = nullptr;
   QLabel* result_ = nullptr;
   QPlainTextEdit* moved_ = nullptr;
-  TimePlot* plot_ = nullptr;
+  TrialPlot* plot_ = nullptr;
 };
 
 // "objective 0.812, F1 0.85 (P 0.97 R 0.76)" (+ the trajectory RMSE for slam / all).

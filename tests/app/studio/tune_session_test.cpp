@@ -23,8 +23,8 @@
 #include "core/sim/simulated_log.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/widgets/gui_test_env.h"
+#include "widgets/palette.h"
 #include "widgets/param_panel.h"
-#include "widgets/time_plot.h"
 
 namespace parkmap::studio {
 namespace {
@@ -207,7 +207,14 @@ TEST_F(TuneInTheStudio, TheDialogShowsProgressAndApplyAndUndoSetThePanel) {
       << d->best_label()->text().toStdString();
   ASSERT_TRUE(wait_done(*d->session(), 120000));
   EXPECT_EQ(d->progress_bar()->value(), 10);
-  EXPECT_EQ(d->plot()->sample_count(0), 10);
+  EXPECT_EQ(d->plot()->trials(), 10);
+  EXPECT_DOUBLE_EQ(d->plot()->best(), d->session()->outcome()->best_score().objective);
+  // The plot draws the trials and the best so far (what a headless grab of the dialog shows).
+  const QImage shot = grab_widget(*d);
+  EXPECT_TRUE(shot.save(QString::fromStdString(dir_ + "/tune_dialog.png")));
+  const QImage plot = grab_widget(*d->plot());
+  EXPECT_GT(test::count_color(plot, palette::hypothesis_stage1()), 20);
+  EXPECT_GT(test::count_color(plot, palette::accepted_box()), 20);
   EXPECT_TRUE(d->result_label()->text().contains("Best (trial"))
       << d->result_label()->text().toStdString();
   EXPECT_TRUE(d->moved_list()->toPlainText().contains("gating.support_threshold  0.28 -> "))
@@ -249,6 +256,29 @@ TEST_F(TuneInTheStudio, ClosingTheWindowStopsARunningTune) {
   t.start();
   w.reset();
   EXPECT_LT(t.elapsed(), 5000);
+}
+
+TEST_F(TuneInTheStudio, ClosingTheDialogCancelsItsSearch) {
+  PARKMAP_REQUIRE_DISPLAY();
+  MainWindow w(false);
+  w.show();
+  w.open_log(QString::fromStdString(dir_ + "/garage.log"));
+  QString error;
+  ASSERT_TRUE(wait_for_frame(w, 0, 20000, &error)) << error.toStdString();
+  TuneDialog* d = w.show_tune_dialog();
+  d->start_button()->click();  // budget 200
+  QTRY_VERIFY_WITH_TIMEOUT(d->session()->trials_done() >= 2, 60000);
+  d->close();
+  EXPECT_FALSE(d->isVisible());
+  ASSERT_TRUE(wait_done(*d->session(), 30000));
+  ASSERT_NE(d->session()->outcome(), nullptr);
+  EXPECT_TRUE(d->session()->outcome()->stopped);
+  // Reopened, it shows the result kept and can apply it.
+  EXPECT_EQ(w.show_tune_dialog(), d);
+  EXPECT_TRUE(d->result_label()->text().startsWith("Cancelled after"))
+      << d->result_label()->text().toStdString();
+  EXPECT_TRUE(d->start_button()->isEnabled());
+  EXPECT_FALSE(d->cancel_button()->isEnabled());
 }
 
 }  // namespace
