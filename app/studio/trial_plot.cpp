@@ -30,7 +30,8 @@ void TrialPlot::paintEvent(QPaintEvent*) {
   p.setPen(palette::robot());
   QString legend = tr("objective by trial");
   if (!values_.empty()) {
-    legend += tr("   last %1   best %2").arg(values_.back(), 0, 'f', 3).arg(best_.back(), 0, 'f', 3);
+    legend +=
+        tr("   last %1   best %2").arg(values_.back(), 0, 'f', 3).arg(best_.back(), 0, 'f', 3);
   }
   p.drawText(QRectF(4, 2, width() - 8, 16), Qt::AlignLeft | Qt::AlignVCenter, legend);
   p.setPen(QColor(150, 150, 150));

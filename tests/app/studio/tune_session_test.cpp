@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <iostream>
 
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
@@ -131,6 +132,24 @@ TEST_F(TuneInTheStudio, CancelKeepsTheBestSoFar) {
   EXPECT_GE(o->trials.size(), 3u);
   EXPECT_LT(o->trials.size(), 200u);
   EXPECT_GE(o->best_score().objective, o->start().objective);
+}
+
+// The slam set scores the final map and the trajectory (as `parkmap tune --tune slam`).
+TEST_F(TuneInTheStudio, TheSlamSetScoresTheMapAndTrajectory) {
+  PARKMAP_REQUIRE_DISPLAY();
+  TuneSession session;
+  TuneRequest r = request(3);
+  r.set = TuneSet::kSlam;
+  ASSERT_TRUE(session.start(input(), r));
+  ASSERT_TRUE(wait_done(session, 120000));
+  const TuneOutcome* o = session.outcome();
+  ASSERT_NE(o, nullptr);
+  EXPECT_EQ(o->set, TuneSet::kSlam);
+  EXPECT_EQ(o->trials.size(), 3u);
+  EXPECT_GT(o->start().trajectory_rmse_m, 0.0);
+  EXPECT_GT(o->start().recall, 0.0);
+  EXPECT_TRUE(describe_score(o->start(), o->set).contains("trajectory RMSE"));
+  EXPECT_FALSE(describe_score(o->start(), TuneSet::kDetection).contains("trajectory"));
 }
 
 TEST_F(TuneInTheStudio, WithoutTruthItFailsSayingWhy) {
@@ -256,6 +275,42 @@ TEST_F(TuneInTheStudio, ClosingTheWindowStopsARunningTune) {
   t.start();
   w.reset();
   EXPECT_LT(t.elapsed(), 5000);
+}
+
+// The search runs off the GUI thread: while it runs a 5 ms timer is served on time (the bound
+// asserted is "not frozen", the latency is printed) and the window still plays the log.
+TEST_F(TuneInTheStudio, TheWindowStaysResponsiveDuringATune) {
+  PARKMAP_REQUIRE_DISPLAY();
+  MainWindow w(false);
+  w.show();
+  w.open_log(QString::fromStdString(dir_ + "/garage.log"));
+  QString error;
+  ASSERT_TRUE(wait_for_frame(w, 0, 20000, &error)) << error.toStdString();
+  TuneDialog* d = w.show_tune_dialog();
+  d->start_button()->click();  // budget 200
+  QTRY_VERIFY_WITH_TIMEOUT(d->session()->trials_done() >= 1, 60000);
+  int frames = 0;
+  QObject::connect(&w, &MainWindow::frame_shown, &w, [&](int) { ++frames; });
+  w.play();
+  const int trials_before = d->session()->trials_done();
+  QElapsedTimer clock;
+  clock.start();
+  double last = 0.0, worst = 0.0;
+  while (clock.elapsed() < 1500 && d->session()->running()) {
+    QTest::qWait(5);
+    const double now = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    worst = std::max(worst, now - last - 5.0);
+    last = now;
+  }
+  const int trials = d->session()->trials_done() - trials_before;
+  w.pause();
+  d->cancel_button()->click();
+  std::cout << "during a tune: the event loop at most " << worst << " ms late, " << frames
+            << " frames drawn and " << trials << " trials in " << clock.elapsed() << " ms\n";
+  EXPECT_LT(worst, 500.0);
+  EXPECT_GT(frames, 5);
+  EXPECT_GT(trials, 0);
+  ASSERT_TRUE(wait_done(*d->session(), 30000));
 }
 
 TEST_F(TuneInTheStudio, ClosingTheDialogCancelsItsSearch) {
