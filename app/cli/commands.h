@@ -35,6 +35,7 @@ int cmd_inspect(const Argv&, std::ostream&, std::ostream&);
 int cmd_record(const Argv&, std::ostream&, std::ostream&);
 int cmd_convert(const Argv&, std::ostream&, std::ostream&);
 int cmd_params(const Argv&, std::ostream&, std::ostream&);
+int cmd_diff(const Argv&, std::ostream&, std::ostream&);
 
 // Prints "parkmap <cmd>: not implemented yet" and returns kExitUsage (placeholder for
 // subcommands whose issue is still open).

@@ -17,8 +17,9 @@ constexpr double kSameBay_rad = 1e-4;
 void check_bays(const Scene& base, const Pose2& world_in_layout, const Truth& first,
                 const std::string& what) {
   if (first.bays.empty()) {
-    throw InputError(what + ": no \"bays\" (a revisit needs the first visit's bays: simulate "
-                            "it again with this version)");
+    throw InputError(what +
+                     ": no \"bays\" (a revisit needs the first visit's bays: simulate "
+                     "it again with this version)");
   }
   if (first.bays.size() != base.bays.size()) {
     throw InputError(what + ": " + std::to_string(first.bays.size()) + " bays, the layout has " +
@@ -33,8 +34,8 @@ void check_bays(const Scene& base, const Pose2& world_in_layout, const Truth& fi
     if (b.row != want.row || b.index != want.index || off_m > kSameBay_m ||
         off_rad > kSameBay_rad) {
       std::ostringstream msg;
-      msg << what << ": bays[" << k << "] (row " << b.row << " bay " << b.index << ") is "
-          << off_m << " m and " << off_rad
+      msg << what << ": bays[" << k << "] (row " << b.row << " bay " << b.index << ") is " << off_m
+          << " m and " << off_rad
           << " rad from the layout's bay in this simulation's frame: not the same layout, "
              "drive and scanner timing as the first visit";
       throw InputError(msg.str());

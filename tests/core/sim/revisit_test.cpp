@@ -78,9 +78,9 @@ TEST(Revisit, ChurnZeroKeepsEveryCarExactlyAndTheFrame) {
   // Same frame: the bays (layout geometry) land on the first visit's.
   ASSERT_EQ(again.bays.size(), first.bays.size());
   for (size_t k = 0; k < first.bays.size(); ++k) {
-    EXPECT_NEAR((again.bays[k].box.pose.translation() - first.bays[k].box.pose.translation())
-                    .norm(),
-                0.0, 1e-9);
+    EXPECT_NEAR(
+        (again.bays[k].box.pose.translation() - first.bays[k].box.pose.translation()).norm(), 0.0,
+        1e-9);
     EXPECT_EQ(again.bays[k].vehicle >= 0, first.bays[k].vehicle >= 0);
   }
   EXPECT_TRUE(again.revisit->left.empty());

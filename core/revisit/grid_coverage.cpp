@@ -1,0 +1,60 @@
+#include "core/revisit/grid_coverage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkmap {
+
+FootprintView footprint_view(const GridMap& grid, const OrientedBox& box, double shrink_m) {
+  FootprintView view;
+  const double r = grid.resolution_m;
+  const double half_l = std::max(0.5 * box.length_m - shrink_m, 0.5 * r);
+  const double half_w = std::max(0.5 * box.width_m - shrink_m, 0.5 * r);
+  const int nl = std::max(1, static_cast<int>(std::floor(2.0 * half_l / r + 1e-9)));
+  const int nw = std::max(1, static_cast<int>(std::floor(2.0 * half_w / r + 1e-9)));
+  for (int i = 0; i < nl; ++i) {
+    const double u = -half_l + (i + 0.5) * (2.0 * half_l / nl);
+    for (int j = 0; j < nw; ++j) {
+      const double v = -half_w + (j + 0.5) * (2.0 * half_w / nw);
+      switch (grid.at(box.pose.transform({u, v}))) {
+        case GridMap::kFree:
+          ++view.free;
+          break;
+        case GridMap::kOccupied:
+          ++view.occupied;
+          break;
+        default:
+          ++view.unknown;
+      }
+    }
+  }
+  return view;
+}
+
+StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, double tolerance_m) {
+  StructureAgreement out;
+  if (a.image.empty() || b.image.empty()) return out;
+  const int reach = static_cast<int>(std::ceil(tolerance_m / b.resolution_m));
+  auto occupied_near = [&](const Eigen::Vector2d& p) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      for (int dy = -reach; dy <= reach; ++dy) {
+        if (b.at(p + b.resolution_m * Eigen::Vector2d(dx, dy)) == GridMap::kOccupied) return true;
+      }
+    }
+    return false;
+  };
+  for (int row = 0; row < a.rows(); ++row) {
+    const uint8_t* px = a.image.ptr<uint8_t>(row);
+    for (int col = 0; col < a.cols(); ++col) {
+      if (px[col] != GridMap::kOccupied) continue;
+      const Eigen::Vector2d p = a.centre(col, row);
+      const uint8_t there = b.at(p);
+      if (there == GridMap::kUnknown) continue;
+      ++out.compared;
+      if (there == GridMap::kFree && !occupied_near(p)) ++out.disagree;
+    }
+  }
+  return out;
+}
+
+}  // namespace parkmap

@@ -1,0 +1,147 @@
+#include "core/revisit/map_diff.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+#include "core/io/diagnostic.h"
+
+namespace parkmap {
+namespace {
+
+struct Pair {
+  size_t a, b;
+  double cost;
+};
+
+void check_structure(const StructureAgreement& s, const MapDiffOptions& o, const std::string& of,
+                     const std::string& in) {
+  if (s.compared < o.min_structure_cells || s.disagreement() <= o.max_structure_disagreement) {
+    return;
+  }
+  std::ostringstream msg;
+  msg << of << " and " << in << " do not show one car park in one frame: "
+      << static_cast<int>(std::lround(100.0 * s.disagreement())) << " % of the " << s.compared
+      << " occupied grid cells of " << of << " that " << in
+      << " observed are free there (at most "
+      << static_cast<int>(std::lround(100.0 * o.max_structure_disagreement)) << " % allowed)";
+  throw InputError(msg.str());
+}
+
+// An unmatched vehicle: left / arrived when the other visit saw its place clearly.
+MapChange unmatched(const MapVehicle& v, const GridMap* other, Change seen_as,
+                    const MapDiffOptions& o) {
+  MapChange c;
+  c.pose = v.pose;
+  c.length_m = v.length_m;
+  c.width_m = v.width_m;
+  const double free = other ? footprint_view(*other, v.box(), o.footprint_shrink_m).free_fraction()
+                            : 0.0;
+  if (other && free >= o.clear_view_fraction) {
+    c.change = seen_as;
+    c.confidence = free * std::clamp(v.support, 0.0, 1.0);
+  } else {
+    c.change = Change::kUnobserved;
+    c.confidence = free;
+  }
+  return c;
+}
+
+}  // namespace
+
+const char* change_name(Change c) {
+  switch (c) {
+    case Change::kUnchanged:
+      return "unchanged";
+    case Change::kMoved:
+      return "moved";
+    case Change::kLeft:
+      return "left";
+    case Change::kArrived:
+      return "arrived";
+    case Change::kUnobserved:
+      break;
+  }
+  return "unobserved";
+}
+
+int MapDiff::count(Change c) const {
+  return static_cast<int>(
+      std::count_if(changes.begin(), changes.end(), [c](const MapChange& m) { return m.change == c; }));
+}
+
+MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& b,
+                  const GridMap* grid_b, const MapDiffOptions& o, const std::string& what_a,
+                  const std::string& what_b) {
+  for (const auto* m : {&a, &b}) {
+    if (m->vehicles.empty()) {
+      throw InputError((m == &a ? what_a : what_b) +
+                       (m->trees.empty() ? ": no vehicles (an empty map: nothing to compare)"
+                                         : ": a tree map (diff compares vehicle maps)"));
+    }
+  }
+  MapDiff diff;
+  diff.grid_a = grid_a != nullptr;
+  diff.grid_b = grid_b != nullptr;
+  if (grid_a && grid_b) {
+    diff.a_in_b = structure_agreement(*grid_a, *grid_b, o.structure_tolerance_m);
+    diff.b_in_a = structure_agreement(*grid_b, *grid_a, o.structure_tolerance_m);
+    check_structure(diff.a_in_b, o, what_a, what_b);
+    check_structure(diff.b_in_a, o, what_b, what_a);
+  }
+
+  // One-to-one matching, nearest first: the cost weighs the centre offset and the axis turn by
+  // their unchanged tolerances, so a pair within both beats any pair outside either.
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < a.vehicles.size(); ++i) {
+    for (size_t j = 0; j < b.vehicles.size(); ++j) {
+      const MapVehicle &va = a.vehicles[i], &vb = b.vehicles[j];
+      const double d = (va.pose.translation() - vb.pose.translation()).norm();
+      const double turn = std::abs(normalize_axis(va.pose.theta - vb.pose.theta));
+      if (d > o.same_bay_distance_m || turn > o.moved_angle_rad) continue;
+      pairs.push_back({i, j, d / o.unchanged_distance_m + turn / o.unchanged_angle_rad});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
+    return p.cost != q.cost ? p.cost < q.cost : std::tie(p.a, p.b) < std::tie(q.a, q.b);
+  });
+  std::vector<int> match_a(a.vehicles.size(), -1), match_b(b.vehicles.size(), -1);
+  for (const Pair& p : pairs) {
+    if (match_a[p.a] >= 0 || match_b[p.b] >= 0) continue;
+    match_a[p.a] = static_cast<int>(p.b);
+    match_b[p.b] = static_cast<int>(p.a);
+  }
+
+  for (size_t i = 0; i < a.vehicles.size(); ++i) {
+    const MapVehicle& va = a.vehicles[i];
+    if (match_a[i] < 0) {
+      MapChange c = unmatched(va, grid_b, Change::kLeft, o);
+      c.id_a = va.id;
+      diff.changes.push_back(c);
+      continue;
+    }
+    const MapVehicle& vb = b.vehicles[static_cast<size_t>(match_a[i])];
+    const double d = (va.pose.translation() - vb.pose.translation()).norm();
+    const double turn = std::abs(normalize_axis(va.pose.theta - vb.pose.theta));
+    MapChange c;
+    c.change = d <= o.unchanged_distance_m && turn <= o.unchanged_angle_rad ? Change::kUnchanged
+                                                                             : Change::kMoved;
+    c.id_a = va.id;
+    c.id_b = vb.id;
+    c.pose = vb.pose;
+    c.length_m = vb.length_m;
+    c.width_m = vb.width_m;
+    c.confidence = std::clamp(std::min(va.support, vb.support), 0.0, 1.0);
+    diff.changes.push_back(c);
+  }
+  for (size_t j = 0; j < b.vehicles.size(); ++j) {
+    if (match_b[j] >= 0) continue;
+    MapChange c = unmatched(b.vehicles[j], grid_a, Change::kArrived, o);
+    c.id_b = b.vehicles[j].id;
+    diff.changes.push_back(c);
+  }
+  return diff;
+}
+
+}  // namespace parkmap
