@@ -66,8 +66,8 @@ int cmd_diff(const Argv& argv, std::ostream& out, std::ostream& err) {
   const VehicleMap b = load_map_file(path_b);
   const std::optional<GridMap> grid_a = grid_beside(path_a, err, path_b);
   const std::optional<GridMap> grid_b = grid_beside(path_b, err, path_a);
-  const MapDiff diff = diff_maps(a, grid_a ? &*grid_a : nullptr, b, grid_b ? &*grid_b : nullptr,
-                                 o, path_a, path_b);
+  const MapDiff diff =
+      diff_maps(a, grid_a ? &*grid_a : nullptr, b, grid_b ? &*grid_b : nullptr, o, path_a, path_b);
   fs::create_directories(dir);
   const std::vector<std::string> files = export_changes(dir, diff);
   if (args.flag("json")) {

@@ -36,6 +36,7 @@ int cmd_record(const Argv&, std::ostream&, std::ostream&);
 int cmd_convert(const Argv&, std::ostream&, std::ostream&);
 int cmd_params(const Argv&, std::ostream&, std::ostream&);
 int cmd_diff(const Argv&, std::ostream&, std::ostream&);
+int cmd_bays(const Argv&, std::ostream&, std::ostream&);
 
 // Prints "parkmap <cmd>: not implemented yet" and returns kExitUsage (placeholder for
 // subcommands whose issue is still open).

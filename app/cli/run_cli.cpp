@@ -56,8 +56,8 @@ const std::vector<Command>& commands() {
        cmd_convert},
       {"params", "params --defaults | --table | --check FILE  default parameters, table, check",
        cmd_params},
-      {"diff", "diff A/map.json B/map.json --out DIR [--json] [tolerances]  what changed",
-       cmd_diff},
+      {"diff", "diff A/map.json B/map.json --out DIR [--json] [...]  what changed", cmd_diff},
+      {"bays", "bays MAP.json [MAP2.json ...] --out DIR [--json]  rows, free bays", cmd_bays},
   };
   return all;
 }

@@ -83,12 +83,13 @@ ojson changes_to_geojson(const MapDiff& diff) {
   for (int k = 0; k < kChangeKinds; ++k) {
     counts[change_name(static_cast<Change>(k))] = diff.count(static_cast<Change>(k));
   }
-  return {{"type", "FeatureCollection"},
-          {"name", "parkmap changes"},
-          {"parkmap_frame",
-           {{"crs", "local metres: origin = pose of the first scan, x forward, y left (not WGS84)"}}},
-          {"counts", counts},
-          {"features", features}};
+  return {
+      {"type", "FeatureCollection"},
+      {"name", "parkmap changes"},
+      {"parkmap_frame",
+       {{"crs", "local metres: origin = pose of the first scan, x forward, y left (not WGS84)"}}},
+      {"counts", counts},
+      {"features", features}};
 }
 
 std::string change_counts(const MapDiff& diff) {

@@ -23,8 +23,7 @@ void check_structure(const StructureAgreement& s, const MapDiffOptions& o, const
   std::ostringstream msg;
   msg << of << " and " << in << " do not show one car park in one frame: "
       << static_cast<int>(std::lround(100.0 * s.disagreement())) << " % of the " << s.compared
-      << " occupied grid cells of " << of << " that " << in
-      << " observed are free there (at most "
+      << " occupied grid cells of " << of << " that " << in << " observed are free there (at most "
       << static_cast<int>(std::lround(100.0 * o.max_structure_disagreement)) << " % allowed)";
   throw InputError(msg.str());
 }
@@ -36,8 +35,8 @@ MapChange unmatched(const MapVehicle& v, const GridMap* other, Change seen_as,
   c.pose = v.pose;
   c.length_m = v.length_m;
   c.width_m = v.width_m;
-  const double free = other ? footprint_view(*other, v.box(), o.footprint_shrink_m).free_fraction()
-                            : 0.0;
+  const double free =
+      other ? footprint_view(*other, v.box(), o.footprint_shrink_m).free_fraction() : 0.0;
   if (other && free >= o.clear_view_fraction) {
     c.change = seen_as;
     c.confidence = free * std::clamp(v.support, 0.0, 1.0);
@@ -67,8 +66,8 @@ const char* change_name(Change c) {
 }
 
 int MapDiff::count(Change c) const {
-  return static_cast<int>(
-      std::count_if(changes.begin(), changes.end(), [c](const MapChange& m) { return m.change == c; }));
+  return static_cast<int>(std::count_if(changes.begin(), changes.end(),
+                                        [c](const MapChange& m) { return m.change == c; }));
 }
 
 MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& b,
@@ -126,7 +125,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
     const double turn = std::abs(normalize_axis(va.pose.theta - vb.pose.theta));
     MapChange c;
     c.change = d <= o.unchanged_distance_m && turn <= o.unchanged_angle_rad ? Change::kUnchanged
-                                                                             : Change::kMoved;
+                                                                            : Change::kMoved;
     c.id_a = va.id;
     c.id_b = vb.id;
     c.pose = vb.pose;

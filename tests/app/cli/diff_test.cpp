@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/io/grid_files.h"
 #include "core/io/map_json.h"
@@ -83,7 +83,8 @@ TEST_F(DiffCli, WritesTheChangesAndPrintsTheCounts) {
   EXPECT_TRUE(contains(svg, "<g id=\"change-1\" class=\"left\">")) << svg.substr(0, 400);
   EXPECT_TRUE(contains(svg, "left 1</text>"));
 
-  const CliResult j = run_captured({"diff", map_path("A"), map_path("B"), "--out", out(), "--json"});
+  const CliResult j =
+      run_captured({"diff", map_path("A"), map_path("B"), "--out", out(), "--json"});
   ASSERT_EQ(j.rc, 0) << j.err;
   const auto js = nlohmann::json::parse(j.out);
   EXPECT_EQ(js["counts"]["unchanged"], 2);
@@ -91,14 +92,13 @@ TEST_F(DiffCli, WritesTheChangesAndPrintsTheCounts) {
 }
 
 TEST_F(DiffCli, ToleranceOptionsChangeTheVerdict) {
-  const CliResult r = run_captured(
-      {"diff", map_path("A"), map_path("B"), "--out", out(), "--unchanged-m", "0.05"});
+  const CliResult r =
+      run_captured({"diff", map_path("A"), map_path("B"), "--out", out(), "--unchanged-m", "0.05"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out, "unchanged=1 moved=1 left=1 arrived=1 unobserved=0\n");
-  EXPECT_EQ(run_captured({"diff", map_path("A"), map_path("B"), "--out", out(), "--clear-view",
-                          "0"})
-                .rc,
-            1);
+  EXPECT_EQ(
+      run_captured({"diff", map_path("A"), map_path("B"), "--out", out(), "--clear-view", "0"}).rc,
+      1);
 }
 
 TEST_F(DiffCli, WithoutBsGridNothingIsLeft) {
@@ -106,8 +106,7 @@ TEST_F(DiffCli, WithoutBsGridNothingIsLeft) {
   const CliResult r = run_captured({"diff", map_path("A"), map_path("B"), "--out", out()});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out, "unchanged=2 moved=0 left=0 arrived=1 unobserved=1\n");
-  EXPECT_TRUE(contains(r.err, "no occupancy grid " + (dir_ / "B" / "grid.yaml").string()))
-      << r.err;
+  EXPECT_TRUE(contains(r.err, "no occupancy grid " + (dir_ / "B" / "grid.yaml").string())) << r.err;
 }
 
 TEST_F(DiffCli, BadInputIsAClearError) {
