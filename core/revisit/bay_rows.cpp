@@ -63,25 +63,13 @@ std::pair<double, double> pitch_bounds(double axis_rad, const Eigen::Vector2d& d
   return {o.bay_width_min_m / s, o.bay_width_max_m / s};
 }
 
-// Pitch, phase and bay indices of a row of >= 2 members (line and axis known).
-void fit_pitch(const std::vector<Pose2>& places, const Line& line, const BayOptions& o,
-               BayRowFit& row) {
-  std::vector<std::pair<double, int>> along;
-  for (int i : row.members) {
-    along.emplace_back(line.dir.dot(places[static_cast<size_t>(i)].translation() - line.centroid),
-                       i);
-  }
-  std::sort(along.begin(), along.end());
-  row.members.clear();
-  for (const auto& [s, i] : along) row.members.push_back(i);
-  const auto [lo, hi] = pitch_bounds(row.axis_rad, line.dir, row.parallel, o);
-  // The pitch that best lines the places up with whole bays: the peak of the periodogram
-  // |mean of exp(2 pi i s / p)| over the pitch's bounds (no harmonic of a pitch lies within
-  // them), a little in favour of the nominal pitch where several fit equally (two places).
-  const double nominal = std::clamp(row.parallel ? o.nominal_parallel_pitch_m
-                                                 : o.nominal_bay_width_m * lo / o.bay_width_min_m,
-                                    lo, hi);
-  double pitch = nominal, phase = along.front().first, best = -1.0;
+using Along = std::vector<std::pair<double, int>>;  // (position along the line, place)
+
+// The pitch that best lines the places up with whole bays: the peak of the periodogram
+// |mean of exp(2 pi i s / p)| over the pitch's bounds (no harmonic of a pitch lies within
+// them), a little in favour of the nominal pitch where several fit equally (two places).
+double periodogram_pitch(const Along& along, double lo, double hi, double nominal) {
+  double pitch = nominal, best = -1.0;
   for (double p = lo; p <= hi; p += 0.002) {
     std::complex<double> sum(0.0, 0.0);
     for (const auto& a : along) sum += std::polar(1.0, 2.0 * kPi * a.first / p);
@@ -90,12 +78,16 @@ void fit_pitch(const std::vector<Pose2>& places, const Line& line, const BayOpti
     if (score > best) {
       best = score;
       pitch = p;
-      phase = std::arg(sum) / (2.0 * kPi) * p;
     }
   }
-  // The phase of the first place's bay.
-  phase += std::floor((along.front().first - phase) / pitch + 0.5) * pitch;
-  // Whole bay indices at this pitch, then pitch and phase refitted by least squares to them.
+  return pitch;
+}
+
+// Bay indices of the members of one segment (sorted along the line) rounded at `pitch` from
+// the first member, then pitch and phase refitted by least squares to them.
+BayRowFit fit_segment(const Along& along, double pitch, const Line& line, const BayRowFit& proto) {
+  BayRowFit row = proto;
+  double phase = along.front().first;
   for (int iteration = 0; iteration < 3; ++iteration) {
     row.bay_of.clear();
     for (const auto& a : along) {
@@ -116,9 +108,53 @@ void fit_pitch(const std::vector<Pose2>& places, const Line& line, const BayOpti
     pitch = (n * sks - sk * ss) / (n * skk - sk * sk);
     phase = (ss - pitch * sk) / n;
   }
+  row.members.clear();
+  for (const auto& a : along) row.members.push_back(a.second);
   row.pitch_m = pitch;
   row.direction = line.dir;
   row.origin = line.centroid + phase * line.dir;
+  return row;
+}
+
+// The rows of a grown line of members: the line's pitch, then one row per run of members
+// whose gaps are whole pitches (within gap_tolerance, at most max_gap_bays missing): a gap of
+// no whole pitch is a break in the row (a walkway, a pillar), and the bays on either side of it
+// need not share a phase.
+std::vector<BayRowFit> split_rows(const std::vector<Pose2>& places, const Line& line,
+                                  const BayRowFit& proto, const BayOptions& o) {
+  Along along;
+  for (int i : proto.members) {
+    along.emplace_back(line.dir.dot(places[static_cast<size_t>(i)].translation() - line.centroid),
+                       i);
+  }
+  std::sort(along.begin(), along.end());
+  const auto [lo, hi] = pitch_bounds(proto.axis_rad, line.dir, proto.parallel, o);
+  const double nominal = std::clamp(proto.parallel ? o.nominal_parallel_pitch_m
+                                                   : o.nominal_bay_width_m * lo / o.bay_width_min_m,
+                                    lo, hi);
+  const double pitch = periodogram_pitch(along, lo, hi, nominal);
+  std::vector<BayRowFit> rows;
+  Along segment;
+  auto flush = [&]() {
+    if (!segment.empty()) rows.push_back(fit_segment(segment, pitch, line, proto));
+    segment.clear();
+  };
+  for (size_t k = 0; k < along.size(); ++k) {
+    if (k > 0) {
+      const double gap = along[k].first - along[k - 1].first;
+      const double bays = std::round(gap / pitch);
+      if (std::abs(gap - bays * pitch) > o.gap_tolerance * pitch || bays - 1 > o.max_gap_bays) {
+        flush();
+      }
+    }
+    segment.push_back(along[k]);
+  }
+  flush();
+  // A member alone in its segment keeps the line's pitch (its bay's width).
+  for (auto& r : rows) {
+    if (r.members.size() == 1) r.pitch_m = pitch;
+  }
+  return rows;
 }
 
 }  // namespace
@@ -179,8 +215,7 @@ std::vector<BayRowFit> fit_rows(const std::vector<Pose2>& places, const BayOptio
       line = fit_line(places, row.members, line.dir);
     }
     for (int m : row.members) taken[static_cast<size_t>(m)] = 1;
-    fit_pitch(places, line, o, row);
-    rows.push_back(std::move(row));
+    for (auto& r : split_rows(places, line, row, o)) rows.push_back(std::move(r));
   }
   for (size_t i = 0; i < n; ++i) {
     if (taken[i]) continue;

@@ -36,7 +36,7 @@ struct Bay {
 };
 
 struct BayRow {
-  double pitch_m = 0.0;  // 0: a row of one place
+  double pitch_m = 0.0;  // 0: a place without an aligned neighbour
   double axis_rad = 0.0;
   int occupied = 0, free = 0, unknown = 0;
 };
