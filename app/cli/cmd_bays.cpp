@@ -48,7 +48,7 @@ int cmd_bays(const Argv& argv, std::ostream& out, std::ostream& err) {
   }
   std::vector<const GridMap*> grid_ptrs;
   for (const auto& g : grids) grid_ptrs.push_back(g ? &*g : nullptr);
-  const BayLayout bays = infer_bays(maps, grid_ptrs, BayOptions{}, last);
+  const BayLayout bays = infer_bays(maps, grid_ptrs, BayOptions{}, args.positionals());
   fs::create_directories(dir);
   const std::vector<std::string> files = export_bays(dir, bays);
   int occupied = 0, free = 0, unknown = 0;
@@ -60,8 +60,11 @@ int cmd_bays(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (args.flag("json")) {
     nlohmann::ordered_json j = {{"maps", args.positionals()}};
     j["rows"] = bays_to_geojson(bays)["rows"];
-    j["totals"] = {{"bays", bays.bays.size()}, {"occupied", occupied}, {"free", free},
-                   {"unknown", unknown},       {"unseen", bays.unseen}};
+    j["totals"] = {{"bays", bays.bays.size()},
+                   {"occupied", occupied},
+                   {"free", free},
+                   {"unknown", unknown},
+                   {"unseen", bays.unseen}};
     j["files"] = files;
     out << j.dump(1) << "\n";
     return kExitOk;

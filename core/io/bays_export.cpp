@@ -31,7 +31,10 @@ std::string bays_to_csv(const BayLayout& bays) {
       out << ",";
       write_shortest(out, v);
     }
-    out << "," << (b.state == BayState::kOccupied ? "1" : b.state == BayState::kFree ? "0" : "")
+    out << ","
+        << (b.state == BayState::kOccupied ? "1"
+            : b.state == BayState::kFree   ? "0"
+                                           : "")
         << ",";
     if (b.vehicle_id >= 0) out << b.vehicle_id;
     out << "\n";
@@ -63,12 +66,13 @@ ojson bays_to_geojson(const BayLayout& bays) {
                     {"free", r.free},
                     {"unknown", r.unknown}});
   }
-  return {{"type", "FeatureCollection"},
-          {"name", "parkmap bays"},
-          {"parkmap_frame",
-           {{"crs", "local metres: origin = pose of the first scan, x forward, y left (not WGS84)"}}},
-          {"rows", rows},
-          {"features", features}};
+  return {
+      {"type", "FeatureCollection"},
+      {"name", "parkmap bays"},
+      {"parkmap_frame",
+       {{"crs", "local metres: origin = pose of the first scan, x forward, y left (not WGS84)"}}},
+      {"rows", rows},
+      {"features", features}};
 }
 
 std::vector<std::string> export_bays(const std::string& dir, const BayLayout& bays) {

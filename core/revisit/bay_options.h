@@ -1,6 +1,7 @@
 #pragma once
 // Options of the bay inference (bay_rows.h, bays.h). Metres, radians.
 #include "core/geometry/angle.h"
+#include "core/revisit/grid_coverage.h"
 
 namespace parkmap {
 
@@ -30,6 +31,9 @@ struct BayOptions {
   // footprint_shrink_m on each side) is free in the grid (grid_coverage.h).
   double clear_view_fraction = 0.5;
   double footprint_shrink_m = 0.3;
+  // Several maps with grids: each map's grid and the last's must show one car park in one
+  // frame (grid_coverage.h), or the union of their bays would double every bay.
+  StructureCheckOptions structure;
   // The width of the bay of a vehicle alone in its row (no pitch to measure).
   double single_bay_width_m = 2.5;
 };

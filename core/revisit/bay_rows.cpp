@@ -73,8 +73,8 @@ double periodogram_pitch(const Along& along, double lo, double hi, double nomina
   for (double p = lo; p <= hi; p += 0.002) {
     std::complex<double> sum(0.0, 0.0);
     for (const auto& a : along) sum += std::polar(1.0, 2.0 * kPi * a.first / p);
-    const double score = std::abs(sum) / static_cast<double>(along.size()) -
-                         0.02 * std::abs(p - nominal) / nominal;
+    const double score =
+        std::abs(sum) / static_cast<double>(along.size()) - 0.02 * std::abs(p - nominal) / nominal;
     if (score > best) {
       best = score;
       pitch = p;
@@ -129,9 +129,9 @@ std::vector<BayRowFit> split_rows(const std::vector<Pose2>& places, const Line& 
   }
   std::sort(along.begin(), along.end());
   const auto [lo, hi] = pitch_bounds(proto.axis_rad, line.dir, proto.parallel, o);
-  const double nominal = std::clamp(proto.parallel ? o.nominal_parallel_pitch_m
-                                                   : o.nominal_bay_width_m * lo / o.bay_width_min_m,
-                                    lo, hi);
+  const double nominal = std::clamp(
+      proto.parallel ? o.nominal_parallel_pitch_m : o.nominal_bay_width_m * lo / o.bay_width_min_m,
+      lo, hi);
   const double pitch = periodogram_pitch(along, lo, hi, nominal);
   std::vector<BayRowFit> rows;
   Along segment;
@@ -166,7 +166,8 @@ std::vector<BayRowFit> fit_rows(const std::vector<Pose2>& places, const BayOptio
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
       const double d = (places[i].translation() - places[j].translation()).norm();
-      if (d <= seed_max_m && d > 0.0 && axis_gap(places[i].theta, places[j].theta) <= o.aligned_angle_rad) {
+      if (d <= seed_max_m && d > 0.0 &&
+          axis_gap(places[i].theta, places[j].theta) <= o.aligned_angle_rad) {
         seeds.emplace_back(d, static_cast<int>(i), static_cast<int>(j));
       }
     }
@@ -186,7 +187,8 @@ std::vector<BayRowFit> fit_rows(const std::vector<Pose2>& places, const BayOptio
     if (style == Style::kNone) continue;
     row.parallel = style == Style::kParallel;
     Line line = fit_line(places, row.members, hint);
-    const double reach = (o.max_gap_bays + 1) * pitch_bounds(row.axis_rad, line.dir, row.parallel, o).second;
+    const double reach =
+        (o.max_gap_bays + 1) * pitch_bounds(row.axis_rad, line.dir, row.parallel, o).second;
     for (;;) {
       // The aligned place on the line nearest (along it) to a member, within the reach.
       int best = -1;
@@ -201,8 +203,8 @@ std::vector<BayRowFit> fit_rows(const std::vector<Pose2>& places, const BayOptio
         if (std::abs(line.dir.x() * off.y() - line.dir.y() * off.x()) > o.row_lateral_m) continue;
         const double s = line.dir.dot(off);
         for (int m : row.members) {
-          const double gap =
-              std::abs(s - line.dir.dot(places[static_cast<size_t>(m)].translation() - line.centroid));
+          const double gap = std::abs(
+              s - line.dir.dot(places[static_cast<size_t>(m)].translation() - line.centroid));
           if (gap < best_gap) {
             best_gap = gap;
             best = static_cast<int>(k);

@@ -15,8 +15,8 @@
 namespace parkmap {
 
 struct BayRowFit {
-  std::vector<int> members;  // indices into the places, in order along the row
-  std::vector<int> bay_of;   // bay index of each member (same order), from 0
+  std::vector<int> members;             // indices into the places, in order along the row
+  std::vector<int> bay_of;              // bay index of each member (same order), from 0
   Eigen::Vector2d origin{0.0, 0.0};     // centre of bay 0
   Eigen::Vector2d direction{1.0, 0.0};  // unit, along the row (increasing bay index)
   double pitch_m = 0.0;                 // 0 for a place without an aligned neighbour

@@ -29,7 +29,8 @@ std::vector<Place> places_of(const std::vector<VehicleMap>& maps, const BayOptio
       for (size_t p = 0; p < before; ++p) {
         const double d = (places[p].pose.translation() - v.pose.translation()).norm();
         if (!taken[p] && d <= best_d &&
-            std::abs(normalize_axis(places[p].pose.theta - v.pose.theta)) <= o.same_place_angle_rad) {
+            std::abs(normalize_axis(places[p].pose.theta - v.pose.theta)) <=
+                o.same_place_angle_rad) {
           best = static_cast<int>(p);
           best_d = d;
         }
@@ -61,8 +62,8 @@ OrientedBox bay_box(const BayRowFit& r, int k, const MapVehicle& model, const Ba
   } else if (r.parallel) {
     box.length_m = r.pitch_m;
   } else {
-    const double s = std::abs(std::cos(r.axis_rad) * r.direction.y() -
-                              std::sin(r.axis_rad) * r.direction.x());
+    const double s =
+        std::abs(std::cos(r.axis_rad) * r.direction.y() - std::sin(r.axis_rad) * r.direction.x());
     box.width_m = r.pitch_m * s;
   }
   return box;
@@ -84,7 +85,11 @@ bool in_whole_gap(const BayRowFit& r, const std::vector<Pose2>& poses, int k, co
 }  // namespace
 
 BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<const GridMap*>& grids,
-                     const BayOptions& o, const std::string& what_last) {
+                     const BayOptions& o, const std::vector<std::string>& whats) {
+  auto what = [&](size_t i) {
+    return i < whats.size() ? whats[i] : "map " + std::to_string(i + 1);
+  };
+  const std::string what_last = what(maps.empty() ? 0 : maps.size() - 1);
   const MapVehicle* model = nullptr;
   for (const auto& m : maps) {
     if (!m.vehicles.empty() && !model) model = &m.vehicles.front();
@@ -95,6 +100,11 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
   for (const auto& p : places) poses.push_back(p.pose);
   const VehicleMap& last = maps.back();
   const GridMap* last_grid = grids.size() >= maps.size() ? grids[maps.size() - 1] : nullptr;
+  for (size_t i = 0; last_grid && i + 1 < maps.size() && i < grids.size(); ++i) {
+    if (!grids[i]) continue;
+    StructureAgreement there, back;
+    check_same_structure(*grids[i], *last_grid, o.structure, what(i), what_last, there, back);
+  }
 
   BayLayout out;
   for (const BayRowFit& r : fit_rows(poses, o)) {

@@ -48,8 +48,9 @@ struct BayLayout {
 };
 
 // `grids[i]` is map i's grid or null (grids may be shorter than maps: missing ones null).
-// Throws InputError naming what_last when no map has a vehicle.
+// `whats[i]` names map i in errors (may be shorter: "map N"). Throws InputError when no map has
+// a vehicle, or when a map's grid and the last map's grid disagree (StructureCheckOptions).
 BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<const GridMap*>& grids,
-                     const BayOptions& options, const std::string& what_last);
+                     const BayOptions& options, const std::vector<std::string>& whats);
 
 }  // namespace parkmap

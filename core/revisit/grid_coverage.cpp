@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "core/io/diagnostic.h"
 
 namespace parkmap {
 
@@ -55,6 +58,30 @@ StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, doubl
     }
   }
   return out;
+}
+
+namespace {
+
+void refuse_if_disagrees(const StructureAgreement& s, const StructureCheckOptions& o,
+                         const std::string& of, const std::string& in) {
+  if (s.compared < o.min_cells || s.disagreement() <= o.max_disagreement) return;
+  std::ostringstream msg;
+  msg << of << " and " << in << " do not show one car park in one frame: "
+      << static_cast<int>(std::lround(100.0 * s.disagreement())) << " % of the " << s.compared
+      << " occupied grid cells of " << of << " that " << in << " observed are free there (at most "
+      << static_cast<int>(std::lround(100.0 * o.max_disagreement)) << " % allowed)";
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
+void check_same_structure(const GridMap& a, const GridMap& b, const StructureCheckOptions& o,
+                          const std::string& what_a, const std::string& what_b,
+                          StructureAgreement& a_in_b, StructureAgreement& b_in_a) {
+  a_in_b = structure_agreement(a, b, o.tolerance_m);
+  b_in_a = structure_agreement(b, a, o.tolerance_m);
+  refuse_if_disagrees(a_in_b, o, what_a, what_b);
+  refuse_if_disagrees(b_in_a, o, what_b, what_a);
 }
 
 }  // namespace parkmap

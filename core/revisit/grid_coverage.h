@@ -4,6 +4,8 @@
 // view. A free cell was seen through (beams crossed it to a return beyond), an occupied one
 // held a return, an unknown one was never reached or lay in a shadow or under a map vehicle
 // (the grid blanks its own map's vehicles). World frame of the grid's map, metres.
+#include <string>
+
 #include "core/geometry/oriented_box.h"
 #include "core/grid/grid_map.h"
 
@@ -33,5 +35,22 @@ struct StructureAgreement {
   }
 };
 StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, double tolerance_m);
+
+// When two maps' grids count as one car park in one frame (map diff, bays of several maps).
+struct StructureCheckOptions {
+  double tolerance_m = 0.3;  // the two runs' drift (structure_agreement)
+  // With at least min_cells compared cells in a direction, more than max_disagreement of them
+  // disagreeing refuses the pair. The simulated presets: 1-3 % for two visits whose maps stay
+  // within 0.3 m of the truth, 37-61 % for two visits one of which drifted by more than a
+  // metre, 71-96 % for two different car parks.
+  double max_disagreement = 0.35;
+  int min_cells = 200;
+};
+
+// structure_agreement in both directions, returned in a_in_b / b_in_a; throws InputError
+// naming what_a and what_b when either disagrees beyond options.max_disagreement.
+void check_same_structure(const GridMap& a, const GridMap& b, const StructureCheckOptions& options,
+                          const std::string& what_a, const std::string& what_b,
+                          StructureAgreement& a_in_b, StructureAgreement& b_in_a);
 
 }  // namespace parkmap

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <tuple>
 
 #include "core/io/diagnostic.h"
@@ -14,19 +13,6 @@ struct Pair {
   size_t a, b;
   double cost;
 };
-
-void check_structure(const StructureAgreement& s, const MapDiffOptions& o, const std::string& of,
-                     const std::string& in) {
-  if (s.compared < o.min_structure_cells || s.disagreement() <= o.max_structure_disagreement) {
-    return;
-  }
-  std::ostringstream msg;
-  msg << of << " and " << in << " do not show one car park in one frame: "
-      << static_cast<int>(std::lround(100.0 * s.disagreement())) << " % of the " << s.compared
-      << " occupied grid cells of " << of << " that " << in << " observed are free there (at most "
-      << static_cast<int>(std::lround(100.0 * o.max_structure_disagreement)) << " % allowed)";
-  throw InputError(msg.str());
-}
 
 // An unmatched vehicle: left / arrived when the other visit saw its place clearly.
 MapChange unmatched(const MapVehicle& v, const GridMap* other, Change seen_as,
@@ -84,10 +70,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   diff.grid_a = grid_a != nullptr;
   diff.grid_b = grid_b != nullptr;
   if (grid_a && grid_b) {
-    diff.a_in_b = structure_agreement(*grid_a, *grid_b, o.structure_tolerance_m);
-    diff.b_in_a = structure_agreement(*grid_b, *grid_a, o.structure_tolerance_m);
-    check_structure(diff.a_in_b, o, what_a, what_b);
-    check_structure(diff.b_in_a, o, what_b, what_a);
+    check_same_structure(*grid_a, *grid_b, o.structure, what_a, what_b, diff.a_in_b, diff.b_in_a);
   }
 
   // One-to-one matching, nearest first: the cost weighs the centre offset and the axis turn by

@@ -37,12 +37,7 @@ struct MapDiffOptions {
   // The footprint is the vehicle's box shrunk by this on each side: a neighbour's outline and
   // the map's pose error lie at its edge.
   double footprint_shrink_m = 0.3;
-  // The static-structure check of the two grids (grid_coverage.h structure_agreement): with
-  // at least min_structure_cells compared cells in a direction, more than
-  // max_structure_disagreement of them disagreeing refuses the pair.
-  double structure_tolerance_m = 0.3;
-  double max_structure_disagreement = 0.35;
-  int min_structure_cells = 200;
+  StructureCheckOptions structure;  // the two grids' static structure (grid_coverage.h)
 };
 
 struct MapChange {

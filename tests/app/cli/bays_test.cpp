@@ -92,7 +92,8 @@ TEST_F(BaysCli, BadInputIsAClearError) {
   EXPECT_TRUE(contains(missing.err, (dir_ / "nope.json").string())) << missing.err;
   fs::create_directories(dir_ / "E");
   save_map_file((dir_ / "E" / "map.json").string(), VehicleMap{});
-  const CliResult empty = run_captured({"bays", (dir_ / "E" / "map.json").string(), "--out", out()});
+  const CliResult empty =
+      run_captured({"bays", (dir_ / "E" / "map.json").string(), "--out", out()});
   EXPECT_EQ(empty.rc, 2);
   EXPECT_TRUE(contains(empty.err, "no vehicles")) << empty.err;
 }

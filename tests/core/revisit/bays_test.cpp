@@ -32,7 +32,7 @@ const Bay* bay_near(const BayLayout& b, double x, double y) {
 
 TEST(Bays, APerpendicularRowWithAGapHasOneFreeBayThere) {
   const VehicleMap m = cars_at({0.0, 2.5, 5.0, 10.0, 12.5});
-  const BayLayout b = infer_bays({m}, {}, {}, "map.json");
+  const BayLayout b = infer_bays({m}, {}, {}, {"map.json"});
   ASSERT_EQ(b.rows.size(), 1u);
   EXPECT_NEAR(b.rows[0].pitch_m, 2.5, 0.01);
   ASSERT_EQ(b.bays.size(), 6u);
@@ -54,23 +54,24 @@ TEST(Bays, APerpendicularRowWithAGapHasOneFreeBayThere) {
 TEST(Bays, WithAGridTheGapIsFreeOnlyWhereTheGridSawIt) {
   const VehicleMap m = cars_at({0.0, 2.5, 5.0, 10.0, 12.5});
   GridMap seen = make_grid(0.1, {-5.0, -5.0}, 250, 100, GridMap::kFree);
-  const BayLayout free = infer_bays({m}, {&seen}, {}, "map.json");
+  const BayLayout free = infer_bays({m}, {&seen}, {}, {"map.json"});
   EXPECT_EQ(free.rows[0].free, 1);
   EXPECT_EQ(free.unseen, 0);
   GridMap unseen = seen;
   fill_rect(unseen, {6.0, -3.0}, {9.0, 3.0}, GridMap::kUnknown);
-  const BayLayout left_out = infer_bays({m}, {&unseen}, {}, "map.json");
+  const BayLayout left_out = infer_bays({m}, {&unseen}, {}, {"map.json"});
   EXPECT_EQ(left_out.bays.size(), 5u);
   EXPECT_EQ(left_out.unseen, 1);
   EXPECT_EQ(bay_near(left_out, 7.5, 0.0), nullptr);
 }
 
 TEST(Bays, NoBayInventedInAGapOfMoreThanMaxGapBaysOrOfNoWholePitch) {
-  const BayLayout wide = infer_bays({cars_at({0.0, 2.5, 5.0, 25.0, 27.5})}, {}, {}, "m");
+  const BayLayout wide = infer_bays({cars_at({0.0, 2.5, 5.0, 25.0, 27.5})}, {}, {}, {"m"});
   for (const auto& bay : wide.bays) EXPECT_EQ(bay.state, BayState::kOccupied);
   EXPECT_EQ(wide.bays.size(), 5u);
   // Six at a pitch of 2.5, then a gap of 1.6 pitches: a break in the row, no bay in it.
-  const BayLayout odd = infer_bays({cars_at({0.0, 2.5, 5.0, 7.5, 10.0, 12.5, 16.5, 19.0})}, {}, {}, "m");
+  const BayLayout odd =
+      infer_bays({cars_at({0.0, 2.5, 5.0, 7.5, 10.0, 12.5, 16.5, 19.0})}, {}, {}, {"m"});
   EXPECT_EQ(odd.rows.size(), 2u);
   EXPECT_EQ(odd.bays.size(), 8u);
   for (const auto& bay : odd.bays) EXPECT_EQ(bay.state, BayState::kOccupied);
@@ -79,7 +80,7 @@ TEST(Bays, NoBayInventedInAGapOfMoreThanMaxGapBaysOrOfNoWholePitch) {
 TEST(Bays, SeveralMapsGiveTheUnionAndTheLastMapsState) {
   const VehicleMap first = cars_at({0.0, 2.5, 5.0}, 0.0, kPi / 2.0, 1);
   const VehicleMap now = cars_at({5.05, 7.5}, 0.0, kPi / 2.0, 21);
-  const BayLayout b = infer_bays({first, now}, {}, {}, "now.json");
+  const BayLayout b = infer_bays({first, now}, {}, {}, {"now.json"});
   ASSERT_EQ(b.bays.size(), 4u);
   EXPECT_EQ(bay_near(b, 0.0, 0.0)->state, BayState::kFree);
   EXPECT_EQ(bay_near(b, 5.0, 0.0)->vehicle_id, 21);
@@ -87,7 +88,7 @@ TEST(Bays, SeveralMapsGiveTheUnionAndTheLastMapsState) {
   // The current grid did not see bay 0: unknown, not free.
   GridMap g = make_grid(0.1, {-5.0, -5.0}, 200, 100, GridMap::kFree);
   fill_rect(g, {-2.0, -3.0}, {1.0, 3.0}, GridMap::kUnknown);
-  const BayLayout seen = infer_bays({first, now}, {nullptr, &g}, {}, "now.json");
+  const BayLayout seen = infer_bays({first, now}, {nullptr, &g}, {}, {"now.json"});
   EXPECT_EQ(bay_near(seen, 0.0, 0.0)->state, BayState::kUnknown);
   EXPECT_EQ(bay_near(seen, 2.5, 0.0)->state, BayState::kFree);
 }
@@ -96,13 +97,13 @@ TEST(Bays, AngledAndParallelRowsGetTheirPitchAndBaySize) {
   // 60 deg bays: pitch 2.5 / sin 60 along the row, 2.5 across the axes.
   const double p = 2.5 / std::sin(deg2rad(60.0));
   const BayLayout angled =
-      infer_bays({cars_at({0.0, p, 2 * p, 4 * p}, 0.0, deg2rad(60.0))}, {}, {}, "m");
+      infer_bays({cars_at({0.0, p, 2 * p, 4 * p}, 0.0, deg2rad(60.0))}, {}, {}, {"m"});
   ASSERT_EQ(angled.rows.size(), 1u);
   EXPECT_NEAR(angled.rows[0].pitch_m, p, 0.01);
   ASSERT_EQ(angled.bays.size(), 5u);
   EXPECT_NEAR(angled.bays[3].box.width_m, 2.5, 0.01);
   EXPECT_EQ(angled.bays[3].state, BayState::kFree);
-  const BayLayout parallel = infer_bays({cars_at({0.0, 6.0, 18.0}, 0.0, 0.0)}, {}, {}, "m");
+  const BayLayout parallel = infer_bays({cars_at({0.0, 6.0, 18.0}, 0.0, 0.0)}, {}, {}, {"m"});
   ASSERT_EQ(parallel.rows.size(), 1u);
   EXPECT_NEAR(parallel.rows[0].pitch_m, 6.0, 0.01);
   ASSERT_EQ(parallel.bays.size(), 4u);
@@ -116,7 +117,7 @@ TEST(Bays, BackToBackAndFacingRowsStayApart) {
   const VehicleMap facing = cars_at({0.0, 5.0, 7.5}, -11.0, kPi / 2.0, 20);
   m.vehicles.insert(m.vehicles.end(), back.vehicles.begin(), back.vehicles.end());
   m.vehicles.insert(m.vehicles.end(), facing.vehicles.begin(), facing.vehicles.end());
-  const BayLayout b = infer_bays({m}, {}, {}, "m");
+  const BayLayout b = infer_bays({m}, {}, {}, {"m"});
   ASSERT_EQ(b.rows.size(), 3u);
   int free = 0;
   for (const auto& r : b.rows) free += r.free;
@@ -125,8 +126,24 @@ TEST(Bays, BackToBackAndFacingRowsStayApart) {
   EXPECT_EQ(bay_near(b, 2.5, -11.0)->state, BayState::kFree);
 }
 
+TEST(Bays, MapsOfAnotherCarParkAreRefused) {
+  const VehicleMap first = cars_at({0.0, 2.5, 5.0}), now = cars_at({0.0, 2.5});
+  GridMap walled = make_grid(0.1, {-5.0, -5.0}, 200, 100, GridMap::kFree);
+  fill_rect(walled, {-5.0, 4.0}, {15.0, 4.2}, GridMap::kOccupied);
+  const GridMap open = make_grid(0.1, {-5.0, -5.0}, 200, 100, GridMap::kFree);
+  try {
+    infer_bays({first, now}, {&walled, &open}, {}, {"A.json", "B.json"});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("A.json and B.json do not show one car park"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(infer_bays({first, now}, {&walled, &walled}, {}, {"A.json", "B.json"}));
+}
+
 TEST(Bays, NoVehiclesIsAnError) {
-  EXPECT_THROW(infer_bays({VehicleMap{}}, {}, {}, "empty.json"), InputError);
+  EXPECT_THROW(infer_bays({VehicleMap{}}, {}, {}, {"empty.json"}), InputError);
 }
 
 }  // namespace
