@@ -100,10 +100,16 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
   for (const auto& p : places) poses.push_back(p.pose);
   const VehicleMap& last = maps.back();
   const GridMap* last_grid = grids.size() >= maps.size() ? grids[maps.size() - 1] : nullptr;
+  std::vector<OrientedBox> boxes;
+  for (const auto& m : maps) {
+    for (const auto& v : m.vehicles) boxes.push_back(v.box());
+  }
+  const std::vector<OrientedBox> vehicle_boxes = vehicle_places(boxes, o.structure);
   for (size_t i = 0; last_grid && i + 1 < maps.size() && i < grids.size(); ++i) {
     if (!grids[i]) continue;
     StructureAgreement there, back;
-    check_same_structure(*grids[i], *last_grid, o.structure, what(i), what_last, there, back);
+    check_same_structure(*grids[i], *last_grid, o.structure, vehicle_boxes, what(i), what_last,
+                         there, back);
   }
 
   BayLayout out;

@@ -34,7 +34,13 @@ FootprintView footprint_view(const GridMap& grid, const OrientedBox& box, double
   return view;
 }
 
-StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, double tolerance_m) {
+namespace {
+
+// structure_agreement over a's cells in [col0, col1) x [row0, row1), and within radius_m of
+// centre when radius_m > 0.
+StructureAgreement agreement_in(const GridMap& a, const GridMap& b, double tolerance_m, int col0,
+                                int col1, int row0, int row1, const Eigen::Vector2d& centre,
+                                double radius_m, const std::vector<OrientedBox>& exclude) {
   StructureAgreement out;
   if (a.image.empty() || b.image.empty()) return out;
   const int reach = static_cast<int>(std::ceil(tolerance_m / b.resolution_m));
@@ -46,11 +52,16 @@ StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, doubl
     }
     return false;
   };
-  for (int row = 0; row < a.rows(); ++row) {
+  for (int row = std::max(0, row0); row < std::min(a.rows(), row1); ++row) {
     const uint8_t* px = a.image.ptr<uint8_t>(row);
-    for (int col = 0; col < a.cols(); ++col) {
+    for (int col = std::max(0, col0); col < std::min(a.cols(), col1); ++col) {
       if (px[col] != GridMap::kOccupied) continue;
       const Eigen::Vector2d p = a.centre(col, row);
+      if (radius_m > 0.0 && (p - centre).squaredNorm() > radius_m * radius_m) continue;
+      if (std::any_of(exclude.begin(), exclude.end(),
+                      [&](const OrientedBox& box) { return box.contains(p); })) {
+        continue;
+      }
       const uint8_t there = b.at(p);
       if (there == GridMap::kUnknown) continue;
       ++out.compared;
@@ -58,6 +69,38 @@ StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, doubl
     }
   }
   return out;
+}
+
+}  // namespace
+
+StructureAgreement structure_agreement(const GridMap& a, const GridMap& b, double tolerance_m,
+                                       const std::vector<OrientedBox>& exclude) {
+  return agreement_in(a, b, tolerance_m, 0, a.cols(), 0, a.rows(), Eigen::Vector2d::Zero(), 0.0,
+                      exclude);
+}
+
+std::vector<OrientedBox> vehicle_places(const std::vector<OrientedBox>& vehicles,
+                                        const StructureCheckOptions& o) {
+  std::vector<OrientedBox> out;
+  for (const auto& v : vehicles) {
+    out.push_back(
+        {v.pose, v.length_m + 2.0 * o.vehicle_margin_m, v.width_m + 2.0 * o.vehicle_margin_m});
+  }
+  return out;
+}
+
+StructureAgreement structure_agreement_near(const GridMap& a, const GridMap& b, double tolerance_m,
+                                            const Eigen::Vector2d& centre, double radius_m,
+                                            const std::vector<OrientedBox>& exclude) {
+  const double r = a.resolution_m;
+  const int col0 = static_cast<int>(std::floor((centre.x() - radius_m - a.origin_m.x()) / r));
+  const int col1 = static_cast<int>(std::ceil((centre.x() + radius_m - a.origin_m.x()) / r)) + 1;
+  // Image rows count from the top (largest y).
+  const int row0 =
+      a.rows() - 1 - static_cast<int>(std::ceil((centre.y() + radius_m - a.origin_m.y()) / r));
+  const int row1 =
+      a.rows() - static_cast<int>(std::floor((centre.y() - radius_m - a.origin_m.y()) / r)) + 1;
+  return agreement_in(a, b, tolerance_m, col0, col1, row0, row1, centre, radius_m, exclude);
 }
 
 namespace {
@@ -76,10 +119,11 @@ void refuse_if_disagrees(const StructureAgreement& s, const StructureCheckOption
 }  // namespace
 
 void check_same_structure(const GridMap& a, const GridMap& b, const StructureCheckOptions& o,
-                          const std::string& what_a, const std::string& what_b,
-                          StructureAgreement& a_in_b, StructureAgreement& b_in_a) {
-  a_in_b = structure_agreement(a, b, o.tolerance_m);
-  b_in_a = structure_agreement(b, a, o.tolerance_m);
+                          const std::vector<OrientedBox>& exclude, const std::string& what_a,
+                          const std::string& what_b, StructureAgreement& a_in_b,
+                          StructureAgreement& b_in_a) {
+  a_in_b = structure_agreement(a, b, o.tolerance_m, exclude);
+  b_in_a = structure_agreement(b, a, o.tolerance_m, exclude);
   refuse_if_disagrees(a_in_b, o, what_a, what_b);
   refuse_if_disagrees(b_in_a, o, what_b, what_a);
 }

@@ -14,16 +14,29 @@ struct Pair {
   double cost;
 };
 
-// An unmatched vehicle: left / arrived when the other visit saw its place clearly.
-MapChange unmatched(const MapVehicle& v, const GridMap* other, Change seen_as,
-                    const MapDiffOptions& o) {
+// Whether the two grids disagree around p (StructureCheckOptions local test, both ways).
+bool drifted_near(const GridMap& own, const GridMap& other, const Eigen::Vector2d& p,
+                  const StructureCheckOptions& o, const std::vector<OrientedBox>& exclude) {
+  for (const auto& s :
+       {structure_agreement_near(own, other, o.tolerance_m, p, o.local_radius_m, exclude),
+        structure_agreement_near(other, own, o.tolerance_m, p, o.local_radius_m, exclude)}) {
+    if (s.compared >= o.local_min_cells && s.disagreement() > o.max_disagreement) return true;
+  }
+  return false;
+}
+
+// An unmatched vehicle: left / arrived when the other visit saw its place clearly and the two
+// grids agree around it.
+MapChange unmatched(const MapVehicle& v, const GridMap* own, const GridMap* other, Change seen_as,
+                    const MapDiffOptions& o, const std::vector<OrientedBox>& exclude) {
   MapChange c;
   c.pose = v.pose;
   c.length_m = v.length_m;
   c.width_m = v.width_m;
   const double free =
       other ? footprint_view(*other, v.box(), o.footprint_shrink_m).free_fraction() : 0.0;
-  if (other && free >= o.clear_view_fraction) {
+  if (other && free >= o.clear_view_fraction &&
+      !(own && drifted_near(*own, *other, v.pose.translation(), o.structure, exclude))) {
     c.change = seen_as;
     c.confidence = free * std::clamp(v.support, 0.0, 1.0);
   } else {
@@ -69,8 +82,14 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   MapDiff diff;
   diff.grid_a = grid_a != nullptr;
   diff.grid_b = grid_b != nullptr;
+  std::vector<OrientedBox> boxes;
+  for (const auto* m : {&a, &b}) {
+    for (const auto& v : m->vehicles) boxes.push_back(v.box());
+  }
+  const std::vector<OrientedBox> places = vehicle_places(boxes, o.structure);
   if (grid_a && grid_b) {
-    check_same_structure(*grid_a, *grid_b, o.structure, what_a, what_b, diff.a_in_b, diff.b_in_a);
+    check_same_structure(*grid_a, *grid_b, o.structure, places, what_a, what_b, diff.a_in_b,
+                         diff.b_in_a);
   }
 
   // One-to-one matching, nearest first: the cost weighs the centre offset and the axis turn by
@@ -98,7 +117,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   for (size_t i = 0; i < a.vehicles.size(); ++i) {
     const MapVehicle& va = a.vehicles[i];
     if (match_a[i] < 0) {
-      MapChange c = unmatched(va, grid_b, Change::kLeft, o);
+      MapChange c = unmatched(va, grid_a, grid_b, Change::kLeft, o, places);
       c.id_a = va.id;
       diff.changes.push_back(c);
       continue;
@@ -119,7 +138,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   }
   for (size_t j = 0; j < b.vehicles.size(); ++j) {
     if (match_b[j] >= 0) continue;
-    MapChange c = unmatched(b.vehicles[j], grid_a, Change::kArrived, o);
+    MapChange c = unmatched(b.vehicles[j], grid_b, grid_a, Change::kArrived, o, places);
     c.id_b = b.vehicles[j].id;
     diff.changes.push_back(c);
   }

@@ -6,7 +6,8 @@
 //   moved      matched within the same bay (centre within same_bay_distance_m, axis within
 //              moved_angle_rad) but displaced or turned beyond the unchanged tolerances;
 //   left       a vehicle of A without a match whose place B's grid saw through (a clear view:
-//              at least clear_view_fraction of its footprint free in B's grid);
+//              at least clear_view_fraction of its footprint free in B's grid) and around
+//              which the two grids agree (StructureCheckOptions' local test);
 //   arrived    a vehicle of B without a match whose place A's grid saw through;
 //   unobserved a vehicle without a match whose place the other visit did not see clearly, or
 //              any unmatched vehicle when the other visit has no grid.

@@ -42,6 +42,11 @@ TEST(StructureAgreement, AWallFoundAgainAgreesAndOneOnFreeFloorDisagrees) {
   // c: no wall at all, all free: every wall cell of a disagrees.
   const GridMap c = make_grid(0.1, {0.0, 0.0}, 100, 50, GridMap::kFree);
   EXPECT_DOUBLE_EQ(structure_agreement(a, c, 0.3).disagreement(), 1.0);
+  // Near a point: only the wall cells within the radius count (x in [2, 4] of the wall).
+  const StructureAgreement near = structure_agreement_near(a, c, 0.3, {3.0, 4.1}, 1.0);
+  EXPECT_EQ(near.compared, 40);
+  EXPECT_EQ(near.disagree, 40);
+  EXPECT_EQ(structure_agreement_near(a, c, 0.3, {3.0, 0.0}, 1.0).compared, 0);
   // d: never saw the wall's place: nothing to compare.
   GridMap d = make_grid(0.1, {0.0, 0.0}, 100, 50, GridMap::kFree);
   fill_rect(d, {0.0, 3.0}, {10.0, 5.0}, GridMap::kUnknown);

@@ -112,6 +112,19 @@ TEST(MapDiff, AVehicleInAShadowOrUnderAnUndetectedCarIsNotLeft) {
   EXPECT_EQ(d.count(Change::kLeft), 0);
 }
 
+TEST(MapDiff, WhereTheGridsDisagreeLocallyNothingIsLeft) {
+  Visits v;
+  // A 3 m wall of A behind vehicle 3 (60 cells: too few for the whole-map check) that B sees
+  // as free floor: the maps drifted apart there.
+  fill_rect(v.grid_a, {8.5, 3.0}, {11.5, 3.2}, GridMap::kOccupied);
+  const MapDiff d = diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A", "B");
+  EXPECT_EQ(change_of_a(d, 3).change, Change::kUnobserved);
+  // The same wall in B: left again.
+  fill_rect(v.grid_b, {8.5, 3.0}, {11.5, 3.2}, GridMap::kOccupied);
+  EXPECT_EQ(change_of_a(diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A", "B"), 3).change,
+            Change::kLeft);
+}
+
 TEST(MapDiff, RefusesEmptyMapsAndGridsOfAnotherCarPark) {
   const Visits v;
   VehicleMap empty;
