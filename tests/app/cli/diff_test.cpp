@@ -49,7 +49,7 @@ class DiffCli : public ::testing::Test {
     VehicleMap map;
     map.vehicles = vehicles;
     save_map_file(map_path(name), map);
-    GridMap g = test::make_grid(0.1, {-5.0, -5.0}, 250, 100, GridMap::kFree);
+    GridMap g = test::make_grid(0.1, {-5.0, -8.0}, 250, 160, GridMap::kFree);
     for (const auto& v : vehicles) {
       test::fill_rect(g, v.pose.translation() - Eigen::Vector2d(1.0, 2.3),
                       v.pose.translation() + Eigen::Vector2d(1.0, 2.3), GridMap::kUnknown);
@@ -122,9 +122,9 @@ TEST_F(DiffCli, BadInputIsAClearError) {
   r = run_captured({"diff", map_path("A"), map_path("E"), "--out", out()});
   EXPECT_EQ(r.rc, 2);
   EXPECT_TRUE(contains(r.err, map_path("E") + ": no vehicles")) << r.err;
-  // Another car park: B's grid has a wall across A's free row.
+  // Another car park: B's grid has a wall (2 m clear of the cars) where A saw free floor.
   GridMap g = load_grid_files((dir_ / "B" / "grid.yaml").string());
-  test::fill_rect(g, {-5.0, 3.0}, {20.0, 3.3}, GridMap::kOccupied);
+  test::fill_rect(g, {-5.0, 6.0}, {20.0, 6.3}, GridMap::kOccupied);
   save_grid_files((dir_ / "B" / "grid.yaml").string(), g);
   r = run_captured({"diff", map_path("A"), map_path("B"), "--out", out()});
   EXPECT_EQ(r.rc, 2);

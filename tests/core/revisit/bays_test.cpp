@@ -128,9 +128,9 @@ TEST(Bays, BackToBackAndFacingRowsStayApart) {
 
 TEST(Bays, MapsOfAnotherCarParkAreRefused) {
   const VehicleMap first = cars_at({0.0, 2.5, 5.0}), now = cars_at({0.0, 2.5});
-  GridMap walled = make_grid(0.1, {-5.0, -5.0}, 200, 100, GridMap::kFree);
-  fill_rect(walled, {-5.0, 4.0}, {15.0, 4.2}, GridMap::kOccupied);
-  const GridMap open = make_grid(0.1, {-5.0, -5.0}, 200, 100, GridMap::kFree);
+  GridMap walled = make_grid(0.1, {-5.0, -8.0}, 200, 160, GridMap::kFree);
+  fill_rect(walled, {-5.0, 6.0}, {15.0, 6.2}, GridMap::kOccupied);  // 2 m clear of the cars
+  const GridMap open = make_grid(0.1, {-5.0, -8.0}, 200, 160, GridMap::kFree);
   try {
     infer_bays({first, now}, {&walled, &open}, {}, {"A.json", "B.json"});
     FAIL() << "expected InputError";

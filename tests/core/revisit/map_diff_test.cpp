@@ -29,14 +29,14 @@ struct Visits {
     a.vehicles = {vehicle(1, 0, 0), vehicle(2, 5, 0), vehicle(3, 10, 0), vehicle(4, 15, 0)};
     b.vehicles = {vehicle(11, 0.05, 0), vehicle(12, 5.8, 0), vehicle(15, 20, 0)};
     // A saw everything but its own cars free (its vehicles are unknown in its grid).
-    grid_a = make_grid(0.1, {-5.0, -5.0}, 300, 100, GridMap::kFree);
+    grid_a = make_grid(0.1, {-5.0, -8.0}, 300, 160, GridMap::kFree);
     for (const auto& v : a.vehicles) {
       fill_rect(grid_a, v.pose.translation() - Eigen::Vector2d(1.0, 2.3),
                 v.pose.translation() + Eigen::Vector2d(1.0, 2.3), GridMap::kUnknown);
     }
     // B saw the floor free except around x = 15 (a shadow) and under its own cars.
-    grid_b = make_grid(0.1, {-5.0, -5.0}, 300, 100, GridMap::kFree);
-    fill_rect(grid_b, {13.0, -5.0}, {17.0, 5.0}, GridMap::kUnknown);
+    grid_b = make_grid(0.1, {-5.0, -8.0}, 300, 160, GridMap::kFree);
+    fill_rect(grid_b, {13.0, -8.0}, {17.0, 8.0}, GridMap::kUnknown);
     for (const auto& v : b.vehicles) {
       fill_rect(grid_b, v.pose.translation() - Eigen::Vector2d(1.0, 2.3),
                 v.pose.translation() + Eigen::Vector2d(1.0, 2.3), GridMap::kUnknown);
@@ -114,13 +114,14 @@ TEST(MapDiff, AVehicleInAShadowOrUnderAnUndetectedCarIsNotLeft) {
 
 TEST(MapDiff, WhereTheGridsDisagreeLocallyNothingIsLeft) {
   Visits v;
-  // A 3 m wall of A behind vehicle 3 (60 cells: too few for the whole-map check) that B sees
-  // as free floor: the maps drifted apart there.
-  fill_rect(v.grid_a, {8.5, 3.0}, {11.5, 3.2}, GridMap::kOccupied);
+  // A 3 m wall of A 6 m behind vehicle 3 (60 cells: too few for the whole-map check; beyond
+  // the 2 m the checks leave around vehicles) that B sees as free floor: the maps drifted
+  // apart there.
+  fill_rect(v.grid_a, {8.5, 6.0}, {11.5, 6.2}, GridMap::kOccupied);
   const MapDiff d = diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A", "B");
   EXPECT_EQ(change_of_a(d, 3).change, Change::kUnobserved);
   // The same wall in B: left again.
-  fill_rect(v.grid_b, {8.5, 3.0}, {11.5, 3.2}, GridMap::kOccupied);
+  fill_rect(v.grid_b, {8.5, 6.0}, {11.5, 6.2}, GridMap::kOccupied);
   EXPECT_EQ(change_of_a(diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A", "B"), 3).change,
             Change::kLeft);
 }
@@ -134,9 +135,9 @@ TEST(MapDiff, RefusesEmptyMapsAndGridsOfAnotherCarPark) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("B/map.json: no vehicles"), std::string::npos);
   }
-  // A's walls (a long wall at y = 4) fall on B's free floor.
+  // A's walls (a long wall at y = 6) fall on B's free floor.
   GridMap walled = v.grid_a;
-  fill_rect(walled, {-5.0, 4.0}, {25.0, 4.2}, GridMap::kOccupied);
+  fill_rect(walled, {-5.0, 6.0}, {25.0, 6.2}, GridMap::kOccupied);
   try {
     diff_maps(v.a, &walled, v.b, &v.grid_b, {}, "A/map.json", "B/map.json");
     FAIL() << "expected InputError";
@@ -145,7 +146,7 @@ TEST(MapDiff, RefusesEmptyMapsAndGridsOfAnotherCarPark) {
   }
   // The same wall in both: accepted.
   GridMap walled_b = v.grid_b;
-  fill_rect(walled_b, {-5.0, 4.0}, {25.0, 4.2}, GridMap::kOccupied);
+  fill_rect(walled_b, {-5.0, 6.0}, {25.0, 6.2}, GridMap::kOccupied);
   EXPECT_NO_THROW(diff_maps(v.a, &walled, v.b, &walled_b, {}, "A", "B"));
 }
 
