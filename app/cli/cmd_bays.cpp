@@ -22,7 +22,7 @@ constexpr const char* kUsage =
     "Infers parking rows and bays from the maps' aligned vehicles (one frame; several maps: the\n"
     "union of the bays ever used) and writes DIR/bays.csv and bays.geojson; occupancy is the\n"
     "last map's, free only where its grid (grid.yaml beside it) saw the bay free. Prints the\n"
-    "occupied, free and unknown bays per row.\n";
+    "occupied, free and unknown bays per row; lone: vehicles with no aligned neighbour (no bay).\n";
 
 }  // namespace
 
@@ -60,11 +60,8 @@ int cmd_bays(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (args.flag("json")) {
     nlohmann::ordered_json j = {{"maps", args.positionals()}};
     j["rows"] = bays_to_geojson(bays)["rows"];
-    j["totals"] = {{"bays", bays.bays.size()},
-                   {"occupied", occupied},
-                   {"free", free},
-                   {"unknown", unknown},
-                   {"unseen", bays.unseen}};
+    j["totals"] = {{"bays", bays.bays.size()}, {"occupied", occupied},  {"free", free},
+                   {"unknown", unknown},       {"unseen", bays.unseen}, {"lone", bays.lone}};
     j["files"] = files;
     out << j.dump(1) << "\n";
     return kExitOk;
@@ -76,7 +73,7 @@ int cmd_bays(const Argv& argv, std::ostream& out, std::ostream& err) {
         << row.pitch_m << "\n";
   }
   out << "bays=" << bays.bays.size() << " occupied=" << occupied << " free=" << free
-      << " unknown=" << unknown << " rows=" << bays.rows.size() << "\n";
+      << " unknown=" << unknown << " rows=" << bays.rows.size() << " lone=" << bays.lone << "\n";
   return kExitOk;
 }
 

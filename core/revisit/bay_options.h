@@ -34,8 +34,6 @@ struct BayOptions {
   // Several maps with grids: each map's grid and the last's must show one car park in one
   // frame (grid_coverage.h), or the union of their bays would double every bay.
   StructureCheckOptions structure;
-  // The width of the bay of a vehicle alone in its row (no pitch to measure).
-  double single_bay_width_m = 2.5;
 };
 
 }  // namespace parkmap

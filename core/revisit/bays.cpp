@@ -53,13 +53,11 @@ std::vector<Place> places_of(const std::vector<VehicleMap>& maps, const BayOptio
 }
 
 // The vehicle model's size in the maps (the first vehicle's; maps carry one model).
-OrientedBox bay_box(const BayRowFit& r, int k, const MapVehicle& model, const BayOptions& o) {
+OrientedBox bay_box(const BayRowFit& r, int k, const MapVehicle& model) {
   OrientedBox box{Pose2(0, 0, r.axis_rad), model.length_m, model.width_m};
   const Eigen::Vector2d c = r.bay_centre(k);
   box.pose = Pose2(c.x(), c.y(), r.axis_rad);
-  if (r.pitch_m <= 0.0) {
-    box.width_m = o.single_bay_width_m;
-  } else if (r.parallel) {
+  if (r.parallel) {
     box.length_m = r.pitch_m;
   } else {
     const double s =
@@ -114,13 +112,17 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
 
   BayLayout out;
   for (const BayRowFit& r : fit_rows(poses, o)) {
+    if (r.pitch_m <= 0.0) {
+      ++out.lone;
+      continue;
+    }
     const int row_index = static_cast<int>(out.rows.size());
     BayRow row;
     row.pitch_m = r.pitch_m;
     row.axis_rad = r.axis_rad;
     for (int k = 0; k < r.bays(); ++k) {
       Bay bay;
-      bay.box = bay_box(r, k, *model, o);
+      bay.box = bay_box(r, k, *model);
       bay.row = row_index;
       bay.index = k;
       bool used = false;

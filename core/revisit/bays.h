@@ -11,7 +11,8 @@
 //             (grid_coverage.h); without that grid, every bay not occupied;
 //   unknown   the last grid did not see a bay some map had a vehicle in.
 // A gap bay no map had a vehicle in and the last grid did not see free is left out (counted
-// in `unseen`). World frame, metres, radians.
+// in `unseen`). A vehicle with no aligned neighbour in any map is no evidence of a bay (it may
+// stand anywhere): it gets none and is counted in `lone`. World frame, metres, radians.
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ enum class BayState { kOccupied, kFree, kUnknown };
 struct Bay {
   // Centre on the row's line at the bay's pitch position, axis the row's mean axis; length the
   // vehicle model's and width the pitch x sin(angle) (a parallel bay: a pitch long, the model's
-  // width wide; a row of one: single_bay_width_m wide).
+  // width wide).
   OrientedBox box;
   int row = 0;    // index in BayLayout::rows
   int index = 0;  // bay index within the row
@@ -36,7 +37,7 @@ struct Bay {
 };
 
 struct BayRow {
-  double pitch_m = 0.0;  // 0: a place without an aligned neighbour
+  double pitch_m = 0.0;
   double axis_rad = 0.0;
   int occupied = 0, free = 0, unknown = 0;
 };
@@ -45,6 +46,7 @@ struct BayLayout {
   std::vector<BayRow> rows;
   std::vector<Bay> bays;  // row by row, in bay order
   int unseen = 0;         // gap bays left out (never occupied, not seen free)
+  int lone = 0;           // places without an aligned neighbour: no bay
 };
 
 // `grids[i]` is map i's grid or null (grids may be shorter than maps: missing ones null).

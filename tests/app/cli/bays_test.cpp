@@ -51,7 +51,7 @@ TEST_F(BaysCli, WritesTheBaysAndPrintsTheCountsPerRow) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out,
             "row 0: occupied=4 free=1 unknown=0 pitch_m=2.50\n"
-            "bays=5 occupied=4 free=1 unknown=0 rows=1\n");
+            "bays=5 occupied=4 free=1 unknown=0 rows=1 lone=0\n");
   EXPECT_EQ(r.err, "");
   const std::string csv = file_bytes(out() + "/bays.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),

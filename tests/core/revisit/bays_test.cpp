@@ -142,6 +142,16 @@ TEST(Bays, MapsOfAnotherCarParkAreRefused) {
   EXPECT_NO_THROW(infer_bays({first, now}, {&walled, &walled}, {}, {"A.json", "B.json"}));
 }
 
+TEST(Bays, AVehicleWithoutAlignedNeighbourGetsNoBay) {
+  VehicleMap m = cars_at({0.0, 2.5, 5.0});
+  m.vehicles.push_back(cars_at({30.0}, 10.0, 0.3, 9).vehicles.front());
+  const BayLayout b = infer_bays({m}, {}, {}, {"m"});
+  EXPECT_EQ(b.lone, 1);
+  EXPECT_EQ(b.bays.size(), 3u);
+  EXPECT_EQ(b.rows.size(), 1u);
+  EXPECT_EQ(bay_near(b, 30.0, 10.0), nullptr);
+}
+
 TEST(Bays, NoVehiclesIsAnError) {
   EXPECT_THROW(infer_bays({VehicleMap{}}, {}, {}, {"empty.json"}), InputError);
 }
