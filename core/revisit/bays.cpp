@@ -98,7 +98,7 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
   for (const auto& p : places) poses.push_back(p.pose);
   const VehicleMap& last = maps.back();
   const GridMap* last_grid = grids.size() >= maps.size() ? grids[maps.size() - 1] : nullptr;
-  std::vector<OrientedBox> boxes;
+  std::vector<OrientedBox> boxes;  // every map's vehicle places, left out of the checks
   for (const auto& m : maps) {
     for (const auto& v : m.vehicles) boxes.push_back(v.box());
   }
@@ -106,8 +106,8 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
   for (size_t i = 0; last_grid && i + 1 < maps.size() && i < grids.size(); ++i) {
     if (!grids[i]) continue;
     StructureAgreement there, back;
-    check_same_structure(*grids[i], *last_grid, o.structure, vehicle_boxes, what(i), what_last,
-                         there, back);
+    check_same_structure(*grids[i], *last_grid, o.structure, vehicle_boxes, vehicle_boxes, what(i),
+                         what_last, there, back);
   }
 
   BayLayout out;

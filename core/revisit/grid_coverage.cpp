@@ -119,11 +119,12 @@ void refuse_if_disagrees(const StructureAgreement& s, const StructureCheckOption
 }  // namespace
 
 void check_same_structure(const GridMap& a, const GridMap& b, const StructureCheckOptions& o,
-                          const std::vector<OrientedBox>& exclude, const std::string& what_a,
+                          const std::vector<OrientedBox>& places_a,
+                          const std::vector<OrientedBox>& places_b, const std::string& what_a,
                           const std::string& what_b, StructureAgreement& a_in_b,
                           StructureAgreement& b_in_a) {
-  a_in_b = structure_agreement(a, b, o.tolerance_m, exclude);
-  b_in_a = structure_agreement(b, a, o.tolerance_m, exclude);
+  a_in_b = structure_agreement(a, b, o.tolerance_m, places_a);
+  b_in_a = structure_agreement(b, a, o.tolerance_m, places_b);
   refuse_if_disagrees(a_in_b, o, what_a, what_b);
   refuse_if_disagrees(b_in_a, o, what_b, what_a);
 }

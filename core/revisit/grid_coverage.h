@@ -28,8 +28,8 @@ FootprintView footprint_view(const GridMap& grid, const OrientedBox& box, double
 // that `b` observed (not unknown there) and that lies in none of the `exclude` boxes is
 // compared; it disagrees when b has it free and no occupied cell of b lies within tolerance_m
 // (the two runs' drift). Walls do not move, so a large disagreement means another car park or
-// another frame; parked cars do (the part of a car outside its map box, a car the map missed),
-// so the callers exclude the places of both maps' vehicles.
+// another frame; parked cars do (the part of a car outside its map box, a kerb behind a bay a
+// car left), so the callers exclude the places of both maps' vehicles.
 struct StructureAgreement {
   int compared = 0;
   int disagree = 0;
@@ -70,10 +70,12 @@ struct StructureCheckOptions {
 std::vector<OrientedBox> vehicle_places(const std::vector<OrientedBox>& vehicles,
                                         const StructureCheckOptions& options);
 
-// structure_agreement in both directions, returned in a_in_b / b_in_a; throws InputError
-// naming what_a and what_b when either disagrees beyond options.max_disagreement.
+// structure_agreement in both directions (a's cells outside places_a, b's outside places_b),
+// returned in a_in_b / b_in_a; throws InputError naming what_a and what_b when either disagrees
+// beyond options.max_disagreement.
 void check_same_structure(const GridMap& a, const GridMap& b, const StructureCheckOptions& options,
-                          const std::vector<OrientedBox>& exclude, const std::string& what_a,
+                          const std::vector<OrientedBox>& places_a,
+                          const std::vector<OrientedBox>& places_b, const std::string& what_a,
                           const std::string& what_b, StructureAgreement& a_in_b,
                           StructureAgreement& b_in_a);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <tuple>
 
 #include "core/io/diagnostic.h"
@@ -16,10 +17,11 @@ struct Pair {
 
 // Whether the two grids disagree around p (StructureCheckOptions local test, both ways).
 bool drifted_near(const GridMap& own, const GridMap& other, const Eigen::Vector2d& p,
-                  const StructureCheckOptions& o, const std::vector<OrientedBox>& exclude) {
+                  const StructureCheckOptions& o, const std::vector<OrientedBox>& own_places,
+                  const std::vector<OrientedBox>& other_places) {
   for (const auto& s :
-       {structure_agreement_near(own, other, o.tolerance_m, p, o.local_radius_m, exclude),
-        structure_agreement_near(other, own, o.tolerance_m, p, o.local_radius_m, exclude)}) {
+       {structure_agreement_near(own, other, o.tolerance_m, p, o.local_radius_m, own_places),
+        structure_agreement_near(other, own, o.tolerance_m, p, o.local_radius_m, other_places)}) {
     if (s.compared >= o.local_min_cells && s.disagreement() > o.max_disagreement) return true;
   }
   return false;
@@ -28,7 +30,8 @@ bool drifted_near(const GridMap& own, const GridMap& other, const Eigen::Vector2
 // An unmatched vehicle: left / arrived when the other visit saw its place clearly and the two
 // grids agree around it.
 MapChange unmatched(const MapVehicle& v, const GridMap* own, const GridMap* other, Change seen_as,
-                    const MapDiffOptions& o, const std::vector<OrientedBox>& exclude) {
+                    const MapDiffOptions& o, const std::vector<OrientedBox>& own_places,
+                    const std::vector<OrientedBox>& other_places) {
   MapChange c;
   c.pose = v.pose;
   c.length_m = v.length_m;
@@ -36,7 +39,8 @@ MapChange unmatched(const MapVehicle& v, const GridMap* own, const GridMap* othe
   const double free =
       other ? footprint_view(*other, v.box(), o.footprint_shrink_m).free_fraction() : 0.0;
   if (other && free >= o.clear_view_fraction &&
-      !(own && drifted_near(*own, *other, v.pose.translation(), o.structure, exclude))) {
+      !(own &&
+        drifted_near(*own, *other, v.pose.translation(), o.structure, own_places, other_places))) {
     c.change = seen_as;
     c.confidence = free * std::clamp(v.support, 0.0, 1.0);
   } else {
@@ -44,6 +48,29 @@ MapChange unmatched(const MapVehicle& v, const GridMap* own, const GridMap* othe
     c.confidence = free;
   }
   return c;
+}
+
+// Some positive evidence that A and B show one car park in one frame before anything is called
+// left or arrived: static structure compared in common (check_same_structure refused it if it
+// disagreed), or vehicles found unchanged. Two maps of different car parks with little
+// structure seen (short drives, open lots) would otherwise match nothing and call every
+// vehicle left where the other's floor happens to be free.
+void require_common_ground(const MapDiff& diff, const VehicleMap& a, const VehicleMap& b,
+                           const MapDiffOptions& o, const std::string& what_a,
+                           const std::string& what_b) {
+  if (!diff.grid_a && !diff.grid_b) return;  // no left or arrived possible
+  const int cells = std::max(diff.a_in_b.compared, diff.b_in_a.compared);
+  if (cells >= o.structure.min_cells) return;
+  const double need = std::min<double>(
+      o.min_unchanged, 0.5 * static_cast<double>(std::min(a.vehicles.size(), b.vehicles.size())));
+  const int unchanged = diff.count(Change::kUnchanged);
+  if (unchanged >= need) return;
+  std::ostringstream msg;
+  msg << what_a << " and " << what_b
+      << ": nothing shows they are one car park in one frame: " << unchanged
+      << " vehicles unchanged (at least " << need << " needed) and " << cells
+      << " cells of static structure compared (at least " << o.structure.min_cells << " needed)";
+  throw InputError(msg.str());
 }
 
 }  // namespace
@@ -82,13 +109,15 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   MapDiff diff;
   diff.grid_a = grid_a != nullptr;
   diff.grid_b = grid_b != nullptr;
+  // Both maps' vehicle places are left out of both directions: a car that left uncovers
+  // structure (a kerb) one visit saw and the other did not, on either side.
   std::vector<OrientedBox> boxes;
   for (const auto* m : {&a, &b}) {
     for (const auto& v : m->vehicles) boxes.push_back(v.box());
   }
   const std::vector<OrientedBox> places = vehicle_places(boxes, o.structure);
   if (grid_a && grid_b) {
-    check_same_structure(*grid_a, *grid_b, o.structure, places, what_a, what_b, diff.a_in_b,
+    check_same_structure(*grid_a, *grid_b, o.structure, places, places, what_a, what_b, diff.a_in_b,
                          diff.b_in_a);
   }
 
@@ -117,7 +146,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
   for (size_t i = 0; i < a.vehicles.size(); ++i) {
     const MapVehicle& va = a.vehicles[i];
     if (match_a[i] < 0) {
-      MapChange c = unmatched(va, grid_a, grid_b, Change::kLeft, o, places);
+      MapChange c = unmatched(va, grid_a, grid_b, Change::kLeft, o, places, places);
       c.id_a = va.id;
       diff.changes.push_back(c);
       continue;
@@ -136,9 +165,10 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
     c.confidence = std::clamp(std::min(va.support, vb.support), 0.0, 1.0);
     diff.changes.push_back(c);
   }
+  require_common_ground(diff, a, b, o, what_a, what_b);
   for (size_t j = 0; j < b.vehicles.size(); ++j) {
     if (match_b[j] >= 0) continue;
-    MapChange c = unmatched(b.vehicles[j], grid_b, grid_a, Change::kArrived, o, places);
+    MapChange c = unmatched(b.vehicles[j], grid_b, grid_a, Change::kArrived, o, places, places);
     c.id_b = b.vehicles[j].id;
     diff.changes.push_back(c);
   }

@@ -39,6 +39,9 @@ struct MapDiffOptions {
   // the map's pose error lie at its edge.
   double footprint_shrink_m = 0.3;
   StructureCheckOptions structure;  // the two grids' static structure (grid_coverage.h)
+  // Without min_cells of structure compared, at least this many vehicles (or half the smaller
+  // map's) must be unchanged before anything is called left or arrived.
+  int min_unchanged = 3;
 };
 
 struct MapChange {
@@ -62,8 +65,10 @@ struct MapDiff {
 
 // Compares the maps; grid_a / grid_b may be null (no grid: the other side's unmatched vehicles
 // are all unobserved). Throws InputError naming what_a / what_b when a map has no vehicles (a
-// tree map or an empty run) or when the grids' static structure disagrees (another car park,
-// another frame): never a wrong `left`.
+// tree map or an empty run), when the grids' static structure disagrees (another car park,
+// another frame), or when with a grid nothing shows the maps share a car park and frame (too
+// little structure compared and too few vehicles unchanged, min_unchanged): never a wrong
+// `left`.
 MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& b,
                   const GridMap* grid_b, const MapDiffOptions& options, const std::string& what_a,
                   const std::string& what_b);

@@ -31,7 +31,7 @@ MapVehicle vehicle(int id, double x) {
 }
 
 // A: cars at x = 0, 5, 10; B: the first still there, the second gone, one new at x = 15. Both
-// grids saw the whole row free except under their own cars.
+// grids saw the whole row free except under their own cars, and the same wall at y = -7.
 class DiffCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -54,6 +54,7 @@ class DiffCli : public ::testing::Test {
       test::fill_rect(g, v.pose.translation() - Eigen::Vector2d(1.0, 2.3),
                       v.pose.translation() + Eigen::Vector2d(1.0, 2.3), GridMap::kUnknown);
     }
+    test::fill_rect(g, {-5.0, -7.2}, {20.0, -7.0}, GridMap::kOccupied);  // a wall both saw
     save_grid_files((dir_ / name / "grid.yaml").string(), g);
   }
   std::string map_path(const std::string& name) const {
@@ -187,6 +188,19 @@ TEST(DiffSimulated, LeftAndArrivedAreTrueChanges) {
   }
   EXPECT_GE(lefts, static_cast<int>(left.size()) / 2);
   EXPECT_GE(arrivals, 1);
+
+  // Another car park's map in place of the revisit: refused, no changes written.
+  for (const Argv& argv : {Argv{"simulate", "--preset", "surface-lot", "--seed", "3", "--scans",
+                                "1800", "--out", p("s.log"), "--truth", p("s.json")},
+                           Argv{"run", p("s.log"), "--out", p("S")}}) {
+    ASSERT_EQ(run_captured(argv).rc, 0) << argv[0];
+  }
+  const CliResult other =
+      run_captured({"diff", p("A") + "/map.json", p("S") + "/map.json", "--out", p("X")});
+  EXPECT_EQ(other.rc, 2);
+  // Little structure in common on short drives: refused as showing nothing in common.
+  EXPECT_TRUE(contains(other.err, "one car park in one frame")) << other.err;
+  EXPECT_FALSE(fs::exists(p("X") + "/changes.csv"));
   fs::remove_all(dir);
 }
 

@@ -21,7 +21,8 @@ MapVehicle vehicle(int id, double x, double y, double theta = kPi / 2.0) {
 
 // A row of perpendicular cars along y = 0 at x = 0, 5, 10, 15 in A; in B the first stayed
 // (5 cm off), the second moved 0.8 m, the third left, the fourth's place B did not see, and
-// one arrived at x = 20.
+// one arrived at x = 20. Both grids hold the same wall at x = 20-25, y = -7 (the structure
+// that shows the two maps are one car park in one frame; more than 10 m from vehicle 3).
 struct Visits {
   VehicleMap a, b;
   GridMap grid_a, grid_b;
@@ -40,6 +41,9 @@ struct Visits {
     for (const auto& v : b.vehicles) {
       fill_rect(grid_b, v.pose.translation() - Eigen::Vector2d(1.0, 2.3),
                 v.pose.translation() + Eigen::Vector2d(1.0, 2.3), GridMap::kUnknown);
+    }
+    for (GridMap* g : {&grid_a, &grid_b}) {
+      fill_rect(*g, {20.0, -7.6}, {25.0, -7.0}, GridMap::kOccupied);
     }
   }
 };
@@ -96,8 +100,12 @@ TEST(MapDiff, WithoutTheOtherGridNothingIsLeftOrArrived) {
   EXPECT_EQ(d.count(Change::kArrived), 0);
   EXPECT_EQ(d.count(Change::kUnobserved), 3);
   EXPECT_EQ(d.count(Change::kUnchanged), 1);
-  // Only A's grid: arrivals can be told, departures not.
-  const MapDiff half = diff_maps(v.a, &v.grid_a, v.b, nullptr, {}, "A", "B");
+  // Only A's grid: arrivals can be told, departures not. No structure can be compared, so it
+  // takes enough unchanged vehicles (here 1) to trust the common frame.
+  EXPECT_THROW(diff_maps(v.a, &v.grid_a, v.b, nullptr, {}, "A", "B"), InputError);
+  MapDiffOptions trusting;
+  trusting.min_unchanged = 1;
+  const MapDiff half = diff_maps(v.a, &v.grid_a, v.b, nullptr, trusting, "A", "B");
   EXPECT_EQ(half.count(Change::kArrived), 1);
   EXPECT_EQ(half.count(Change::kLeft), 0);
 }
@@ -124,6 +132,24 @@ TEST(MapDiff, WhereTheGridsDisagreeLocallyNothingIsLeft) {
   fill_rect(v.grid_b, {8.5, 6.0}, {11.5, 6.2}, GridMap::kOccupied);
   EXPECT_EQ(change_of_a(diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A", "B"), 3).change,
             Change::kLeft);
+}
+
+TEST(MapDiff, RefusesMapsWithNothingInCommon) {
+  Visits v;
+  // No structure in common (the wall gone from both) and B's vehicles nowhere near A's.
+  for (GridMap* g : {&v.grid_a, &v.grid_b})
+    fill_rect(*g, {20.0, -7.6}, {25.0, -7.0}, GridMap::kFree);
+  for (auto& veh : v.b.vehicles) veh.pose.y += 3.0;
+  try {
+    diff_maps(v.a, &v.grid_a, v.b, &v.grid_b, {}, "A/map.json", "B/map.json");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing shows they are one car park"), std::string::npos)
+        << e.what();
+  }
+  // Without grids nothing can be called left or arrived: no need to refuse.
+  const MapDiff d = diff_maps(v.a, nullptr, v.b, nullptr, {}, "A", "B");
+  EXPECT_EQ(d.count(Change::kLeft) + d.count(Change::kArrived), 0);
 }
 
 TEST(MapDiff, RefusesEmptyMapsAndGridsOfAnotherCarPark) {
