@@ -44,7 +44,7 @@ int cmd_bays(const Argv& argv, std::ostream& out, std::ostream& err) {
   const std::string& last = args.positionals().back();
   if (!grids.back()) {
     err << "parkmap bays: no occupancy grid beside " << last
-        << ": every bay between observed vehicles that it has no vehicle in counts as free\n";
+        << ": a bay it has no vehicle in is free only between two of its vehicles\n";
   }
   std::vector<const GridMap*> grid_ptrs;
   for (const auto& g : grids) grid_ptrs.push_back(g ? &*g : nullptr);

@@ -80,6 +80,18 @@ bool in_whole_gap(const BayRowFit& r, const std::vector<Pose2>& poses, int k, co
   return std::abs(gap - (kb - ka) * r.pitch_m) <= o.gap_tolerance * r.pitch_m;
 }
 
+// Whether bay k of row r lies between two bays the last map has a vehicle in: its sensor then
+// passed both neighbours, the best a map without a grid can say of a bay being seen.
+bool between_last(const BayRowFit& r, const std::vector<Place>& places, int k) {
+  bool before = false, after = false;
+  for (size_t m = 0; m < r.members.size(); ++m) {
+    if (places[static_cast<size_t>(r.members[m])].last_id < 0) continue;
+    before = before || r.bay_of[m] < k;
+    after = after || r.bay_of[m] > k;
+  }
+  return before && after;
+}
+
 }  // namespace
 
 BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<const GridMap*>& grids,
@@ -139,12 +151,13 @@ BayLayout infer_bays(const std::vector<VehicleMap>& maps, const std::vector<cons
           if (bay.box.contains(v.pose.translation())) bay.vehicle_id = v.id;
         }
       }
+      const bool seen_free =
+          last_grid ? footprint_view(*last_grid, bay.box, o.footprint_shrink_m).free_fraction() >=
+                          o.clear_view_fraction
+                    : between_last(r, places, k);
       if (bay.vehicle_id >= 0) {
         bay.state = BayState::kOccupied;
-      } else if (!last_grid) {
-        bay.state = BayState::kFree;
-      } else if (footprint_view(*last_grid, bay.box, o.footprint_shrink_m).free_fraction() >=
-                 o.clear_view_fraction) {
+      } else if (seen_free) {
         bay.state = BayState::kFree;
       } else if (used) {
         bay.state = BayState::kUnknown;

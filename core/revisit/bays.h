@@ -8,11 +8,12 @@
 //   occupied  the last map has a vehicle in the bay (a row member, or any vehicle whose centre
 //             lies in the bay's box);
 //   free      not occupied and, when the last map has a grid, its footprint seen free there
-//             (grid_coverage.h); without that grid, every bay not occupied;
-//   unknown   the last grid did not see a bay some map had a vehicle in.
-// A gap bay no map had a vehicle in and the last grid did not see free is left out (counted
-// in `unseen`). A vehicle with no aligned neighbour in any map is no evidence of a bay (it may
-// stand anywhere): it gets none and is counted in `lone`. World frame, metres, radians.
+//             (grid_coverage.h); without that grid, lying between two bays the last map has a
+//             vehicle in;
+//   unknown   a bay some map had a vehicle in that is neither.
+// A gap bay no map had a vehicle in and that is neither is left out (counted in `unseen`). A
+// vehicle with no aligned neighbour in any map is no evidence of a bay (it may stand anywhere): it
+// gets none and is counted in `lone`. World frame, metres, radians.
 #include <string>
 #include <vector>
 

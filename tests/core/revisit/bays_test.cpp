@@ -82,7 +82,10 @@ TEST(Bays, SeveralMapsGiveTheUnionAndTheLastMapsState) {
   const VehicleMap now = cars_at({5.05, 7.5}, 0.0, kPi / 2.0, 21);
   const BayLayout b = infer_bays({first, now}, {}, {}, {"now.json"});
   ASSERT_EQ(b.bays.size(), 4u);
-  EXPECT_EQ(bay_near(b, 0.0, 0.0)->state, BayState::kFree);
+  // No grid for the last map, and bays 0 and 1 are not between two of its vehicles: it may not
+  // have seen them.
+  EXPECT_EQ(bay_near(b, 0.0, 0.0)->state, BayState::kUnknown);
+  EXPECT_EQ(bay_near(b, 2.5, 0.0)->state, BayState::kUnknown);
   EXPECT_EQ(bay_near(b, 5.0, 0.0)->vehicle_id, 21);
   EXPECT_EQ(bay_near(b, 7.5, 0.0)->vehicle_id, 22);
   // The current grid did not see bay 0: unknown, not free.
