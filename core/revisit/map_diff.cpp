@@ -73,6 +73,35 @@ void require_common_ground(const MapDiff& diff, const VehicleMap& a, const Vehic
   throw InputError(msg.str());
 }
 
+// The offset of matched pair i (B's centre minus A's) less the drift between the two maps
+// around it: the median offset of the other matched pairs within drift_radius_m (when at least
+// two), so that a car counts as moved against its neighbours, not against a map that drifted.
+Eigen::Vector2d drift_free_offset(size_t i, const VehicleMap& a, const VehicleMap& b,
+                                  const std::vector<int>& match_a, const MapDiffOptions& o) {
+  auto offset = [&](size_t k) {
+    return Eigen::Vector2d(b.vehicles[static_cast<size_t>(match_a[k])].pose.translation() -
+                           a.vehicles[k].pose.translation());
+  };
+  const Eigen::Vector2d own = offset(i);
+  if (!(o.drift_radius_m > 0.0)) return own;
+  std::vector<double> dx, dy;
+  for (size_t k = 0; k < a.vehicles.size(); ++k) {
+    if (k == i || match_a[k] < 0) continue;
+    if ((a.vehicles[k].pose.translation() - a.vehicles[i].pose.translation()).norm() >
+        o.drift_radius_m) {
+      continue;
+    }
+    dx.push_back(offset(k).x());
+    dy.push_back(offset(k).y());
+  }
+  if (dx.size() < 2) return own;
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  return own - Eigen::Vector2d(median(dx), median(dy));
+}
+
 }  // namespace
 
 const char* change_name(Change c) {
@@ -152,7 +181,7 @@ MapDiff diff_maps(const VehicleMap& a, const GridMap* grid_a, const VehicleMap& 
       continue;
     }
     const MapVehicle& vb = b.vehicles[static_cast<size_t>(match_a[i])];
-    const double d = (va.pose.translation() - vb.pose.translation()).norm();
+    const double d = drift_free_offset(i, a, b, match_a, o).norm();
     const double turn = std::abs(normalize_axis(va.pose.theta - vb.pose.theta));
     MapChange c;
     c.change = d <= o.unchanged_distance_m && turn <= o.unchanged_angle_rad ? Change::kUnchanged

@@ -1,7 +1,8 @@
 #pragma once
 // What changed between two visits of a car park (issue 20 part 2): the vehicles of map A (the
 // earlier visit) and map B (the later one), both in one world frame, each classified as
-//   unchanged  the same place in both: centre within unchanged_distance_m, axis within
+//   unchanged  the same place in both: centre within unchanged_distance_m (after the local
+//              drift between the maps, drift_radius_m, is taken off), axis within
 //              unchanged_angle_rad;
 //   moved      matched within the same bay (centre within same_bay_distance_m, axis within
 //              moved_angle_rad) but displaced or turned beyond the unchanged tolerances;
@@ -34,6 +35,10 @@ struct MapDiffOptions {
   // Half a bay pitch (2.5 m): a car one bay over is another car, not the same one moved.
   double same_bay_distance_m = 1.2;
   double moved_angle_rad = deg2rad(45.0);
+  // A matched pair's offset is taken relative to the median offset of the other matched pairs
+  // within this of it (at least two; 0: off): two runs drift apart by up to a metre over a
+  // long drive, and a car moves against its neighbours, not with them.
+  double drift_radius_m = 15.0;
   double clear_view_fraction = 0.5;  // of the footprint's cells free in the other grid
   // The footprint is the vehicle's box shrunk by this on each side: a neighbour's outline and
   // the map's pose error lie at its edge.

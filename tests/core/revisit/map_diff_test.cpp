@@ -93,6 +93,23 @@ TEST(MapDiff, TolerancesDecideUnchangedAgainstMoved) {
   EXPECT_EQ(n.count(Change::kMoved), 0);
 }
 
+TEST(MapDiff, ACarMovesAgainstItsNeighboursNotWithADriftingMap) {
+  // B's map drifted 0.7 m along the row against A's; the fourth car also moved 0.58 m more.
+  VehicleMap a, b;
+  for (int k = 0; k < 6; ++k) {
+    a.vehicles.push_back(vehicle(k + 1, 2.5 * k, 0));
+    b.vehicles.push_back(vehicle(k + 11, 2.5 * k + 0.7 + (k == 3 ? 0.3 : 0.0), k == 3 ? 0.5 : 0));
+  }
+  const MapDiff d = diff_maps(a, nullptr, b, nullptr, {}, "A", "B");
+  EXPECT_EQ(d.count(Change::kUnchanged), 5);
+  EXPECT_EQ(d.count(Change::kMoved), 1);
+  EXPECT_EQ(change_of_a(d, 4).change, Change::kMoved);
+  // Without the drift correction every car is 0.7 m off: all moved.
+  MapDiffOptions raw;
+  raw.drift_radius_m = 0.0;
+  EXPECT_EQ(diff_maps(a, nullptr, b, nullptr, raw, "A", "B").count(Change::kMoved), 6);
+}
+
 TEST(MapDiff, WithoutTheOtherGridNothingIsLeftOrArrived) {
   const Visits v;
   const MapDiff d = diff_maps(v.a, nullptr, v.b, nullptr, {}, "A", "B");
