@@ -36,6 +36,8 @@ set(PARKMAP_TEST_PCH ${PARKMAP_CORE_PCH} <gtest/gtest.h> <gmock/gmock.h>)
 parkmap_add_test_group(core parkmap_core_tests core parkmap_core)
 # The serial threads test runs the simulated scanner in-process (parkmap_lms_sim_lib).
 parkmap_add_test_group(cli parkmap_cli_tests app/cli parkmap_cli parkmap_lms_sim_lib)
+# The tuner's search (app/tune: CMA-ES through pagmo2) on known functions.
+parkmap_add_test_group(cli parkmap_tune_tests app/tune parkmap_tune)
 # The core tests that mean something only uninstrumented (a bounded-memory check: the
 # sanitizers' allocators keep freed memory), for a tree without the core group (scripts/test's
 # Release tree).
@@ -63,9 +65,13 @@ if(PARKMAP_BUILD_STUDIO)
   set(PARKMAP_TEST_PCH ${PARKMAP_TEST_PCH} ${PARKMAP_QT_PCH})
   parkmap_add_test_group(widgets parkmap_widgets_tests widgets ${gui_libs})
   parkmap_add_test_group(app parkmap_app_tests app/studio ${gui_libs})
-  # The studio live test drives the parkmap-lms-sim executable on a pseudo-terminal.
+  # The studio live test drives the parkmap-lms-sim executable on a pseudo-terminal; the truth
+  # test compares with the parkmap executable's eval-detect.
   if(TARGET parkmap_app_tests AND TARGET parkmap-lms-sim)
     add_dependencies(parkmap_app_tests parkmap-lms-sim)
+  endif()
+  if(TARGET parkmap_app_tests AND TARGET parkmap)
+    add_dependencies(parkmap_app_tests parkmap)
   endif()
   parkmap_add_test_group(serial parkmap_serial_tests app/serial ${gui_libs})
 endif()

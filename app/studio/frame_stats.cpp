@@ -5,6 +5,11 @@
 
 namespace parkmap::studio {
 
+namespace {
+// Samples drawn per series at most (TimePlot's default capacity).
+constexpr int64_t kPlotSamples = 2000;
+}  // namespace
+
 void RateMeter::add(int index) {
   const double now = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
   if (!recent_.empty() && index < recent_.back().second) recent_.clear();  // seek backwards
@@ -35,23 +40,11 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
                        .arg(d->hypotheses.size())
                        .arg(d->accepted_count()));
   }
-  TimePlot* timing = view.timing_plot();
-  TimePlot* neff = view.neff_plot();
-  if (detect_series_ < 0) {
-    detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
-    slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
-    map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
-    neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
-    match_series_ = view.match_plot()->add_series(QObject::tr("score"), palette::matched_scan());
-  }
-  const double t = frame.t_s - frame.t0_s;
-  timing->add_sample(detect_series_, t, frame.detect_ms);
+  plot_history(view, frame);
+  show_truth(view, frame);
   const Frame* f = frame.pipeline.get();
   if (!f) return;
-  timing->add_sample(slam_series_, t, f->timings.slam_ms);
-  timing->add_sample(map_series_, t, f->timings.map_ms);
-  neff->add_sample(neff_series_, t, f->neff);
-  show_matching(view, *f, t);
+  show_matching(view, *f);
   view.set_value(QObject::tr("timings"), QObject::tr("detect %1, slam %2, map %3, total %4 ms")
                                              .arg(f->timings.detect_ms, 0, 'f', 2)
                                              .arg(f->timings.slam_ms, 0, 'f', 2)
@@ -87,7 +80,117 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
   }
 }
 
-void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
+void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
+  TimePlot* timing = view.timing_plot();
+  TimePlot* neff = view.neff_plot();
+  TimePlot* match = view.match_plot();
+  TimePlot* truth = view.truth_plot();
+  if (detect_series_ < 0) {
+    detect_series_ = timing->add_series(QObject::tr("detect"), palette::accepted_box());
+    slam_series_ = timing->add_series(QObject::tr("slam"), palette::particles());
+    map_series_ = timing->add_series(QObject::tr("map"), palette::map_vehicle());
+    neff_series_ = neff->add_series(QObject::tr("Neff"), palette::particles());
+    match_series_ = match->add_series(QObject::tr("score"), palette::matched_scan());
+    // Short names: the legend line is as wide as the dock.
+    precision_series_ = truth->add_series(QObject::tr("P"), palette::truth_matched());
+    recall_series_ = truth->add_series(QObject::tr("R"), palette::truth_false());
+    centre_series_ = truth->add_series(QObject::tr("centre m"), palette::robot());
+    path_series_ = truth->add_series(QObject::tr("path m"), palette::mean_trajectory());
+    for (TimePlot* p : {timing, neff, match, truth})
+      p->set_empty_text(QObject::tr("no samples up to this scan"));
+  }
+  const RunHistory* h = frame.history.get();
+  const uint64_t generation = h ? h->generation() : 0;
+  if (h != plotted_history_ || generation != plotted_generation_ || frame.index < plotted_to_) {
+    for (TimePlot* p : {timing, neff, match, truth}) p->clear();
+    run1_ = run2_ = StageStats{};
+    run_scans_ = 0;
+    path_sq_sum_ = 0.0;
+    path_count_ = 0;
+    path_last_m_ = -1.0;
+    plotted_history_ = h;
+    plotted_generation_ = generation;
+    plotted_to_ = -1;
+    plotted_link_ = -1;
+  }
+  if (!h || frame.index <= plotted_to_) return;
+  // Only the tail the plots keep is worth drawing (a long log after a seek to its end); the
+  // running scores need every scan.
+  const int64_t first_plotted = frame.index + 1 - kPlotSamples;
+  // A jump past what the plots keep: the old samples would be joined to the new by a line.
+  if (first_plotted > plotted_to_ + 1) {
+    for (TimePlot* p : {timing, neff, match, truth}) p->clear();
+  }
+  int64_t i = plotted_to_ + 1;
+  for (const RunSample& s : h->samples(plotted_to_ + 1, frame.index)) {
+    const bool plot = i++ >= first_plotted;
+    if (s.valid && s.path_error_m >= 0.0) {
+      path_sq_sum_ += s.path_error_m * s.path_error_m;
+      ++path_count_;
+      path_last_m_ = s.path_error_m;
+      if (plot) truth->add_sample(path_series_, s.t_s, s.path_error_m);
+    }
+    if (s.scored) {
+      add_stage(run1_, s.stage1);
+      add_stage(run2_, s.stage2);
+      ++run_scans_;
+      if (plot) {
+        truth->add_sample(precision_series_, s.t_s, run2_.precision());
+        truth->add_sample(recall_series_, s.t_s, run2_.recall());
+        truth->add_sample(centre_series_, s.t_s, run2_.mean_centre_err_m());
+      }
+    }
+    if (!s.valid || !plot) continue;
+    timing->add_sample(detect_series_, s.t_s, s.detect_ms);
+    timing->add_sample(slam_series_, s.t_s, s.slam_ms);
+    timing->add_sample(map_series_, s.t_s, s.map_ms);
+    neff->add_sample(neff_series_, s.t_s, s.neff);
+    // One point per update step: the scan link changes only there.
+    if (s.link_scan >= 0 && s.link_scan != plotted_link_) {
+      plotted_link_ = s.link_scan;
+      match->add_sample(match_series_, s.t_s, s.link_score);
+    }
+  }
+  plotted_to_ = frame.index;
+}
+
+void FrameStats::show_truth(StatsView& view, const StudioFrame& frame) {
+  view.set_truth_plot_visible(frame.truth != nullptr);
+  if (!frame.truth) {
+    view.set_value(QObject::tr("truth"), QObject::tr("none (File > Open truth...)"));
+    return;
+  }
+  view.set_value(QObject::tr("truth"),
+                 QObject::tr("%1 vehicles, matched within 0.4 m and 8 deg (as eval-detect)")
+                     .arg(frame.truth->vehicles.size()));
+  auto scores = [](const StageStats& s) {
+    return QObject::tr("P %1 R %2 centre %3 m")
+        .arg(s.precision(), 0, 'f', 3)
+        .arg(s.recall(), 0, 'f', 3)
+        .arg(s.mean_centre_err_m(), 0, 'f', 3);
+  };
+  if (const ScanScore* s = frame.score.get()) {
+    view.set_value(QObject::tr("this scan"), QObject::tr("%1: %2 matched, %3 missed, %4 false")
+                                                 .arg(scores(s->eval.stage2))
+                                                 .arg(s->errors.matched.size())
+                                                 .arg(s->errors.missed.size())
+                                                 .arg(s->errors.false_accepted.size()));
+  } else {
+    view.set_value(QObject::tr("this scan"), QObject::tr("not scored (no truth pose or no "
+                                                         "vehicle detection)"));
+  }
+  view.set_value(QObject::tr("trajectory"),
+                 path_count_ ? QObject::tr("%1 m from the truth now, rms %2 m so far")
+                                   .arg(path_last_m_, 0, 'f', 3)
+                                   .arg(path_rms_m(), 0, 'f', 3)
+                             : QObject::tr("no truth pose yet"));
+  view.set_value(QObject::tr("run so far"),
+                 frame.detection_is_current
+                     ? QObject::tr("%1 over %2 scans").arg(scores(run2_)).arg(run_scans_)
+                     : QObject::tr("re-running with the new options..."));
+}
+
+void FrameStats::show_matching(StatsView& view, const Frame& f) {
   const ScanLinkView* link = f.scan_link.get();
   const size_t rejected = f.rejected_links ? f.rejected_links->size() : 0;
   if (!link) {
@@ -103,10 +206,6 @@ void FrameStats::show_matching(StatsView& view, const Frame& f, double t) {
                                                   .arg(outcome)
                                                   .arg(link->scan)
                                                   .arg(rejected));
-    if (link->scan != plotted_link_) {
-      plotted_link_ = link->scan;
-      view.match_plot()->add_sample(match_series_, t, link->match.score);
-    }
   }
   if (const LoopClosureView* loops = f.loop_closures.get()) {
     const int accepted = loops->accepted_count();

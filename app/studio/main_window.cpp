@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/recent_files.h"
 #include "app/studio/serial_live_session.h"
 #include "widgets/histogram_view.h"
 #include "widgets/histogram_volume_view.h"
@@ -120,9 +121,16 @@ void MainWindow::build_docks() {
   layers_scroll->setWidget(layers_);
   layers_scroll->setWidgetResizable(true);
   layers_scroll->setFrameShape(QFrame::NoFrame);
-  dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
+  // Enough of the legend to read at a glance when the statistics below grow (four plots with
+  // a truth).
+  layers_scroll->setMinimumHeight(90);
+  QDockWidget* layers_dock =
+      dock(tr("Layers"), "dock_layers", layers_scroll, Qt::LeftDockWidgetArea);
   stats_ = new StatsView(this);
-  dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
+  QDockWidget* stats_dock = dock(tr("Statistics"), "dock_stats", stats_, Qt::LeftDockWidgetArea);
+  // The statistics (up to 17 read-outs and four plots) need more of the height than the legend,
+  // which scrolls (a saved layout overrides this).
+  resizeDocks({layers_dock, stats_dock}, {1, 4}, Qt::Vertical);
   params_ = new ParamPanel(this);
   params_->setMinimumWidth(360);
   dock(tr("Parameters"), "dock_params", params_, Qt::RightDockWidgetArea);
@@ -154,6 +162,13 @@ void MainWindow::connect_worker() {
     emit failed(msg);
   });
   connect(worker_, &PipelineWorker::playing_changed, playback_, &PlaybackBar::set_playing);
+  connect(worker_, &PipelineWorker::truth_loaded, this, [this](const QString& name, int vehicles) {
+    statusBar()->showMessage(
+        tr("Truth %1: %2 vehicles; scores in the statistics panel").arg(name).arg(vehicles), 10000);
+    emit truth_loaded(name, vehicles);
+  });
+  connect(worker_, &PipelineWorker::truth_failed, this,
+          [this](const QString& msg) { show_warning(tr("Open truth"), msg); });
   connect(worker_, &PipelineWorker::log_loading, this, [this](const QString& name) {
     statusBar()->showMessage(tr("Reading %1 ...").arg(name));
   });
@@ -198,6 +213,11 @@ void MainWindow::open_log(const QString& path) {
     s.setValue("files/last_log", path);
     s.setValue("files/last_log_dir", QFileInfo(path).absolutePath());
   }
+}
+
+void MainWindow::open_truth(const QString& path) {
+  worker_->interrupt();
+  worker_->post([w = worker_, path] { w->load_truth(path); });
 }
 
 void MainWindow::connect_live(const SerialSettings& settings) { live_->connect_to(settings); }
@@ -246,6 +266,10 @@ void MainWindow::apply_layers(const std::vector<LayerId>& visible) {
 void MainWindow::on_log_opened(const QString& name, int scans, double duration_s,
                                const QString& summary) {
   setWindowTitle(QStringLiteral("%1 - parkmap-studio").arg(name));
+  if (persist_ && !log_path_.isEmpty()) {
+    QSettings s;
+    RecentFiles(s).add(log_path_);
+  }
   statusBar()->showMessage(tr("%1: %2").arg(name, summary), 10000);
   playback_->set_range(scans, 0.0, duration_s);
   shown_scan_count_ = scans;
@@ -306,6 +330,8 @@ bool MainWindow::redraw_if_newer() {
 }
 
 void MainWindow::show_frame(const StudioFrame& frame) {
+  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty(), frame.truth != nullptr};
+  if (!traits_applied_ || traits != traits_) apply_log_traits(traits);
   frame_scene_.show(*scene_, frame);
   if (fit_pending_) {
     fit_to_frame();
@@ -329,6 +355,21 @@ void MainWindow::show_frame(const StudioFrame& frame) {
     stats_clock_.start();
     frame_stats_.show(*stats_, frame);
   }
+}
+
+void MainWindow::apply_log_traits(const LogTraits& traits) {
+  traits_ = traits;
+  traits_applied_ = true;
+  for (const auto& info : layer_infos()) {
+    const QString why = layer_inapplicable_reason(info.id, traits);
+    scene_->set_layer_applicable(info.id, why.isEmpty());
+    layers_->set_applicable(info.id, why);
+    if (QAction* a = layer_action(info.id)) {
+      a->setEnabled(why.isEmpty());
+      a->setToolTip(why);
+    }
+  }
+  params_->set_inapplicable(inapplicable_params(traits.landmarks));
 }
 
 void MainWindow::fit_to_frame() {

@@ -11,7 +11,10 @@
 #include <optional>
 
 #include "app/studio/loaded_log.h"
+#include "app/studio/run_history.h"
+#include "core/detection/vehicle_detector.h"
 #include "core/pipeline/pipeline.h"
+#include "core/sim/truth.h"
 
 namespace parkmap::studio {
 
@@ -25,6 +28,12 @@ class PipelineRunner {
   // A fresh pipeline with `params` (drops checkpoints and kept frames).
   void reset(const Params& params);
   const Params& params() const { return params_; }
+  // Scores every scan stepped from now on against `truth` (null: none) into the history: the
+  // vehicle detector alone with params().vehicle .. structure on the scan, as
+  // `parkmap eval-detect` runs it (the pipeline's own detection also rejects by the structure
+  // of earlier scans). Not on tree logs. Starts a fresh run like reset().
+  void set_truth(std::shared_ptr<const Truth> truth);
+  const std::shared_ptr<const Truth>& truth() const { return truth_; }
 
   // The frame of scan `index` of `log`. `keep_going(done, total)` is called every few scans of
   // a long catch-up; returning false stops it (then nullptr is returned; the state stays
@@ -37,6 +46,8 @@ class PipelineRunner {
   // Pipeline steps taken since construction (every reset and re-run included).
   int64_t steps_total() const { return steps_total_; }
   const Pipeline& pipeline() const { return *pipeline_; }
+  // A sample per scan stepped since the last reset (shared with the UI thread: thread-safe).
+  std::shared_ptr<const RunHistory> history() const { return history_; }
   // The merged map of the scans stepped so far (section 4), with the mean trajectory;
   // `refinement` (optional) receives the refinement's report (Pipeline::build_map).
   VehicleMap build_map(const std::string& source_log, MapRefinement* refinement = nullptr) const {
@@ -52,6 +63,9 @@ class PipelineRunner {
   std::map<int64_t, Pipeline> checkpoints_;  // position -> state before stepping that scan
   std::deque<std::shared_ptr<const Frame>> recent_;
   int64_t steps_total_ = 0;
+  std::shared_ptr<RunHistory> history_ = std::make_shared<RunHistory>();
+  std::shared_ptr<const Truth> truth_;
+  std::unique_ptr<VehicleDetector> scorer_;  // built on first use with params_
 };
 
 }  // namespace parkmap::studio
