@@ -16,8 +16,8 @@ struct SizeEval {
   double length_rmse_m = 0.0;  // over those
   double width_rmse_m = 0.0;   // over the pairs with a measured width
   int width_measured = 0;
-  int vans = 0;                // pairs whose truth vehicle is a van
-  int vans_measured = 0;       // ... with a measured length
+  int vans = 0;           // pairs whose truth vehicle is a van
+  int vans_measured = 0;  // ... with a measured length
   double van_length_rmse_m = 0.0;
   int class_correct = 0;  // map class equals the truth's (unknown counts as wrong)
   int class_unknown = 0;

@@ -11,17 +11,19 @@ namespace {
 std::pair<double, double> dimension(const SizeSamples& s, double model_m, double unmeasured_std_m) {
   if (s.n == 0) return {model_m, unmeasured_std_m};
   const double var = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
-  return {s.mean_m,
-          std::sqrt(var / static_cast<double>(s.n) + kSizeFloorStd_m * kSizeFloorStd_m)};
+  return {s.mean_m, std::sqrt(var / static_cast<double>(s.n) + kSizeFloorStd_m * kSizeFloorStd_m)};
 }
 
 }  // namespace
 
 const char* to_string(SizeClass c) {
   switch (c) {
-    case SizeClass::kCar: return "car";
-    case SizeClass::kVan: return "van";
-    case SizeClass::kUnknown: return "unknown";
+    case SizeClass::kCar:
+      return "car";
+    case SizeClass::kVan:
+      return "van";
+    case SizeClass::kUnknown:
+      return "unknown";
   }
   return "unknown";
 }
