@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/geometry/angle.h"
 #include "core/scanmatch/correlative_search.h"
@@ -78,16 +79,28 @@ Relocalisation relocalise(const RefinementSteps& steps, const std::vector<Pose2>
   const ScanMatchResult m = ScanMatcher(options).match(points, best.pose, saved.structure);
   out.pose = m.pose;
   out.score = m.score;
-  if (m.score < r.relocalise_min_score) {
+  // The best alternative at least relocalise_separation_m away, refined like the match: both
+  // are then compared at their refined scores (the lattice's, 2 degrees apart, can favour either).
+  wide.search_floor_score = r.relocalise_max_ambiguity * r.relocalise_max_ambiguity * best.score;
+  const SearchResult other = correlative_search_away(
+      grid, points.matched, guess, wide, best.pose.translation(), r.relocalise_separation_m);
+  if (other.score > 0.0) {
+    const ScanMatchResult o = ScanMatcher(options).match(points, other.pose, saved.structure);
+    const bool apart =
+        (o.pose.translation() - m.pose.translation()).norm() >= r.relocalise_separation_m;
+    out.alternative = o.pose;
+    out.alternative_score = apart ? o.score : 0.0;
+    // Refined, the alternative explains more: it is the match (and the first the alternative).
+    if (apart && o.score > out.score) {
+      std::swap(out.pose, out.alternative);
+      std::swap(out.score, out.alternative_score);
+    }
+  }
+  if (out.score < r.relocalise_min_score) {
     out.refused = "low score";
     return out;
   }
-  wide.search_floor_score = r.relocalise_max_ambiguity * best.score;
-  const SearchResult other = correlative_search_away(
-      grid, points.matched, guess, wide, best.pose.translation(), r.relocalise_separation_m);
-  out.alternative = other.pose;
-  out.alternative_score = other.score;
-  if (other.score > r.relocalise_max_ambiguity * best.score) {
+  if (out.alternative_score > r.relocalise_max_ambiguity * out.score) {
     out.refused = "ambiguous";
     return out;
   }
