@@ -16,6 +16,8 @@ inline QColor mean_trajectory() { return QColor(0, 150, 200); }
 inline QColor best_trajectory() { return QColor(255, 100, 0); }
 inline QColor landmarks() { return QColor(200, 0, 150); }
 inline QColor map_vehicle() { return QColor(0, 120, 60); }
+// A map vehicle of class van (issue 19): drawn with a double outline too.
+inline QColor map_van() { return QColor(40, 60, 170); }
 inline QColor robot() { return QColor(0, 0, 0); }
 inline QColor trunk() { return QColor(160, 82, 45); }
 inline QColor gps() { return QColor(0, 60, 140); }

@@ -87,6 +87,8 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
   for (size_t i = 0; i < pool.size(); ++i) {
     if (i < labels.size()) {
       pool[i]->SetInput(labels[i].text.c_str());
+      const QColor lc = labels[i].color.isValid() ? labels[i].color : c;
+      pool[i]->GetTextProperty()->SetColor(lc.redF(), lc.greenF(), lc.blueF());
       pool[i]->GetPositionCoordinate()->SetValue(labels[i].at.x(), labels[i].at.y(),
                                                  layer_info(id).z_m);
     }

@@ -47,14 +47,26 @@ void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length
 }
 
 void add_map(PolyBuilder& out, const VehicleMap& map, double z, std::vector<SceneLabel>* labels) {
-  const QColor c = palette::map_vehicle();
   for (const MapVehicle& v : map.vehicles) {
+    const bool van = v.size_class == SizeClass::kVan;
+    const QColor c = van ? palette::map_van() : palette::map_vehicle();
     const OrientedBox b = v.box();
     out.add_box(b, c, z);
+    if (van && b.length_m > 2.0 * kVanInset_m && b.width_m > 2.0 * kVanInset_m) {
+      out.add_box(
+          OrientedBox{b.pose, b.length_m - 2.0 * kVanInset_m, b.width_m - 2.0 * kVanInset_m}, c, z);
+    }
     out.add_line(b.pose.transform({0.5 * b.length_m - 0.6, 0.0}),
                  b.pose.transform({0.5 * b.length_m, 0.0}), c, z);
-    if (labels) labels->push_back({b.pose.translation(), std::to_string(v.id)});
+    if (labels) labels->push_back({b.pose.translation(), map_vehicle_label(v), c});
   }
+}
+
+std::string map_vehicle_label(const MapVehicle& v) {
+  if (v.size_class == SizeClass::kUnknown) return std::to_string(v.id);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d %s %.1f m", v.id, to_string(v.size_class), v.length_m);
+  return buf;
 }
 
 std::optional<int> map_vehicle_at(const VehicleMap& map, const Eigen::Vector2d& p) {
@@ -66,8 +78,10 @@ std::optional<int> map_vehicle_at(const VehicleMap& map, const Eigen::Vector2d& 
 
 std::string describe_map_vehicle(const MapVehicle& v) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "vehicle %d: support %.2f, %d observations, seen %.1f-%.1f s",
-                v.id, v.support, v.observations, v.first_seen_s, v.last_seen_s);
+  std::snprintf(buf, sizeof buf,
+                "vehicle %d (%s, %.2f x %.2f m): support %.2f, %d observations, seen %.1f-%.1f s",
+                v.id, to_string(v.size_class), v.length_m, v.width_m, v.support, v.observations,
+                v.first_seen_s, v.last_seen_s);
   return buf;
 }
 

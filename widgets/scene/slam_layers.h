@@ -17,6 +17,7 @@ namespace parkmap {
 struct SceneLabel {
   Eigen::Vector2d at{0.0, 0.0};
   std::string text;
+  QColor color;  // invalid (the default): the layer's colour
 };
 
 // Arrows of `arrow_m` at each particle; alpha from ~10 % (lightest) to 100 % (heaviest).
@@ -29,13 +30,19 @@ void add_path(PolyBuilder& out, const SharedPath& path, const QColor& color, dou
 // vehicle outline of `length_m` x `width_m` at its mean pose.
 void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length_m, double width_m,
                    double z);
-// Each map vehicle's rectangle with a tick along its long axis; its id label is appended to
-// `labels` (at the vehicle centre).
+// Each map vehicle's rectangle of its own length_m x width_m with a tick along its long axis;
+// its label (map_vehicle_label) is appended to `labels` (at the vehicle centre). Cars and
+// vehicles of unknown class in palette::map_vehicle(); vans in palette::map_van() with a second
+// outline kVanInset_m inside the first (so they differ without colour too).
+inline constexpr double kVanInset_m = 0.2;
 void add_map(PolyBuilder& out, const VehicleMap& map, double z, std::vector<SceneLabel>* labels);
+// "12 van 5.9 m" (id, class, length) for a car or a van; "12" for a vehicle of unknown class
+// (its length is the model's, not measured).
+std::string map_vehicle_label(const MapVehicle& v);
 
 // The map vehicle whose rectangle contains `p`, or nullopt.
 std::optional<int> map_vehicle_at(const VehicleMap& map, const Eigen::Vector2d& p);
-// "vehicle 7: support 0.83, 14 observations, seen 12.0-40.2 s"
+// "vehicle 7 (van, 5.90 x 2.10 m): support 0.83, 14 observations, seen 12.0-40.2 s"
 std::string describe_map_vehicle(const MapVehicle& v);
 
 }  // namespace parkmap
