@@ -129,6 +129,17 @@ void draw_frame(cv::Mat& tile) {
   cv::line(tile, {0, tile.rows - 1}, {tile.cols - 1, tile.rows - 1}, grey, 1);
 }
 
+// One vehicle's tile (tile_px square, already cut from the sheet or standalone).
+void draw_tile(cv::Mat& tile, const MapVehicle& v, const std::vector<Eigen::Vector2d>& points,
+               const std::string& cls, const ContactSheetOptions& options) {
+  const TileMapping mapping{0.5 * options.tile_px, options.tile_px / (2.0 * options.radius_m)};
+  draw_box(tile, mapping, v);
+  draw_points(tile, mapping, v, points, options.radius_m, options.dot_radius_px);
+  draw_caption(tile, v, cls);
+  if (options.scale_bar) draw_scale_bar(tile, mapping);
+  draw_frame(tile);
+}
+
 void check(const ContactSheetOptions& o) {
   auto fail = [](const std::string& what) { throw InputError("contact sheet: " + what); };
   if (o.tile_px < 64 || o.tile_px > 4096) fail("tile_px must be in [64, 4096]");
@@ -183,20 +194,23 @@ cv::Mat render_contact_sheet(const VehicleMap& map, const std::vector<Eigen::Vec
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return map.vehicles[a].id < map.vehicles[b].id; });
-  const TileMapping mapping{0.5 * tile_px, tile_px / (2.0 * options.radius_m)};
   for (size_t k = 0; k < n; ++k) {
     const size_t i = order[k];
     const MapVehicle& v = map.vehicles[i];
     const int c = static_cast<int>(k % static_cast<size_t>(grid.width));
     const int r = static_cast<int>(k / static_cast<size_t>(grid.width));
     cv::Mat tile = sheet(cv::Rect(c * tile_px, options.title_px + r * tile_px, tile_px, tile_px));
-    draw_box(tile, mapping, v);
-    draw_points(tile, mapping, v, points, options.radius_m, options.dot_radius_px);
-    draw_caption(tile, v, i < classes.size() ? classes[i] : std::string());
-    if (options.scale_bar) draw_scale_bar(tile, mapping);
-    draw_frame(tile);
+    draw_tile(tile, v, points, i < classes.size() ? classes[i] : std::string(), options);
   }
   return sheet;
+}
+
+cv::Mat render_contact_tile(const MapVehicle& vehicle, const std::vector<Eigen::Vector2d>& points,
+                            const ContactSheetOptions& options) {
+  check(options);
+  cv::Mat tile(options.tile_px, options.tile_px, CV_8UC3, bgr(style::kBackground));
+  draw_tile(tile, vehicle, points, to_string(vehicle.size_class), options);
+  return tile;
 }
 
 }  // namespace parkmap

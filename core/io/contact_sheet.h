@@ -48,4 +48,11 @@ cv::Mat render_contact_sheet(const VehicleMap& map, const std::vector<Eigen::Vec
                              const std::vector<std::string>& classes = {},
                              const ContactSheetOptions& options = {});
 
+// One vehicle's tile alone (CV_8UC3, BGR, tile_px x tile_px): the same pixels as its tile in
+// render_contact_sheet, with the class from vehicle.size_class (the studio's map carries it;
+// map.json's readers pass `classes` to the sheet). Only tile_px, radius_m, dot_radius_px and
+// scale_bar apply. `points`: world frame. Throws InputError when an option is out of range.
+cv::Mat render_contact_tile(const MapVehicle& vehicle, const std::vector<Eigen::Vector2d>& points,
+                            const ContactSheetOptions& options = {});
+
 }  // namespace parkmap

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "core/io/diagnostic.h"
 #include "core/io/export_style.h"
@@ -185,6 +186,30 @@ TEST(ContactSheet, OptionsOutOfRangeAreRefused) {
     change(o);
     EXPECT_THROW(render_contact_sheet(map, {}, {}, o), InputError);
   }
+}
+
+// The tile alone is the vehicle's tile of the sheet, pixel for pixel, with the class taken from
+// the vehicle; it refuses what the sheet refuses.
+TEST(ContactTile, IsTheSheetsTileWithTheVehiclesClass) {
+  MapVehicle v = vehicle(4, Pose2(3.0, -2.0, 0.4));
+  v.length_m = 5.9;
+  v.width_m = 2.1;
+  v.size_class = SizeClass::kVan;
+  const std::vector<Eigen::Vector2d> points = {{3.5, -1.0}, {0.5, -3.0}, {6.0, 0.0}, {30.0, 0.0}};
+  const ContactSheetOptions o = twenty_px_per_m();
+  const cv::Mat tile = render_contact_tile(v, points, o);
+  ASSERT_EQ(tile.cols, 200);
+  ASSERT_EQ(tile.rows, 200);
+  ASSERT_EQ(tile.type(), CV_8UC3);
+  const cv::Mat sheet = render_contact_sheet(map_of({v}), points, {"van"}, o);
+  const cv::Mat in_sheet = sheet(cv::Rect(0, o.title_px, 200, 200));
+  EXPECT_EQ(cv::norm(tile, in_sheet, cv::NORM_INF), 0.0);
+  // Another class is another caption: the pixels differ.
+  const cv::Mat as_car = render_contact_sheet(map_of({v}), points, {"car"}, o);
+  EXPECT_GT(cv::norm(tile, as_car(cv::Rect(0, o.title_px, 200, 200)), cv::NORM_INF), 0.0);
+  ContactSheetOptions bad = o;
+  bad.radius_m = -1.0;
+  EXPECT_THROW(render_contact_tile(v, points, bad), InputError);
 }
 
 }  // namespace
