@@ -67,7 +67,11 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
   statusBar()->addPermanentWidget(cursor_label_);
   connect(scene_, &VtkView::cursor_world_moved, this, &MainWindow::on_cursor);
   connect(scene_, &VtkView::world_clicked, this, [this](double x, double y, Qt::KeyboardModifiers) {
-    if (measuring_) measure_click({x, y});
+    if (measuring_) {
+      measure_click({x, y});
+    } else {
+      inspect_vehicle_at({x, y});
+    }
   });
 
   build_docks();

@@ -23,6 +23,7 @@
 #include "widgets/param_model.h"
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -44,7 +45,9 @@ namespace parkmap::studio {
 class PipelineWorker;
 class SerialLiveSession;
 class TuneDialog;
+class VehiclePanel;
 struct TuneRequest;
+struct VehicleInspection;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -104,6 +107,14 @@ class MainWindow : public QMainWindow {
   // The frame on screen (null before the first).
   std::shared_ptr<const StudioFrame> shown_frame() const { return shown_; }
 
+  // Clicking a map vehicle (main_window_vehicle.cpp, issue 19 item 4): the Vehicle dock shows
+  // its contact-sheet tile from the log's scans placed along the map's trajectory and the scans
+  // that saw it (click one to seek there). Picks the map vehicle of the frame on screen at
+  // `world` (the map layer drawn); false when there is none. The dock fills asynchronously (the
+  // log belongs to the worker's thread): vehicle_inspected() then.
+  bool inspect_vehicle_at(const Eigen::Vector2d& world);
+  VehiclePanel* vehicle_panel() const { return vehicle_panel_; }  // null before the first click
+
   LayerPanel* layer_panel() const { return layers_; }
   // View > Layers' action of a layer (disabled, with a tooltip, when it does not apply).
   QAction* layer_action(LayerId id) const { return layer_actions_[static_cast<size_t>(id)]; }
@@ -137,6 +148,7 @@ class MainWindow : public QMainWindow {
   void truth_loaded(QString name, int vehicles);
   void failed(QString message);
   void exported(const StateExportResult& result);
+  void vehicle_inspected(int id);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -148,6 +160,7 @@ class MainWindow : public QMainWindow {
   void build_menus();                     // main_window_menus.cpp
   void build_tune_actions(QMenu* tools);  // main_window_tune.cpp
   void update_tune_actions();
+  void show_vehicle(const VehicleInspection& inspection);  // main_window_vehicle.cpp
   void build_shortcuts();
   void connect_worker();
   void on_log_opened(const QString& name, int scans, double duration_s, const QString& summary);
@@ -177,7 +190,9 @@ class MainWindow : public QMainWindow {
   std::array<QAction*, kLayerCount> layer_actions_{};  // built by build_menus()
   QAction* tune_action_ = nullptr;                     // built by build_tune_actions()
   QAction* undo_tune_action_ = nullptr;                // built by build_tune_actions()
-  TuneDialog* tune_dialog_ = nullptr;  // a child: its search stops when the window goes
+  TuneDialog* tune_dialog_ = nullptr;      // a child: its search stops when the window goes
+  VehiclePanel* vehicle_panel_ = nullptr;  // in vehicle_dock_, made on the first inspection
+  QDockWidget* vehicle_dock_ = nullptr;
   ParamsUndo params_undo_;
   LogTraits traits_;
   bool traits_applied_ = false;

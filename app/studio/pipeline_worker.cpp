@@ -253,10 +253,13 @@ bool PipelineWorker::advance_to(int index) {
                                    map.vehicles, grid))
         last->grid = std::make_shared<const GridMap>(std::move(*g));
     }
-    map.trajectory.clear();  // a Frame's map carries no trajectory (frame.h)
+    // A Frame's map carries no trajectory (frame.h): the studio frame does (map_trajectory).
+    refined_trajectory_ = std::make_shared<const Trajectory>(std::move(map.trajectory));
+    map.trajectory.clear();
     last->map = std::make_shared<const VehicleMap>(std::move(map));
     if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);
     last->map_index = index;
+    refined_frame_ = last;
     frame = std::move(last);
   }
   current_ = index;
@@ -291,6 +294,7 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t0_s = log_.records.front()->scan.t_s;
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
+  if (frame && frame == refined_frame_.lock()) f->map_trajectory = refined_trajectory_;
   f->vehicle = runner_.params().vehicle;
   f->landmarks =
       runner_.params().pipeline.landmarks == 1 ? LandmarkKind::kTrees : LandmarkKind::kVehicles;

@@ -130,6 +130,9 @@ class PipelineWorker : public QObject {
   std::unique_ptr<VehicleDetector> detector_;  // the inspection detector (keeps the histogram)
   double last_inspect_s_ = -1.0;
   std::shared_ptr<const Frame> shown_frame_;
+  // The trajectory the refined map of the last scan was made along, and that frame.
+  std::weak_ptr<const Frame> refined_frame_;
+  std::shared_ptr<const Trajectory> refined_trajectory_;
   std::shared_ptr<const Truth> truth_;
   QString truth_name_;
 };

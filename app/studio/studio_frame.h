@@ -32,7 +32,10 @@ struct StudioFrame {
   bool detection_is_current = true;
   double detect_ms = 0.0;                 // time the pipeline's detection took
   std::shared_ptr<const Frame> pipeline;  // the pipeline's frame (SLAM, map); may be null
-  VehicleModelOptions vehicle;            // the vehicle size the pipeline assumed
+  // The trajectory pipeline->map was made along when it is the refined map of the log's last
+  // scan (Pipeline::build_map); null otherwise: then it is pipeline->mean_trajectory.
+  std::shared_ptr<const Trajectory> map_trajectory;
+  VehicleModelOptions vehicle;  // the vehicle size the pipeline assumed
   // What the pipeline maps on this log (pipeline.landmarks resolved for the log).
   LandmarkKind landmarks = LandmarkKind::kVehicles;
   // The run's per-scan samples so far (statistics plots); shared, thread-safe, still growing.
