@@ -100,6 +100,10 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
 
 int SceneView::label_count(LayerId id) const { return labels_used_[slot(id)]; }
 
+std::string SceneView::label_text(LayerId id, int i) const {
+  return labels_[slot(id)][static_cast<size_t>(i)]->GetInput();
+}
+
 void SceneView::set_layer_visible(LayerId id, bool visible) {
   if (layer(id).visible() == visible) return;
   layer(id).set_visible(visible);

@@ -37,6 +37,8 @@ class SceneView : public VtkView {
   // Text labels of a layer (map vehicle ids), shown with the layer.
   void set_layer_labels(LayerId id, const std::vector<SceneLabel>& labels);
   int label_count(LayerId id) const;
+  // The text of a layer's label i in [0, label_count) (tests).
+  std::string label_text(LayerId id, int i) const;
 
   // Tool graphics (the measure tool) drawn over every layer, not toggleable.
   void set_overlay_data(vtkSmartPointer<vtkPolyData> poly);
