@@ -75,7 +75,7 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
     auto a = vtkSmartPointer<vtkTextActor>::New();
     a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
     vtkTextProperty* tp = a->GetTextProperty();
-    tp->SetFontSize(13);
+    tp->SetFontSize(12);
     tp->SetBold(true);
     tp->SetColor(c.redF(), c.greenF(), c.blueF());
     tp->SetJustificationToCentered();

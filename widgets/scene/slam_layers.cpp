@@ -65,7 +65,7 @@ void add_map(PolyBuilder& out, const VehicleMap& map, double z, std::vector<Scen
 std::string map_vehicle_label(const MapVehicle& v) {
   if (v.size_class == SizeClass::kUnknown) return std::to_string(v.id);
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%d %s %.1f m", v.id, to_string(v.size_class), v.length_m);
+  std::snprintf(buf, sizeof buf, "%d\n%s %.1f m", v.id, to_string(v.size_class), v.length_m);
   return buf;
 }
 

@@ -36,8 +36,8 @@ void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length
 // outline kVanInset_m inside the first (so they differ without colour too).
 inline constexpr double kVanInset_m = 0.2;
 void add_map(PolyBuilder& out, const VehicleMap& map, double z, std::vector<SceneLabel>* labels);
-// "12 van 5.9 m" (id, class, length) for a car or a van; "12" for a vehicle of unknown class
-// (its length is the model's, not measured).
+// "12\nvan 5.9 m" (the id over the class and length: narrow enough for a row of parked cars)
+// for a car or a van; "12" for a vehicle of unknown class (its length is the model's).
 std::string map_vehicle_label(const MapVehicle& v);
 
 // The map vehicle whose rectangle contains `p`, or nullopt.

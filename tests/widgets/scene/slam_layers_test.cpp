@@ -19,8 +19,8 @@ MapVehicle vehicle(int id, double x, double length_m, double width_m, SizeClass 
 }
 
 TEST(SlamLayers, LabelsNameIdClassAndLength) {
-  EXPECT_EQ(map_vehicle_label(vehicle(12, 0.0, 5.94, 2.1, SizeClass::kVan)), "12 van 5.9 m");
-  EXPECT_EQ(map_vehicle_label(vehicle(3, 0.0, 4.46, 1.8, SizeClass::kCar)), "3 car 4.5 m");
+  EXPECT_EQ(map_vehicle_label(vehicle(12, 0.0, 5.94, 2.1, SizeClass::kVan)), "12\nvan 5.9 m");
+  EXPECT_EQ(map_vehicle_label(vehicle(3, 0.0, 4.46, 1.8, SizeClass::kCar)), "3\ncar 4.5 m");
   EXPECT_EQ(map_vehicle_label(vehicle(7, 0.0, 4.5, 1.8, SizeClass::kUnknown)), "7");
 }
 
@@ -40,7 +40,7 @@ TEST(SlamLayers, AVanIsDrawnWithItsOwnSizeAndADoubleOutline) {
   EXPECT_NEAR(bounds[2], 5.0 - 1.05, 1e-9);
   EXPECT_NEAR(bounds[3], 5.0 + 1.05, 1e-9);
   ASSERT_EQ(labels.size(), 1u);
-  EXPECT_EQ(labels[0].text, "12 van 5.9 m");
+  EXPECT_EQ(labels[0].text, "12\nvan 5.9 m");
   EXPECT_EQ(labels[0].color, palette::map_van());
   EXPECT_NEAR((labels[0].at - Eigen::Vector2d(10.0, 5.0)).norm(), 0.0, 1e-12);
 }
