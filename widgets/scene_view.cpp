@@ -75,7 +75,7 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
     auto a = vtkSmartPointer<vtkTextActor>::New();
     a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
     vtkTextProperty* tp = a->GetTextProperty();
-    tp->SetFontSize(13);
+    tp->SetFontSize(12);
     tp->SetBold(true);
     tp->SetColor(c.redF(), c.greenF(), c.blueF());
     tp->SetJustificationToCentered();
@@ -87,6 +87,8 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
   for (size_t i = 0; i < pool.size(); ++i) {
     if (i < labels.size()) {
       pool[i]->SetInput(labels[i].text.c_str());
+      const QColor lc = labels[i].color.isValid() ? labels[i].color : c;
+      pool[i]->GetTextProperty()->SetColor(lc.redF(), lc.greenF(), lc.blueF());
       pool[i]->GetPositionCoordinate()->SetValue(labels[i].at.x(), labels[i].at.y(),
                                                  layer_info(id).z_m);
     }
@@ -97,6 +99,10 @@ void SceneView::set_layer_labels(LayerId id, const std::vector<SceneLabel>& labe
 }
 
 int SceneView::label_count(LayerId id) const { return labels_used_[slot(id)]; }
+
+std::string SceneView::label_text(LayerId id, int i) const {
+  return labels_[slot(id)][static_cast<size_t>(i)]->GetInput();
+}
 
 void SceneView::set_layer_visible(LayerId id, bool visible) {
   if (layer(id).visible() == visible) return;
