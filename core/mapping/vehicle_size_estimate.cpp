@@ -8,10 +8,11 @@ namespace parkmap {
 namespace {
 
 // (mean, std) of one dimension: measured, or the model's with the fleet's spread.
-std::pair<double, double> dimension(const SizeSamples& s, double model_m, double unmeasured_std_m) {
+std::pair<double, double> dimension(const SizeSamples& s, double model_m, double unmeasured_std_m,
+                                    double floor_std_m) {
   if (s.n == 0) return {model_m, unmeasured_std_m};
   const double var = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
-  return {s.mean_m, std::sqrt(var / static_cast<double>(s.n) + kSizeFloorStd_m * kSizeFloorStd_m)};
+  return {s.mean_m, std::sqrt(var / static_cast<double>(s.n) + floor_std_m * floor_std_m)};
 }
 
 }  // namespace
@@ -38,8 +39,10 @@ std::optional<SizeClass> parse_size_class(const std::string& name) {
 VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeSamples& width,
                                           const VehicleModelOptions& model) {
   VehicleSizeEstimate e;
-  std::tie(e.length_m, e.length_std_m) = dimension(length, model.length_m, kUnmeasuredLengthStd_m);
-  std::tie(e.width_m, e.width_std_m) = dimension(width, model.width_m, kUnmeasuredWidthStd_m);
+  std::tie(e.length_m, e.length_std_m) =
+      dimension(length, model.length_m, kUnmeasuredLengthStd_m, kLengthFloorStd_m);
+  std::tie(e.width_m, e.width_std_m) =
+      dimension(width, model.width_m, kUnmeasuredWidthStd_m, kWidthFloorStd_m);
   e.length_measured = length.n > 0;
   e.width_measured = width.n > 0;
   if (e.length_measured)

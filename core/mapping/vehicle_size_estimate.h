@@ -35,12 +35,15 @@ struct VehicleSizeEstimate {
 };
 
 // The std of a measured dimension is that of the mean of its n samples (their spread over
-// sqrt(n); none with one sample) with a floor of kSizeFloorStd_m, the detector's resolution on
-// a side's end. An unmeasured one is the model's (vehicle.length_m, width_m) with the spread of
-// the fleet it stands for (kUnmeasured*Std_m). Class: a measured length of at least 5.3 m
-// (the simulator's van threshold, vehicle_class.h) is a van, a shorter one a car; without a
-// length, unknown.
-inline constexpr double kSizeFloorStd_m = 0.1;
+// sqrt(n); none with one sample) with a floor: the error the views' measurements make, measured
+// against the simulator's truth (`parkmap eval`'s size line: length RMSE 0.44-0.47 m on the
+// garage and herringbone-vans presets, width 0.09-0.12 m; an end taken for the vehicle's that is
+// not one, or a far end seen short). An unmeasured one is the model's (vehicle.length_m,
+// width_m) with the spread of the fleet it stands for (kUnmeasured*Std_m). Class: a measured
+// length of at least 5.3 m (the simulator's van threshold, vehicle_class.h) is a van, a shorter
+// one a car; without a length, unknown.
+inline constexpr double kLengthFloorStd_m = 0.45;
+inline constexpr double kWidthFloorStd_m = 0.1;
 inline constexpr double kUnmeasuredLengthStd_m = 0.6;  // cars 3.5-5.2 m, vans to 6.5 m
 inline constexpr double kUnmeasuredWidthStd_m = 0.2;   // 1.6-2.3 m
 VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeSamples& width,

@@ -1,0 +1,53 @@
+// A map vehicle's size and class from the lengths and widths its views measured.
+#include "core/mapping/vehicle_size_estimate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace parkmap {
+namespace {
+
+SizeSamples of(std::initializer_list<double> xs) {
+  SizeSamples s;
+  for (double x : xs) s.add(x);
+  return s;
+}
+
+TEST(VehicleSizeEstimate, MeasuredSizesAreMeansWithTheirStd) {
+  const SizeSamples l = of({5.0, 5.4});
+  EXPECT_NEAR(l.mean_m, 5.2, 1e-12);
+  EXPECT_NEAR(l.m2, 0.08, 1e-12);
+  const VehicleSizeEstimate e = estimate_vehicle_size(l, of({1.7, 1.9, 1.8}), VehicleModelOptions{});
+  EXPECT_TRUE(e.length_measured);
+  EXPECT_NEAR(e.length_m, 5.2, 1e-12);
+  // var 0.08 / 1 over n = 2, plus the floor.
+  EXPECT_NEAR(e.length_std_m, std::sqrt(0.04 + kLengthFloorStd_m * kLengthFloorStd_m), 1e-12);
+  EXPECT_NEAR(e.width_m, 1.8, 1e-12);
+  EXPECT_NEAR(e.width_std_m, std::sqrt(0.01 / 3.0 + kWidthFloorStd_m * kWidthFloorStd_m), 1e-12);
+  EXPECT_EQ(e.size_class, SizeClass::kCar);
+}
+
+TEST(VehicleSizeEstimate, LongVehiclesAreVansAndUnmeasuredOnesUnknown) {
+  EXPECT_EQ(estimate_vehicle_size(of({5.6, 5.9}), {}, VehicleModelOptions{}).size_class,
+            SizeClass::kVan);
+  VehicleModelOptions model;
+  model.length_m = 4.7;
+  const VehicleSizeEstimate none = estimate_vehicle_size({}, {}, model);
+  EXPECT_FALSE(none.length_measured);
+  EXPECT_DOUBLE_EQ(none.length_m, 4.7);
+  EXPECT_DOUBLE_EQ(none.length_std_m, kUnmeasuredLengthStd_m);
+  EXPECT_DOUBLE_EQ(none.width_std_m, kUnmeasuredWidthStd_m);
+  EXPECT_EQ(none.size_class, SizeClass::kUnknown);
+  // A width alone does not tell a class.
+  EXPECT_EQ(estimate_vehicle_size({}, of({2.2}), model).size_class, SizeClass::kUnknown);
+}
+
+TEST(VehicleSizeEstimate, ClassNamesRoundTrip) {
+  for (SizeClass c : {SizeClass::kUnknown, SizeClass::kCar, SizeClass::kVan})
+    EXPECT_EQ(parse_size_class(to_string(c)), c);
+  EXPECT_FALSE(parse_size_class("truck").has_value());
+}
+
+}  // namespace
+}  // namespace parkmap
