@@ -36,7 +36,7 @@ set(PARKMAP_TEST_PCH ${PARKMAP_CORE_PCH} <gtest/gtest.h> <gmock/gmock.h>)
 parkmap_add_test_group(core parkmap_core_tests core parkmap_core)
 # The serial threads test runs the simulated scanner in-process (parkmap_lms_sim_lib).
 parkmap_add_test_group(cli parkmap_cli_tests app/cli parkmap_cli parkmap_lms_sim_lib)
-# The tuner's search (app/tune: CMA-ES through pagmo2) on known functions.
+# The tuner's search (app/tune: CMA-ES) on known functions.
 parkmap_add_test_group(cli parkmap_tune_tests app/tune parkmap_tune)
 # The core tests that mean something only uninstrumented (a bounded-memory check: the
 # sanitizers' allocators keep freed memory), for a tree without the core group (scripts/test's

@@ -10,7 +10,7 @@ namespace {
 
 const char* const kTuneDetails =
     "Searches the options of a set for the highest objective on the logs with their truth\n"
-    "(simulator truth.json files, one per LOG in order) by CMA-ES (pagmo2), from --params\n"
+    "(simulator truth.json files, one per LOG in order) by CMA-ES (app/tune), from --params\n"
     "(default: the defaults), in --budget trials (default 200, the start included).\n"
     "  --tune detection (default): the 12 detection options (histogram.peak_threshold,\n"
     "     gating.*, histogram.sigma_*, structure.side_continuation_m) scored on stage-2\n"

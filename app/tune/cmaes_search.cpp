@@ -1,63 +1,39 @@
 #include "app/tune/cmaes_search.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <pagmo/algorithm.hpp>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 
 namespace parkmap {
 namespace {
 
-// What the pagmo problem calls back into. pagmo copies the problem (and with it this pointer),
-// so the state lives here and outlives the search.
-struct SearchState {
-  const std::function<double(const std::vector<double>&)>* objective;
-  const std::function<void(const SearchTrial&)>* on_trial;
-  const std::function<bool()>* stop;
-  int budget = 0;
-  int generation = 0;
-  bool ended = false;  // the budget is spent or a stop was asked for
-  SearchResult result;
-};
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
 
-// A pagmo user-defined problem: minimise -objective over the unit cube.
-struct UnitCubeProblem {
-  SearchState* state = nullptr;
-  size_t dim = 1;
+// The strategy parameters of Hansen's tutorial ("The CMA Evolution Strategy: A Tutorial",
+// 2016, table 1): recombination weights, step-size control and covariance learning rates.
+struct Strategy {
+  int n = 0, lambda = 0, mu = 0;
+  Vec w;  // positive recombination weights, sum 1
+  double mu_eff = 0, c_sigma = 0, d_sigma = 0, c_c = 0, c_1 = 0, c_mu = 0, chi_n = 0;
 
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    SearchState& s = *state;
-    if (!s.ended && static_cast<int>(s.result.trials.size()) >= s.budget) s.ended = true;
-    if (!s.ended && *s.stop && (*s.stop)()) {
-      s.ended = true;
-      s.result.stopped = true;
-    }
-    // pagmo finishes the generation it is in; the trials after the end are not evaluated. Their
-    // value (the worst) only feeds a CMA update that is never used.
-    if (s.ended) return {std::numeric_limits<double>::max()};
-    SearchTrial t;
-    t.index = static_cast<int>(s.result.trials.size());
-    t.generation = s.generation;
-    t.x.assign(x.begin(), x.end());
-    t.value = (*s.objective)(t.x);
-    // A stop asked for during the trial may have cut its evaluation short: not a result.
-    if (*s.stop && (*s.stop)()) {
-      s.ended = true;
-      s.result.stopped = true;
-      return {std::numeric_limits<double>::max()};
-    }
-    if (!std::isfinite(t.value)) t.value = -std::numeric_limits<double>::max();
-    s.result.trials.push_back(t);
-    if (t.value > s.result.trials[s.result.best].value) s.result.best = s.result.trials.size() - 1;
-    if (*s.on_trial) (*s.on_trial)(t);
-    return {-t.value};
-  }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    return {pagmo::vector_double(dim, 0.0), pagmo::vector_double(dim, 1.0)};
+  Strategy(int dim, int population) : n(dim), lambda(population), mu(population / 2) {
+    w.resize(mu);
+    for (int i = 0; i < mu; ++i) w(i) = std::log(mu + 0.5) - std::log(i + 1.0);
+    w /= w.sum();
+    mu_eff = 1.0 / w.squaredNorm();
+    const double nd = n;
+    c_sigma = (mu_eff + 2.0) / (nd + mu_eff + 5.0);
+    d_sigma = 1.0 + 2.0 * std::max(0.0, std::sqrt((mu_eff - 1.0) / (nd + 1.0)) - 1.0) + c_sigma;
+    c_c = (4.0 + mu_eff / nd) / (nd + 4.0 + 2.0 * mu_eff / nd);
+    c_1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mu_eff);
+    c_mu = std::min(1.0 - c_1,
+                    2.0 * (mu_eff - 2.0 + 1.0 / mu_eff) / ((nd + 2.0) * (nd + 2.0) + mu_eff));
+    chi_n = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));  // E||N(0, I)||
   }
 };
 
@@ -69,35 +45,97 @@ SearchResult cmaes_maximise(const std::function<double(const std::vector<double>
                             const std::function<bool()>& stop) {
   if (start.empty()) throw std::invalid_argument("cmaes_maximise: empty start point");
   if (options.budget < 1) throw std::invalid_argument("cmaes_maximise: budget < 1");
-  const size_t n = start.size();
-  SearchState state{&objective, &on_trial, &stop, options.budget, 0, false, {}};
-  UnitCubeProblem udp{&state, n};
-  pagmo::problem problem{udp};
-
-  std::vector<double> x0 = start;
-  for (double& v : x0) v = std::clamp(v, 0.0, 1.0);
-  const double f0 = udp.fitness(x0)[0];  // trial 0: the start as given
-  if (state.ended) return state.result;
-
-  // The initial population is the start point, repeated: pagmo's CMA-ES centres its first
-  // generation on the population's best, so the search starts where the user is. Those copies
-  // carry trial 0's value and are not evaluated again.
+  const int n = static_cast<int>(start.size());
   const int lambda =
       options.population > 0
           ? std::max(5, options.population)
           : std::max(5, 4 + static_cast<int>(std::floor(3.0 * std::log(static_cast<double>(n)))));
-  pagmo::population pop{problem, 0u, options.seed};
-  for (int i = 0; i < lambda; ++i) pop.push_back(x0, {f0});
-  // memory: each evolve() is one generation and the adapted mean, step size and covariance carry
-  // over to the next. ftol = xtol = 0: pagmo would otherwise end at once on a population of
-  // identical points (ours, at the start); the budget ends the search instead.
-  pagmo::algorithm algo{
-      pagmo::cmaes(1u, -1.0, -1.0, -1.0, -1.0, options.sigma0, 0.0, 0.0, true, true, options.seed)};
-  while (!state.ended) {
-    ++state.generation;
-    pop = algo.evolve(pop);
+  const Strategy s(n, lambda);
+  SearchResult result;
+  // One trial: evaluated unless a stop is asked for before it, dropped when one comes during it
+  // (its evaluation may have been cut short). False: the search ends.
+  auto trial = [&](const Vec& x, int generation, double* value) {
+    if (stop && stop()) {
+      result.stopped = true;
+      return false;
+    }
+    SearchTrial t;
+    t.index = static_cast<int>(result.trials.size());
+    t.generation = generation;
+    t.x.assign(x.data(), x.data() + n);
+    t.value = objective(t.x);
+    if (stop && stop()) {
+      result.stopped = true;
+      return false;
+    }
+    if (!std::isfinite(t.value)) t.value = -std::numeric_limits<double>::max();
+    result.trials.push_back(t);
+    if (t.value > result.trials[result.best].value) result.best = result.trials.size() - 1;
+    if (on_trial) on_trial(t);
+    *value = t.value;
+    return true;
+  };
+
+  Vec mean(n);
+  for (int i = 0; i < n; ++i) mean(i) = std::clamp(start[static_cast<size_t>(i)], 0.0, 1.0);
+  double f0 = 0.0;
+  if (!trial(mean, 0, &f0)) return result;  // trial 0: the start as given
+  double sigma = options.sigma0;
+  Mat C = Mat::Identity(n, n), B = Mat::Identity(n, n);
+  Vec D = Vec::Ones(n), p_sigma = Vec::Zero(n), p_c = Vec::Zero(n);
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Vec> xs(static_cast<size_t>(lambda)), ys(static_cast<size_t>(lambda));
+  std::vector<double> values(static_cast<size_t>(lambda));
+  std::vector<int> order(static_cast<size_t>(lambda));
+  for (int g = 1; static_cast<int>(result.trials.size()) < options.budget; ++g) {
+    // Sample: x = m + sigma B D z, each kept in the cube by clipping; the step used for the
+    // update is the clipped one (so the update learns from the points actually evaluated).
+    const int count = std::min(lambda, options.budget - static_cast<int>(result.trials.size()));
+    for (int k = 0; k < count; ++k) {
+      Vec z(n);
+      for (int i = 0; i < n; ++i) z(i) = normal(rng);
+      Vec x = mean + sigma * (B * D.cwiseProduct(z));
+      x = x.cwiseMax(0.0).cwiseMin(1.0);
+      xs[static_cast<size_t>(k)] = x;
+      ys[static_cast<size_t>(k)] = (x - mean) / sigma;
+      if (!trial(x, g, &values[static_cast<size_t>(k)])) return result;
+    }
+    if (count < lambda) break;  // the budget ended mid-generation: no update to make
+    // Selection and recombination (maximising: the highest values first).
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return values[static_cast<size_t>(a)] > values[static_cast<size_t>(b)];
+    });
+    Vec y_w = Vec::Zero(n);
+    for (int i = 0; i < s.mu; ++i)
+      y_w += s.w(i) * ys[static_cast<size_t>(order[static_cast<size_t>(i)])];
+    mean = (mean + sigma * y_w).cwiseMax(0.0).cwiseMin(1.0);
+    // Step-size control (cumulative step-size adaptation) and the rank-one path.
+    const Mat C_inv_sqrt = B * D.cwiseInverse().asDiagonal() * B.transpose();
+    p_sigma = (1.0 - s.c_sigma) * p_sigma +
+              std::sqrt(s.c_sigma * (2.0 - s.c_sigma) * s.mu_eff) * (C_inv_sqrt * y_w);
+    const double ps_norm = p_sigma.norm();
+    const bool h_sigma = ps_norm / std::sqrt(1.0 - std::pow(1.0 - s.c_sigma, 2.0 * g)) <
+                         (1.4 + 2.0 / (n + 1.0)) * s.chi_n;
+    p_c = (1.0 - s.c_c) * p_c + (h_sigma ? std::sqrt(s.c_c * (2.0 - s.c_c) * s.mu_eff) : 0.0) * y_w;
+    // Covariance: rank-one and rank-mu updates.
+    Mat rank_mu = Mat::Zero(n, n);
+    for (int i = 0; i < s.mu; ++i) {
+      const Vec& y = ys[static_cast<size_t>(order[static_cast<size_t>(i)])];
+      rank_mu += s.w(i) * y * y.transpose();
+    }
+    const double lost = h_sigma ? 0.0 : s.c_c * (2.0 - s.c_c);
+    C = (1.0 - s.c_1 - s.c_mu) * C + s.c_1 * (p_c * p_c.transpose() + lost * C) + s.c_mu * rank_mu;
+    sigma *= std::exp((s.c_sigma / s.d_sigma) * (ps_norm / s.chi_n - 1.0));
+    sigma = std::min(sigma, 1.0);  // the cube's width: larger steps only clip
+    // C = B diag(D^2) B'.
+    C = 0.5 * (C + C.transpose());
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(C);
+    B = eig.eigenvectors();
+    D = eig.eigenvalues().cwiseMax(1e-20).cwiseSqrt();
   }
-  return state.result;
+  return result;
 }
 
 }  // namespace parkmap

@@ -1,8 +1,11 @@
 #pragma once
 // Derivative-free maximisation over the unit cube by CMA-ES (Hansen's covariance matrix
-// adaptation evolution strategy), through pagmo2's implementation (Debian libpagmo-dev): the
-// search `parkmap tune` and the studio's Tools > Tune run (issue 21). Outside core/ because core
-// links only the standard library, Eigen, OpenCV and Ceres.
+// adaptation evolution strategy, (mu/mu_w, lambda) with cumulative step-size adaptation and
+// rank-one and rank-mu covariance updates, as in his 2016 tutorial): the search `parkmap tune`
+// and the studio's Tools > Tune run (issue 21). A small implementation over Eigen rather than
+// Debian's pagmo2: pagmo's prebuilt library allocates its Eigen members with plain malloc while
+// Eigen under AddressSanitizer frees with its own aligned scheme, so the sanitizer tree crashed
+// in pagmo::cmaes's destructor (heap-buffer-overflow), and the search is ~100 lines.
 #include <functional>
 #include <vector>
 
@@ -11,7 +14,7 @@ namespace parkmap {
 struct CmaesOptions {
   int budget = 200;     // trials at most, the start point included
   double sigma0 = 0.2;  // initial step size, in unit-cube units (each axis spans 1)
-  int population = 0;   // trials per generation; 0: CMA-ES's default 4 + 3 ln n (at least 5)
+  int population = 0;   // trials per generation (lambda); 0: the default 4 + 3 ln n (at least 5)
   unsigned seed = 1;    // the search is deterministic for a seed and a deterministic objective
 };
 

@@ -1,4 +1,4 @@
-// CMA-ES (pagmo2) through cmaes_maximise on functions with known maxima.
+// CMA-ES through cmaes_maximise on functions with known maxima.
 #include "app/tune/cmaes_search.h"
 
 #include <gtest/gtest.h>

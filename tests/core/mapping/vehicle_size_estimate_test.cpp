@@ -18,7 +18,8 @@ TEST(VehicleSizeEstimate, MeasuredSizesAreMeansWithTheirStd) {
   const SizeSamples l = of({5.0, 5.4});
   EXPECT_NEAR(l.mean_m, 5.2, 1e-12);
   EXPECT_NEAR(l.m2, 0.08, 1e-12);
-  const VehicleSizeEstimate e = estimate_vehicle_size(l, of({1.7, 1.9, 1.8}), VehicleModelOptions{});
+  const VehicleSizeEstimate e =
+      estimate_vehicle_size(l, of({1.7, 1.9, 1.8}), VehicleModelOptions{});
   EXPECT_TRUE(e.length_measured);
   EXPECT_NEAR(e.length_m, 5.2, 1e-12);
   // var 0.08 / 1 over n = 2, plus the floor.
