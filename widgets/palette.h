@@ -39,6 +39,17 @@ inline QColor measure() { return QColor(230, 0, 230); }
 inline QColor truth_matched() { return QColor(0, 110, 255); }
 inline QColor truth_false() { return QColor(235, 0, 120); }
 inline QColor truth_missed() { return QColor(235, 0, 120); }
+// Against a reference map (issue 20: what changed since an earlier visit): left red, arrived
+// green, moved amber, unobserved grey, unchanged faint; bays free (teal), occupied (slate),
+// unknown (faint).
+inline QColor change_left() { return QColor(225, 30, 30); }
+inline QColor change_arrived() { return QColor(0, 175, 40); }
+inline QColor change_moved() { return QColor(245, 165, 0); }
+inline QColor change_unobserved() { return QColor(140, 140, 140); }
+inline QColor change_unchanged() { return QColor(120, 120, 120, 70); }
+inline QColor bay_free() { return QColor(0, 160, 170); }
+inline QColor bay_occupied() { return QColor(80, 80, 130, 150); }
+inline QColor bay_unknown() { return QColor(150, 150, 150, 80); }
 
 // Distinct colours for clusters, cycling.
 QColor cluster(int index);

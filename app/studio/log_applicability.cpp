@@ -32,6 +32,8 @@ QString layer_inapplicable_reason(LayerId id, const LogTraits& traits) {
   if (id == LayerId::kGps && !traits.has_gps) return QObject::tr("This log has no GPS fixes.");
   if ((id == LayerId::kTruth || id == LayerId::kTruthPath) && !traits.has_truth)
     return QObject::tr("No ground truth: File > Open truth, or NAME.truth.json beside NAME.log.");
+  if ((id == LayerId::kChanges || id == LayerId::kBays) && !traits.has_reference)
+    return QObject::tr("No reference map: File > Open reference map (an earlier run's map.json).");
   if (id == LayerId::kTrunks && !trees)
     return QObject::tr("This log maps vehicles, not tree trunks (pipeline.landmarks).");
   if (vehicle_detection_layer(id) && trees)

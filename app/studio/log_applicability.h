@@ -17,6 +17,7 @@ struct LogTraits {
   LandmarkKind landmarks = LandmarkKind::kVehicles;  // what the pipeline maps on this log
   bool has_gps = false;                              // the log carries GPS fixes
   bool has_truth = false;                            // a ground truth is loaded
+  bool has_reference = false;  // a reference map is open (File > Open reference map)
   bool operator==(const LogTraits&) const = default;
 };
 

@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/reference_session.h"
 #include "app/studio/recent_files.h"
 #include "app/studio/serial_live_session.h"
 #include "app/studio/tune_dialog.h"
@@ -103,6 +104,7 @@ MainWindow::MainWindow(bool persist_settings, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+  reference_.reset();  // joins the comparison thread, which posts to this window
   delete live_;  // stops the serial I/O thread while the worker and the status bar still exist
   live_ = nullptr;
   worker_->interrupt();
@@ -335,9 +337,11 @@ bool MainWindow::redraw_if_newer() {
 }
 
 void MainWindow::show_frame(const StudioFrame& frame) {
-  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty(), frame.truth != nullptr};
+  const LogTraits traits{frame.landmarks, frame.gps && !frame.gps->empty(), frame.truth != nullptr,
+                         reference_ != nullptr};
   if (!traits_applied_ || traits != traits_) apply_log_traits(traits);
   frame_scene_.show(*scene_, frame);
+  submit_reference(frame);
   if (fit_pending_) {
     fit_to_frame();
     fit_pending_ = false;

@@ -43,9 +43,11 @@ class StatsView;
 namespace parkmap::studio {
 
 class PipelineWorker;
+class ReferenceSession;
 class SerialLiveSession;
 class TuneDialog;
 class VehiclePanel;
+struct ReferenceComparison;
 struct TuneRequest;
 struct VehicleInspection;
 
@@ -115,6 +117,15 @@ class MainWindow : public QMainWindow {
   bool inspect_vehicle_at(const Eigen::Vector2d& world);
   VehiclePanel* vehicle_panel() const { return vehicle_panel_; }  // null before the first click
 
+  // File > Open reference map... (main_window_reference.cpp, issue 20 item 4): an earlier
+  // visit's map.json (with its grid.yaml beside it) compared with the current map whenever the
+  // frame on screen carries a new one, off the GUI thread (reference_session.h): the changes
+  // and bays layers and the counts in the statistics panel. False with a warning box when the
+  // file does not load. reference_compared() when a comparison is shown.
+  bool open_reference_map(const QString& path);
+  // The comparison shown (null before the first, or without a reference map).
+  std::shared_ptr<const ReferenceComparison> reference_comparison() const { return comparison_; }
+
   LayerPanel* layer_panel() const { return layers_; }
   // View > Layers' action of a layer (disabled, with a tooltip, when it does not apply).
   QAction* layer_action(LayerId id) const { return layer_actions_[static_cast<size_t>(id)]; }
@@ -149,6 +160,7 @@ class MainWindow : public QMainWindow {
   void failed(QString message);
   void exported(const StateExportResult& result);
   void vehicle_inspected(int id);
+  void reference_compared();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -161,6 +173,11 @@ class MainWindow : public QMainWindow {
   void build_tune_actions(QMenu* tools);  // main_window_tune.cpp
   void update_tune_actions();
   void show_vehicle(const VehicleInspection& inspection);  // main_window_vehicle.cpp
+  // main_window_reference.cpp: queues the shown frame's map when it is new; shows a result.
+  void choose_reference_map();  // File > Open reference map...: a file dialog
+  void submit_reference(const StudioFrame& frame);
+  void show_reference(std::shared_ptr<const ReferenceComparison> comparison);
+  void show_reference_stats();
   void build_shortcuts();
   void connect_worker();
   void on_log_opened(const QString& name, int scans, double duration_s, const QString& summary);
@@ -209,6 +226,11 @@ class MainWindow : public QMainWindow {
   bool fit_pending_ = true;
   QElapsedTimer stats_clock_;
   QString log_path_;
+  std::unique_ptr<ReferenceSession> reference_;
+  std::shared_ptr<const ReferenceComparison> comparison_;
+  QString reference_name_;
+  const void* reference_map_ = nullptr;   // the map submitted last (identity only)
+  const void* reference_grid_ = nullptr;  // ... its grid
 };
 
 }  // namespace parkmap::studio

@@ -35,6 +35,7 @@ void MainWindow::build_menus() {
         tr("Truth (*.truth.json *.json);;All files (*)"));
     if (!path.isEmpty()) open_truth(path);
   });
+  file->addAction(tr("Open reference &map..."), this, &MainWindow::choose_reference_map);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fill_recent_menu);
   file->addSeparator();

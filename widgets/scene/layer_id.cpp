@@ -8,7 +8,9 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
   static const std::array<LayerInfo, kLayerCount> kInfos = {{
       {LayerId::kGrid, "grid", "Occupancy grid (structure)", -0.005},
       {LayerId::kHistory, "history", "Past scans", 0.00},
+      {LayerId::kBays, "bays", "Bays: free, occupied (reference map)", 0.005},
       {LayerId::kMap, "map", "Merged map (vehicles, trees)", 0.01},
+      {LayerId::kChanges, "changes", "Changes since the reference map", 0.015},
       {LayerId::kScan, "scan", "Scan points (by cluster)", 0.02},
       {LayerId::kScanMatch, "scan-match", "Scan match", 0.025},
       {LayerId::kSegments, "segments", "Segments", 0.03},
@@ -91,6 +93,10 @@ QColor layer_color(LayerId id) {
       return palette::truth_matched();
     case LayerId::kTruthPath:
       return palette::heat(0.7);
+    case LayerId::kChanges:
+      return palette::change_left();
+    case LayerId::kBays:
+      return palette::bay_free();
   }
   return palette::scan_points();
 }

@@ -29,9 +29,11 @@ enum class LayerId {
   kGrid,            // the final map's occupancy grid: the static structure's occupied cells
   kTruth,           // detection against a ground truth: matched, false, missed (dashed) boxes
   kTruthPath,       // the mean trajectory coloured by its distance to the truth trajectory
+  kChanges,         // against a reference map: left, arrived, moved, unobserved, unchanged
+  kBays,            // against a reference map: the bays of both visits, free or occupied now
 };
 
-inline constexpr int kLayerCount = 19;
+inline constexpr int kLayerCount = 21;
 
 struct LayerInfo {
   LayerId id;
