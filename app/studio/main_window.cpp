@@ -18,8 +18,8 @@
 #include <QVBoxLayout>
 
 #include "app/studio/pipeline_worker.h"
-#include "app/studio/reference_session.h"
 #include "app/studio/recent_files.h"
+#include "app/studio/reference_session.h"
 #include "app/studio/serial_live_session.h"
 #include "app/studio/tune_dialog.h"
 #include "widgets/histogram_view.h"

@@ -16,9 +16,9 @@ namespace parkmap::studio {
 
 void MainWindow::choose_reference_map() {
   QSettings s;
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open reference map"), s.value("files/last_reference_dir").toString(),
-      tr("Maps (map.json *.json);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open reference map"),
+                                                    s.value("files/last_reference_dir").toString(),
+                                                    tr("Maps (map.json *.json);;All files (*)"));
   if (path.isEmpty()) return;
   if (open_reference_map(path) && persist_)
     s.setValue("files/last_reference_dir", QFileInfo(path).absolutePath());

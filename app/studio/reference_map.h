@@ -28,6 +28,9 @@ struct ReferenceComparison {
   bool grid_b = false;  // B had a grid (without one, A's unmatched vehicles are unobserved)
   std::array<int, kChangeKinds> changes{};  // by Change, zero without a diff
   int bays_occupied = 0, bays_free = 0, bays_unknown = 0;
+  // The map compared (identity only, never dereferenced; set by ReferenceSession): which of
+  // the frames' maps this result is for.
+  const void* map_b = nullptr;
   int count(Change c) const { return changes[static_cast<size_t>(c)]; }
 };
 

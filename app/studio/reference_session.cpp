@@ -35,8 +35,8 @@ uint64_t ReferenceSession::submit(std::shared_ptr<const VehicleMap> map,
 
 void ReferenceSession::run() {
   using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(min_period_s_));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(min_period_s_));
   Clock::time_point last = Clock::now() - period;
   std::unique_lock lock(mutex_);
   for (;;) {
@@ -52,8 +52,8 @@ void ReferenceSession::run() {
     const uint64_t generation = generation_;
     lock.unlock();
     last = Clock::now();
-    auto result = std::make_shared<const ReferenceComparison>(
-        reference_->compare(*map, grid.get()));
+    auto result = std::make_shared<ReferenceComparison>(reference_->compare(*map, grid.get()));
+    result->map_b = map.get();
     on_result_(std::move(result), generation);
     lock.lock();
   }

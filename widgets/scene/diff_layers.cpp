@@ -32,8 +32,7 @@ void add_changes(PolyBuilder& out, const MapDiff& diff, double z) {
     } else if (c.change == Change::kArrived) {
       // Inset by a fifth of the width: inside the box at any size.
       const double inset = 0.2 * c.width_m;
-      out.add_box(OrientedBox{c.pose, c.length_m - 2.0 * inset, c.width_m - 2.0 * inset}, color,
-                  z);
+      out.add_box(OrientedBox{c.pose, c.length_m - 2.0 * inset, c.width_m - 2.0 * inset}, color, z);
     }
   }
 }

@@ -5,9 +5,9 @@
 // bays layers are listed and drawn. Without a reference map those layers are not listed.
 #include <gtest/gtest.h>
 
+#include <vtkPolyData.h>
 #include <QProcess>
 #include <QSignalSpy>
-#include <vtkPolyData.h>
 
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
@@ -67,11 +67,26 @@ TEST(MainWindowReference, ARevisitPlayedAgainstTheFirstVisitsMapCountsItsChanges
   EXPECT_TRUE(scene->layer_drawn(LayerId::kBays));
   EXPECT_TRUE(w.stats_view()->value("Reference map").startsWith("v1/map.json"));
 
+  // Mid-log: the merged map so far, no grid yet (the CLI's rule: A's vehicles without a match
+  // are unobserved), and the panel says so.
+  w.seek(250);
+  ASSERT_TRUE(wait_for_frame(w, 250, 60000, &error)) << error.toStdString();
+  const auto compared_shown = [&] {
+    return w.reference_comparison() &&
+           w.reference_comparison()->map_b == w.shown_frame()->pipeline->map.get();
+  };
+  ASSERT_TRUE(wait_until(compared_shown, 30.0));
+  ASSERT_FALSE(w.shown_frame()->pipeline->map->vehicles.empty());
+  EXPECT_FALSE(w.reference_comparison()->grid_b);
+  EXPECT_EQ(w.reference_comparison()->count(Change::kLeft), 0);
+  EXPECT_TRUE(w.stats_view()->value("Reference map").contains("once the current map has a grid"))
+      << w.stats_view()->value("Reference map").toStdString();
+
   w.seek(299);  // the refined map and its grid
   ASSERT_TRUE(wait_for_frame(w, 299, 60000, &error)) << error.toStdString();
   ASSERT_TRUE(w.shown_frame()->pipeline && w.shown_frame()->pipeline->grid);
-  ASSERT_TRUE(wait_until(
-      [&] { return w.reference_comparison() && w.reference_comparison()->grid_b; }, 30.0));
+  ASSERT_TRUE(wait_until(compared_shown, 30.0));
+  EXPECT_TRUE(w.reference_comparison()->grid_b);
   const auto c = w.reference_comparison();
   ASSERT_TRUE(c->diff) << c->diff_error;
   ASSERT_TRUE(c->bays) << c->bays_error;

@@ -63,7 +63,7 @@ TEST(ReferenceMap, ComparesAsTheDiffAndBaysCommandsDo) {
   ASSERT_TRUE(c.diff) << c.diff_error;
   EXPECT_TRUE(c.grid_b);
   EXPECT_EQ(c.count(Change::kUnchanged), 3);
-  EXPECT_EQ(c.count(Change::kLeft), 1);  // vehicle 3: B saw its place free
+  EXPECT_EQ(c.count(Change::kLeft), 1);     // vehicle 3: B saw its place free
   EXPECT_EQ(c.count(Change::kArrived), 1);  // vehicle 15: A saw its place free
   EXPECT_EQ(c.count(Change::kMoved), 0);
   EXPECT_EQ(c.count(Change::kUnobserved), 0);
