@@ -22,6 +22,16 @@ TEST(LogApplicability, LayersOfAVehicleLogWithoutGps) {
     EXPECT_TRUE(layer_inapplicable_reason(id, vehicles).isEmpty()) << layer_info(id).name;
 }
 
+TEST(LogApplicability, TheReferenceMapLayersNeedAReferenceMap) {
+  LogTraits traits{LandmarkKind::kVehicles, false};
+  for (const LayerId id : {LayerId::kChanges, LayerId::kBays})
+    EXPECT_TRUE(layer_inapplicable_reason(id, traits).contains("Open reference map"))
+        << layer_info(id).name;
+  traits.has_reference = true;
+  for (const LayerId id : {LayerId::kChanges, LayerId::kBays})
+    EXPECT_TRUE(layer_inapplicable_reason(id, traits).isEmpty()) << layer_info(id).name;
+}
+
 TEST(LogApplicability, LayersOfATreeLogWithGps) {
   const LogTraits trees{LandmarkKind::kTrees, true};
   EXPECT_TRUE(layer_inapplicable_reason(LayerId::kTrunks, trees).isEmpty());
