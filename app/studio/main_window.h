@@ -231,6 +231,7 @@ class MainWindow : public QMainWindow {
   QString reference_name_;
   const void* reference_map_ = nullptr;   // the map submitted last (identity only)
   const void* reference_grid_ = nullptr;  // ... its grid
+  uint64_t reference_serial_ = 0;         // reference maps opened (stale results are dropped)
 };
 
 }  // namespace parkmap::studio

@@ -37,10 +37,14 @@ bool MainWindow::open_reference_map(const QString& path) {
   comparison_.reset();
   reference_map_ = reference_grid_ = nullptr;
   reference_name_ = QFileInfo(path).dir().dirName() + "/" + QFileInfo(path).fileName();
+  const uint64_t serial = ++reference_serial_;
   reference_ = std::make_unique<ReferenceSession>(
-      reference, [this](std::shared_ptr<const ReferenceComparison> result, uint64_t) {
-        // Back in the UI thread; dropped if the window is gone by then.
-        QMetaObject::invokeMethod(this, [this, result] { show_reference(result); });
+      reference, [this, serial](std::shared_ptr<const ReferenceComparison> result, uint64_t) {
+        // Back in the UI thread; dropped if the window is gone by then, or when another
+        // reference map was opened since.
+        QMetaObject::invokeMethod(this, [this, result, serial] {
+          if (serial == reference_serial_) show_reference(result);
+        });
       });
   LogTraits traits = traits_;
   traits.has_reference = true;
@@ -56,7 +60,18 @@ bool MainWindow::open_reference_map(const QString& path) {
 }
 
 void MainWindow::submit_reference(const StudioFrame& frame) {
-  if (!reference_ || !frame.pipeline || !frame.pipeline->map) return;
+  if (!reference_) return;
+  if (!frame.pipeline || !frame.pipeline->map) {
+    // A new log (or a re-run) before its first map: the last comparison was of another map.
+    if (reference_map_ || comparison_) {
+      reference_map_ = reference_grid_ = nullptr;
+      comparison_.reset();
+      scene_->set_layer_data(LayerId::kChanges, PolyBuilder().build());
+      scene_->set_layer_data(LayerId::kBays, PolyBuilder().build());
+      show_reference_stats();
+    }
+    return;
+  }
   const Frame& f = *frame.pipeline;
   // A new merged map every few scans, the refined one and its grid on the last scan.
   if (f.map.get() == reference_map_ && f.grid.get() == reference_grid_) return;
@@ -66,7 +81,9 @@ void MainWindow::submit_reference(const StudioFrame& frame) {
 }
 
 void MainWindow::show_reference(std::shared_ptr<const ReferenceComparison> comparison) {
-  if (!reference_) return;  // closed since
+  // Closed since, or a comparison of the previous log's map arriving after a new log opened
+  // (results of the same log may lag a map or two behind the frame while playing: shown).
+  if (!reference_ || !reference_map_) return;
   comparison_ = std::move(comparison);
   PolyBuilder changes;
   if (comparison_->diff)
@@ -92,7 +109,11 @@ void MainWindow::show_reference_stats() {
     state += tr("; left shows once the current map has a grid (last scan): unobserved till then");
   }
   stats_->set_value(tr("Reference map"), state);
-  if (!c) return;
+  if (!c) {
+    stats_->set_value(tr("Changes"), QStringLiteral("-"));
+    stats_->set_value(tr("Bays"), QStringLiteral("-"));
+    return;
+  }
   stats_->set_value(tr("Changes"), tr("unchanged %1  moved %2  left %3  arrived %4  unobserved %5")
                                        .arg(c->count(Change::kUnchanged))
                                        .arg(c->count(Change::kMoved))

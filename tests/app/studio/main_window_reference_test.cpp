@@ -119,6 +119,24 @@ TEST(MainWindowReference, ARevisitPlayedAgainstTheFirstVisitsMapCountsItsChanges
                                                .arg(c->bays_unknown));
   EXPECT_GT(scene->layer(LayerId::kChanges).data()->GetNumberOfLines(), 0);
   EXPECT_GT(scene->layer(LayerId::kBays).data()->GetNumberOfLines(), 0);
+
+  // The first visit itself against its own map: a new log drops the last comparison, and at
+  // its last scan every vehicle is unchanged (the studio maps it as `parkmap run` did).
+  w.open_log(dir + "/v1.log");
+  ASSERT_TRUE(wait_for_frame(w, 0, 20000, &error)) << error.toStdString();
+  if (!w.shown_frame()->pipeline || !w.shown_frame()->pipeline->map) {
+    EXPECT_EQ(w.reference_comparison(), nullptr);
+    EXPECT_EQ(w.stats_view()->value("Changes"), QStringLiteral("-"));
+  }
+  w.seek(299);
+  ASSERT_TRUE(wait_for_frame(w, 299, 60000, &error)) << error.toStdString();
+  ASSERT_TRUE(wait_until(compared_shown, 30.0));
+  const auto same = w.reference_comparison();
+  ASSERT_TRUE(same->diff) << same->diff_error;
+  EXPECT_EQ(same->count(Change::kUnchanged), static_cast<int>(ref.map().vehicles.size()));
+  EXPECT_EQ(same->count(Change::kLeft) + same->count(Change::kArrived) +
+                same->count(Change::kMoved) + same->count(Change::kUnobserved),
+            0);
 }
 
 }  // namespace
