@@ -121,10 +121,14 @@ class MainWindow : public QMainWindow {
   // visit's map.json (with its grid.yaml beside it) compared with the current map whenever the
   // frame on screen carries a new one, off the GUI thread (reference_session.h): the changes
   // and bays layers and the counts in the statistics panel. False with a warning box when the
-  // file does not load. reference_compared() when a comparison is shown.
-  bool open_reference_map(const QString& path);
+  // file does not load (`error`, when given, says why). reference_compared() when a comparison
+  // is shown.
+  bool open_reference_map(const QString& path, QString* error = nullptr);
   // The comparison shown (null before the first, or without a reference map).
   std::shared_ptr<const ReferenceComparison> reference_comparison() const { return comparison_; }
+  // Whether the comparison shown is of the frame on screen's map (true without a reference
+  // map or a map): what a headless screenshot waits for.
+  bool reference_current() const;
 
   LayerPanel* layer_panel() const { return layers_; }
   // View > Layers' action of a layer (disabled, with a tooltip, when it does not apply).

@@ -24,13 +24,14 @@ void MainWindow::choose_reference_map() {
     s.setValue("files/last_reference_dir", QFileInfo(path).absolutePath());
 }
 
-bool MainWindow::open_reference_map(const QString& path) {
+bool MainWindow::open_reference_map(const QString& path, QString* error) {
   std::shared_ptr<const ReferenceMap> reference;
   try {
     // A map.json and a grid image of a car park: small enough to read on the GUI thread.
     reference = std::make_shared<const ReferenceMap>(ReferenceMap::load(path.toStdString()));
   } catch (const std::exception& e) {
     show_warning(tr("Open reference map"), QString::fromStdString(e.what()));
+    if (error) *error = QString::fromStdString(e.what());
     return false;
   }
   reference_.reset();  // the previous session's thread ends before the new one starts
@@ -57,6 +58,11 @@ bool MainWindow::open_reference_map(const QString& path) {
   show_reference_stats();
   if (shown_) submit_reference(*shown_);
   return true;
+}
+
+bool MainWindow::reference_current() const {
+  if (!reference_ || !shown_ || !shown_->pipeline || !shown_->pipeline->map) return true;
+  return comparison_ && comparison_->map_b == shown_->pipeline->map.get();
 }
 
 void MainWindow::submit_reference(const StudioFrame& frame) {

@@ -86,6 +86,11 @@ int run_single_screenshot(MainWindow& window, const StudioOptions& options) {
       return kExitBadInput;
     }
   }
+  // The reference map's comparison of the shown map arrives from its own thread.
+  QElapsedTimer waited;
+  waited.start();
+  while (!window.reference_current() && waited.elapsed() < 60000)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   if (options.fit_map) window.fit_to_map();
   const QImage image = grab_widget(window);
   if (!save_png(image, QString::fromStdString(options.screenshot), &error)) {

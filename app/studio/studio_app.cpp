@@ -64,6 +64,13 @@ int run_studio(const StudioOptions& options, const std::string& app_dir) {
                         QObject::tr("%1\nStarting with the default parameters.").arg(params_error));
   }
   if (!log.empty()) window.open_log(QString::fromStdString(log));
+  QString reference_error;
+  if (!options.reference_map.empty() &&
+      !window.open_reference_map(QString::fromStdString(options.reference_map), &reference_error) &&
+      options.headless()) {
+    std::cerr << "parkmap-studio: --reference-map: " << reference_error.toStdString() << "\n";
+    return kExitBadInput;
+  }
   if (!options.port.empty()) {
     SerialSettings live;
     live.port = QString::fromStdString(options.port);

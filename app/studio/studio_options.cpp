@@ -28,7 +28,7 @@ std::optional<QSize> parse_size(const std::string& s) {
 std::string studio_usage() {
   std::ostringstream os;
   os << "usage: parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]]\n"
-        "                      [--params FILE] [--play [--loop]]\n"
+        "                      [--params FILE] [--reference-map MAP.json] [--play [--loop]]\n"
         "                      [--frame K --screenshot OUT.png [--size WxH] [--fit-map]]\n"
         "                      [--layers L,...]\n"
         "                      [--screenshots DIR]\n"
@@ -40,6 +40,8 @@ std::string studio_usage() {
         "  --baud B           session baud rate: 9600, 19200, 38400 (default) or 500000\n"
         "  --odom-udp PORT    live odometry datagrams \"ODOM t x y theta\" on 127.0.0.1:PORT\n"
         "  --params FILE      start with these parameters (JSON, see parkmap params)\n"
+        "  --reference-map M  compare with an earlier visit's map.json (grid.yaml beside it):\n"
+        "                     changes and bays layers, counts in the statistics\n"
         "  --frame K          start at scan K (0-based, or 'last'); the scan --screenshot shows\n"
         "  --play             start playing (the default without a log)\n"
         "  --loop             play the log again from the start at its end\n"
@@ -98,13 +100,14 @@ ParsedOptions parse_studio_options(const std::vector<std::string>& args) {
       o.loop = true;
     } else if (a == "--fit-map") {
       o.fit_map = true;
-    } else if (a == "--log" || a == "--port" || a == "--params" || a == "--screenshot" ||
-               a == "--screenshots" || a == "--frame" || a == "--size" || a == "--layers" ||
-               a == "--baud" || a == "--odom-udp") {
+    } else if (a == "--log" || a == "--port" || a == "--params" || a == "--reference-map" ||
+               a == "--screenshot" || a == "--screenshots" || a == "--frame" || a == "--size" ||
+               a == "--layers" || a == "--baud" || a == "--odom-udp") {
       if (!take(v)) return fail(a + ": expected a value");
       if (a == "--log") o.log = v;
       if (a == "--port") o.port = v;
       if (a == "--params") o.params = v;
+      if (a == "--reference-map") o.reference_map = v;
       if (a == "--screenshot") o.screenshot = v;
       if (a == "--screenshots") o.screenshots_dir = v;
       if (a == "--frame") {

@@ -2,7 +2,7 @@
 // The command line of parkmap-studio (DESIGN.md):
 //   parkmap-studio [[--log] LOG] [--port P [--baud B] [--odom-udp PORT]] [--params FILE]
 //                  [--play [--loop]] [--frame K --screenshot OUT.png [--size WxH] [--fit-map]]
-//                  [--layers a,b,...] [--screenshots DIR]
+//                  [--layers a,b,...] [--screenshots DIR] [--reference-map MAP.json]
 #include <QSize>
 #include <optional>
 #include <string>
@@ -27,6 +27,7 @@ struct StudioOptions {
   int baud = 38400;             // session baud rate of the live scanner (after the handshake)
   int odom_udp_port = 0;        // > 0: live odometry as "ODOM t x y theta" on 127.0.0.1:port
   std::string params;           // a params preset (JSON) to start with
+  std::string reference_map;    // an earlier visit's map.json (File > Open reference map)
   std::optional<int> frame;     // scan to show first (and to --screenshot); kLastFrame
   bool play = false;            // start playing
   bool loop = false;            // at the end of the log, play it again from the start

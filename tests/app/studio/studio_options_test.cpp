@@ -80,6 +80,15 @@ TEST(StudioOptions, FrameLastAndPlay) {
 namespace parkmap::studio {
 namespace {
 
+TEST(StudioOptions, ReferenceMap) {
+  const auto p = parse_studio_options({"v2.log", "--reference-map", "v1/map.json"});
+  ASSERT_EQ(p.error, "");
+  EXPECT_EQ(p.options.reference_map, "v1/map.json");
+  EXPECT_TRUE(parse_studio_options({"v2.log"}).options.reference_map.empty());
+  EXPECT_NE(parse_studio_options({"v2.log", "--reference-map"}).error, "");
+  EXPECT_NE(studio_usage().find("--reference-map"), std::string::npos);
+}
+
 TEST(StudioOptions, PortWithBaudAndOdometry) {
   const auto p = parse_studio_options(
       {"--port", "/dev/pts/7", "--baud", "500000", "--odom-udp=40123", "--params", "p.json"});
