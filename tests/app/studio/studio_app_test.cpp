@@ -1,5 +1,6 @@
 // run_studio() start-up: --params is checked first (a bad preset names the file and the key and
-// exits 2 in headless mode, an unreadable one 3); a good preset lets the run go on.
+// exits 2 in headless mode, an unreadable one 3); a good preset lets the run go on; a bad
+// --reference-map exits 2 naming the file.
 #include "app/studio/studio_app.h"
 
 #include <gtest/gtest.h>
@@ -58,6 +59,18 @@ TEST_F(StudioStartup, GoodParamsFileStartsTheScreenshotRun) {
   EXPECT_EQ(run_studio(options_, dir_), kExitOk);
   const QImage shot(QString::fromStdString(options_.screenshot));
   EXPECT_EQ(shot.size(), QSize(1400, 900));
+}
+
+TEST_F(StudioStartup, BadReferenceMapExitsTwoNamingTheFile) {
+  write("map.json", "{\"format\": \"parkmap.map/1\", \"vehicles\": [");
+  options_.reference_map = dir_ + "/map.json";
+  testing::internal::CaptureStderr();
+  const int code = run_studio(options_, dir_);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, kExitBadInput);
+  EXPECT_NE(err.find("--reference-map: "), std::string::npos) << err;
+  EXPECT_NE(err.find(dir_ + "/map.json"), std::string::npos) << err;
+  EXPECT_FALSE(QImage(QString::fromStdString(options_.screenshot)).width() > 0);
 }
 
 }  // namespace
