@@ -105,7 +105,8 @@ void MainWindow::show_reference(std::shared_ptr<const ReferenceComparison> compa
 void MainWindow::show_reference_stats() {
   const ReferenceComparison* c = comparison_.get();
   QString state = reference_name_;
-  if (reference_ && !reference_->reference().grid()) state += tr("; no grid: nothing arrived");
+  if (reference_ && !reference_->reference().grid())
+    state += tr("; no grid.yaml beside it: arrived reads unobserved");
   if (!c) {
     state += tr("; waiting for the current map");
   } else if (!c->diff) {
