@@ -117,13 +117,13 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
                      const std::optional<std::string>& log, std::ostream& err) {
   MapRefinement refinement;
   const VehicleMap map = pipeline.build_map(name, &refinement);
-  if (!refinement.saved_map_refused.empty()) {
+  if (refinement.saved_map && !refinement.saved_map->transform) {
+    const Relocalisation& r = refinement.saved_map->relocalisation;
     char scores[160];
-    std::snprintf(scores, sizeof scores, " (best match score %.2f; another place %.2f)",
-                  refinement.saved_map_relocalise_score, refinement.saved_map_alternative_score);
-    throw InputError(
-        "--map: the start was not found in the saved map: " + refinement.saved_map_refused +
-        scores + "; nothing written. Give it with --initial-pose X,Y,THETA");
+    std::snprintf(scores, sizeof scores, " (best match score %.2f; another place %.2f)", r.score,
+                  r.alternative_score);
+    throw InputError("--map: the start was not found in the saved map: " + r.refused + scores +
+                     "; nothing written. Give it with --initial-pose X,Y,THETA");
   }
   save_map_file((dir / "map.json").string(), map);
   save_trajectory_csv((dir / "trajectory.csv").string(), map.trajectory);
@@ -157,14 +157,18 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"ms", refinement.elapsed_ms},
         {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
         {"duplicates_merged", refinement.duplicates_merged}};
-    if (const auto& t = refinement.saved_map_transform) {
-      j["saved_map"] = {
-          {"steps", refinement.saved_map_steps}, {"localised", refinement.saved_map_priors},
-          {"gated", refinement.saved_map_gated}, {"mean_score", refinement.saved_map_score},
-          {"transform", {t->x, t->y, t->theta}}, {"relocalised", refinement.saved_map_relocalised}};
-      if (refinement.saved_map_relocalised) {
-        j["saved_map"]["relocalise_score"] = refinement.saved_map_relocalise_score;
-        j["saved_map"]["alternative_score"] = refinement.saved_map_alternative_score;
+    if (const auto& saved = refinement.saved_map; saved && saved->transform) {
+      const Pose2& t = *saved->transform;
+      const MapLocalisation& l = saved->localisation;
+      j["saved_map"] = {{"steps", l.steps},
+                        {"localised", l.priors.size()},
+                        {"gated", l.gated},
+                        {"mean_score", l.mean_score},
+                        {"transform", {t.x, t.y, t.theta}},
+                        {"relocalised", saved->relocalised}};
+      if (saved->relocalised) {
+        j["saved_map"]["relocalise_score"] = saved->relocalisation.score;
+        j["saved_map"]["alternative_score"] = saved->relocalisation.alternative_score;
       }
     }
     const LoopClosureSearch& l = refinement.loops;

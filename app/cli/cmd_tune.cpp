@@ -10,7 +10,6 @@
 // Ctrl-C (SIGINT/SIGTERM) ends the search and keeps the best so far.
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <ostream>
@@ -24,6 +23,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/log_open.h"
 #include "core/io/params_json.h"
+#include "core/io/text_fields.h"
 #include "core/io/tune_plot.h"
 #include "core/sim/truth.h"
 #include "core/tune/tune_evaluator.h"
@@ -33,11 +33,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+// Every number printed or written: fixed decimals, locale-independent (text_fields.h).
+std::string num(double v, int digits = 3) { return fixed_decimals(v, digits); }
 
 // The lists `--truth T...` and `--validate LOG:TRUTH...` take every argument up to the next
 // option (and may be repeated); the rest goes to Args.
@@ -95,7 +92,7 @@ struct TrialRow {
 };
 
 void save_trials_csv(const std::string& path, const std::vector<TunedOption>& space,
-                     const std::vector<TrialRow>& rows, const Params& base) {
+                     const std::vector<TrialRow>& rows) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << "trial,generation,objective,f1,precision,recall,trajectory_rmse_m";
     for (const TunedOption& o : space) out << "," << o.name;
@@ -105,8 +102,8 @@ void save_trials_csv(const std::string& path, const std::vector<TunedOption>& sp
       out << r.trial.index << "," << r.trial.generation << "," << num(s.objective, 6) << ","
           << num(s.f1, 6) << "," << num(s.precision, 6) << "," << num(s.recall, 6) << ","
           << num(s.trajectory_rmse_m, 4);
-      const Params p = params_at(base, space, r.trial.x);
-      for (const TunedOption& o : space) out << "," << num(option_value(p, o.name), 6);
+      for (size_t i = 0; i < space.size(); ++i)
+        out << "," << num(space[i].value_at(r.trial.x[i]), 6);
       out << "\n";
     }
   });
@@ -198,7 +195,7 @@ int cmd_tune(const Argv& argv, std::ostream& out, std::ostream& err) {
   const TrialRow& top = rows[result.best];
   const Params best_params = params_at(base, space, top.trial.x);
   save_params_file(params_out, best_params);
-  save_trials_csv((dir / "trials.csv").string(), space, rows, base);
+  save_trials_csv((dir / "trials.csv").string(), space, rows);
   TunePlotSeries plot;
   for (const TrialRow& r : rows) plot.values.push_back(r.score.objective);
   plot.title = "parkmap tune: " + std::string(to_string(*set)) + ", " +

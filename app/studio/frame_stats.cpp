@@ -131,8 +131,8 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
       if (plot) truth->add_sample(path_series_, s.t_s, s.path_error_m);
     }
     if (s.scored) {
-      add_stage(run1_, s.stage1);
-      add_stage(run2_, s.stage2);
+      run1_ += s.stage1;
+      run2_ += s.stage2;
       ++run_scans_;
       if (plot) {
         truth->add_sample(precision_series_, s.t_s, run2_.precision());

@@ -21,13 +21,4 @@ double position_error_m(const Truth& truth, const TimedPose& p) {
   return t ? (t->translation() - p.pose.translation()).norm() : -1.0;
 }
 
-void add_stage(StageStats& total, const StageStats& s) {
-  total.hypotheses += s.hypotheses;
-  total.matched += s.matched;
-  total.seen += s.seen;
-  total.seen_matched += s.seen_matched;
-  total.sum_centre_err_m += s.sum_centre_err_m;
-  total.sum_axis_err_rad += s.sum_axis_err_rad;
-}
-
 }  // namespace parkmap::studio

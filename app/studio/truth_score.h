@@ -26,9 +26,6 @@ std::optional<ScanScore> score_scan(const Truth& truth, const LaserScan& scan,
                                     const Detection& detection,
                                     const DetectionMatchOptions& options = {});
 
-// total += s, field by field (the running scores over a run).
-void add_stage(StageStats& total, const StageStats& s);
-
 // The distance (m) from `p`'s position to the truth robot position at p.t_s, or -1 when the
 // truth has no pose then. The pipeline's world frame and the truth's are one (both are the
 // first scan's pose, DESIGN.md), so no alignment is fitted: the error includes the drift.

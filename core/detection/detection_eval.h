@@ -37,6 +37,16 @@ struct StageStats {
   double sum_centre_err_m = 0.0;  // over matched hypotheses
   double sum_axis_err_rad = 0.0;
 
+  // Adds another run's counts (pooling logs, threads or scans).
+  StageStats& operator+=(const StageStats& o) {
+    hypotheses += o.hypotheses;
+    matched += o.matched;
+    seen += o.seen;
+    seen_matched += o.seen_matched;
+    sum_centre_err_m += o.sum_centre_err_m;
+    sum_axis_err_rad += o.sum_axis_err_rad;
+    return *this;
+  }
   // Precision is 1 and recall 1 when there is nothing to count (no hypothesis / nothing seen).
   double precision() const { return hypotheses ? double(matched) / double(hypotheses) : 1.0; }
   double recall() const { return seen ? double(seen_matched) / double(seen) : 1.0; }

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
+
+#include "core/geometry/cell_thinning.h"
 
 namespace parkmap {
 
@@ -26,7 +27,7 @@ std::optional<Pose2> pose_at(const Trajectory& trajectory, double t_s, double to
 WorldScanPoints world_scan_points(ScanSource& source, const Trajectory& trajectory, double cell_m,
                                   const std::function<void(int64_t)>& progress) {
   WorldScanPoints out;
-  std::unordered_set<int64_t> cells;
+  CellThinning cells(cell_m);
   int64_t index = 0;
   for (; auto record = source.next(); ++index) {
     if (progress) progress(index + 1);
@@ -44,10 +45,7 @@ WorldScanPoints world_scan_points(ScanSource& source, const Trajectory& trajecto
     for (int i = 0; i < scan.size(); ++i) {
       if (!scan.is_valid(i)) continue;
       const Eigen::Vector2d w = sensor.transform(scan.point(i));
-      const auto ix = static_cast<int64_t>(std::floor(w.x() / cell_m));
-      const auto iy = static_cast<int64_t>(std::floor(w.y() / cell_m));
-      // Exact key for |ix|, |iy| < 2^31.
-      if (cells.insert((ix << 32) ^ (iy & 0xffffffff)).second) out.points.push_back(w);
+      if (cells.insert(w)) out.points.push_back(w);
     }
   }
   return out;

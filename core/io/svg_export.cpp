@@ -5,9 +5,9 @@
 #include <cmath>
 #include <ostream>
 #include <sstream>
-#include <unordered_set>
 
 #include "core/geometry/angle.h"
+#include "core/geometry/cell_thinning.h"
 #include "core/io/atomic_file.h"
 #include "core/io/export_style.h"
 #include "core/io/grid_drawing.h"
@@ -58,13 +58,10 @@ void write_scan_points(std::ostream& o, const PixelMapping& px,
   if (points.empty()) return;
   const double cell_m = std::max(0.05, 1.0 / px.px_per_m);
   const double side_px = std::max(1.0, 0.05 * px.px_per_m);
-  std::unordered_set<int64_t> seen;
+  CellThinning seen(cell_m);
   o << "<path id=\"scan-points\" fill=\"" << style::kScanPoints.hex() << "\" d=\"";
   for (const auto& p : points) {
-    const auto ix = static_cast<int64_t>(std::floor(p.x() / cell_m));
-    const auto iy = static_cast<int64_t>(std::floor(p.y() / cell_m));
-    // Exact cell key for |ix|, |iy| < 2^31 (cells of >= 5 cm: up to 100,000 km).
-    if (!seen.insert((ix << 32) ^ (iy & 0xffffffff)).second) continue;
+    if (!seen.insert(p)) continue;
     const Eigen::Vector2d q = px.to_px(p);
     o << 'M' << fixed_decimals(q.x() - 0.5 * side_px) << ' '
       << fixed_decimals(q.y() - 0.5 * side_px) << 'h' << fixed_decimals(side_px) << 'v'

@@ -20,7 +20,6 @@
 // Frames: step poses and vehicles in the world frame (the first step's pose is held fixed: it
 // anchors the frame, as in FastSLAM); observations in each step's sensor frame.
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -28,6 +27,7 @@
 #include "core/mapping/mapping_options.h"
 #include "core/mapping/pose_prior.h"
 #include "core/mapping/refinement_step.h"
+#include "core/revisit/saved_map_start.h"
 #include "core/slam/slam_options.h"
 
 namespace parkmap {
@@ -66,18 +66,10 @@ struct MapRefinement {
   int audited = 0;
   int audit_dropped = 0;
   int duplicates_merged = 0;  // vehicles merged into another afterwards (duplicate_vehicles.h)
-  // A run localised in a saved map (issue 20; set by the caller): steps tried, priors (matches
-  // against the saved structure used), matches refused by the gate and the priors' mean score.
-  // The run's frame -> the saved map's (nullopt: the start was not found; see refused).
-  std::optional<Pose2> saved_map_transform;
-  bool saved_map_relocalised = false;  // the start was unknown and found by relocalisation
-  double saved_map_relocalise_score = 0.0;
-  double saved_map_alternative_score = 0.0;  // the best pose 1 m or more from it
-  std::string saved_map_refused;             // why the unknown start was not found ("" if found)
-  int saved_map_steps = 0;
-  int saved_map_priors = 0;
-  int saved_map_gated = 0;  // accepted matches the tracking's gate refused
-  double saved_map_score = 0.0;
+  // A run localised in a saved map (issue 20; set by the caller): where the run was placed in
+  // it (transform; nullopt when an unknown start was refused: relocalisation.refused says why)
+  // and how its steps were tracked there.
+  std::optional<SavedMapStart> saved_map;
 };
 
 // Refines `initial_poses` (one per step, e.g. the path estimate that goes with the map) and

@@ -218,17 +218,7 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   if (audits(params_)) audit_map(steps_, params_, start, vehicles, closures, priors, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
     merge_duplicates(steps_, params_, closures, priors, map, r);
-  if (saved_) {
-    r.saved_map_transform = saved.transform;
-    r.saved_map_relocalised = saved.relocalised;
-    r.saved_map_relocalise_score = saved.relocalisation.score;
-    r.saved_map_alternative_score = saved.relocalisation.alternative_score;
-    r.saved_map_refused = saved.relocalisation.refused;
-    r.saved_map_steps = saved.localisation.steps;
-    r.saved_map_priors = static_cast<int>(saved.localisation.priors.size());
-    r.saved_map_gated = saved.localisation.gated;
-    r.saved_map_score = saved.localisation.mean_score;
-  }
+  if (saved_) r.saved_map = std::move(saved);
   // The closures the graph dropped are refused candidates too (for drawing).
   for (const LoopClosure& c : closures) {
     const bool kept = std::any_of(r.closures.begin(), r.closures.end(), [&](const LoopClosure& k) {
@@ -276,9 +266,12 @@ VehicleMap Pipeline::build_map(const std::string& source_log, MapRefinement* ref
         v.pose.theta = normalize_axis(v.pose.theta);
       }
       for (TimedPose& p : map.trajectory) p.pose = *saved_->initial_pose * p.pose;
-      r.saved_map_transform = saved_->initial_pose;
+      r.saved_map = SavedMapStart{};
+      r.saved_map->transform = saved_->initial_pose;
     } else {
-      r.saved_map_refused = "too short a run to relocalise";
+      r.saved_map = SavedMapStart{};
+      r.saved_map->relocalised = true;
+      r.saved_map->relocalisation.refused = "too short a run to relocalise";
     }
   }
   if (refinement) *refinement = std::move(r);

@@ -15,7 +15,6 @@ MapLocalisation localise_steps(const RefinementSteps& steps, const std::vector<P
   MapLocalisation out;
   if (steps.empty() || steps.size() != path.size()) return out;
   const ScanMatcher matcher(options);
-  out.tracked.reserve(steps.size());
   double score_sum = 0.0;
   // The estimate as a motion from the world origin: compose_motion and fuse_motions then do the
   // EKF's prediction and update in the world frame.
@@ -48,7 +47,6 @@ MapLocalisation localise_steps(const RefinementSteps& steps, const std::vector<P
         }
       }
     }
-    out.tracked.push_back(estimate.delta);
   }
   if (!out.priors.empty()) out.mean_score = score_sum / static_cast<double>(out.priors.size());
   return out;

@@ -19,7 +19,6 @@ struct MapLocalisation {
   int steps = 0;                  // steps tried (those with their scan's points kept)
   int gated = 0;                  // accepted matches refused by the gate (an aliased fix)
   double mean_score = 0.0;        // of the matches used
-  std::vector<Pose2> tracked;     // per step: the tracked pose
 };
 
 // Tracks the steps through `saved.structure` by an extended Kalman filter: the prediction is

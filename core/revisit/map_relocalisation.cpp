@@ -70,7 +70,6 @@ Relocalisation relocalise(const RefinementSteps& steps, const std::vector<Pose2>
   wide.search_floor_score = 0.5 * r.relocalise_min_score;
   const Pose2 guess(centre.x(), centre.y(), 0.0);
   const SearchResult best = correlative_search(grid, points.matched, guess, wide);
-  out.search_score = best.score;
   if (best.score <= 0.0) {
     out.refused = "low score";
     return out;

@@ -17,9 +17,8 @@ namespace parkmap {
 
 struct Relocalisation {
   bool found = false;
-  Pose2 pose;          // the first step's robot pose in the saved map's frame (found)
-  double score = 0.0;  // refined match score
-  double search_score = 0.0;
+  Pose2 pose;                      // the first step's robot pose in the saved map's frame (found)
+  double score = 0.0;              // refined match score
   double alternative_score = 0.0;  // the best pose min_separation_m or more away
   Pose2 alternative;
   std::string refused;  // why not found: "too few points", "low score", "ambiguous"

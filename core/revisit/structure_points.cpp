@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
+
+#include "core/geometry/cell_thinning.h"
 
 namespace parkmap {
 
 std::vector<Eigen::Vector2d> structure_points(const RefinementSteps& steps,
                                               const Trajectory& trajectory, double cell_m) {
   std::vector<Eigen::Vector2d> out;
-  std::unordered_set<int64_t> cells;
+  CellThinning cells(cell_m);
   for (const auto& step : steps) {
     if (!step->scan_points || step->scan < 0 ||
         static_cast<size_t>(step->scan) >= trajectory.size())
@@ -17,9 +18,7 @@ std::vector<Eigen::Vector2d> structure_points(const RefinementSteps& steps,
     const Pose2& pose = trajectory[static_cast<size_t>(step->scan)].pose;
     const auto add = [&](const Eigen::Vector2d& robot) {
       const Eigen::Vector2d w = pose.transform(robot);
-      const int64_t cx = static_cast<int64_t>(std::floor(w.x() / cell_m));
-      const int64_t cy = static_cast<int64_t>(std::floor(w.y() / cell_m));
-      if (cells.insert((cx << 32) ^ (cy & 0xffffffff)).second) out.push_back(w);
+      if (cells.insert(w)) out.push_back(w);
     };
     // The surfaces (the outline's polylines: linked returns, simplified), sampled a cell apart;
     // the raw returns are not kept by the steps.

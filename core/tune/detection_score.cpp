@@ -11,15 +11,6 @@
 namespace parkmap {
 namespace {
 
-void add(StageStats& into, const StageStats& s) {
-  into.hypotheses += s.hypotheses;
-  into.matched += s.matched;
-  into.seen += s.seen;
-  into.seen_matched += s.seen_matched;
-  into.sum_centre_err_m += s.sum_centre_err_m;
-  into.sum_axis_err_rad += s.sum_axis_err_rad;
-}
-
 struct ScanRef {
   const DetectionCase* c;
   size_t i;
@@ -81,8 +72,8 @@ DetectionEval score_detection(const std::vector<DetectionCase>& cases, const Par
   DetectionEval total;
   for (const DetectionEval& p : part) {
     total.scans += p.scans;
-    add(total.stage1, p.stage1);
-    add(total.stage2, p.stage2);
+    total.stage1 += p.stage1;
+    total.stage2 += p.stage2;
   }
   return total;
 }

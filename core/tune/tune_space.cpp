@@ -53,6 +53,11 @@ std::pair<std::string, std::string> split(const std::string& name) {
 
 }  // namespace
 
+double TunedOption::value_at(double u) const {
+  const double v = min + std::clamp(u, 0.0, 1.0) * (max - min);
+  return integer ? std::round(v) : v;
+}
+
 std::optional<TuneSet> parse_tune_set(std::string_view text) {
   if (text == "detection") return TuneSet::kDetection;
   if (text == "slam") return TuneSet::kSlam;
@@ -100,10 +105,9 @@ Params params_at(const Params& base, const std::vector<TunedOption>& space,
     const auto [group, field] = split(o.name);
     if (!j.contains(group) || !j[group].contains(field))
       throw std::invalid_argument("option '" + o.name + "': no such parameter");
-    const double u = std::clamp(x[i], 0.0, 1.0);
-    const double v = o.min + u * (o.max - o.min);
+    const double v = o.value_at(x[i]);
     if (o.integer)
-      j[group][field] = static_cast<long>(std::lround(v));
+      j[group][field] = static_cast<long>(v);
     else
       j[group][field] = v;
   }

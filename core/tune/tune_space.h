@@ -17,6 +17,8 @@ struct TunedOption {
   double min = 0.0;  // the explored range, in the option's unit
   double max = 1.0;
   bool integer = false;  // rounded to the nearest integer when set
+  // The value at u in [0, 1] of the range (clamped; integers rounded).
+  double value_at(double u) const;
 };
 
 // Which options a tune explores: detection (stage 1 and 2 of section 3), the filter and the map

@@ -6,6 +6,8 @@
 
 #include <QApplication>
 #include <QColor>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QImage>
 #include <cmath>
 #include <cstdlib>
@@ -30,6 +32,17 @@ inline QApplication& gui_app() {
     return new QApplication(argc, argv);
   }();
   return *app;
+}
+
+// Processes Qt events until pred() holds or timeout_s has passed; returns pred().
+template <class Pred>
+bool wait_until(Pred pred, double timeout_s) {
+  QElapsedTimer t;
+  t.start();
+  while (!pred() && t.elapsed() < timeout_s * 1000.0) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return pred();
 }
 
 #define PARKMAP_REQUIRE_DISPLAY()                                                            \

@@ -30,15 +30,7 @@ void parkmap_cli(const QStringList& args) {
                              << p.readAllStandardError().toStdString();
 }
 
-template <class Pred>
-bool wait_until(Pred pred, double timeout_s) {
-  QElapsedTimer t;
-  t.start();
-  while (!pred() && t.elapsed() < timeout_s * 1000.0) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return pred();
-}
+using test::wait_until;
 
 TEST(MainWindowReference, ARevisitPlayedAgainstTheFirstVisitsMapCountsItsChanges) {
   PARKMAP_REQUIRE_DISPLAY();

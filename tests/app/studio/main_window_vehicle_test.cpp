@@ -24,15 +24,7 @@
 namespace parkmap::studio {
 namespace {
 
-template <class Pred>
-bool wait_until(Pred pred, double timeout_s) {
-  QElapsedTimer t;
-  t.start();
-  while (!pred() && t.elapsed() < timeout_s * 1000.0) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return pred();
-}
+using test::wait_until;
 
 TEST(MainWindowVehicle, ClickingAMapVehicleShowsItsTileAndScans) {
   PARKMAP_REQUIRE_DISPLAY();

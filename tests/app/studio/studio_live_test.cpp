@@ -26,15 +26,7 @@ namespace parkmap::studio {
 namespace {
 
 // Runs the event loop until `pred` holds or `timeout_s` passes; returns pred().
-template <class Pred>
-bool wait_until(Pred pred, double timeout_s) {
-  QElapsedTimer t;
-  t.start();
-  while (!pred() && t.elapsed() < timeout_s * 1000.0) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return pred();
-}
+using test::wait_until;
 
 // parkmap-lms-sim as a child process; its "pty: /dev/pts/N" line names the port.
 class LmsSimProcess {

@@ -89,9 +89,11 @@ TEST_F(MapLocalisationTest, TheSecondVisitFollowsTheSavedFrame) {
   const VisitRun alone = run(log(2));
   const VisitRun localised = run(log(2), saved(Pose2()));
   const MapRefinement& r = localised.refinement;
-  ASSERT_TRUE(r.saved_map_transform.has_value());
-  EXPECT_FALSE(r.saved_map_relocalised);
-  EXPECT_GT(r.saved_map_priors, 0.8 * r.saved_map_steps) << r.saved_map_priors;
+  ASSERT_TRUE(r.saved_map.has_value());
+  ASSERT_TRUE(r.saved_map->transform.has_value());
+  EXPECT_FALSE(r.saved_map->relocalised);
+  EXPECT_GT(r.saved_map->localisation.priors.size(), 0.8 * r.saved_map->localisation.steps)
+      << r.saved_map->localisation.priors.size();
   const double with = rmse(first_->map.trajectory, localised.map.trajectory);
   const double without = rmse(first_->map.trajectory, alone.map.trajectory);
   EXPECT_LT(with, 0.05) << "alone " << without;
@@ -113,11 +115,12 @@ TEST_F(MapLocalisationTest, AnUnknownStartIsFound) {
   const Pose2 moved(-20.0, 31.0, -2.2);
   const VisitRun found = run(log(2), saved(std::nullopt, moved));
   const MapRefinement& r = found.refinement;
-  ASSERT_TRUE(r.saved_map_transform.has_value()) << r.saved_map_refused;
-  EXPECT_TRUE(r.saved_map_relocalised);
-  EXPECT_NEAR(r.saved_map_transform->x, moved.x, 0.1);
-  EXPECT_NEAR(r.saved_map_transform->y, moved.y, 0.1);
-  EXPECT_NEAR(angle_diff(r.saved_map_transform->theta, moved.theta), 0.0, 0.02);
+  ASSERT_TRUE(r.saved_map.has_value());
+  ASSERT_TRUE(r.saved_map->transform.has_value()) << r.saved_map->relocalisation.refused;
+  EXPECT_TRUE(r.saved_map->relocalised);
+  EXPECT_NEAR(r.saved_map->transform->x, moved.x, 0.1);
+  EXPECT_NEAR(r.saved_map->transform->y, moved.y, 0.1);
+  EXPECT_NEAR(angle_diff(r.saved_map->transform->theta, moved.theta), 0.0, 0.02);
   EXPECT_LT(rmse(found.map.trajectory, first_->map.trajectory, moved), 0.06);
 }
 
@@ -132,9 +135,10 @@ TEST_F(MapLocalisationTest, AnAmbiguousStartIsRefused) {
   while (auto rec = source->next()) p.step(rec->scan, rec->odometry);
   MapRefinement r;
   p.build_map("", &r);
-  EXPECT_FALSE(r.saved_map_transform.has_value());
-  EXPECT_EQ(r.saved_map_refused, "ambiguous");
-  EXPECT_GT(r.saved_map_alternative_score, 0.9 * r.saved_map_relocalise_score);
+  ASSERT_TRUE(r.saved_map.has_value());
+  EXPECT_FALSE(r.saved_map->transform.has_value());
+  EXPECT_EQ(r.saved_map->relocalisation.refused, "ambiguous");
+  EXPECT_GT(r.saved_map->relocalisation.alternative_score, 0.9 * r.saved_map->relocalisation.score);
 }
 
 TEST(SavedMapStructure, NeedsPoints) {
