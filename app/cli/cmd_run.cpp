@@ -174,8 +174,11 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
     const LoopClosureSearch& l = refinement.loops;
     nlohmann::json rejected = nlohmann::json::object();
     for (const char* reason : LoopClosureSearch::kReasons) rejected[reason] = l.refused_for(reason);
+    const auto long_links = std::count_if(refinement.closures.begin(), refinement.closures.end(),
+                                          [](const LoopClosure& c) { return c.long_link; });
     j["loop_closure"] = {{"candidates", l.candidates},
                          {"accepted", refinement.closures.size()},
+                         {"long_links", long_links},
                          {"rejected", rejected},
                          {"search_ms", l.ms}};
   }

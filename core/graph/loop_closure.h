@@ -28,6 +28,7 @@ struct LoopClosure {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // of measured, from's frame
   double score = 0.0;                                        // refined match score
   double ambiguity = 0.0;  // second-best / best search score (0: none above loop.max_ambiguity)
+  bool long_link = false;  // a long link (long_links.h), not a return to an older place
 };
 
 // A candidate the search refused (or the graph dropped), for drawing.

@@ -52,6 +52,18 @@ struct LoopClosureOptions {
   // true revisit closes step after step.
   double confirm_travel_m = 8.0;
   double confirm_m = 0.3;
+  // Long links (long_links.h): a step every long_link_every_m matched against the scans of the
+  // step long_link_travel_m back (0: off), searched within +-long_link_window_m and
+  // +-long_link_window_rad of the motion factors' path; accepted and confirmed as closures are.
+  double long_link_travel_m = 6.0;
+  double long_link_every_m = 1.0;
+  double long_link_window_m = 0.5;
+  double long_link_window_rad = 0.05;
+  // ... only where the path turned less than long_link_max_turn_rad between the two steps
+  // (around a corner the two scans see different walls), with the match's covariance scaled
+  // by long_link_covariance_scale.
+  double long_link_max_turn_rad = 0.35;
+  double long_link_covariance_scale = 1.0;
 
   template <class V>
   void visit(V& v) {
@@ -90,6 +102,18 @@ struct LoopClosureOptions {
       FieldSpec{0.0, 1000.0, "m", "a closure needs a confirming one this near in travel (0: off)"});
     v("confirm_m", confirm_m,
       FieldSpec{0.01, 10.0, "m", "confirming closures imply corrections within this"});
+    v("long_link_travel_m", long_link_travel_m,
+      FieldSpec{0.0, 1000.0, "m", "long links: match against the scans this far back (0: off)"});
+    v("long_link_every_m", long_link_every_m,
+      FieldSpec{0.1, 1000.0, "m", "long links: try one every this much travel"});
+    v("long_link_window_m", long_link_window_m,
+      FieldSpec{0.05, 5.0, "m", "long links: search window +- in x and y"});
+    v("long_link_window_rad", long_link_window_rad,
+      FieldSpec{0.0, 1.0, "rad", "long links: search window +- in heading"});
+    v("long_link_max_turn_rad", long_link_max_turn_rad,
+      FieldSpec{0.0, 3.1416, "rad", "long links: only where the path turned less than this"});
+    v("long_link_covariance_scale", long_link_covariance_scale,
+      FieldSpec{0.01, 1000.0, "", "long links: scale of the match covariance"});
   }
 };
 

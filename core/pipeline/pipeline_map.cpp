@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/graph/long_links.h"
 #include "core/graph/loop_closure.h"
 #include "core/mapping/duplicate_vehicles.h"
 #include "core/mapping/map_audit.h"
@@ -192,8 +193,10 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
     }
   }
   // Loop closures (issue 18), searched from the path of the motion factors (odometry and scan
-  // links), then again from that path corrected by the closures found.
-  std::vector<LoopClosure> closures;
+  // links), then again from that path corrected by the closures found; the long links
+  // (long_links.h) from the first of those paths.
+  std::vector<LoopClosure> closures;  // for the graph: long links and loop closures
+  std::vector<LoopClosure> loop_closures;
   LoopClosureSearch loops;
   // The motion factors' choice of start, when their last solve had the final closures.
   std::optional<bool> fused_start;
@@ -205,8 +208,15 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
       bool fused = false;
       const std::vector<Pose2> path = motion_only_path(steps_, start, params_.slam, params_.mapping,
                                                        closures, params_.loop, &fused, priors);
-      const LoopClosureSearch found =
-          find_loop_closures(points, path, params_.scanmatch, params_.loop, closures);
+      LoopClosureSearch found =
+          find_loop_closures(points, path, params_.scanmatch, params_.loop, loop_closures);
+      loop_closures.insert(loop_closures.end(), found.accepted.begin(), found.accepted.end());
+      if (round == 0) {
+        LoopClosureSearch links = find_long_links(points, path, params_.scanmatch, params_.loop);
+        for (LoopClosure& c : links.accepted) c.long_link = true;
+        found.merge(links);
+        found.accepted.insert(found.accepted.end(), links.accepted.begin(), links.accepted.end());
+      }
       loops.merge(found);
       closures.insert(closures.end(), found.accepted.begin(), found.accepted.end());
       fused_start = found.accepted.empty() ? std::optional<bool>(fused) : std::nullopt;

@@ -12,44 +12,14 @@
 
 #include "core/geometry/angle.h"
 #include "core/mapping/map_refinement.h"
-#include "tests/core/scanmatch/scan_world_helpers.h"
+#include "tests/core/graph/drive_helpers.h"
 
 namespace parkmap {
 namespace {
 
-// Poses every `step_m` along a polyline of corners, heading along each leg.
-std::vector<Pose2> drive(const std::vector<Eigen::Vector2d>& corners, double step_m) {
-  std::vector<Pose2> out;
-  for (size_t k = 0; k + 1 < corners.size(); ++k) {
-    const Eigen::Vector2d d = corners[k + 1] - corners[k];
-    const double heading = std::atan2(d.y(), d.x());
-    const int n = static_cast<int>(std::round(d.norm() / step_m));
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d p = corners[k] + d * (static_cast<double>(i) / n);
-      out.emplace_back(p.x(), p.y(), heading);
-    }
-  }
-  return out;
-}
-
-std::vector<std::shared_ptr<const ScanPoints>> scans(const test::World& world,
-                                                     const std::vector<Pose2>& truth,
-                                                     const ScanMatchOptions& o,
-                                                     double fov_rad = kPi) {
-  std::vector<std::shared_ptr<const ScanPoints>> out;
-  for (const Pose2& p : truth)
-    out.push_back(std::make_shared<const ScanPoints>(
-        extract_scan_points(test::cast(world, p, 361, fov_rad), o)));
-  return out;
-}
-
-// Dead reckoning of the true motion with a heading error of `drift_rad` per step.
-std::vector<Pose2> drifted(const std::vector<Pose2>& truth, double drift_rad) {
-  std::vector<Pose2> out{truth.front()};
-  for (size_t i = 1; i < truth.size(); ++i)
-    out.push_back(out.back() * truth[i - 1].between(truth[i]) * Pose2(0.0, 0.0, drift_rad));
-  return out;
-}
+using test::drifted;
+using test::drive;
+using test::scans;
 
 // A lap of the car park and 12 m more, one step per metre, its scans, and its dead reckoning
 // with 0.0008 rad of heading error per step.
