@@ -16,6 +16,7 @@
 #include "core/mapping/vehicle_map.h"
 #include "core/pipeline/loop_closure_view.h"
 #include "core/pipeline/scan_link_view.h"
+#include "core/revisit/online_map_localiser.h"
 #include "core/scan/laser_scan.h"
 #include "core/scan/odometry.h"
 #include "core/scanmatch/scan_match_result.h"
@@ -90,6 +91,10 @@ struct Frame {
   // refined trajectory, vehicles taken out); set with the refined map on a log's last scan,
   // null elsewhere and with grid.enabled false.
   std::shared_ptr<const GridMap> grid;
+
+  // A later visit tracked live in a saved map (Pipeline::localise_in with track_live): the
+  // tracker after the last update step up to this scan; nullopt otherwise and before the first.
+  std::optional<MapTracking> saved_tracking;
 
   SharedPath mean_trajectory;  // weighted mean pose at every scan so far
   SharedPath best_trajectory;  // the best particle's path (its ancestry) so far

@@ -26,6 +26,7 @@
 #include "core/pipeline/params.h"
 #include "core/pipeline/scan_links.h"
 #include "core/pipeline/structure_context.h"
+#include "core/revisit/online_map_localiser.h"
 #include "core/revisit/saved_map_structure.h"
 #include "core/slam/fast_slam.h"
 
@@ -55,8 +56,11 @@ class Pipeline {
   // anchored by matching every update step's scan against the saved structure
   // (core/revisit/map_localisation.h). The filter itself, and the frames it streams, stay in
   // the run's own frame (first pose at the origin). Needs mapping.refine_scan_links (the steps'
-  // scan points).
-  void localise_in(std::shared_ptr<const SavedMapStructure> saved) { saved_ = std::move(saved); }
+  // scan points). With `track_live` (and a known saved->initial_pose) every new update step is
+  // also tracked through the saved structure as it comes (OnlineMapLocaliser, from the step's
+  // mean pose and scan points): each Frame then carries the tracking (Frame::saved_tracking),
+  // whose run->saved transform places the live map in the saved frame (the studio).
+  void localise_in(std::shared_ptr<const SavedMapStructure> saved, bool track_live = false);
 
   const Params& params() const { return params_; }
   const FastSlam& slam() const { return slam_; }
@@ -125,6 +129,7 @@ class Pipeline {
   // Every update step's observations, for the refinement of the final map (map_refinement.h).
   RefinementSteps steps_;
   std::shared_ptr<const SavedMapStructure> saved_;  // a saved map to localise in (issue 20)
+  std::optional<OnlineMapLocaliser> tracker_;       // its live tracking (localise_in)
 };
 
 }  // namespace parkmap

@@ -162,9 +162,23 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
     }
   }
   const int64_t index = s.scan;
+  const size_t before = steps_.size();
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
   // Not folded into the previous keyframe: the next link starts from this step.
   if (scan_links_ && steps_.back()->scan == index) scan_links_->kept();
+  // A new step (not folded into a keyframe) is tracked live from the filter's mean pose now.
+  if (tracker_ && steps_.size() > before) {
+    const auto t0 = std::chrono::steady_clock::now();
+    tracker_->step(mean_trajectory_.back().pose, steps_.back()->scan_points.get(), *saved_);
+    tracker_->set_step_ms(ms_since(t0));
+  }
+}
+
+void Pipeline::localise_in(std::shared_ptr<const SavedMapStructure> saved, bool track_live) {
+  saved_ = std::move(saved);
+  tracker_.reset();
+  if (saved_ && track_live && saved_->initial_pose)
+    tracker_.emplace(*saved_->initial_pose, params_.scanmatch, params_.slam, params_.revisit);
 }
 
 MapRefinement Pipeline::refine(VehicleMap& map) const {

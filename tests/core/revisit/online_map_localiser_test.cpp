@@ -1,0 +1,154 @@
+// A second visit tracked live in the first visit's map (issue 20 item 4): two simulated visits
+// of the garage on the same path and schedule, the second a revisit (churn 0.3) whose odometry
+// has a heading bias. Known answers: the truth of the second visit at every step; the tracker
+// fed step by step ends where localise_steps ends on the same steps and poses.
+#include "core/revisit/online_map_localiser.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/io/log_open.h"
+#include "core/pipeline/pipeline.h"
+#include "core/revisit/map_localisation.h"
+#include "core/revisit/structure_points.h"
+#include "core/sim/presets.h"
+#include "core/sim/revisit.h"
+#include "core/sim/simulated_log.h"
+#include "core/sim/simulator.h"
+#include "tests/test_paths.h"
+
+namespace parkmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+class OnlineMapLocaliserTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test::binary_dir() + "/online_map_localiser_test-" + std::to_string(::getpid());
+    fs::create_directories(dir_);
+    SimOptions o;
+    o.scans = 1000;
+    const Layout layout = preset_layout("garage");
+    const std::string truth1 = dir_ + "/v1.truth.json";
+    write_simulated_log(layout, o, 1, dir_ + "/v1.log", truth1);
+    const RevisitScene revisit = make_revisit(layout, Simulator::world_in_layout(layout, o),
+                                              load_truth_file(truth1), {0.3, 1}, truth1);
+    // The revisit's odometry turns 0.02 rad too much per metre driven (default 0.0003).
+    SimOptions drifting = o;
+    drifting.odom_yaw_bias_rad_per_m = 0.02;
+    write_simulated_log(layout, drifting, 2, dir_ + "/v2.log", dir_ + "/v2.truth.json", "",
+                        &revisit);
+    truth2_ = new Truth(load_truth_file(dir_ + "/v2.truth.json"));
+    Pipeline first{Params{}};
+    auto source = open_log(dir_ + "/v1.log");
+    while (auto r = source->next()) first.step(r->scan, r->odometry);
+    const VehicleMap map = first.build_map();
+    saved_ = saved_map_structure(structure_points(first.refinement_steps(), map.trajectory),
+                                 Pose2(), Params{}.scanmatch);
+  }
+  static void TearDownTestSuite() {
+    delete truth2_;
+    saved_.reset();
+    fs::remove_all(dir_);
+  }
+  static inline std::string dir_;
+  static inline Truth* truth2_ = nullptr;
+  static inline std::shared_ptr<const SavedMapStructure> saved_;
+};
+
+double distance(const Pose2& a, const Pose2& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+TEST_F(OnlineMapLocaliserTest, TrackingStaysOnTheTruthWhileTheRunDrifts) {
+  Pipeline p{Params{}};
+  p.localise_in(saved_, true);
+  auto source = open_log(dir_ + "/v2.log");
+  double worst_tracked = 0.0, last_run = 0.0, worst_transform = 0.0, sum2 = 0.0;
+  int n = 0;
+  std::optional<MapTracking> last;
+  while (auto r = source->next()) {
+    const auto f = p.step(r->scan, r->odometry);
+    if (!f->updated || !f->saved_tracking) continue;
+    const MapTracking& t = *f->saved_tracking;
+    const Pose2& truth = truth2_->trajectory[static_cast<size_t>(f->index)].pose;
+    const double e = distance(t.estimate.delta, truth);
+    worst_tracked = std::max(worst_tracked, e);
+    sum2 += e * e;
+    ++n;
+    // The transform moves the run's own pose onto the truth as well (it is made from it).
+    worst_transform = std::max(worst_transform, distance(t.run_to_saved * f->mean_pose, truth));
+    last_run = distance(f->mean_pose, truth);
+    last = t;
+  }
+  ASSERT_TRUE(last.has_value());
+  EXPECT_GT(last->steps, 40);
+  EXPECT_GT(last->used, 0.8 * last->steps) << last->used << " of " << last->steps;
+  // The saved frame is visit 1's estimate (its own error against the truth is ~0.08 m).
+  const double rms = std::sqrt(sum2 / n);
+  EXPECT_LT(rms, 0.1);
+  EXPECT_LT(worst_tracked, 0.25);
+  EXPECT_LT(worst_transform, 0.25);
+  // The run in its own frame drifted away (the heading bias), and the transform says so.
+  EXPECT_GT(last_run, 0.5) << "tracked " << worst_tracked;
+  EXPECT_GT(std::hypot(last->run_to_saved.x, last->run_to_saved.y) +
+                std::abs(last->run_to_saved.theta) * 10.0,
+            0.5);
+  std::printf(
+      "tracked rms %.3f worst %.3f m, transform worst %.3f m, run at the end %.3f m, used %d of "
+      "%d, %.2f ms a step\n",
+      rms, worst_tracked, worst_transform, last_run, last->used, last->steps, last->step_ms);
+}
+
+TEST_F(OnlineMapLocaliserTest, EndsWhereLocaliseStepsEnds) {
+  Pipeline p{Params{}};
+  p.localise_in(saved_, true);
+  auto source = open_log(dir_ + "/v2.log");
+  std::shared_ptr<const Frame> f;
+  while (auto r = source->next()) f = p.step(r->scan, r->odometry);
+  ASSERT_TRUE(f && f->saved_tracking);
+  const MapTracking& t = *f->saved_tracking;
+  // The same steps from the same poses (the mean pose at each step's scan), as one batch.
+  const RefinementSteps& steps = p.refinement_steps();
+  const Trajectory mean = p.mean_trajectory().to_trajectory();
+  std::vector<Pose2> path;
+  for (const auto& s : steps) path.push_back(mean[static_cast<size_t>(s->scan)].pose);
+  const Params params;
+  const MapLocalisation batch =
+      localise_steps(steps, path, *saved_, params.scanmatch, params.slam, params.revisit);
+  EXPECT_EQ(batch.steps, t.steps);
+  EXPECT_EQ(static_cast<int>(batch.priors.size()), t.used);
+  EXPECT_EQ(batch.gated, t.gated);
+  EXPECT_EQ(batch.mean_score, t.mean_score);
+  ASSERT_FALSE(batch.priors.empty());
+  // The filter's last update is the batch's last prior fused with the same prediction: where
+  // the last step was used, its estimate lies within the match's own uncertainty of it.
+  if (t.steps_since_fix == 0) {
+    EXPECT_EQ(batch.priors.back().step, static_cast<int>(steps.size()) - 1);
+    EXPECT_LT(distance(batch.priors.back().pose, t.estimate.delta), 0.05);
+  }
+}
+
+// Without points a step is only predicted: the counts stay, the pose follows the run's motion.
+TEST_F(OnlineMapLocaliserTest, AStepWithoutPointsIsPredictedOnly) {
+  const Params params;
+  OnlineMapLocaliser tracker(Pose2(1.0, 2.0, 0.5), params.scanmatch, params.slam, params.revisit);
+  tracker.step(Pose2(), nullptr, *saved_);
+  tracker.step(Pose2(1.0, 0.0, 0.0), nullptr, *saved_);
+  const MapTracking& t = tracker.tracking();
+  EXPECT_EQ(t.steps, 0);
+  EXPECT_EQ(t.used, 0);
+  EXPECT_NEAR(t.estimate.delta.x, 1.0 + std::cos(0.5), 1e-12);
+  EXPECT_NEAR(t.estimate.delta.y, 2.0 + std::sin(0.5), 1e-12);
+  EXPECT_NEAR(t.run_to_saved.x, 1.0, 1e-12);
+  EXPECT_NEAR(t.run_to_saved.theta, 0.5, 1e-12);
+  EXPECT_GT(t.estimate.cov(0, 0), params.revisit.initial_sigma_m * params.revisit.initial_sigma_m);
+}
+
+}  // namespace
+}  // namespace parkmap
