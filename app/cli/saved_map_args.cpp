@@ -6,10 +6,8 @@
 #include <stdexcept>
 
 #include "core/io/diagnostic.h"
-#include "core/io/grid_files.h"
 #include "core/io/map_json.h"
-#include "core/io/structure_csv.h"
-#include "core/revisit/structure_points.h"
+#include "core/io/saved_structure_files.h"
 
 namespace parkmap::cli {
 
@@ -35,17 +33,10 @@ std::shared_ptr<const SavedMapStructure> saved_map_from_args(const Args& args,
   // The map itself: its format checked (a wrong file is named here, not at the end of the run).
   load_map_file(*map_path);
   // Its structure: structure.csv (what its run saw), else the occupied cells of its grid.
-  const std::filesystem::path folder = std::filesystem::path(*map_path).parent_path();
-  const std::filesystem::path csv = folder / "structure.csv", grid = folder / "grid.yaml";
-  std::vector<Eigen::Vector2d> points;
-  std::string from;
-  if (std::filesystem::exists(csv)) {
-    from = csv.string();
-    points = load_structure_csv(from);
-  } else if (std::filesystem::exists(grid)) {
-    from = grid.string();
-    points = occupied_cell_centres(load_grid_files(from));
-  } else {
+  std::optional<SavedStructurePoints> structure = load_saved_structure(*map_path);
+  if (!structure) {
+    const std::filesystem::path csv =
+        std::filesystem::path(*map_path).parent_path() / "structure.csv";
     throw InputError(csv.string() + ": missing (and no grid.yaml): a saved map is localised " +
                      "against what its run saw, which parkmap run writes beside map.json");
   }
@@ -58,9 +49,9 @@ std::shared_ptr<const SavedMapStructure> saved_map_from_args(const Args& args,
       start = parse_initial_pose(*v);
   }
   try {
-    return saved_map_structure(points, start, options);
+    return saved_map_structure(structure->points, start, options);
   } catch (const std::invalid_argument& e) {
-    throw InputError(from + ": " + e.what());
+    throw InputError(structure->from + ": " + e.what());
   }
 }
 

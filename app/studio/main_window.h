@@ -182,6 +182,7 @@ class MainWindow : public QMainWindow {
   void submit_reference(const StudioFrame& frame);
   void show_reference(std::shared_ptr<const ReferenceComparison> comparison);
   void show_reference_stats();
+  QString localised_text() const;  // the "Localised" line: the shown frame's tracking
   void build_shortcuts();
   void connect_worker();
   void on_log_opened(const QString& name, int scans, double duration_s, const QString& summary);
@@ -236,6 +237,7 @@ class MainWindow : public QMainWindow {
   const void* reference_map_ = nullptr;   // the map submitted last (identity only)
   const void* reference_grid_ = nullptr;  // ... its grid
   uint64_t reference_serial_ = 0;         // reference maps opened (stale results are dropped)
+  int reference_used_ = -1;  // the tracking's used matches when the map was submitted last
 };
 
 }  // namespace parkmap::studio

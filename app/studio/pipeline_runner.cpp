@@ -14,11 +14,21 @@ constexpr bool kCanCheckpoint = std::is_copy_constructible_v<Pipeline>;
 
 void PipelineRunner::reset(const Params& params) {
   params_ = params;
-  pipeline_.emplace(params);
+  fresh_pipeline();
   checkpoints_.clear();
   recent_.clear();
   history_->reset();
   scorer_.reset();
+}
+
+void PipelineRunner::fresh_pipeline() {
+  pipeline_.emplace(params_);
+  if (saved_) pipeline_->localise_in(saved_, true);
+}
+
+void PipelineRunner::set_saved_map(std::shared_ptr<const SavedMapStructure> saved) {
+  saved_ = std::move(saved);
+  reset(params_);
 }
 
 void PipelineRunner::set_truth(std::shared_ptr<const Truth> truth) {
@@ -42,7 +52,7 @@ void PipelineRunner::restore_before(int index) {
       return;
     }
   }
-  pipeline_.emplace(params_);
+  fresh_pipeline();
 }
 
 std::shared_ptr<const Frame> PipelineRunner::frame_at(

@@ -34,6 +34,13 @@ class PipelineRunner {
   // of earlier scans). Not on tree logs. Starts a fresh run like reset().
   void set_truth(std::shared_ptr<const Truth> truth);
   const std::shared_ptr<const Truth>& truth() const { return truth_; }
+  // A reference map's structure (issue 20; null: none) that every pipeline from now on tracks
+  // its update steps in (Pipeline::localise_in with live tracking, from the reference's origin:
+  // the known start of `parkmap run --map`; an unknown start is not searched here), so each
+  // frame carries the run->reference transform and the last scan's refined map comes out in
+  // the reference frame. Starts a fresh run like reset().
+  void set_saved_map(std::shared_ptr<const SavedMapStructure> saved);
+  const std::shared_ptr<const SavedMapStructure>& saved_map() const { return saved_; }
 
   // The frame of scan `index` of `log`. `keep_going(done, total)` is called every few scans of
   // a long catch-up; returning false stops it (then nullptr is returned; the state stays
@@ -56,6 +63,7 @@ class PipelineRunner {
 
  private:
   std::shared_ptr<const Frame> recent(int index) const;
+  void fresh_pipeline();  // a new pipeline with params_ (and saved_)
   void restore_before(int index);
 
   Params params_;
@@ -65,6 +73,7 @@ class PipelineRunner {
   int64_t steps_total_ = 0;
   std::shared_ptr<RunHistory> history_ = std::make_shared<RunHistory>();
   std::shared_ptr<const Truth> truth_;
+  std::shared_ptr<const SavedMapStructure> saved_;
   std::unique_ptr<VehicleDetector> scorer_;  // built on first use with params_
 };
 

@@ -179,7 +179,21 @@ void PipelineWorker::flush_params() {
   if (!rerun_pending_) return;
   rerun_pending_ = false;
   runner_.reset(pipeline_params());
+  // The structure's distance field follows the scan-matching options.
+  if (reference_points_) runner_.set_saved_map(reference_structure());
   if (current_ >= 0) advance_to(current_);
+}
+
+void PipelineWorker::set_reference(std::shared_ptr<const std::vector<Eigen::Vector2d>> structure) {
+  reference_points_ = std::move(structure);
+  runner_.set_saved_map(reference_structure());
+  if (!log_.records.empty()) advance_to(std::max(current_, 0));
+}
+
+std::shared_ptr<const SavedMapStructure> PipelineWorker::reference_structure() const {
+  if (!reference_points_ || reference_points_->empty()) return nullptr;
+  // The reference's origin is the start, as `parkmap run --map` without --initial-pose.
+  return saved_map_structure(*reference_points_, Pose2(), pipeline_params().scanmatch);
 }
 
 VehicleMap PipelineWorker::build_map() {

@@ -63,6 +63,11 @@ class PipelineWorker : public QObject {
   // (or NAME.log.gz) by itself. Emits truth_loaded, or truth_failed naming the file.
   void load_truth(const QString& path);
   void push_record(ScanRecord record);
+  // File > Open reference map (issue 20): tracks every run from now on in the reference map's
+  // structure (world frame of the reference; null: stop tracking), from its origin as
+  // `parkmap run --map` does, and re-runs the log to the scan on screen. The structure is built
+  // with the current scan-matching options (again after each parameter re-run).
+  void set_reference(std::shared_ptr<const std::vector<Eigen::Vector2d>> structure);
 
   void seek(int index);
   void step(int delta);
@@ -110,6 +115,8 @@ class PipelineWorker : public QObject {
   std::shared_ptr<const Detection> inspect(const LaserScan& scan);
   // params_ with pipeline.landmarks = -1 ("what the source suggests") resolved for log_.
   Params pipeline_params() const;
+  // The reference's structure for the pipeline (null without one, or when it has no points).
+  std::shared_ptr<const SavedMapStructure> reference_structure() const;
   double wall_s() const { return static_cast<double>(wall_.nsecsElapsed()) * 1e-9; }
 
   std::shared_ptr<FrameMailbox> mailbox_;
@@ -135,6 +142,7 @@ class PipelineWorker : public QObject {
   std::shared_ptr<const Trajectory> refined_trajectory_;
   std::shared_ptr<const Truth> truth_;
   QString truth_name_;
+  std::shared_ptr<const std::vector<Eigen::Vector2d>> reference_points_;
 };
 
 // NAME.truth.json beside NAME.log, NAME.log.gz or NAME.gz (empty when there is none).

@@ -5,11 +5,18 @@
 
 #include "core/io/grid_files.h"
 #include "core/io/map_json.h"
+#include "core/io/saved_structure_files.h"
 
 namespace parkmap::studio {
 
-ReferenceMap::ReferenceMap(VehicleMap map, std::optional<GridMap> grid, std::string what)
-    : map_(std::move(map)), grid_(std::move(grid)), what_(std::move(what)) {}
+ReferenceMap::ReferenceMap(VehicleMap map, std::optional<GridMap> grid, std::string what,
+                           std::shared_ptr<const std::vector<Eigen::Vector2d>> structure,
+                           std::string structure_from)
+    : map_(std::move(map)),
+      grid_(std::move(grid)),
+      what_(std::move(what)),
+      structure_(std::move(structure)),
+      structure_from_(std::move(structure_from)) {}
 
 ReferenceMap ReferenceMap::load(const std::string& map_path) {
   VehicleMap map = load_map_file(map_path);
@@ -17,7 +24,16 @@ ReferenceMap ReferenceMap::load(const std::string& map_path) {
   const std::filesystem::path yaml = std::filesystem::path(map_path).parent_path() / "grid.yaml";
   std::optional<GridMap> grid;
   if (std::filesystem::exists(yaml)) grid = load_grid_files(yaml.string());
-  return ReferenceMap(std::move(map), std::move(grid), map_path);
+  // What `parkmap run --map` localises against (saved_map_args.cpp's rule); a map without it
+  // is still compared, in the run's own frame.
+  std::shared_ptr<const std::vector<Eigen::Vector2d>> structure;
+  std::string from;
+  if (auto s = load_saved_structure(map_path); s && !s->points.empty()) {
+    structure = std::make_shared<const std::vector<Eigen::Vector2d>>(std::move(s->points));
+    from = s->from;
+  }
+  return ReferenceMap(std::move(map), std::move(grid), map_path, std::move(structure),
+                      std::move(from));
 }
 
 ReferenceComparison ReferenceMap::compare(const VehicleMap& b, const GridMap* grid_b,

@@ -4,11 +4,14 @@
 // what changed (core/revisit/map_diff.h, as `parkmap diff A B`) and the bays with their state
 // for B (core/revisit/bays.h over A and B, as `parkmap bays A B`). No Qt: the comparison runs on
 // a worker thread and hands the UI an immutable ReferenceComparison.
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/geometry/pose2.h"
 #include "core/grid/grid_map.h"
 #include "core/mapping/vehicle_map.h"
 #include "core/revisit/bays.h"
@@ -26,6 +29,10 @@ struct ReferenceComparison {
   std::shared_ptr<const BayLayout> bays;
   std::string bays_error;
   bool grid_b = false;  // B had a grid (without one, A's unmatched vehicles are unobserved)
+  // The run->reference transform B's vehicles were moved by before the comparison (the live
+  // tracking of a second visit in A, Frame::saved_tracking); nullopt: B was compared as given
+  // (already in A's frame: the refined map of a localised run, or no tracking).
+  std::optional<Pose2> moved_by;
   std::array<int, kChangeKinds> changes{};  // by Change, zero without a diff
   int bays_occupied = 0, bays_free = 0, bays_unknown = 0;
   // The map compared (identity only, never dereferenced; set by ReferenceSession): which of
@@ -37,20 +44,30 @@ struct ReferenceComparison {
 class ReferenceMap {
  public:
   // `grid` null: A has no grid (B's unmatched vehicles are then all unobserved). `what` names
-  // A in errors (its path).
-  ReferenceMap(VehicleMap map, std::optional<GridMap> grid, std::string what);
-  // Loads map.json at `map_path` and the grid.yaml beside it when there is one. Throws
-  // InputError naming the file on bad input.
+  // A in errors (its path). `structure`: what A's run saw (world frame), for tracking a second
+  // visit in A; null: none (no live localisation).
+  ReferenceMap(VehicleMap map, std::optional<GridMap> grid, std::string what,
+               std::shared_ptr<const std::vector<Eigen::Vector2d>> structure = nullptr,
+               std::string structure_from = "");
+  // Loads map.json at `map_path`, the grid.yaml beside it when there is one and the structure
+  // `parkmap run --map` localises against (core/io/saved_structure_files.h: structure.csv, else
+  // the grid's occupied cells). Throws InputError naming the file on bad input.
   static ReferenceMap load(const std::string& map_path);
 
   const VehicleMap& map() const { return map_; }
   const GridMap* grid() const { return grid_ ? &*grid_ : nullptr; }
   const std::string& what() const { return what_; }
+  // A's structure (null: none beside map.json) and the file it came from.
+  const std::shared_ptr<const std::vector<Eigen::Vector2d>>& structure() const {
+    return structure_;
+  }
+  const std::string& structure_from() const { return structure_from_; }
 
   // Compares with the current map `b` (world frame shared with A: the second visit run from
-  // A's start) and its grid `grid_b` (null before the log's last scan: then every vehicle of A
-  // without a match is unobserved, as in `parkmap diff` without B's grid). Never throws on the
-  // maps' content: refusals land in diff_error / bays_error. Thread-safe (const).
+  // A's start, or moved into A's frame by the caller) and its grid `grid_b` (null before the log's
+  // last scan: then every vehicle of A without a match is unobserved, as in `parkmap diff` without
+  // B's grid). Never throws on the maps' content: refusals land in diff_error / bays_error.
+  // Thread-safe (const).
   ReferenceComparison compare(const VehicleMap& b, const GridMap* grid_b,
                               const std::string& what_b = "current map") const;
 
@@ -58,6 +75,8 @@ class ReferenceMap {
   VehicleMap map_;
   std::optional<GridMap> grid_;
   std::string what_;
+  std::shared_ptr<const std::vector<Eigen::Vector2d>> structure_;
+  std::string structure_from_;
 };
 
 }  // namespace parkmap::studio

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "core/mapping/moved_map.h"
+
 namespace parkmap::studio {
 
 ReferenceSession::ReferenceSession(std::shared_ptr<const ReferenceMap> reference,
@@ -21,12 +23,14 @@ ReferenceSession::~ReferenceSession() {
 }
 
 uint64_t ReferenceSession::submit(std::shared_ptr<const VehicleMap> map,
-                                  std::shared_ptr<const GridMap> grid) {
+                                  std::shared_ptr<const GridMap> grid,
+                                  std::optional<Pose2> moved_by) {
   uint64_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     map_ = std::move(map);
     grid_ = std::move(grid);
+    moved_by_ = moved_by;
     generation = ++generation_;
   }
   wake_.notify_all();
@@ -47,12 +51,21 @@ void ReferenceSession::run() {
     if (wake_.wait_until(lock, last + period, [this] { return stop_; })) return;
     auto map = std::move(map_);
     auto grid = std::move(grid_);
+    const std::optional<Pose2> moved_by = moved_by_;
     map_ = nullptr;
     grid_ = nullptr;
     const uint64_t generation = generation_;
     lock.unlock();
     last = Clock::now();
-    auto result = std::make_shared<ReferenceComparison>(reference_->compare(*map, grid.get()));
+    std::shared_ptr<ReferenceComparison> result;
+    if (moved_by) {
+      // The live map in the reference frame: a copy (the frames share the original).
+      result = std::make_shared<ReferenceComparison>(
+          reference_->compare(moved_map(*map, *moved_by), grid.get()));
+    } else {
+      result = std::make_shared<ReferenceComparison>(reference_->compare(*map, grid.get()));
+    }
+    result->moved_by = moved_by;
     result->map_b = map.get();
     on_result_(std::move(result), generation);
     lock.lock();

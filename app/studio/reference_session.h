@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "app/studio/reference_map.h"
@@ -27,9 +28,12 @@ class ReferenceSession {
   ReferenceSession& operator=(const ReferenceSession&) = delete;
 
   const ReferenceMap& reference() const { return *reference_; }
-  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started.
-  // Thread-safe. Returns its generation (increasing from 1).
-  uint64_t submit(std::shared_ptr<const VehicleMap> map, std::shared_ptr<const GridMap> grid);
+  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started; its
+  // vehicles moved by `moved_by` first when given (run frame -> the reference's: the live
+  // tracking's transform; the grid is then null or already in the reference frame). Thread-safe.
+  // Returns its generation (increasing from 1).
+  uint64_t submit(std::shared_ptr<const VehicleMap> map, std::shared_ptr<const GridMap> grid,
+                  std::optional<Pose2> moved_by = std::nullopt);
 
  private:
   void run();
@@ -41,6 +45,7 @@ class ReferenceSession {
   std::condition_variable wake_;
   std::shared_ptr<const VehicleMap> map_;  // the pending submission (null: none)
   std::shared_ptr<const GridMap> grid_;
+  std::optional<Pose2> moved_by_;
   uint64_t generation_ = 0;
   bool stop_ = false;
   std::thread thread_;  // last: started once the members above exist
