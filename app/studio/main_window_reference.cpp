@@ -93,11 +93,11 @@ void MainWindow::submit_reference(const StudioFrame& frame) {
     return;
   }
   const Frame& f = *frame.pipeline;
-  // The live merge is in the run's frame: moved into the reference's by the tracking's latest
-  // transform. The refined map of the last scan (map_trajectory) of a tracked run is already
+  // The live merge is in the run's frame: moved into the reference's by the tracking's
+  // transforms. The refined map of the last scan (map_trajectory) of a tracked run is already
   // in the reference's frame (the refinement localised it, as `parkmap run --map`).
-  std::optional<Pose2> moved_by;
-  if (f.saved_tracking && !frame.map_trajectory) moved_by = f.saved_tracking->run_to_saved;
+  SharedPath moved_along;
+  if (f.saved_tracking && !frame.map_trajectory) moved_along = f.saved_transforms;
   const int used = f.saved_tracking ? f.saved_tracking->used : -1;
   // A new merged map every few scans, the refined one and its grid on the last scan, and a new
   // transform with each match the tracker used.
@@ -106,7 +106,7 @@ void MainWindow::submit_reference(const StudioFrame& frame) {
   reference_map_ = f.map.get();
   reference_grid_ = f.grid.get();
   reference_used_ = used;
-  reference_->submit(f.map, f.grid, moved_by);
+  reference_->submit(f.map, f.grid, std::move(moved_along));
 }
 
 void MainWindow::show_reference(std::shared_ptr<const ReferenceComparison> comparison) {
@@ -115,7 +115,8 @@ void MainWindow::show_reference(std::shared_ptr<const ReferenceComparison> compa
   if (!reference_ || !reference_map_) return;
   comparison_ = std::move(comparison);
   // The scene draws the live run in its own frame: the reference's layers are moved back into
-  // it (by the inverse of the transform the map was compared with), so the two line up.
+  // it by the inverse of the latest transform, so they line up with the scan and the vehicles
+  // around the robot now (the map's older parts carry their older drift).
   const Pose2 to_scene = comparison_->moved_by ? comparison_->moved_by->inverse() : Pose2();
   PolyBuilder changes;
   if (comparison_->diff) {

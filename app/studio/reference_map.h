@@ -29,9 +29,10 @@ struct ReferenceComparison {
   std::shared_ptr<const BayLayout> bays;
   std::string bays_error;
   bool grid_b = false;  // B had a grid (without one, A's unmatched vehicles are unobserved)
-  // The run->reference transform B's vehicles were moved by before the comparison (the live
-  // tracking of a second visit in A, Frame::saved_tracking); nullopt: B was compared as given
-  // (already in A's frame: the refined map of a localised run, or no tracking).
+  // The latest run->reference transform of the live tracking B's vehicles were moved by before
+  // the comparison (each by the transform of its own time, ReferenceSession::submit); nullopt:
+  // B was compared as given (already in A's frame: the refined map of a localised run, or no
+  // tracking).
   std::optional<Pose2> moved_by;
   std::array<int, kChangeKinds> changes{};  // by Change, zero without a diff
   int bays_occupied = 0, bays_free = 0, bays_unknown = 0;

@@ -23,14 +23,13 @@ ReferenceSession::~ReferenceSession() {
 }
 
 uint64_t ReferenceSession::submit(std::shared_ptr<const VehicleMap> map,
-                                  std::shared_ptr<const GridMap> grid,
-                                  std::optional<Pose2> moved_by) {
+                                  std::shared_ptr<const GridMap> grid, SharedPath moved_along) {
   uint64_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     map_ = std::move(map);
     grid_ = std::move(grid);
-    moved_by_ = moved_by;
+    moved_along_ = std::move(moved_along);
     generation = ++generation_;
   }
   wake_.notify_all();
@@ -51,21 +50,22 @@ void ReferenceSession::run() {
     if (wake_.wait_until(lock, last + period, [this] { return stop_; })) return;
     auto map = std::move(map_);
     auto grid = std::move(grid_);
-    const std::optional<Pose2> moved_by = moved_by_;
+    const SharedPath moved_along = std::move(moved_along_);
+    moved_along_ = SharedPath();
     map_ = nullptr;
     grid_ = nullptr;
     const uint64_t generation = generation_;
     lock.unlock();
     last = Clock::now();
     std::shared_ptr<ReferenceComparison> result;
-    if (moved_by) {
+    if (!moved_along.empty()) {
       // The live map in the reference frame: a copy (the frames share the original).
       result = std::make_shared<ReferenceComparison>(
-          reference_->compare(moved_map(*map, *moved_by), grid.get()));
+          reference_->compare(moved_map_along(*map, moved_along.to_trajectory()), grid.get()));
+      result->moved_by = moved_along.back().pose;
     } else {
       result = std::make_shared<ReferenceComparison>(reference_->compare(*map, grid.get()));
     }
-    result->moved_by = moved_by;
     result->map_b = map.get();
     on_result_(std::move(result), generation);
     lock.lock();

@@ -9,10 +9,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <thread>
 
 #include "app/studio/reference_map.h"
+#include "core/slam/shared_path.h"
 
 namespace parkmap::studio {
 
@@ -28,12 +28,13 @@ class ReferenceSession {
   ReferenceSession& operator=(const ReferenceSession&) = delete;
 
   const ReferenceMap& reference() const { return *reference_; }
-  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started; its
-  // vehicles moved by `moved_by` first when given (run frame -> the reference's: the live
-  // tracking's transform; the grid is then null or already in the reference frame). Thread-safe.
-  // Returns its generation (increasing from 1).
+  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started. With
+  // `moved_along` (the live tracking's run->reference transforms, Frame::saved_transforms) the
+  // vehicles are moved into the reference's frame first, each by the transform of its time
+  // (moved_map_along; the grid is then null or already in the reference frame); empty: compared
+  // as given. Thread-safe. Returns its generation (increasing from 1).
   uint64_t submit(std::shared_ptr<const VehicleMap> map, std::shared_ptr<const GridMap> grid,
-                  std::optional<Pose2> moved_by = std::nullopt);
+                  SharedPath moved_along = {});
 
  private:
   void run();
@@ -45,7 +46,7 @@ class ReferenceSession {
   std::condition_variable wake_;
   std::shared_ptr<const VehicleMap> map_;  // the pending submission (null: none)
   std::shared_ptr<const GridMap> grid_;
-  std::optional<Pose2> moved_by_;
+  SharedPath moved_along_;
   uint64_t generation_ = 0;
   bool stop_ = false;
   std::thread thread_;  // last: started once the members above exist

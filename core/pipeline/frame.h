@@ -95,6 +95,9 @@ struct Frame {
   // A later visit tracked live in a saved map (Pipeline::localise_in with track_live): the
   // tracker after the last update step up to this scan; nullopt otherwise and before the first.
   std::optional<MapTracking> saved_tracking;
+  // Its run->saved transform after every tracked step so far (t_s: the step's scan time);
+  // empty without tracking.
+  SharedPath saved_transforms;
 
   SharedPath mean_trajectory;  // weighted mean pose at every scan so far
   SharedPath best_trajectory;  // the best particle's path (its ancestry) so far

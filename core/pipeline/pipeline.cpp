@@ -255,7 +255,10 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   frame->map_index = map_index_;
   frame->scan_link = scan_link_;
   frame->rejected_links = rejected_links_;
-  if (tracker_ && tracker_->started()) frame->saved_tracking = tracker_->tracking();
+  if (tracker_ && tracker_->started()) {
+    frame->saved_tracking = tracker_->tracking();
+    frame->saved_transforms = saved_transforms_;
+  }
   frame->mean_trajectory = mean_trajectory_;
   frame->best_trajectory = slam_.best().path;
   frame->timings.total_ms = detect_ms + ms_since(t_start);

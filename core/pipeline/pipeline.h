@@ -58,8 +58,9 @@ class Pipeline {
   // the run's own frame (first pose at the origin). Needs mapping.refine_scan_links (the steps'
   // scan points). With `track_live` (and a known saved->initial_pose) every new update step is
   // also tracked through the saved structure as it comes (OnlineMapLocaliser, from the step's
-  // mean pose and scan points): each Frame then carries the tracking (Frame::saved_tracking),
-  // whose run->saved transform places the live map in the saved frame (the studio).
+  // mean pose and scan points): each Frame then carries the tracking (Frame::saved_tracking)
+  // and its run->saved transforms so far (Frame::saved_transforms), which place the live map
+  // in the saved frame (the studio).
   void localise_in(std::shared_ptr<const SavedMapStructure> saved, bool track_live = false);
 
   const Params& params() const { return params_; }
@@ -130,6 +131,8 @@ class Pipeline {
   RefinementSteps steps_;
   std::shared_ptr<const SavedMapStructure> saved_;  // a saved map to localise in (issue 20)
   std::optional<OnlineMapLocaliser> tracker_;       // its live tracking (localise_in)
+  SharedPath saved_transforms_;                     // its transform after each tracked step
+  Pose2 tracked_path_;  // the tracking's dead reckoning at the last step (record_step)
 };
 
 }  // namespace parkmap

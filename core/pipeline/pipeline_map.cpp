@@ -166,17 +166,33 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   append_refinement_step(steps_, std::move(s), params_.slam, params_.mapping);
   // Not folded into the previous keyframe: the next link starts from this step.
   if (scan_links_ && steps_.back()->scan == index) scan_links_->kept();
-  // A new step (not folded into a keyframe) is tracked live from the filter's mean pose now.
+  // A new step (not folded into a keyframe) is tracked live: placed by the filter's mean pose
+  // now (what the live map is built along), predicted along the motion factors' dead reckoning
+  // (the scan link, else the odometry, else the mean pose's motion), as localise_steps does
+  // along their path.
   if (tracker_ && steps_.size() > before) {
     const auto t0 = std::chrono::steady_clock::now();
-    tracker_->step(mean_trajectory_.back().pose, steps_.back()->scan_points.get(), *saved_);
+    const RefinementStep& now = *steps_.back();
+    const Pose2& mean = mean_trajectory_.back().pose;
+    if (before == 0) {
+      tracked_path_ = mean;
+    } else if (now.scan_link) {
+      tracked_path_ = tracked_path_ * now.scan_link->delta;
+    } else if (now.linked && steps_[before - 1]->odometry && now.odometry) {
+      tracked_path_ = tracked_path_ * steps_[before - 1]->odometry->between(*now.odometry);
+    } else {
+      tracked_path_ = tracked_path_ * tracker_->tracking().run_pose.between(mean);
+    }
+    tracker_->step(mean, tracked_path_, now.scan_points.get(), *saved_);
     tracker_->set_step_ms(ms_since(t0));
+    saved_transforms_.push_back({scan.t_s, tracker_->tracking().run_to_saved});
   }
 }
 
 void Pipeline::localise_in(std::shared_ptr<const SavedMapStructure> saved, bool track_live) {
   saved_ = std::move(saved);
   tracker_.reset();
+  saved_transforms_ = SharedPath();
   if (saved_ && track_live && saved_->initial_pose)
     tracker_.emplace(*saved_->initial_pose, params_.scanmatch, params_.slam, params_.revisit);
 }

@@ -12,7 +12,7 @@ MapLocalisation localise_steps(const RefinementSteps& steps, const std::vector<P
   // `path` is already in the saved frame: the tracker starts from path[0] itself.
   OnlineMapLocaliser tracker(Pose2(), options, slam, revisit);
   for (size_t i = 0; i < steps.size(); ++i) {
-    MapTrackingStep s = tracker.step(path[i], steps[i]->scan_points.get(), saved);
+    MapTrackingStep s = tracker.step(path[i], path[i], steps[i]->scan_points.get(), saved);
     if (s.prior) {
       s.prior->step = static_cast<int>(i);
       out.priors.push_back(*s.prior);

@@ -13,8 +13,8 @@ OnlineMapLocaliser::OnlineMapLocaliser(const Pose2& run_to_saved, const ScanMatc
                                        const MapLocalisationOptions& revisit)
     : options_(options), slam_(slam), revisit_(revisit), start_(run_to_saved) {}
 
-MapTrackingStep OnlineMapLocaliser::step(const Pose2& run_pose, const ScanPoints* points,
-                                         const SavedMapStructure& saved) {
+MapTrackingStep OnlineMapLocaliser::step(const Pose2& run_pose, const Pose2& path_pose,
+                                         const ScanPoints* points, const SavedMapStructure& saved) {
   MapTrackingStep out;
   // The estimate as a motion from the world origin: compose_motion and fuse_motions then do the
   // EKF's prediction and update in the world frame.
@@ -23,11 +23,12 @@ MapTrackingStep OnlineMapLocaliser::step(const Pose2& run_pose, const ScanPoints
     state_.estimate = {start_ * run_pose, Eigen::Vector3d(s * s, s * s, r * r).asDiagonal()};
     started_ = true;
   } else {
-    const Pose2 u = state_.run_pose.between(run_pose);
+    const Pose2 u = path_pose_.between(path_pose);
     state_.estimate =
         compose_motion(state_.estimate, {u, odometry_motion_prior(Pose2(), u, slam_).cov});
   }
   state_.run_pose = run_pose;
+  path_pose_ = path_pose;
   if (points) {
     ++state_.steps;
     ++state_.steps_since_fix;

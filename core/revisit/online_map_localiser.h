@@ -49,12 +49,15 @@ class OnlineMapLocaliser {
   OnlineMapLocaliser(const Pose2& run_to_saved, const ScanMatchOptions& options,
                      const SlamOptions& slam, const MapLocalisationOptions& revisit);
 
-  // The next step: `run_pose` in the run's frame (the prediction is the relative motion from
-  // the previous step's, with the odometry model's noise, slam.odom_noise_*), `points` its scan
-  // in the robot frame (null: predicted only), matched against `saved.structure` from the
-  // prediction; an accepted match within revisit.gate_chi2 updates the estimate. Not
-  // thread-safe; copies are independent.
-  MapTrackingStep step(const Pose2& run_pose, const ScanPoints* points,
+  // The next step: `run_pose` in the run's frame (what the transform is made from) and
+  // `path_pose` the step's pose along a smooth path of the run (any frame: the motion factors'
+  // dead reckoning, the scan links or the odometry), whose relative motion from the previous
+  // step's is the prediction, with the odometry model's noise of it (slam.odom_noise_*): a
+  // particle filter's mean pose jumps at resampling, and each jump would move the prediction.
+  // `points` is the step's scan in the robot frame (null: predicted only), matched against
+  // `saved.structure` from the prediction; an accepted match within revisit.gate_chi2 updates
+  // the estimate. Not thread-safe; copies are independent.
+  MapTrackingStep step(const Pose2& run_pose, const Pose2& path_pose, const ScanPoints* points,
                        const SavedMapStructure& saved);
 
   const MapTracking& tracking() const { return state_; }
@@ -68,6 +71,7 @@ class OnlineMapLocaliser {
   MapLocalisationOptions revisit_;
   Pose2 start_;
   bool started_ = false;
+  Pose2 path_pose_;  // the last step's path_pose
   double score_sum_ = 0.0;
   MapTracking state_;
 };

@@ -29,5 +29,26 @@ TEST(MovedMap, MovesPosesAndTurnsCovariances) {
   EXPECT_DOUBLE_EQ(out.trajectory[0].t_s, 0.5);
 }
 
+// Each vehicle takes the transform nearest the middle of its sightings.
+TEST(MovedMap, AlongTransformsMovesEachVehicleByItsTime) {
+  VehicleMap map;
+  MapVehicle early, late;
+  early.pose = Pose2(1.0, 0.0, 0.0);
+  early.first_seen_s = 0.0;
+  early.last_seen_s = 2.0;  // middle 1.0
+  late.pose = Pose2(5.0, 0.0, 0.0);
+  late.first_seen_s = 8.0;
+  late.last_seen_s = 12.0;  // middle 10.0, after the last transform
+  map.vehicles = {early, late};
+  const Trajectory transforms = {
+      {0.0, Pose2(0.0, 0.0, 0.0)}, {1.2, Pose2(0.5, 0.0, 0.0)}, {6.0, Pose2(0.0, 2.0, 0.0)}};
+  const VehicleMap out = moved_map_along(map, transforms);
+  EXPECT_NEAR(out.vehicles[0].pose.x, 1.5, 1e-12);  // 1.2 is nearer 1.0 than 0.0
+  EXPECT_NEAR(out.vehicles[0].pose.y, 0.0, 1e-12);
+  EXPECT_NEAR(out.vehicles[1].pose.x, 5.0, 1e-12);
+  EXPECT_NEAR(out.vehicles[1].pose.y, 2.0, 1e-12);
+  EXPECT_NEAR(moved_map_along(map, {}).vehicles[1].pose.x, 5.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace parkmap

@@ -113,11 +113,25 @@ TEST_F(OnlineMapLocaliserTest, EndsWhereLocaliseStepsEnds) {
   while (auto r = source->next()) f = p.step(r->scan, r->odometry);
   ASSERT_TRUE(f && f->saved_tracking);
   const MapTracking& t = *f->saved_tracking;
-  // The same steps from the same poses (the mean pose at each step's scan), as one batch.
+  // The same steps along the same dead reckoning (the scan link, else the odometry, else the
+  // mean pose's motion: Pipeline::record_step's rule, composed in the same order) from the
+  // first step's mean pose, as one batch.
   const RefinementSteps& steps = p.refinement_steps();
   const Trajectory mean = p.mean_trajectory().to_trajectory();
   std::vector<Pose2> path;
-  for (const auto& s : steps) path.push_back(mean[static_cast<size_t>(s->scan)].pose);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const RefinementStep& s = *steps[i];
+    const Pose2 at = mean[static_cast<size_t>(s.scan)].pose;
+    if (i == 0) {
+      path.push_back(at);
+    } else if (s.scan_link) {
+      path.push_back(path.back() * s.scan_link->delta);
+    } else if (s.linked && steps[i - 1]->odometry && s.odometry) {
+      path.push_back(path.back() * steps[i - 1]->odometry->between(*s.odometry));
+    } else {
+      path.push_back(path.back() * mean[static_cast<size_t>(steps[i - 1]->scan)].pose.between(at));
+    }
+  }
   const Params params;
   const MapLocalisation batch =
       localise_steps(steps, path, *saved_, params.scanmatch, params.slam, params.revisit);
@@ -126,20 +140,18 @@ TEST_F(OnlineMapLocaliserTest, EndsWhereLocaliseStepsEnds) {
   EXPECT_EQ(batch.gated, t.gated);
   EXPECT_EQ(batch.mean_score, t.mean_score);
   ASSERT_FALSE(batch.priors.empty());
-  // The filter's last update is the batch's last prior fused with the same prediction: where
-  // the last step was used, its estimate lies within the match's own uncertainty of it.
-  if (t.steps_since_fix == 0) {
-    EXPECT_EQ(batch.priors.back().step, static_cast<int>(steps.size()) - 1);
-    EXPECT_LT(distance(batch.priors.back().pose, t.estimate.delta), 0.05);
-  }
+  ASSERT_EQ(t.steps_since_fix, 0);  // the last step was used: its prior is the last of both
+  EXPECT_EQ(batch.priors.back().step, static_cast<int>(steps.size()) - 1);
+  // The filter's estimate after fusing that prior lies within the match's spread of it.
+  EXPECT_LT(distance(batch.priors.back().pose, t.estimate.delta), 0.02);
 }
 
 // Without points a step is only predicted: the counts stay, the pose follows the run's motion.
 TEST_F(OnlineMapLocaliserTest, AStepWithoutPointsIsPredictedOnly) {
   const Params params;
   OnlineMapLocaliser tracker(Pose2(1.0, 2.0, 0.5), params.scanmatch, params.slam, params.revisit);
-  tracker.step(Pose2(), nullptr, *saved_);
-  tracker.step(Pose2(1.0, 0.0, 0.0), nullptr, *saved_);
+  tracker.step(Pose2(), Pose2(), nullptr, *saved_);
+  tracker.step(Pose2(1.0, 0.0, 0.0), Pose2(1.0, 0.0, 0.0), nullptr, *saved_);
   const MapTracking& t = tracker.tracking();
   EXPECT_EQ(t.steps, 0);
   EXPECT_EQ(t.used, 0);

@@ -1,0 +1,166 @@
+// A revisit localised live in the reference map under Xvfb (issue 20 item 4): a first visit of
+// the simulated garage mapped by the real `parkmap run`, its revisit (churn 0.3) simulated with
+// an odometry that turns 0.004 rad too much per metre (13 times the default). Played in the studio
+// against the first map: mid-log the tracking's run->reference transform puts the drifting run back
+// on its truth, and at the last scan the changes are those of `parkmap diff A/map.json B/map.json`
+// with B = `parkmap run LOG2 --map A/map.json`. The old comparison in the run's own frame (B =
+// `parkmap run LOG2`) counts otherwise.
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "app/studio/main_window.h"
+#include "app/studio/reference_map.h"
+#include "app/studio/screenshot.h"
+#include "core/mapping/moved_map.h"
+#include "core/sim/truth.h"
+#include "tests/app/studio/studio_test_helpers.h"
+#include "tests/test_paths.h"
+#include "tests/widgets/gui_test_env.h"
+#include "widgets/stats_view.h"
+
+namespace parkmap::studio {
+namespace {
+
+QString parkmap_cli(const QStringList& args) {
+  QProcess p;
+  p.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"), args);
+  EXPECT_TRUE(p.waitForFinished(180000));
+  EXPECT_EQ(p.exitCode(), 0) << args.join(' ').toStdString() << ": "
+                             << p.readAllStandardError().toStdString();
+  return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+// `parkmap diff`'s summary line, in Change order (unchanged moved left arrived unobserved).
+std::array<int, kChangeKinds> diff_counts(const QString& out) {
+  std::array<int, kChangeKinds> n{};
+  const char* names[] = {"unchanged", "moved", "left", "arrived", "unobserved"};
+  for (int k = 0; k < kChangeKinds; ++k) {
+    const auto m = QRegularExpression(QStringLiteral("%1=(\\d+)").arg(names[k])).match(out);
+    EXPECT_TRUE(m.hasMatch()) << out.toStdString();
+    n[static_cast<size_t>(k)] = m.captured(1).toInt();
+  }
+  return n;
+}
+
+Change change_of(int k) { return static_cast<Change>(k); }
+
+using test::wait_until;
+
+TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
+  PARKMAP_REQUIRE_DISPLAY();
+  const QString dir = QString::fromStdString(test::temp_dir("main_window_localise"));
+  const QString scans = QStringLiteral("1500");
+  parkmap_cli({"simulate", "--preset", "garage", "--seed", "1", "--scans", scans, "--out",
+               dir + "/v1.log", "--truth", dir + "/v1.truth.json"});
+  parkmap_cli({"run", dir + "/v1.log", "--out", dir + "/v1"});
+  {
+    QFile f(dir + "/drift.json");
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"odom_yaw_bias_rad_per_m": 0.004})");
+  }
+  parkmap_cli({"simulate", "--preset", "garage", "--seed", "2", "--scans", scans, "--sim-options",
+               dir + "/drift.json", "--revisit-of", dir + "/v1.truth.json", "--churn", "0.3",
+               "--out", dir + "/v2.log", "--truth", dir + "/v2.truth.json"});
+  parkmap_cli({"run", dir + "/v2.log", "--map", dir + "/v1/map.json", "--out", dir + "/v2"});
+  parkmap_cli({"run", dir + "/v2.log", "--out", dir + "/v2-alone"});
+  const auto localised = diff_counts(
+      parkmap_cli({"diff", dir + "/v1/map.json", dir + "/v2/map.json", "--out", dir + "/d"}));
+  const Truth truth = load_truth_file((dir + "/v2.truth.json").toStdString());
+
+  MainWindow w(false);
+  w.resize(1200, 800);
+  w.show();
+  w.open_log(dir + "/v2.log");
+  QString error;
+  ASSERT_TRUE(wait_for_frame(w, 0, 20000, &error)) << error.toStdString();
+  ASSERT_TRUE(w.open_reference_map(dir + "/v1/map.json"));
+  const auto compared_shown = [&] {
+    return w.reference_comparison() &&
+           w.reference_comparison()->map_b == w.shown_frame()->pipeline->map.get();
+  };
+
+  // Late in the log: the run's own pose has drifted off the truth; the tracking has not, and the
+  // live map was compared moved by its transform.
+  const int late = 1200;
+  w.seek(late);
+  ASSERT_TRUE(wait_for_frame(w, late, 60000, &error)) << error.toStdString();
+  ASSERT_TRUE(wait_until(compared_shown, 30.0));
+  const Frame& f = *w.shown_frame()->pipeline;
+  ASSERT_TRUE(f.saved_tracking.has_value());
+  const MapTracking& t = *f.saved_tracking;
+  const Pose2& at = truth.trajectory[static_cast<size_t>(late)].pose;
+  const double run_error = (f.mean_pose.translation() - at.translation()).norm();
+  const double tracked_error =
+      ((t.run_to_saved * f.mean_pose).translation() - at.translation()).norm();
+  std::printf("scan %d: run %.3f m off the truth, tracked %.3f m; %d/%d used, %.2f ms a step\n",
+              late, run_error, tracked_error, t.used, t.steps, t.step_ms);
+  EXPECT_GT(run_error, 1.0);
+  EXPECT_LT(tracked_error, 0.25);
+  const auto mid = w.reference_comparison();
+  ASSERT_TRUE(mid->moved_by.has_value());
+  EXPECT_GT(std::hypot(mid->moved_by->x, mid->moved_by->y), 0.5);
+  EXPECT_TRUE(w.stats_view()
+                  ->value("Localised")
+                  .startsWith(QStringLiteral("%1/%2, score").arg(t.used).arg(t.steps)))
+      << w.stats_view()->value("Localised").toStdString();
+  // The same map compared unmoved (the old behaviour) sees other changes.
+  const ReferenceMap ref = ReferenceMap::load((dir + "/v1/map.json").toStdString());
+  const ReferenceComparison unmoved = ref.compare(*f.map, nullptr);
+  const VehicleMap along = moved_map_along(*f.map, f.saved_transforms.to_trajectory());
+  for (size_t i = 0; i < f.map->vehicles.size(); ++i) {
+    const MapVehicle& v = f.map->vehicles[i];
+    double best = 1e9, best_moved = 1e9;
+    for (const MapVehicle& a : ref.map().vehicles) {
+      best = std::min(best, (a.pose.translation() - v.pose.translation()).norm());
+      best_moved = std::min(best_moved,
+                            (a.pose.translation() - along.vehicles[i].pose.translation()).norm());
+    }
+    std::printf("vehicle %d (%.1f-%.1f s): %.2f unmoved %.2f moved\n", v.id, v.first_seen_s,
+                v.last_seen_s, best, best_moved);
+  }
+  std::printf("A has %zu vehicles\n", ref.map().vehicles.size());
+  ASSERT_TRUE(mid->diff) << mid->diff_error;
+  std::printf("scan %d: unchanged %d moved %d (moved into the reference), unmoved: %s\n", late,
+              mid->count(Change::kUnchanged), mid->count(Change::kMoved),
+              unmoved.diff ? std::to_string(unmoved.count(Change::kUnchanged)).c_str()
+                           : unmoved.diff_error.c_str());
+  if (unmoved.diff) {
+    EXPECT_LT(unmoved.count(Change::kUnchanged), mid->count(Change::kUnchanged));
+  }
+
+  // The last scan: the refined map, localised in the reference as `parkmap run --map` does.
+  const int last = scans.toInt() - 1;
+  w.seek(last);
+  ASSERT_TRUE(wait_for_frame(w, last, 60000, &error)) << error.toStdString();
+  ASSERT_TRUE(w.shown_frame()->pipeline && w.shown_frame()->pipeline->grid);
+  ASSERT_TRUE(wait_until(compared_shown, 30.0));
+  const auto c = w.reference_comparison();
+  ASSERT_TRUE(c->diff) << c->diff_error;
+  EXPECT_FALSE(c->moved_by.has_value());
+  for (int k = 0; k < kChangeKinds; ++k)
+    EXPECT_EQ(c->count(change_of(k)), localised[static_cast<size_t>(k)]) << "change " << k;
+  // In the run's own frame (the studio before live localisation, or `parkmap run` without
+  // --map) the counts differ, or the diff refuses the pair.
+  QProcess alone;
+  alone.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"),
+              {"diff", dir + "/v1/map.json", dir + "/v2-alone/map.json", "--out", dir + "/d2"});
+  ASSERT_TRUE(alone.waitForFinished(60000));
+  const QString alone_out = QString::fromUtf8(alone.readAllStandardOutput());
+  std::printf("localised: unchanged=%d moved=%d left=%d arrived=%d unobserved=%d\nalone: %s%s\n",
+              localised[0], localised[1], localised[2], localised[3], localised[4],
+              alone_out.toStdString().c_str(), alone.readAllStandardError().toStdString().c_str());
+  if (alone.exitCode() == 0) {
+    EXPECT_NE(diff_counts(alone_out), localised);
+  } else {
+    EXPECT_EQ(alone.exitCode(), 2);  // refused: no common car park and frame shows
+  }
+}
+
+}  // namespace
+}  // namespace parkmap::studio
