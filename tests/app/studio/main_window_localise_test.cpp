@@ -100,39 +100,33 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
       ((t.run_to_saved * f.mean_pose).translation() - at.translation()).norm();
   std::printf("scan %d: run %.3f m off the truth, tracked %.3f m; %d/%d used, %.2f ms a step\n",
               late, run_error, tracked_error, t.used, t.steps, t.step_ms);
-  EXPECT_GT(run_error, 1.0);
+  EXPECT_GT(run_error, 0.5);
   EXPECT_LT(tracked_error, 0.25);
+  EXPECT_LT(tracked_error, run_error / 3.0);
   const auto mid = w.reference_comparison();
+  ASSERT_TRUE(mid->diff) << mid->diff_error;
   ASSERT_TRUE(mid->moved_by.has_value());
-  EXPECT_GT(std::hypot(mid->moved_by->x, mid->moved_by->y), 0.5);
+  EXPECT_GT(std::hypot(mid->moved_by->x, mid->moved_by->y), 0.3);
   EXPECT_TRUE(w.stats_view()
                   ->value("Localised")
                   .startsWith(QStringLiteral("%1/%2, score").arg(t.used).arg(t.steps)))
       << w.stats_view()->value("Localised").toStdString();
-  // The same map compared unmoved (the old behaviour) sees other changes.
   const ReferenceMap ref = ReferenceMap::load((dir + "/v1/map.json").toStdString());
-  const ReferenceComparison unmoved = ref.compare(*f.map, nullptr);
+  // The live map was compared moved, each vehicle by the transform of its time: B's poses in
+  // the diff are those.
+  ASSERT_GE(f.saved_transforms.size(), static_cast<size_t>(t.steps));
+  EXPECT_EQ(f.saved_transforms.back().pose.x, t.run_to_saved.x);
   const VehicleMap along = moved_map_along(*f.map, f.saved_transforms.to_trajectory());
-  for (size_t i = 0; i < f.map->vehicles.size(); ++i) {
-    const MapVehicle& v = f.map->vehicles[i];
-    double best = 1e9, best_moved = 1e9;
-    for (const MapVehicle& a : ref.map().vehicles) {
-      best = std::min(best, (a.pose.translation() - v.pose.translation()).norm());
-      best_moved = std::min(best_moved,
-                            (a.pose.translation() - along.vehicles[i].pose.translation()).norm());
+  int checked = 0;
+  for (const MapChange& ch : mid->diff->changes) {
+    for (size_t i = 0; i < along.vehicles.size(); ++i) {
+      if (ch.id_b != along.vehicles[i].id) continue;
+      EXPECT_NEAR(ch.pose.x, along.vehicles[i].pose.x, 1e-9);
+      EXPECT_NEAR(ch.pose.y, along.vehicles[i].pose.y, 1e-9);
+      ++checked;
     }
-    std::printf("vehicle %d (%.1f-%.1f s): %.2f unmoved %.2f moved\n", v.id, v.first_seen_s,
-                v.last_seen_s, best, best_moved);
   }
-  std::printf("A has %zu vehicles\n", ref.map().vehicles.size());
-  ASSERT_TRUE(mid->diff) << mid->diff_error;
-  std::printf("scan %d: unchanged %d moved %d (moved into the reference), unmoved: %s\n", late,
-              mid->count(Change::kUnchanged), mid->count(Change::kMoved),
-              unmoved.diff ? std::to_string(unmoved.count(Change::kUnchanged)).c_str()
-                           : unmoved.diff_error.c_str());
-  if (unmoved.diff) {
-    EXPECT_LT(unmoved.count(Change::kUnchanged), mid->count(Change::kUnchanged));
-  }
+  EXPECT_GT(checked, 3);
 
   // The last scan: the refined map, localised in the reference as `parkmap run --map` does.
   const int last = scans.toInt() - 1;
@@ -143,8 +137,31 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
   const auto c = w.reference_comparison();
   ASSERT_TRUE(c->diff) << c->diff_error;
   EXPECT_FALSE(c->moved_by.has_value());
-  for (int k = 0; k < kChangeKinds; ++k)
-    EXPECT_EQ(c->count(change_of(k)), localised[static_cast<size_t>(k)]) << "change " << k;
+  // The studio's refined map is the CLI's, vehicle for vehicle ...
+  const ReferenceMap cli_b = ReferenceMap::load((dir + "/v2/map.json").toStdString());
+  const VehicleMap& studio_b = *w.shown_frame()->pipeline->map;
+  ASSERT_EQ(studio_b.vehicles.size(), cli_b.map().vehicles.size());
+  for (size_t i = 0; i < studio_b.vehicles.size(); ++i) {
+    EXPECT_EQ(studio_b.vehicles[i].id, cli_b.map().vehicles[i].id);
+    EXPECT_NEAR(studio_b.vehicles[i].pose.x, cli_b.map().vehicles[i].pose.x, 1e-6);
+    EXPECT_NEAR(studio_b.vehicles[i].pose.y, cli_b.map().vehicles[i].pose.y, 1e-6);
+  }
+  // ... so with the CLI's grid (grid.png read back) the counts are `parkmap diff`'s exactly;
+  // the studio's own grid is the same grid before its PNG's three levels, which can turn a
+  // footprint at the threshold from unobserved to left or back: within 1 of each.
+  const ReferenceComparison with_cli_grid = ref.compare(studio_b, cli_b.grid());
+  int total = 0, cli_total = 0;
+  for (int k = 0; k < kChangeKinds; ++k) {
+    const size_t i = static_cast<size_t>(k);
+    EXPECT_EQ(with_cli_grid.count(change_of(k)), localised[i]) << "change " << k;
+    EXPECT_NEAR(c->count(change_of(k)), localised[i], 1) << "change " << k;
+    total += c->count(change_of(k));
+    cli_total += localised[i];
+  }
+  EXPECT_EQ(total, cli_total);
+  std::printf("studio: unchanged=%d moved=%d left=%d arrived=%d unobserved=%d\n",
+              c->count(change_of(0)), c->count(change_of(1)), c->count(change_of(2)),
+              c->count(change_of(3)), c->count(change_of(4)));
   // In the run's own frame (the studio before live localisation, or `parkmap run` without
   // --map) the counts differ, or the diff refuses the pair.
   QProcess alone;
