@@ -6,6 +6,8 @@
 
 #include <QSignalSpy>
 
+#include "core/io/log_open.h"
+#include "core/revisit/structure_points.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulated_log.h"
 #include "tests/app/studio/studio_test_helpers.h"
@@ -152,6 +154,48 @@ TEST(PipelineWorkerParams, SlamChangesRerunTheLogToTheScanShown) {
   EXPECT_EQ(f->pipeline->particles.size(), 9u);
   EXPECT_EQ(f->pipeline->index, 20);
   EXPECT_TRUE(f->detection_is_current);
+}
+
+}  // namespace
+}  // namespace parkmap::studio
+
+namespace parkmap::studio {
+namespace {
+
+// A live session (a serial scanner's records pushed as they come) with a reference map open:
+// the same tracking as a log's. The first visit of the garage replayed live against its own
+// structure is tracked at almost every step, with a transform close to the identity.
+TEST(PipelineWorkerReference, ALiveSessionIsTrackedInTheReference) {
+  const std::string dir = test::temp_dir("worker_reference");
+  SimOptions o;
+  o.scans = 300;
+  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
+  Pipeline first{Params{}};
+  for (auto source = open_log(dir + "/garage.log"); auto r = source->next();)
+    first.step(r->scan, r->odometry);
+  const VehicleMap map = first.build_map();
+  auto points = std::make_shared<const std::vector<Eigen::Vector2d>>(
+      structure_points(first.refinement_steps(), map.trajectory));
+
+  auto mailbox = std::make_shared<FrameMailbox>();
+  PipelineWorker w(mailbox);
+  w.open_live("live");
+  w.set_reference(points);
+  for (auto source = open_log(dir + "/garage.log"); auto r = source->next();)
+    w.push_record(std::move(*r));
+  w.seek(w.scan_count() - 1);
+  const auto last = mailbox->latest().first;
+  ASSERT_TRUE(last && last->pipeline && last->pipeline->saved_tracking);
+  const MapTracking& t = *last->pipeline->saved_tracking;
+  EXPECT_GT(t.steps, 10);
+  EXPECT_GT(t.used, 0.9 * t.steps) << t.used << " of " << t.steps;
+  EXPECT_LT(std::hypot(t.run_to_saved.x, t.run_to_saved.y), 0.1);
+  EXPECT_EQ(last->pipeline->saved_transforms.back().pose.x, t.run_to_saved.x);
+  // Without a reference the frames carry no tracking.
+  w.set_reference(nullptr);
+  w.seek(w.scan_count() - 2);
+  ASSERT_TRUE(mailbox->latest().first->pipeline);
+  EXPECT_FALSE(mailbox->latest().first->pipeline->saved_tracking.has_value());
 }
 
 }  // namespace
