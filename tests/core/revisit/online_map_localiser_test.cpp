@@ -48,16 +48,19 @@ class OnlineMapLocaliserTest : public ::testing::Test {
     auto source = open_log(dir_ + "/v1.log");
     while (auto r = source->next()) first.step(r->scan, r->odometry);
     const VehicleMap map = first.build_map();
+    path1_ = new Trajectory(map.trajectory);
     saved_ = saved_map_structure(structure_points(first.refinement_steps(), map.trajectory),
                                  Pose2(), Params{}.scanmatch);
   }
   static void TearDownTestSuite() {
     delete truth2_;
+    delete path1_;
     saved_.reset();
     fs::remove_all(dir_);
   }
   static inline std::string dir_;
   static inline Truth* truth2_ = nullptr;
+  static inline Trajectory* path1_ = nullptr;  // visit 1's refined path: the saved frame
   static inline std::shared_ptr<const SavedMapStructure> saved_;
 };
 
@@ -70,6 +73,7 @@ TEST_F(OnlineMapLocaliserTest, TrackingStaysOnTheTruthWhileTheRunDrifts) {
   p.localise_in(saved_, true);
   auto source = open_log(dir_ + "/v2.log");
   double worst_tracked = 0.0, last_run = 0.0, worst_transform = 0.0, sum2 = 0.0;
+  double worst_saved = 0.0, sum2_saved = 0.0;
   int n = 0;
   std::optional<MapTracking> last;
   while (auto r = source->next()) {
@@ -77,6 +81,10 @@ TEST_F(OnlineMapLocaliserTest, TrackingStaysOnTheTruthWhileTheRunDrifts) {
     if (!f->updated || !f->saved_tracking) continue;
     const MapTracking& t = *f->saved_tracking;
     const Pose2& truth = truth2_->trajectory[static_cast<size_t>(f->index)].pose;
+    // Both visits drive one path on one schedule: scan k of each is at one place.
+    const double s = distance(t.estimate.delta, (*path1_)[static_cast<size_t>(f->index)].pose);
+    worst_saved = std::max(worst_saved, s);
+    sum2_saved += s * s;
     const double e = distance(t.estimate.delta, truth);
     worst_tracked = std::max(worst_tracked, e);
     sum2 += e * e;
@@ -89,7 +97,11 @@ TEST_F(OnlineMapLocaliserTest, TrackingStaysOnTheTruthWhileTheRunDrifts) {
   ASSERT_TRUE(last.has_value());
   EXPECT_GT(last->steps, 40);
   EXPECT_GT(last->used, 0.8 * last->steps) << last->used << " of " << last->steps;
-  // The saved frame is visit 1's estimate (its own error against the truth is ~0.08 m).
+  // Against the saved frame (visit 1's estimate of the same places) ...
+  const double rms_saved = std::sqrt(sum2_saved / n);
+  EXPECT_LT(rms_saved, 0.05);
+  EXPECT_LT(worst_saved, 0.1);
+  // ... and the truth, which adds visit 1's own error (~0.08 m).
   const double rms = std::sqrt(sum2 / n);
   EXPECT_LT(rms, 0.1);
   EXPECT_LT(worst_tracked, 0.25);
@@ -100,9 +112,9 @@ TEST_F(OnlineMapLocaliserTest, TrackingStaysOnTheTruthWhileTheRunDrifts) {
                 std::abs(last->run_to_saved.theta) * 10.0,
             0.5);
   std::printf(
-      "tracked rms %.3f worst %.3f m, transform worst %.3f m, run at the end %.3f m, used %d of "
-      "%d, %.2f ms a step\n",
-      rms, worst_tracked, worst_transform, last_run, last->used, last->steps, last->step_ms);
+      "saved frame rms %.3f worst %.3f m; truth rms %.3f worst %.3f m; run at the end %.3f m; "
+      "used %d of %d; %.2f ms a step\n",
+      rms_saved, worst_saved, rms, worst_tracked, last_run, last->used, last->steps, last->step_ms);
 }
 
 TEST_F(OnlineMapLocaliserTest, EndsWhereLocaliseStepsEnds) {
