@@ -147,8 +147,9 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
     EXPECT_NEAR(studio_b.vehicles[i].pose.y, cli_b.map().vehicles[i].pose.y, 1e-6);
   }
   // ... so with the CLI's grid (grid.png read back) the counts are `parkmap diff`'s exactly;
-  // the studio's own grid is the same grid before its PNG's three levels, which can turn a
-  // footprint at the threshold from unobserved to left or back: within 1 of each.
+  // the studio builds its own grid from the update steps' surfaces (the log is in memory),
+  // `parkmap run` from every scan read again, which can turn a footprint near the threshold
+  // from unobserved to left or back: within 1 of each.
   const ReferenceComparison with_cli_grid = ref.compare(studio_b, cli_b.grid());
   int total = 0, cli_total = 0;
   for (int k = 0; k < kChangeKinds; ++k) {
