@@ -35,6 +35,49 @@ TEST(PipelineRunner, RandomAccessEqualsAStraightRun) {
   EXPECT_FALSE(runner.frame_at(log, -1));
 }
 
+// With a reference map's structure (the room's walls, sampled every 5 cm, in the log's frame)
+// every frame carries the tracking, and going back and forth (checkpoints) gives the tracking
+// of a straight run.
+TEST(PipelineRunner, TheTrackingInASavedMapSurvivesRandomAccess) {
+  const LoadedLog log = room_log(200);
+  std::vector<Eigen::Vector2d> walls;
+  for (double x = test::kRoomX0; x <= test::kRoomX1; x += 0.05) {
+    walls.emplace_back(x, test::kRoomY0);
+    walls.emplace_back(x, test::kRoomY1);
+  }
+  for (double y = test::kRoomY0; y <= test::kRoomY1; y += 0.05) {
+    walls.emplace_back(test::kRoomX0, y);
+    walls.emplace_back(test::kRoomX1, y);
+  }
+  Params p;
+  p.slam.particles = 20;
+  const auto saved = saved_map_structure(walls, Pose2(), p.scanmatch);
+  PipelineRunner straight(p);
+  straight.set_saved_map(saved);
+  std::vector<MapTracking> tracked(200);
+  for (int i = 0; i < 200; ++i) {
+    const auto f = straight.frame_at(log, i);
+    ASSERT_TRUE(f->saved_tracking) << "scan " << i;
+    tracked[static_cast<size_t>(i)] = *f->saved_tracking;
+  }
+  EXPECT_GT(tracked.back().steps, 5);
+  EXPECT_GT(tracked.back().used, 0);
+
+  PipelineRunner runner(p);
+  runner.set_saved_map(saved);
+  for (const int i : {180, 20, 120, 119, 199, 0, 75}) {
+    const auto f = runner.frame_at(log, i);
+    ASSERT_TRUE(f && f->saved_tracking);
+    const MapTracking& want = tracked[static_cast<size_t>(i)];
+    EXPECT_EQ(f->saved_tracking->used, want.used) << "scan " << i;
+    EXPECT_EQ(f->saved_tracking->estimate.delta.x, want.estimate.delta.x) << "scan " << i;
+    EXPECT_EQ(f->saved_tracking->run_to_saved.theta, want.run_to_saved.theta) << "scan " << i;
+  }
+  // No saved map: no tracking.
+  runner.set_saved_map(nullptr);
+  EXPECT_FALSE(runner.frame_at(log, 10)->saved_tracking);
+}
+
 TEST(PipelineRunner, ACatchUpStopsWhenAskedAndResumes) {
   const LoadedLog log = room_log(300);
   PipelineRunner runner;
