@@ -2,8 +2,10 @@
 // File > Open reference map (issue 20 item 4): an earlier visit's map (map A: map.json with the
 // grid.yaml `parkmap run` writes beside it) compared with the studio's current map (map B):
 // what changed (core/revisit/map_diff.h, as `parkmap diff A B`) and the bays with their state
-// for B (core/revisit/bays.h over A and B, as `parkmap bays A B`). No Qt: the comparison runs on
-// a worker thread and hands the UI an immutable ReferenceComparison.
+// for B (core/revisit/bays.h over A and B, as `parkmap bays A B`). A's structure (structure.csv
+// or its grid, as `parkmap run --map` reads it) is what the studio's pipeline tracks the
+// current run in (PipelineRunner::set_saved_map). No Qt: the comparison runs on a worker thread
+// and hands the UI an immutable ReferenceComparison.
 #include <Eigen/Core>
 #include <array>
 #include <memory>

@@ -4,7 +4,9 @@
 // compares the newest submitted with the reference map (ReferenceMap::compare), at most once
 // per min_period_s (a map rebuilt every few scans while playing fast would otherwise queue
 // comparisons), and hands each result to `on_result` on that thread. Submissions made while a
-// comparison runs are coalesced: only the newest is compared. No Qt.
+// comparison runs are coalesced: only the newest is compared. A live map tracked in the
+// reference (Frame::saved_transforms) is moved into the reference's frame here, off the GUI
+// thread. No Qt.
 #include <condition_variable>
 #include <functional>
 #include <memory>

@@ -159,5 +159,51 @@ TEST(ReferenceSession, ComparesOffTheCallingThreadTheNewestSubmission) {
   EXPECT_NE(result_thread, std::this_thread::get_id());
 }
 
+// A current map in a drifted frame (B moved 3 m along x and turned 0.1 rad) with the tracking's
+// transforms back: compared moved, it counts what B in A's frame counts; as given, it does not.
+TEST(ReferenceSession, MovesTheLiveMapByTheTrackingsTransforms) {
+  const Visits v;
+  auto ref = std::make_shared<const ReferenceMap>(v.a, v.grid_a, "A/map.json");
+  const Pose2 drift(3.0, 0.0, 0.1);
+  VehicleMap drifted = v.b;
+  for (MapVehicle& m : drifted.vehicles) {
+    m.pose = drift * m.pose;
+    m.first_seen_s = 1.0;
+    m.last_seen_s = 3.0;
+  }
+  SharedPath back;
+  back.push_back({0.0, Pose2()});
+  back.push_back({2.0, drift.inverse()});  // the middle of every sighting
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::shared_ptr<const ReferenceComparison>> results;
+  {
+    ReferenceSession session(
+        ref,
+        [&](std::shared_ptr<const ReferenceComparison> c, uint64_t) {
+          std::lock_guard lock(m);
+          results.push_back(std::move(c));
+          cv.notify_all();
+        },
+        0.0);
+    auto b = std::make_shared<const VehicleMap>(drifted);
+    session.submit(b, nullptr, back);
+    {
+      std::unique_lock lock(m);
+      ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return !results.empty(); }));
+    }
+    session.submit(b, nullptr);
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return results.size() >= 2; }));
+  }
+  const ReferenceComparison in_a = ref->compare(v.b, nullptr);
+  ASSERT_TRUE(results[0]->diff) << results[0]->diff_error;
+  EXPECT_EQ(results[0]->changes, in_a.changes);
+  ASSERT_TRUE(results[0]->moved_by.has_value());
+  EXPECT_NEAR(results[0]->moved_by->x, drift.inverse().x, 1e-12);
+  EXPECT_FALSE(results[1]->moved_by.has_value());
+  EXPECT_NE(results[1]->changes, in_a.changes);
+}
+
 }  // namespace
 }  // namespace parkmap::studio
