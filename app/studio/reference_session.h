@@ -4,7 +4,9 @@
 // compares the newest submitted with the reference map (ReferenceMap::compare), at most once
 // per min_period_s (a map rebuilt every few scans while playing fast would otherwise queue
 // comparisons), and hands each result to `on_result` on that thread. Submissions made while a
-// comparison runs are coalesced: only the newest is compared. No Qt.
+// comparison runs are coalesced: only the newest is compared. A live map tracked in the
+// reference (Frame::saved_transforms) is moved into the reference's frame here, off the GUI
+// thread. No Qt.
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -12,6 +14,7 @@
 #include <thread>
 
 #include "app/studio/reference_map.h"
+#include "core/slam/shared_path.h"
 
 namespace parkmap::studio {
 
@@ -27,9 +30,13 @@ class ReferenceSession {
   ReferenceSession& operator=(const ReferenceSession&) = delete;
 
   const ReferenceMap& reference() const { return *reference_; }
-  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started.
-  // Thread-safe. Returns its generation (increasing from 1).
-  uint64_t submit(std::shared_ptr<const VehicleMap> map, std::shared_ptr<const GridMap> grid);
+  // Queues `map` (and `grid`, may be null) for comparison, replacing one not yet started. With
+  // `moved_along` (the live tracking's run->reference transforms, Frame::saved_transforms) the
+  // vehicles are moved into the reference's frame first, each by the transform of its time
+  // (moved_map_along; the grid is then null or already in the reference frame); empty: compared
+  // as given. Thread-safe. Returns its generation (increasing from 1).
+  uint64_t submit(std::shared_ptr<const VehicleMap> map, std::shared_ptr<const GridMap> grid,
+                  SharedPath moved_along = {});
 
  private:
   void run();
@@ -41,6 +48,7 @@ class ReferenceSession {
   std::condition_variable wake_;
   std::shared_ptr<const VehicleMap> map_;  // the pending submission (null: none)
   std::shared_ptr<const GridMap> grid_;
+  SharedPath moved_along_;
   uint64_t generation_ = 0;
   bool stop_ = false;
   std::thread thread_;  // last: started once the members above exist
