@@ -6,27 +6,54 @@
 namespace parkmap {
 namespace {
 
-// Whether the end of segment `s` at beam `end_beam` (first or last) is where the surface ends
-// rather than where something nearer hides it, where dark paint stops returning, or where the
-// clustering broke a side seen at grazing incidence: the first valid beam outward, within
-// kLookBeams, returns from at least `jump` farther and off the segment's line (by more than
-// `line_tolerance`).
-bool true_end(const Segment& s, int end_beam, const LaserScan& scan, double jump,
-              double line_tolerance) {
+// How the end of segment `s` at beam `end_beam` (first or last) looks in the scan.
+struct SegmentEnd {
+  // Where the surface ends rather than where something nearer hides it, where dark paint stops
+  // returning, or where the clustering broke a side seen at grazing incidence: the first valid
+  // beam outward, within kLookBeams, returns from at least `jump` farther and off the segment's
+  // line (by more than `line_tolerance`).
+  bool terminated = false;
+  // Where the next beam outward (valid or not) crosses the segment's line, sensor frame: a true
+  // end lies between the end point and there (the gap is wide at grazing incidence).
+  // has_crossing is false when that ray is parallel to the line or meets it behind the sensor.
+  bool has_crossing = false;
+  Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
+};
+
+SegmentEnd segment_end(const Segment& s, int end_beam, const LaserScan& scan, double jump,
+                       double line_tolerance) {
   constexpr int kLookBeams = 2;
+  SegmentEnd out;
   const int step = end_beam == s.first_beam ? -1 : 1;
   const Eigen::Vector2d dir = s.vector().normalized();
-  for (int k = 1; k <= kLookBeams; ++k) {
-    const int next = end_beam + k * step;
-    if (next < 0 || next >= scan.size()) return false;  // the field of view ends: unknown
-    if (!scan.is_valid(next)) continue;
-    const Eigen::Vector2d d = scan.point(next) - s.a;
-    const double off_line = std::abs(dir.x() * d.y() - dir.y() * d.x());
-    return off_line > line_tolerance && scan.ranges_m[static_cast<size_t>(next)] >=
-                                            scan.ranges_m[static_cast<size_t>(end_beam)] + jump;
+  const int next = end_beam + step;
+  if (next >= 0 && next < scan.size()) {
+    const Eigen::Vector2d u(std::cos(scan.angle(next)), std::sin(scan.angle(next)));
+    const Eigen::Vector2d n(-dir.y(), dir.x());
+    const double un = u.dot(n);
+    const double lambda = std::abs(un) > 1e-9 ? s.a.dot(n) / un : -1.0;
+    if (lambda > 0.0) {
+      out.has_crossing = true;
+      out.crossing = lambda * u;
+    }
   }
-  return false;  // only dropouts beyond: unknown
+  for (int k = 1; k <= kLookBeams; ++k) {
+    const int i = end_beam + k * step;
+    if (i < 0 || i >= scan.size()) return out;  // the field of view ends: unknown
+    if (!scan.is_valid(i)) continue;
+    const Eigen::Vector2d d = scan.point(i) - s.a;
+    const double off_line = std::abs(dir.x() * d.y() - dir.y() * d.x());
+    out.terminated =
+        off_line > line_tolerance && scan.ranges_m[static_cast<size_t>(i)] >=
+                                         scan.ranges_m[static_cast<size_t>(end_beam)] + jump;
+    return out;
+  }
+  return out;  // only dropouts beyond: unknown
 }
+
+// The unseen gap beyond a true end is counted up to this (a ray nearly parallel to the side's
+// line crosses it far away, where the end cannot be).
+constexpr double kMaxEndGap_m = 1.0;
 
 struct SideFit {
   double weight = 0.0;  // total length of the pieces of this side kind
@@ -69,12 +96,14 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
   //    `seen_at` is the side's coordinate, the vehicle extends from it towards the centre;
   //    the extent is measured on the pieces of the other side kind, and believed when the far
   //    end of its segment is a true end.
-  auto dimension = [&](bool x_axis, const SideFit& bounding, double model, double centre) {
+  auto dimension = [&](bool x_axis, const SideFit& bounding, double model, double max_measured,
+                       double centre) {
     if (bounding.weight <= 0.0) return std::pair{centre, model};
     const double seen_at = bounding.offset;
     const double dir = seen_at > 0.0 ? -1.0 : 1.0;  // from the seen side into the vehicle
     double extent = 0.0;
     bool terminated = false;
+    double gap = 0.0;  // from the farthest end to where the next beam crosses its line, >= 0
     for (int idx : h.filtered_segments) {
       const Segment& s = segments[static_cast<size_t>(idx)];
       const Eigen::Vector2d a = frame.inverse_transform(s.a), b = frame.inverse_transform(s.b);
@@ -84,17 +113,32 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
         const double e = dir * ((x_axis ? q.x() : q.y()) - seen_at);
         if (e > extent) {
           extent = e;
-          terminated = true_end(s, beam, scan, options.end_jump_m, options.end_line_tolerance_m);
+          const SegmentEnd end =
+              segment_end(s, beam, scan, options.end_jump_m, options.end_line_tolerance_m);
+          terminated = end.terminated;
+          gap = 0.0;
+          if (end.has_crossing) {
+            const Eigen::Vector2d c = frame.inverse_transform(end.crossing);
+            gap = std::clamp(dir * ((x_axis ? c.x() : c.y()) - seen_at) - e, 0.0, kMaxEndGap_m);
+          }
         }
       }
     }
-    // A segment fit stops where the body's corner starts to round off.
-    double size = terminated ? extent + options.corner_allowance_m : std::max(model, extent);
-    size = std::clamp(size, options.inner_ratio * model, options.outer_ratio * model);
+    // A segment fit stops where the body's corner starts to round off, and a true end lies in
+    // the unseen gap before the next beam (end_gap_fraction of it: its mean for a uniform end).
+    double size = terminated ? extent + options.end_gap_fraction * gap + options.corner_allowance_m
+                             : std::max(model, extent);
+    // A measured size is bounded by the fleet's (max_measured), an unmeasured lower bound by the
+    // outer gating box: only a side whose far end is seen may make the box longer than that.
+    const double outer = options.outer_ratio * model;
+    const double upper = terminated ? std::max(outer, max_measured) : outer;
+    size = std::clamp(size, options.inner_ratio * model, upper);
     return std::pair{seen_at + dir * 0.5 * size, size};
   };
-  const auto [cx, length] = dimension(true, along_y, vehicle.length_m, 0.0);
-  const auto [cy, width] = dimension(false, along_x, vehicle.width_m, 0.0);
+  const auto [cx, length] =
+      dimension(true, along_y, vehicle.length_m, options.max_measured_length_m, 0.0);
+  const auto [cy, width] =
+      dimension(false, along_x, vehicle.width_m, options.max_measured_width_m, 0.0);
   return OrientedBox{Pose2(frame.transform({cx, cy}).x(), frame.transform({cx, cy}).y(), theta),
                      length, width};
 }
