@@ -27,9 +27,10 @@ struct GatingOptions {
   double end_jump_m = 0.3;  // a segment ends truly when the next beam is this much farther
   double end_line_tolerance_m = 0.15;  // ... and off the segment's line by more than this
   double corner_allowance_m = 0.15;    // added to a measured side for its rounded corner
-  // ... and this share of the unseen gap between a true end's last return and where the next
-  // beam crosses the side's line (at grazing incidence the gap is up to a metre: herringbone vans
-  // measured 0.5-0.7 m short with none of it; 0 = none, the paper's-method setting)
+  // ... and, to a length, this share of the unseen gap between a true end's last return and where
+  // the next beam crosses the side's line (at grazing incidence the gap is up to a metre:
+  // herringbone vans measured 0.5-0.7 m short with none of it; 0 = none, the paper's-method
+  // setting). Not to a width: with it the lap study's worst run went from 0.18 to 0.205 m.
   double end_gap_fraction = 0.5;
   // A size measured up to true ends may exceed the outer gating box up to these (real fleets:
   // vans and SUVs to 6.5 x 2.3 m, issue 19); a size whose far end is not seen stays within the
@@ -79,8 +80,9 @@ struct GatingOptions {
     v("corner_allowance_m", corner_allowance_m,
       FieldSpec{0.0, 1.0, "m", "length added to a side measured up to its end (rounded corner)"});
     v("end_gap_fraction", end_gap_fraction,
-      FieldSpec{0.0, 1.0, "",
-                "share of the unseen gap beyond a side's true end added to a measured size"});
+      FieldSpec{
+          0.0, 1.0, "",
+          "share of the unseen gap beyond a long side's true end added to a measured length"});
     v("max_measured_length_m", max_measured_length_m,
       FieldSpec{0.0, 12.0, "m",
                 "longest length measured up to true ends (0 = the outer gating box's)"});

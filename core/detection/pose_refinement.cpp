@@ -125,8 +125,10 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
       }
     }
     // A segment fit stops where the body's corner starts to round off, and a true end lies in
-    // the unseen gap before the next beam (end_gap_fraction of it: its mean for a uniform end).
-    double size = terminated ? extent + options.end_gap_fraction * gap + options.corner_allowance_m
+    // the unseen gap before the next beam (end_gap_fraction of it: its mean for a uniform end;
+    // lengths only, see gating_options.h).
+    double size = terminated ? extent + (x_axis ? options.end_gap_fraction * gap : 0.0) +
+                                   options.corner_allowance_m
                              : std::max(model, extent);
     // A measured size is bounded by the fleet's (max_measured), an unmeasured lower bound by the
     // outer gating box: only a side whose far end is seen may make the box longer than that.

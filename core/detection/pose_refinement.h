@@ -20,12 +20,13 @@ namespace parkmap {
 //    side's far end is a true end (the first valid beam beyond it, within 2 beams, returns from at
 //    least end_jump_m farther and off the segment's line by more than end_line_tolerance_m: a
 //    side seen at grazing incidence continues on its line), plus end_gap_fraction of the unseen
-//    gap up to where the next beam crosses the side's line (at most 1 m) and corner_allowance_m
+//    gap up to where the next beam crosses the side's line (at most 1 m; length only) and
+//    corner_allowance_m
 //    for the rounded corner, clamped to [inner_ratio x L, max(outer_ratio x L,
 //    max_measured_length_m)] (a real fleet's vans, issue 19); else the model length (or the
 //    extent when longer) clamped to [inner_ratio, outer_ratio] x L (the sizes the gating boxes
 //    allow: a side whose end is not seen, e.g. a wall going on, is never longer); the same
-//    across the axis from the seen long side (max_measured_width_m);
+//    across the axis from the seen long side (max_measured_width_m, no gap);
 //  - a dimension with no side seen on either end keeps the histogram's centre.
 // The box's size is the estimated one. All in the scan's sensor frame. Pure function.
 OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Segment>& segments,
