@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "core/sim/vehicle_class.h"
-
 namespace parkmap {
 namespace {
 
@@ -46,7 +44,7 @@ VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeS
   e.length_measured = length.n > 0;
   e.width_measured = width.n > 0;
   if (e.length_measured)
-    e.size_class = e.length_m >= kVanMinLength_m ? SizeClass::kVan : SizeClass::kCar;
+    e.size_class = e.length_m >= kVanMinMeasuredLength_m ? SizeClass::kVan : SizeClass::kCar;
   return e;
 }
 

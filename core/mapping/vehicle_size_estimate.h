@@ -40,8 +40,12 @@ struct VehicleSizeEstimate {
 // garage and herringbone-vans presets, width 0.09-0.12 m; an end taken for the vehicle's that is
 // not one, or a far end seen short). An unmeasured one is the model's (vehicle.length_m,
 // width_m) with the spread of the fleet it stands for (kUnmeasured*Std_m). Class: a measured
-// length of at least 5.3 m (the simulator's van threshold, vehicle_class.h) is a van, a shorter
-// one a car; without a length, unknown.
+// length of at least kVanMinMeasuredLength_m is a van, a shorter one a car; without a length,
+// unknown. That is the simulator's van threshold (5.3 m, vehicle_class.h) less the measured
+// lengths' bias: they come out about 0.2 m short (the true end lies in the unseen gap beyond
+// the last return). Calibrated on the map vehicles of all 7 presets x seeds 1-3: from 5.1 m,
+// 1 of 270 measured cars is a van and 3 of 29 measured vans are cars (at 5.3 m: 0 and 10).
+inline constexpr double kVanMinMeasuredLength_m = 5.1;
 inline constexpr double kLengthFloorStd_m = 0.45;
 inline constexpr double kWidthFloorStd_m = 0.1;
 inline constexpr double kUnmeasuredLengthStd_m = 0.6;  // cars 3.5-5.2 m, vans to 6.5 m

@@ -15,13 +15,13 @@ SizeSamples of(std::initializer_list<double> xs) {
 }
 
 TEST(VehicleSizeEstimate, MeasuredSizesAreMeansWithTheirStd) {
-  const SizeSamples l = of({5.0, 5.4});
-  EXPECT_NEAR(l.mean_m, 5.2, 1e-12);
+  const SizeSamples l = of({4.8, 5.2});
+  EXPECT_NEAR(l.mean_m, 5.0, 1e-12);
   EXPECT_NEAR(l.m2, 0.08, 1e-12);
   const VehicleSizeEstimate e =
       estimate_vehicle_size(l, of({1.7, 1.9, 1.8}), VehicleModelOptions{});
   EXPECT_TRUE(e.length_measured);
-  EXPECT_NEAR(e.length_m, 5.2, 1e-12);
+  EXPECT_NEAR(e.length_m, 5.0, 1e-12);
   // var 0.08 / 1 over n = 2, plus the floor.
   EXPECT_NEAR(e.length_std_m, std::sqrt(0.04 + kLengthFloorStd_m * kLengthFloorStd_m), 1e-12);
   EXPECT_NEAR(e.width_m, 1.8, 1e-12);
@@ -42,6 +42,17 @@ TEST(VehicleSizeEstimate, LongVehiclesAreVansAndUnmeasuredOnesUnknown) {
   EXPECT_EQ(none.size_class, SizeClass::kUnknown);
   // A width alone does not tell a class.
   EXPECT_EQ(estimate_vehicle_size({}, of({2.2}), model).size_class, SizeClass::kUnknown);
+}
+
+TEST(VehicleSizeEstimate, TheVanThresholdAllowsForTheMeasuredLengthsBias) {
+  // Measured lengths come out about 0.2 m short: a 5.3 m van measures ~5.1 m.
+  EXPECT_EQ(
+      estimate_vehicle_size(of({kVanMinMeasuredLength_m}), {}, VehicleModelOptions{}).size_class,
+      SizeClass::kVan);
+  EXPECT_EQ(estimate_vehicle_size(of({kVanMinMeasuredLength_m - 0.01}), {}, VehicleModelOptions{})
+                .size_class,
+            SizeClass::kCar);
+  EXPECT_LT(kVanMinMeasuredLength_m, 5.3);
 }
 
 TEST(VehicleSizeEstimate, ClassNamesRoundTrip) {
