@@ -38,7 +38,7 @@ class Problem {
   Problem(const RefinementSteps& steps, const SlamOptions& slam, const MappingOptions& o,
           std::vector<Pose2> poses, std::vector<Pose2> vehicles,
           const std::vector<LoopClosure>& closures, const LoopClosureOptions& loop,
-          const std::vector<PosePrior>& priors)
+          const std::vector<PosePrior>& priors, std::vector<double> lengths = {})
       : steps_(steps),
         slam_(slam),
         o_(o),
@@ -46,7 +46,9 @@ class Problem {
         poses_(std::move(poses)),
         vehicles_(std::move(vehicles)),
         closures_(closures),
-        priors_(priors) {
+        priors_(priors),
+        lengths_(std::move(lengths)) {
+    if (lengths_.size() != vehicles_.size()) lengths_.assign(vehicles_.size(), 0.0);
     std::erase_if(
         priors_, [&](const PosePrior& p) { return p.step < 0 || size_t(p.step) >= poses_.size(); });
     std::erase_if(closures_, [&](const LoopClosure& c) {
@@ -89,8 +91,8 @@ class Problem {
         int best_j = -1;
         for (size_t j = 0; j < vehicles_.size(); ++j) {
           if ((vehicles_[j].translation() - w).squaredNorm() > 9.0) continue;  // 3 m
-          const Vec3 r =
-              observation_residual(poses_[i], steps_[i]->sensor_in_robot, vehicles_[j], ob.z);
+          const Vec3 r = observation_residual(poses_[i], steps_[i]->sensor_in_robot, vehicles_[j],
+                                              z_for(ob, j));
           const double d2 = r.dot(info * r);
           if (d2 < best) best = d2, best_j = static_cast<int>(j);
         }
@@ -142,7 +144,7 @@ class Problem {
     };
     std::vector<Mean> means(vehicles_.size());
     for (const Association& a : associations_) {
-      const Vec3& z = observation(a).z;
+      const Vec3 z = z_for(observation(a), static_cast<size_t>(a.vehicle));
       const Pose2 w = path[static_cast<size_t>(a.step)] *
                       steps_[static_cast<size_t>(a.step)]->sensor_in_robot *
                       Pose2(z.x(), z.y(), z.z());
@@ -223,7 +225,7 @@ class Problem {
     for (const Association& as : associations_) {
       const RefinementObservation& ob = observation(as);
       g.add_observation(as.step, as.vehicle, steps_[static_cast<size_t>(as.step)]->sensor_in_robot,
-                        ob.z, ob.noise, o_.refine_huber);
+                        z_for(ob, static_cast<size_t>(as.vehicle)), ob.noise, o_.refine_huber);
     }
     return g;
   }
@@ -241,6 +243,10 @@ class Problem {
   bool linked(size_t i) const {
     return steps_[i]->linked && steps_[i]->odometry && steps_[i - 1]->odometry;
   }
+  // The observation's pose as seen for vehicle j: re-centred with j's measured length.
+  Vec3 z_for(const RefinementObservation& ob, size_t j) const {
+    return j < lengths_.size() ? recentred(ob, lengths_[j]) : ob.z;
+  }
   const RefinementObservation& observation(const Association& a) const {
     return steps_[static_cast<size_t>(a.step)]->observations[static_cast<size_t>(a.observation)];
   }
@@ -253,6 +259,7 @@ class Problem {
   std::vector<Pose2> vehicles_;
   std::vector<LoopClosure> closures_;
   std::vector<PosePrior> priors_;
+  std::vector<double> lengths_;  // per vehicle, its measured length (<= 0: unknown)
   int dropped_ = 0;
   std::vector<Pose2> motion_;
   std::vector<Mat3> motion_cov_;
@@ -310,7 +317,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options, const std::vector<LoopClosure>& closures,
                          const LoopClosureOptions& loop, std::optional<bool> fused_start,
-                         const std::vector<PosePrior>& priors) {
+                         const std::vector<PosePrior>& priors,
+                         const std::vector<double>& vehicle_lengths) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
@@ -346,7 +354,7 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   out.fused_start = fused_start.value_or(false);
   auto solve = [&](bool from_odometry, int* iterations, double* cost_before) {
     auto problem = std::make_unique<Problem>(steps, slam, options, initial_poses, initial_vehicles,
-                                             closures, loop, priors);
+                                             closures, loop, priors, vehicle_lengths);
     if (from_odometry) {
       problem->associate();  // with the filter's path, to place the vehicles from the new one
       problem->restart_from(problem->motion_chain(*fused_start), Vec3::Zero());

@@ -88,13 +88,17 @@ struct MapRefinement {
 // solve the motion factors twice again. nullopt: decided here.
 // `priors` (pose_prior.h; a saved map's, issue 20): absolute robust factors on step poses; with
 // any, the first step is not held fixed.
+// `vehicle_lengths` (empty, or one per initial vehicle; <= 0: unknown): the vehicles' measured
+// lengths; an observation associated to one is re-centred with it (recentred(),
+// refinement_step.h) where the view assumed the model length.
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options,
                          const std::vector<LoopClosure>& closures = {},
                          const LoopClosureOptions& loop = {},
                          std::optional<bool> fused_start = std::nullopt,
-                         const std::vector<PosePrior>& priors = {});
+                         const std::vector<PosePrior>& priors = {},
+                         const std::vector<double>& vehicle_lengths = {});
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
 // dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`

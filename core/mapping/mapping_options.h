@@ -53,6 +53,12 @@ struct MappingOptions {
   // Map vehicles carry the size the detector measured and a class (vehicle_size_estimate.h,
   // issue 19); false: every one the model size, class unknown (the paper).
   bool measured_size = true;
+  // The refinement re-centres an associated observation that assumed the model length with its
+  // vehicle's measured length, for vans (refinement_step.h recentred(), pipeline_map.cpp: the
+  // centre of a model-length view sits 0.5 x (model - measured) off along the axis, 0.4-1 m for
+  // a van; slam.use_landmark_size does it inside the filter, which made its path worse).
+  // herringbone-vans seeds 1-3: centre RMSE 0.277 / 0.261 / 0.183 -> 0.219 / 0.201 / 0.132 m.
+  bool refine_recentre = true;
 
   template <class V>
   void visit(V& v) {
@@ -100,6 +106,9 @@ struct MappingOptions {
                 "refinement: vehicles overlapping more than this afterwards are one (-1 = off)"});
     v("measured_size", measured_size,
       FieldSpec{0, 1, "", "map vehicles carry their measured length, width and class"});
+    v("refine_recentre", refine_recentre,
+      FieldSpec{0, 1, "",
+                "refinement: re-centre model-length views of a van with its measured length"});
   }
 };
 

@@ -35,7 +35,12 @@ void append_refinement_step(RefinementSteps& steps, RefinementStep step, const S
     noise.topLeftCorner<2, 2>() +=
         motion_cov.topLeftCorner<2, 2>() + motion_cov(2, 2) * range2 * Eigen::Matrix2d::Identity();
     noise(2, 2) += motion_cov(2, 2);
-    keyframe->observations.push_back({Eigen::Vector3d(z.x, z.y, normalize_axis(z.theta)), noise});
+    // The axis is kept modulo pi: where normalising turns it by pi, the seen end is the other.
+    const double axis = normalize_axis(z.theta);
+    const bool turned = std::abs(std::remainder(z.theta - axis, 2.0 * kPi)) > 0.5 * kPi;
+    keyframe->observations.push_back({Eigen::Vector3d(z.x, z.y, axis), noise,
+                                      turned ? -ob.anchor_x : ob.anchor_x, ob.length_m,
+                                      ob.length_measured});
   }
   steps.back() = std::move(keyframe);
 }

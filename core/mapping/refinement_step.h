@@ -2,6 +2,7 @@
 // What the least-squares refinement (map_refinement.h) keeps of each FastSLAM update step, and
 // how steps are recorded: one pose per step, or per keyframe when steps are folded together.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,11 +17,28 @@
 namespace parkmap {
 
 // One vehicle observation: pose (x, y, theta modulo pi) in the sensor frame and its noise
-// covariance (LandmarkObservation's z and noise, vehicle_slam_observation.h).
+// covariance (LandmarkObservation's z and noise, vehicle_slam_observation.h), and what fixed its
+// centre along the axis: anchor_x = +1 / -1 when the seen short side is the box's +x / -x end
+// (of theta as in z; 0: none seen), the box length, and whether it was measured (else the
+// model's, the centre half of it behind the seen end).
 struct RefinementObservation {
   Eigen::Vector3d z = Eigen::Vector3d::Zero();
   Eigen::Matrix3d noise = Eigen::Matrix3d::Identity();
+  int anchor_x = 0;
+  double length_m = 0.0;
+  bool length_measured = false;
 };
+
+// `ob.z` re-centred for a vehicle of length `length_m` (issue 20's centre error): a view that
+// did not measure the length but saw a short side put the centre half its model length behind
+// that end, so the centre moves by anchor_x x (ob.length_m - length_m) / 2 along the axis (the
+// formula of core/slam/vehicle_size.h's size_corrected). Unchanged when the view measured the
+// length, saw no end, or `length_m` is not positive (the vehicle's length unknown).
+inline Eigen::Vector3d recentred(const RefinementObservation& ob, double length_m) {
+  if (ob.anchor_x == 0 || ob.length_measured || length_m <= 0.0) return ob.z;
+  const double d = ob.anchor_x * 0.5 * (ob.length_m - length_m);
+  return {ob.z.x() + std::cos(ob.z.z()) * d, ob.z.y() + std::sin(ob.z.z()) * d, ob.z.z()};
+}
 
 // What the refinement keeps of one FastSLAM update step.
 struct RefinementStep {

@@ -19,6 +19,20 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The map vehicles' lengths for the refinement's re-centring: the vans' (a measured length of
+// at least kVanMinMeasuredLength_m), 0 for the others and with mapping.refine_recentre off. A
+// van's 5.3-6.5 m puts a model-length view's centre 0.4-1 m off; a car's measured length errs
+// about as much as the model's 4.5 m (re-centring every measured vehicle took surface-lot's
+// centre RMSE from 0.14 to 0.18 m, and the lap study's from 0.158 to 0.160 m).
+std::vector<double> measured_lengths(const std::vector<MapVehicle>& vehicles,
+                                     const MappingOptions& options) {
+  std::vector<double> out;
+  out.reserve(vehicles.size());
+  for (const MapVehicle& v : vehicles)
+    out.push_back(options.refine_recentre && v.size_class == SizeClass::kVan ? v.length_m : 0.0);
+  return out;
+}
+
 // Whether the map-level audit (map_audit.h) runs at the end.
 bool audits(const Params& p) {
   return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
@@ -61,7 +75,7 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   if (dropped > 0) {
     map.vehicles = std::move(kept);
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start, priors);
+                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping));
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -83,7 +97,7 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     for (const MapVehicle& v : refined) start.push_back(v.pose);
     const MapRefinement before = r;
     r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop, std::nullopt, priors);
+                   params.loop, std::nullopt, priors, measured_lengths(refined, params.mapping));
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;
     map.vehicles = std::move(refined);
@@ -146,7 +160,8 @@ void Pipeline::record_step(const LaserScan& scan, const std::optional<Odometry>&
   last_step_by_laser_ = by_laser;
   s.sensor_in_robot = scan.sensor_in_robot;
   s.observations.reserve(obs.size());
-  for (const LandmarkObservation& o : obs) s.observations.push_back({o.z, o.noise});
+  for (const LandmarkObservation& o : obs)
+    s.observations.push_back({o.z, o.noise, o.anchor_x, o.length_m, o.length_measured});
   if (scan_links_) {
     const std::optional<Pose2> linked_odometry = s.linked ? s.odometry : std::optional<Pose2>();
     s.scan_link = scan_links_->link(scan, linked_odometry, mean_trajectory_.back().pose);
@@ -213,8 +228,9 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
       if (found.accepted.empty()) break;
     }
   }
-  MapRefinement r = refine_map(steps_, start, vehicles, params_.slam, params_.mapping, closures,
-                               params_.loop, fused_start, priors);
+  MapRefinement r =
+      refine_map(steps_, start, vehicles, params_.slam, params_.mapping, closures, params_.loop,
+                 fused_start, priors, measured_lengths(map.vehicles, params_.mapping));
   if (audits(params_)) audit_map(steps_, params_, start, vehicles, closures, priors, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
     merge_duplicates(steps_, params_, closures, priors, map, r);
