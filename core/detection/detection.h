@@ -57,7 +57,11 @@ struct VehicleHypothesis {
   int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
   double attached_m = 0.0;     // structure: length of a surface a side runs on into (0: none)
   bool centre_in_view = true;  // the box centre's bearing lies within the scan's field of view
-  bool accepted = false;       // passed stage 2
+  // The refinement measured the box's length (width) up to a true far end (pose_refinement.h);
+  // a size that differs from the model without it is a lower bound (a far end not seen).
+  bool length_to_end = false;
+  bool width_to_end = false;
+  bool accepted = false;  // passed stage 2
   RejectReason reason = RejectReason::kNone;
 };
 

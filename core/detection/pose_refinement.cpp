@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace parkmap {
 namespace {
@@ -64,7 +65,7 @@ struct SideFit {
 
 OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Segment>& segments,
                                 const LaserScan& scan, const VehicleModelOptions& vehicle,
-                                const GatingOptions& options) {
+                                const GatingOptions& options, std::pair<bool, bool>* to_end) {
   const Pose2& pose = h.box.pose;
   // 1. Axis: pieces within kAxisTolerance of the long axis or its normal vote with their length
   //    (pieces cut across a rounded corner are not evidence of the axis).
@@ -98,7 +99,7 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
   //    end of its segment is a true end.
   auto dimension = [&](bool x_axis, const SideFit& bounding, double model, double max_measured,
                        double centre) {
-    if (bounding.weight <= 0.0) return std::pair{centre, model};
+    if (bounding.weight <= 0.0) return std::tuple{centre, model, false};
     const double seen_at = bounding.offset;
     const double dir = seen_at > 0.0 ? -1.0 : 1.0;  // from the seen side into the vehicle
     double extent = 0.0;
@@ -135,12 +136,13 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
     const double outer = options.outer_ratio * model;
     const double upper = terminated ? std::max(outer, max_measured) : outer;
     size = std::clamp(size, options.inner_ratio * model, upper);
-    return std::pair{seen_at + dir * 0.5 * size, size};
+    return std::tuple{seen_at + dir * 0.5 * size, size, terminated};
   };
-  const auto [cx, length] =
+  const auto [cx, length, length_to_end] =
       dimension(true, along_y, vehicle.length_m, options.max_measured_length_m, 0.0);
-  const auto [cy, width] =
+  const auto [cy, width, width_to_end] =
       dimension(false, along_x, vehicle.width_m, options.max_measured_width_m, 0.0);
+  if (to_end) *to_end = {length_to_end, width_to_end};
   return OrientedBox{Pose2(frame.transform({cx, cy}).x(), frame.transform({cx, cy}).y(), theta),
                      length, width};
 }

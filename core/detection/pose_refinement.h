@@ -4,6 +4,7 @@
 // model length L behind the seen short side and half the model width behind the seen long side;
 // real vehicles are 3.8-5.2 m long, so the centre of a short car seen end-on is 0.35 m off. Where
 // the scan shows where a side ends, the refinement measures the size instead.
+#include <utility>
 #include <vector>
 
 #include "core/detection/detection.h"
@@ -29,8 +30,11 @@ namespace parkmap {
 //    across the axis from the seen long side (max_measured_width_m, no gap);
 //  - a dimension with no side seen on either end keeps the histogram's centre.
 // The box's size is the estimated one. All in the scan's sensor frame. Pure function.
+// `to_end` (optional) receives whether the length (first) and the width (second) were measured
+// up to a true far end.
 OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Segment>& segments,
                                 const LaserScan& scan, const VehicleModelOptions& vehicle,
-                                const GatingOptions& options);
+                                const GatingOptions& options,
+                                std::pair<bool, bool>* to_end = nullptr);
 
 }  // namespace parkmap

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "core/detection/edge_filter.h"
 #include "core/detection/free_space.h"
@@ -46,7 +47,11 @@ void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
     h.reason = RejectReason::kSupportBelowThreshold;
   } else {
     h.reason = RejectReason::kNone;
-    if (options.refine_pose) h.box = refine_vehicle_pose(h, segments, scan, vehicle, options);
+    if (options.refine_pose) {
+      std::pair<bool, bool> to_end;
+      h.box = refine_vehicle_pose(h, segments, scan, vehicle, options, &to_end);
+      std::tie(h.length_to_end, h.width_to_end) = to_end;
+    }
     if (options.free_space_length_ratio > 0.0) {
       const OrientedBox core{h.box.pose, h.box.length_m * options.free_space_length_ratio,
                              h.box.width_m * options.free_space_width_ratio};

@@ -43,8 +43,9 @@ struct VehicleSizeEstimate {
 // length of at least kVanMinMeasuredLength_m is a van, a shorter one a car; without a length,
 // unknown. That is the simulator's van threshold (5.3 m, vehicle_class.h) less the measured
 // lengths' bias: they come out about 0.2 m short (the true end lies in the unseen gap beyond
-// the last return). Calibrated on the map vehicles of all 7 presets x seeds 1-3: from 5.1 m,
-// 1 of 270 measured cars is a van and 3 of 29 measured vans are cars (at 5.3 m: 0 and 10).
+// the last return). Calibrated on the map vehicles of all 7 presets x seeds 1-3 (mean bias cars
+// -0.13 m, vans -0.21 m): from 5.1 m, 1 of 265 measured cars is a van and 2 of 28 measured vans
+// are cars (at 5.3 m: 0 and 6).
 inline constexpr double kVanMinMeasuredLength_m = 5.1;
 inline constexpr double kLengthFloorStd_m = 0.45;
 inline constexpr double kWidthFloorStd_m = 0.1;

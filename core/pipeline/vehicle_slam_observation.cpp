@@ -72,8 +72,11 @@ LandmarkObservation vehicle_slam_observation(const VehicleHypothesis& h, int sou
   ob.anchor_y = view.long_side ? seen.anchor_y : 0;
   ob.length_m = h.box.length_m;
   ob.width_m = h.box.width_m;
-  ob.length_measured = seen.length_measured;
-  ob.width_measured = seen.width_measured;
+  // Only a size measured up to a true far end: a longer-than-model lower bound (the far end not
+  // seen) would pull the landmark's mean short (herringbone vans measured 5.2 m for 5.7-6.1 m).
+  // The noise above still takes any refined size as measured.
+  ob.length_measured = seen.length_measured && h.length_to_end;
+  ob.width_measured = seen.width_measured && h.width_to_end;
   ob.recentre = o.use_landmark_size;
   if (o.use_landmark_size && view.along == AlongFix::kModelLength)
     ob.noise_sized = noise(o.obs_sigma_along_measured_m);

@@ -37,6 +37,7 @@ TEST(PoseRefinement, AVanSeenUpToBothEndsMeasuresItsOwnLength) {
   const VehicleHypothesis* h = accepted_near(d_h, van);
   ASSERT_NE(h, nullptr);
   EXPECT_NEAR(h->box.length_m, 5.8, 0.2);
+  EXPECT_TRUE(h->length_to_end);
   EXPECT_NEAR(h->box.width_m, 2.1, 0.2);
   EXPECT_NEAR((h->box.pose.translation() - van.pose.translation()).norm(), 0.0, 0.2);
   // The old clamp (the outer gating box, 1.2 x 4.5 m) cuts it short.
@@ -59,7 +60,8 @@ TEST(PoseRefinement, AVanSeenUpToBothEndsMeasuresItsOwnLength) {
 // sensor) and its rear (x = 4.75), its segments cut from the scan by hand: the long side's
 // segment ends at the car's far end (x = 9.25), whatever lies beyond it.
 OrientedBox refined_car_with_beyond(const Eigen::Vector2d& beyond_a,
-                                    const Eigen::Vector2d& beyond_b) {
+                                    const Eigen::Vector2d& beyond_b,
+                                    bool* length_to_end = nullptr) {
   const OrientedBox car{Pose2(7.0, 3.0, 0.0), 4.5, 1.8};
   test::SyntheticWorld w;
   w.add_box(car);
@@ -85,17 +87,24 @@ OrientedBox refined_car_with_beyond(const Eigen::Vector2d& beyond_a,
   h.box = OrientedBox{Pose2(7.0, 3.0, 0.0), 4.5, 1.8};
   h.filtered_segments = {0, 1};
   h.filtered_pieces = segments;
-  return refine_vehicle_pose(h, segments, scan, VehicleModelOptions{}, GatingOptions{});
+  std::pair<bool, bool> to_end;
+  const OrientedBox box =
+      refine_vehicle_pose(h, segments, scan, VehicleModelOptions{}, GatingOptions{}, &to_end);
+  if (length_to_end) *length_to_end = to_end.first;
+  return box;
 }
 
 TEST(PoseRefinement, ASideAWallContinuesIsNotMeasuredLong) {
   // A wall running on along the side's line from the car's far end: the beams beyond the end hit
   // it on that line, so the end is not a true end and the length stays within the outer box.
-  const OrientedBox walled = refined_car_with_beyond({9.25, 2.1}, {16.0, 2.1});
+  bool to_end = true;
+  const OrientedBox walled = refined_car_with_beyond({9.25, 2.1}, {16.0, 2.1}, &to_end);
+  EXPECT_FALSE(to_end);
   EXPECT_LE(walled.length_m, 1.2 * 4.5 + 1e-9);
   EXPECT_GE(walled.length_m, 4.5 - 1e-9);  // at least the model: the far end is not seen
   // A wall far behind the car instead: the end is true and the length measured.
-  const OrientedBox free = refined_car_with_beyond({20.0, -15.0}, {20.0, 25.0});
+  const OrientedBox free = refined_car_with_beyond({20.0, -15.0}, {20.0, 25.0}, &to_end);
+  EXPECT_TRUE(to_end);
   EXPECT_NEAR(free.length_m, 4.5, 0.25);  // sharp corners here: the allowance overshoots
   // The same with the wall continuing the side, but made to look like a vehicle 1.5 m longer:
   // still not measured beyond the outer box.

@@ -112,5 +112,24 @@ TEST(VehicleSlamObservation, SaysWhichSidesAnchoredTheCentre) {
   EXPECT_LT(ob.noise_sized(0, 0), ob.noise(0, 0));
 }
 
+TEST(VehicleSlamObservation, OnlyASizeMeasuredUpToATrueEndFeedsTheLandmarksSize) {
+  // A 5.2 m box whose far end the refinement did not see is a lower bound: the landmark's size
+  // must not average it (vehicle_size.h), though the noise still takes it as measured.
+  const VehicleModelOptions model;
+  const SlamOptions o;
+  VehicleHypothesis bound = hypothesis(5.2, true);
+  bound.length_to_end = false;
+  const auto lower = vehicle_slam_observation(bound, 0, 1.0, o, model);
+  EXPECT_FALSE(lower.length_measured);
+  EXPECT_EQ(observation_view(visible_sides(bound, model)).along, AlongFix::kLengthMeasured);
+  VehicleHypothesis seen = bound;
+  seen.length_to_end = true;
+  EXPECT_TRUE(vehicle_slam_observation(seen, 0, 1.0, o, model).length_measured);
+  // Up to a true end but the model's size exactly: not measured either way.
+  VehicleHypothesis model_size = hypothesis(4.5, true);
+  model_size.length_to_end = true;
+  EXPECT_FALSE(vehicle_slam_observation(model_size, 0, 1.0, o, model).length_measured);
+}
+
 }  // namespace
 }  // namespace parkmap
