@@ -142,6 +142,42 @@ TEST(MapRefinement, PullsADriftedPathAndItsMapBackToTheTruth) {
   EXPECT_EQ(r.step_poses[0].theta, w.drifted[0].theta);
 }
 
+// A 6 m van (car 0) seen only from its +x end, each view with the 4.5 m model length: its
+// centres sit 0.75 m towards that end. Given the van's measured length the refinement
+// re-centres them (recentred(), refinement_step.h) and places the van at its true centre.
+TEST(MapRefinement, ModelLengthViewsAreReCentredWithTheVehiclesMeasuredLength) {
+  World w = make_world(kBias);
+  const Pose2 sensor_in_robot(0.5, 0.0, 0.0);
+  int views = 0;
+  for (size_t i = 0; i < w.steps.size(); ++i) {
+    const Pose2 sensor = w.truth[i] * sensor_in_robot;
+    for (RefinementObservation& ob : w.steps[i].observations) {
+      const Pose2 seen = sensor * Pose2(ob.z.x(), ob.z.y(), ob.z.z());
+      if ((seen.translation() - w.cars[0].translation()).norm() > 1e-6) continue;
+      // The van's +x end (its world axis) is the view's +x or -x end by the view's axis.
+      ob.anchor_x = std::cos(seen.theta - w.cars[0].theta) > 0.0 ? 1 : -1;
+      ob.length_m = 4.5;
+      ob.length_measured = false;
+      ob.z.x() += ob.anchor_x * 0.75 * std::cos(ob.z.z());
+      ob.z.y() += ob.anchor_x * 0.75 * std::sin(ob.z.z());
+      // A model-length view's std along the axis (obs_sigma_along_m): within the gate.
+      ob.noise = Eigen::Vector3d(0.25 * 0.25, 0.25 * 0.25, 0.01 * 0.01).asDiagonal();
+      ++views;
+    }
+  }
+  ASSERT_GT(views, 5);
+  auto error = [&](const std::vector<double>& lengths) {
+    const MapRefinement r = refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(),
+                                       {}, {}, {}, std::nullopt, {}, lengths);
+    EXPECT_EQ(r.associated, r.observations);
+    return (r.vehicles[0].translation() - w.cars[0].translation()).norm();
+  };
+  std::vector<double> lengths(w.cars.size(), 0.0);
+  EXPECT_GT(error(lengths), 0.6);  // unknown length: the model's centre
+  lengths[0] = 6.0;
+  EXPECT_LT(error(lengths), 0.05);
+}
+
 TEST(MapRefinement, AnAxisSeenTheOtherWayRoundIsTheSameAxis) {
   World w = make_world(kBias);
   for (RefinementStep& s : w.steps)
