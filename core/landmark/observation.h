@@ -19,8 +19,10 @@ struct LandmarkObservation {
   // (vehicle_size.h), so views of one car from either end agree.
   int anchor_x = 0;
   int anchor_y = 0;
-  double length_m = 0.0;  // the box size (measured or model)
+  double length_m = 0.0;  // the box size (measured, a lower bound, or the model's)
   double width_m = 0.0;
+  // Measured up to a true far end (pose_refinement.h); else the model's size, or a longer lower
+  // bound where the far end was not seen, and the centre half of it behind the seen end.
   bool length_measured = false;
   bool width_measured = false;
   // Noise of z once re-centred with the landmark's length (zero: same as `noise`).
