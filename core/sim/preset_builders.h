@@ -29,6 +29,7 @@ DrivePath rectangle_loop(double x0, double y0, double x1, double y1, double spee
 // The presets defined in their own files.
 Layout campus();            // presets_campus.cpp
 Layout herringbone_vans();  // presets_herringbone_vans.cpp
+Layout multi_storey();      // presets_multi_storey.cpp
 Layout straight_street();   // presets_straight_street.cpp
 
 }  // namespace parkmap::preset_builders

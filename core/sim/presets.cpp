@@ -1,5 +1,5 @@
-// The built-in car parks and the list of presets (campus, herringbone-vans and straight-street
-// live in presets_*.cpp). Coordinates in metres in each layout's own frame; the simulator
+// The built-in car parks and the list of presets (campus, herringbone-vans, straight-street and
+// multi-storey live in presets_*.cpp). Coordinates in metres in each layout's own frame; the simulator
 // re-expresses everything in the frame of the first scan. Rows: see ParkingRow in layout.h.
 #include "core/sim/presets.h"
 
@@ -119,8 +119,8 @@ Layout angled() {
 }  // namespace
 
 std::vector<std::string> preset_names() {
-  return {"surface-lot", "garage",           "street",         "angled",
-          "campus",      "herringbone-vans", "straight-street"};
+  return {"surface-lot",      "garage",          "street",      "angled", "campus",
+          "herringbone-vans", "straight-street", "multi-storey"};
 }
 
 Layout preset_layout(const std::string& name) {
@@ -131,6 +131,7 @@ Layout preset_layout(const std::string& name) {
   if (name == "campus") return campus();
   if (name == "herringbone-vans") return herringbone_vans();
   if (name == "straight-street") return straight_street();
+  if (name == "multi-storey") return multi_storey();
   std::string names;
   for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
   throw InputError("unknown preset '" + name + "' (expected one of: " + names + ")");

@@ -185,7 +185,7 @@ TEST_F(SimulateCli, UsageInputAndIoErrorsHaveTheirExitCodes) {
   EXPECT_NE(
       err.find(
           "unknown preset 'parking-deck' (expected one of: surface-lot, garage, street, angled, "
-          "campus, herringbone-vans, straight-street)"),
+          "campus, herringbone-vans, straight-street, multi-storey)"),
       std::string::npos)
       << err;
   std::ofstream(path("bad.json")) << R"({"rows": [{"start": [0, 0], "bays": 2, "sides": "left"}],

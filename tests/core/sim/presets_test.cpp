@@ -23,7 +23,8 @@ using test::polygon_distance;
 
 TEST(Presets, NamesAreListedInOrderAndEachBuildsItsLayout) {
   const std::vector<std::string> expected = {
-      "surface-lot", "garage", "street", "angled", "campus", "herringbone-vans", "straight-street"};
+      "surface-lot",      "garage",          "street",      "angled", "campus",
+      "herringbone-vans", "straight-street", "multi-storey"};
   EXPECT_EQ(preset_names(), expected);
   for (const auto& name : preset_names()) {
     const Layout l = preset_layout(name);
@@ -35,7 +36,7 @@ TEST(Presets, NamesAreListedInOrderAndEachBuildsItsLayout) {
     preset_layout("parking-deck");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("herringbone-vans, straight-street)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("straight-street, multi-storey)"), std::string::npos)
         << e.what();
   }
 }

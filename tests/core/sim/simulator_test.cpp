@@ -234,14 +234,15 @@ TEST(Simulator, RunLengthFromScansDurationOrOneLap) {
   EXPECT_THROW(Simulator(l, bad, 1), InputError);
 }
 
-// campus's loop is 300-600 m by design (presets.h): its lap takes 100-200 s.
+// campus's loop is 300-600 m by design (presets.h): its lap takes 100-200 s; multi-storey's
+// drive closes twice over a 610 m lap: 200-300 s.
 TEST(Simulator, EveryPresetLapLasts30To60SecondsAndSeesMostCarsFromTwoSides) {
   for (const auto& name : preset_names()) {
     Simulator sim(preset_layout(name), SimOptions{}, 1);
     const double lap = sim.total_scans() * sim.scan_period_s();
-    const bool campus = name == "campus";
-    EXPECT_GE(lap, campus ? 100.0 : 30.0) << name;
-    EXPECT_LE(lap, campus ? 200.0 : 60.0) << name;
+    const bool campus = name == "campus", multi_storey = name == "multi-storey";
+    EXPECT_GE(lap, campus ? 100.0 : multi_storey ? 200.0 : 30.0) << name;
+    EXPECT_LE(lap, campus ? 200.0 : multi_storey ? 300.0 : 60.0) << name;
     const Truth truth = sim.truth_vehicles();
     std::vector<int> seen_in(truth.vehicles.size(), 0);
     while (auto s = sim.next()) {
