@@ -1,6 +1,7 @@
 // The built-in car parks and the list of presets (campus, herringbone-vans, straight-street and
-// multi-storey live in presets_*.cpp). Coordinates in metres in each layout's own frame; the simulator
-// re-expresses everything in the frame of the first scan. Rows: see ParkingRow in layout.h.
+// multi-storey live in presets_*.cpp). Coordinates in metres in each layout's own frame; the
+// simulator re-expresses everything in the frame of the first scan. Rows: see ParkingRow in
+// layout.h.
 #include "core/sim/presets.h"
 
 #include "core/io/diagnostic.h"
@@ -119,8 +120,8 @@ Layout angled() {
 }  // namespace
 
 std::vector<std::string> preset_names() {
-  return {"surface-lot",      "garage",          "street",      "angled", "campus",
-          "herringbone-vans", "straight-street", "multi-storey"};
+  return {"surface-lot", "garage",           "street",          "angled",
+          "campus",      "herringbone-vans", "straight-street", "multi-storey"};
 }
 
 Layout preset_layout(const std::string& name) {

@@ -6,12 +6,12 @@
 namespace parkmap::preset_builders {
 namespace {
 
-constexpr int kBaysPerRow = 45;                       // 2.5 m pitch: rows 112.5 m long
-constexpr double kRowEnd_m = 2.5 * kBaysPerRow;       // x of the east end of every row
-constexpr double kWest_m = -14.0, kEast_m = 127.0;    // x of the outer walls
-constexpr double kSouth_m = -0.3, kNorth_m = 60.3;    // y of the outer walls
-constexpr double kSpines_m[] = {20.0, 40.0};          // y of the double rows' spines
-constexpr double kAisles_m[] = {10.0, 30.0, 50.0};    // y of the drive in the three aisles
+constexpr int kBaysPerRow = 45;                              // 2.5 m pitch: rows 112.5 m long
+constexpr double kRowEnd_m = 2.5 * kBaysPerRow;              // x of the east end of every row
+constexpr double kWest_m = -14.0, kEast_m = 127.0;           // x of the outer walls
+constexpr double kSouth_m = -0.3, kNorth_m = 60.3;           // y of the outer walls
+constexpr double kSpines_m[] = {20.0, 40.0};                 // y of the double rows' spines
+constexpr double kAisles_m[] = {10.0, 30.0, 50.0};           // y of the drive in the three aisles
 constexpr double kWestDrive_m = -7.0, kEastDrive_m = 120.0;  // x of the end drives
 
 }  // namespace
@@ -48,10 +48,10 @@ Layout multi_storey() {
   const double spine_occupancy[2][2] = {{0.8, 0.85}, {0.75, 0.8}};
   for (int k = 0; k < 2; ++k) {
     const double y = kSpines_m[k];
-    l.rows.push_back(row(BayStyle::kPerpendicular, V(0, y), 0, kBaysPerRow, -1,
-                         spine_occupancy[k][0]));
-    l.rows.push_back(row(BayStyle::kPerpendicular, V(0, y), 0, kBaysPerRow, +1,
-                         spine_occupancy[k][1]));
+    l.rows.push_back(
+        row(BayStyle::kPerpendicular, V(0, y), 0, kBaysPerRow, -1, spine_occupancy[k][0]));
+    l.rows.push_back(
+        row(BayStyle::kPerpendicular, V(0, y), 0, kBaysPerRow, +1, spine_occupancy[k][1]));
   }
   l.rows.push_back(north);
 
@@ -68,7 +68,8 @@ Layout multi_storey() {
   l.walls.push_back(line({V(kEast_m, 22), V(kEast_m - 3.5, 22), V(kEast_m - 3.5, 38)}));
 
   for (const double y : kSpines_m) {
-    for (double x = 0.0; x <= kRowEnd_m + 1e-9; x += 7.5) l.pillars.push_back({V(x, y), 0.4, false});
+    for (double x = 0.0; x <= kRowEnd_m + 1e-9; x += 7.5)
+      l.pillars.push_back({V(x, y), 0.4, false});
   }
   for (const double x : {-2.5, kRowEnd_m + 2.5}) {
     for (const double y : {3.0, 57.0}) l.pillars.push_back({V(x, y), 0.5, false});

@@ -82,8 +82,7 @@ TEST(PresetsMultiStorey, CoresHideTheNextAisleFromTheEndDrives) {
   const std::pair<double, double> approaches[] = {{30.0, -8.0}, {30.0, 8.0}, {50.0, -8.0}};
   for (const auto& [aisle_y, dy] : approaches) {
     EXPECT_TRUE(blocked_by_wall(l, {-7.0, aisle_y + dy}, {20.0, aisle_y})) << aisle_y << " " << dy;
-    EXPECT_TRUE(blocked_by_wall(l, {120.0, aisle_y + dy}, {92.5, aisle_y}))
-        << aisle_y << " " << dy;
+    EXPECT_TRUE(blocked_by_wall(l, {120.0, aisle_y + dy}, {92.5, aisle_y})) << aisle_y << " " << dy;
     EXPECT_FALSE(blocked_by_wall(l, {-7.0, aisle_y}, {20.0, aisle_y})) << aisle_y;
     EXPECT_FALSE(blocked_by_wall(l, {120.0, aisle_y}, {92.5, aisle_y})) << aisle_y;
   }

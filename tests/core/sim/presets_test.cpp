@@ -22,9 +22,9 @@ using test::point_obstacle_distance;
 using test::polygon_distance;
 
 TEST(Presets, NamesAreListedInOrderAndEachBuildsItsLayout) {
-  const std::vector<std::string> expected = {
-      "surface-lot",      "garage",          "street",      "angled", "campus",
-      "herringbone-vans", "straight-street", "multi-storey"};
+  const std::vector<std::string> expected = {"surface-lot",     "garage",      "street",
+                                             "angled",          "campus",      "herringbone-vans",
+                                             "straight-street", "multi-storey"};
   EXPECT_EQ(preset_names(), expected);
   for (const auto& name : preset_names()) {
     const Layout l = preset_layout(name);
