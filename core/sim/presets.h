@@ -3,7 +3,7 @@
 // that most cars are seen from two sides, and one lap lasts 30-60 s; a closed loop, so longer
 // runs repeat it. Three exceptions: campus's loop is 300-600 m (about 2 min) so that it passes
 // every building from several sides, straight-street is an open path driven once (the robot
-// then stands still at its end), and multi-storey's lap is about 610 m (about 4 min) and
+// then stands still at its end), and multi-storey's lap is about 614 m (about 4 min) and
 // returns to its start twice.
 #include <string>
 #include <vector>

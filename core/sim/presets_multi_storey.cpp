@@ -31,13 +31,13 @@ constexpr double kWestDrive_m = -7.0, kEastDrive_m = 120.0;  // x of the end dri
 // aisle 2, south along the west end back into aisle 1 (first return to the start), east along
 // aisle 1 a second time, north along the east end past aisle 2 into aisle 3, west along aisle
 // 3 and south along the whole west end back to the start (second return). One lap: about
-// 610 m, 250 s (18,700 scans at 75 Hz).
+// 614 m, 246 s (18,460 scans at 75 Hz).
 Layout multi_storey() {
   Layout l;
   l.name = "multi-storey";
   l.description =
       "multi-storey floor 141 x 61 m: 6 rows of 45 perpendicular bays (270) along 3 aisles, "
-      "spine pillars, stair cores hiding the aisle ends, 2 ramps; a 610 m drive closing twice";
+      "spine pillars, stair cores hiding the aisle ends, 2 ramps; a 614 m drive closing twice";
   CarPopulation city;  // the north row: city cars to estates
   city.length_min_m = 3.5;
   city.length_max_m = 5.2;

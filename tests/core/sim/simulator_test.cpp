@@ -235,7 +235,7 @@ TEST(Simulator, RunLengthFromScansDurationOrOneLap) {
 }
 
 // campus's loop is 300-600 m by design (presets.h): its lap takes 100-200 s; multi-storey's
-// drive closes twice over a 610 m lap: 200-300 s.
+// drive closes twice over a 614 m lap: 200-300 s.
 TEST(Simulator, EveryPresetLapLasts30To60SecondsAndSeesMostCarsFromTwoSides) {
   for (const auto& name : preset_names()) {
     Simulator sim(preset_layout(name), SimOptions{}, 1);
