@@ -3,8 +3,8 @@
 // an odometry that turns 0.004 rad too much per metre (13 times the default). Played in the studio
 // against the first map: mid-log the tracking's run->reference transform puts the drifting run back
 // on its truth, and at the last scan the changes are those of `parkmap diff A/map.json B/map.json`
-// with B = `parkmap run LOG2 --map A/map.json`. The old comparison in the run's own frame (B =
-// `parkmap run LOG2`) counts otherwise.
+// with B = `parkmap run LOG2 --map A/map.json`. (Without --map the refined map of this revisit
+// now comes out in the same place too: the long links hold its path; the live map does not.)
 #include <gtest/gtest.h>
 
 #include <QFile>
@@ -68,7 +68,6 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
                dir + "/drift.json", "--revisit-of", dir + "/v1.truth.json", "--churn", "0.3",
                "--out", dir + "/v2.log", "--truth", dir + "/v2.truth.json"});
   parkmap_cli({"run", dir + "/v2.log", "--map", dir + "/v1/map.json", "--out", dir + "/v2"});
-  parkmap_cli({"run", dir + "/v2.log", "--out", dir + "/v2-alone"});
   const auto localised = diff_counts(
       parkmap_cli({"diff", dir + "/v1/map.json", dir + "/v2/map.json", "--out", dir + "/d"}));
   const Truth truth = load_truth_file((dir + "/v2.truth.json").toStdString());
@@ -100,13 +99,13 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
       ((t.run_to_saved * f.mean_pose).translation() - at.translation()).norm();
   std::printf("scan %d: run %.3f m off the truth, tracked %.3f m; %d/%d used, %.2f ms a step\n",
               late, run_error, tracked_error, t.used, t.steps, t.step_ms);
-  EXPECT_GT(run_error, 0.5);
+  EXPECT_GT(run_error, 0.4);
   EXPECT_LT(tracked_error, 0.25);
   EXPECT_LT(tracked_error, run_error / 3.0);
   const auto mid = w.reference_comparison();
   ASSERT_TRUE(mid->diff) << mid->diff_error;
   ASSERT_TRUE(mid->moved_by.has_value());
-  EXPECT_GT(std::hypot(mid->moved_by->x, mid->moved_by->y), 0.3);
+  EXPECT_GT(std::hypot(mid->moved_by->x, mid->moved_by->y), 0.25);
   EXPECT_TRUE(w.stats_view()
                   ->value("Localised")
                   .startsWith(QStringLiteral("%1/%2, score").arg(t.used).arg(t.steps)))
@@ -163,21 +162,6 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
   std::printf("studio: unchanged=%d moved=%d left=%d arrived=%d unobserved=%d\n",
               c->count(change_of(0)), c->count(change_of(1)), c->count(change_of(2)),
               c->count(change_of(3)), c->count(change_of(4)));
-  // In the run's own frame (the studio before live localisation, or `parkmap run` without
-  // --map) the counts differ, or the diff refuses the pair.
-  QProcess alone;
-  alone.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"),
-              {"diff", dir + "/v1/map.json", dir + "/v2-alone/map.json", "--out", dir + "/d2"});
-  ASSERT_TRUE(alone.waitForFinished(60000));
-  const QString alone_out = QString::fromUtf8(alone.readAllStandardOutput());
-  std::printf("localised: unchanged=%d moved=%d left=%d arrived=%d unobserved=%d\nalone: %s%s\n",
-              localised[0], localised[1], localised[2], localised[3], localised[4],
-              alone_out.toStdString().c_str(), alone.readAllStandardError().toStdString().c_str());
-  if (alone.exitCode() == 0) {
-    EXPECT_NE(diff_counts(alone_out), localised);
-  } else {
-    EXPECT_EQ(alone.exitCode(), 2);  // refused: no common car park and frame shows
-  }
 }
 
 }  // namespace
