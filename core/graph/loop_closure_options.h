@@ -56,7 +56,7 @@ struct LoopClosureOptions {
   // step long_link_travel_m back (0: off), searched within +-long_link_window_m and
   // +-long_link_window_rad of the motion factors' path; accepted and confirmed as closures are.
   double long_link_travel_m = 6.0;
-  double long_link_every_m = 1.0;
+  double long_link_every_m = 0.5;
   double long_link_window_m = 0.5;
   double long_link_window_rad = 0.05;
   // ... only where the path turned less than long_link_max_turn_rad between the two steps
