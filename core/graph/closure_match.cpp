@@ -23,14 +23,31 @@ ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>&
   ClosureMatch out;
   const int n = static_cast<int>(poses.size());
   ScanMatchOptions m = window;
-  // The submap's matching grid must hold all of the candidate's scans (local_submap.h).
-  m.submap_scans = std::max(2, o.submap_steps + 1);
+  // The submap's matching grid must hold all of the candidate's scans (local_submap.h), and
+  // its second grid, which starts half way to take over from the first, is never used here:
+  // with twice the scans it never starts (a third less stamping, the same matching grid).
+  m.submap_scans = 2 * std::max(2, o.submap_steps + 1);
   LocalSubmap submap(m);
   const int half = o.submap_steps / 2;
-  for (int k = std::max(0, from - half); k <= from + half && k < n; ++k) {
+  const int k0 = std::max(0, from - half), k1 = std::min(n - 1, from + half);
+  const auto used = [&](int k) {
     const size_t kk = static_cast<size_t>(k);
-    if (points[kk] && travel[kk] <= max_submap_travel_m) submap.insert(*points[kk], poses[kk]);
+    return points[kk] && travel[kk] <= max_submap_travel_m;
+  };
+  // The grid is sized once for all of them.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (int k = k0; k <= k1; ++k) {
+    if (!used(k)) continue;
+    const PoseFrame frame(poses[static_cast<size_t>(k)]);
+    for (const SurfacePolyline& line : points[static_cast<size_t>(k)]->outline)
+      for (const Eigen::Vector2d& p : line) {
+        lo = lo.cwiseMin(frame.transform(p));
+        hi = hi.cwiseMax(frame.transform(p));
+      }
   }
+  if (lo.x() <= hi.x()) submap.reserve(lo, hi);
+  for (int k = k0; k <= k1; ++k)
+    if (used(k)) submap.insert(*points[static_cast<size_t>(k)], poses[static_cast<size_t>(k)]);
   if (submap.empty()) return out;
   out.tried = true;
   const ScanMatchResult r = ScanMatcher(m).match(*points[static_cast<size_t>(to)],

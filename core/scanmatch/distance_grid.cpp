@@ -87,13 +87,7 @@ void DistanceGrid::insert(const std::vector<SurfacePolyline>& outline, const Pos
     }
   }
   if (world.empty()) return;
-  // The margin keeps every stamped cell inside and at least one top-level step of kFar cells
-  // around them, so a bound read just outside the grid is still a true bound.
-  const double margin = max_distance_m_ + resolution_m_ * (2 * factors_.back() + 1);
-  cover(static_cast<int64_t>(std::floor((lo.x() - margin) / resolution_m_)),
-        static_cast<int64_t>(std::floor((lo.y() - margin) / resolution_m_)),
-        static_cast<int64_t>(std::floor((hi.x() + margin) / resolution_m_)),
-        static_cast<int64_t>(std::floor((hi.y() + margin) / resolution_m_)));
+  reserve(lo, hi);
   // Edges are cut into pieces of at most kPieceM so that of a long wall seen again, a little
   // farther each scan, only the new piece is stamped.
   const auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -110,6 +104,16 @@ void DistanceGrid::insert(const std::vector<SurfacePolyline>& outline, const Pos
     if (w.size() == 1) add(w[0], w[0]);
     for (size_t i = 1; i < w.size(); ++i) add(w[i - 1], w[i]);
   }
+}
+
+void DistanceGrid::reserve(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  // The margin keeps every stamped cell inside and at least one top-level step of kFar cells
+  // around them, so a bound read just outside the grid is still a true bound.
+  const double margin = max_distance_m_ + resolution_m_ * (2 * factors_.back() + 1);
+  cover(static_cast<int64_t>(std::floor((lo.x() - margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((lo.y() - margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((hi.x() + margin) / resolution_m_)),
+        static_cast<int64_t>(std::floor((hi.y() + margin) / resolution_m_)));
 }
 
 bool DistanceGrid::known(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

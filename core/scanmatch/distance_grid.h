@@ -44,6 +44,9 @@ class DistanceGrid {
   // surface, and stamping it would only cost time (the field keeps the nearest surface, it does not
   // average).
   void insert(const std::vector<SurfacePolyline>& outline, const Pose2& pose);
+  // Grows the grid once to hold everything within [lo, hi] (world frame) that insert would
+  // stamp, so that inserting scans known in advance does not grow it (and copy it) scan by scan.
+  void reserve(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
   void clear();
   bool empty() const { return segments_.empty(); }
 

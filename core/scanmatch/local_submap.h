@@ -24,6 +24,11 @@ class LocalSubmap {
   // Adds a scan's points (robot frame, from extract_scan_points) taken at `pose`, the robot's
   // pose in the world frame. A scan without returns counts as a scan but adds nothing.
   void insert(const ScanPoints& scan, const Pose2& pose);
+  // Makes the matching grid hold [lo, hi] (world frame) at once (DistanceGrid::reserve): for a
+  // submap built from scans known in advance.
+  void reserve(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+    grids_[older_].reserve(lo, hi);
+  }
   void clear();
 
   // True while the matching grid holds no segment (nothing to match against).
