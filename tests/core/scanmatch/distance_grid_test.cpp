@@ -60,6 +60,36 @@ TEST(DistanceGrid, CoarseLevelsBoundTheFineCellsOfTheirDoubledWindow) {
   }
 }
 
+// Reserved for the scans to come, the grid does not grow as they are inserted, and holds the
+// same distances at every world cell as one grown scan by scan.
+TEST(DistanceGrid, AReservedGridHoldsTheSameCellsWithoutGrowing) {
+  const std::vector<SurfacePolyline> a = {{{1.0, 1.0}, {3.0, 1.5}}},
+                                     b = {{{-6.0, 4.0}, {-5.0, 7.0}}};
+  DistanceGrid grown(0.05, 0.3, 4, 2), reserved(0.05, 0.3, 4, 2);
+  grown.insert(a, Pose2());
+  grown.insert(b, Pose2());
+  reserved.reserve({-6.0, 1.0}, {3.0, 7.0});
+  const int w = reserved.width(), h = reserved.height();
+  reserved.insert(a, Pose2());
+  reserved.insert(b, Pose2());
+  EXPECT_EQ(reserved.width(), w);
+  EXPECT_EQ(reserved.height(), h);
+  const Eigen::Vector2i shift =
+      ((reserved.origin_m() - grown.origin_m()) / 0.05).array().round().cast<int>();
+  int compared = 0;
+  for (int iy = 0; iy < reserved.height(); ++iy)
+    for (int ix = 0; ix < reserved.width(); ++ix) {
+      const int gx = ix + shift.x(), gy = iy + shift.y();
+      if (gx < 0 || gy < 0 || gx >= grown.width() || gy >= grown.height()) {
+        ASSERT_EQ(reserved.value(ix, iy), DistanceGrid::kFar);
+        continue;
+      }
+      ASSERT_EQ(reserved.value(ix, iy), grown.value(gx, gy)) << ix << " " << iy;
+      ++compared;
+    }
+  EXPECT_GT(compared, 10000);
+}
+
 TEST(DistanceGrid, ClearEmptiesIt) {
   DistanceGrid g(0.05, 0.3, 4, 2);
   g.insert({{{0.0, 0.0}, {1.0, 0.0}}}, Pose2());
