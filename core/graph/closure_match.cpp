@@ -41,8 +41,9 @@ ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>&
     const PoseFrame frame(poses[static_cast<size_t>(k)]);
     for (const SurfacePolyline& line : points[static_cast<size_t>(k)]->outline)
       for (const Eigen::Vector2d& p : line) {
-        lo = lo.cwiseMin(frame.transform(p));
-        hi = hi.cwiseMax(frame.transform(p));
+        const Eigen::Vector2d w = frame.transform(p);
+        lo = lo.cwiseMin(w);
+        hi = hi.cwiseMax(w);
       }
   }
   if (lo.x() <= hi.x()) submap.reserve(lo, hi);

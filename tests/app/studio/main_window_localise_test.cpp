@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
-#include <QProcess>
 #include <QRegularExpression>
 #include <array>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "app/studio/screenshot.h"
 #include "core/mapping/moved_map.h"
 #include "core/sim/truth.h"
+#include "tests/app/studio/parkmap_cli.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
 #include "tests/widgets/gui_test_env.h"
@@ -27,14 +27,7 @@
 namespace parkmap::studio {
 namespace {
 
-QString parkmap_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"), args);
-  EXPECT_TRUE(p.waitForFinished(180000));
-  EXPECT_EQ(p.exitCode(), 0) << args.join(' ').toStdString() << ": "
-                             << p.readAllStandardError().toStdString();
-  return QString::fromUtf8(p.readAllStandardOutput());
-}
+using test::run_parkmap_cli;
 
 // `parkmap diff`'s summary line, in Change order (unchanged moved left arrived unobserved).
 std::array<int, kChangeKinds> diff_counts(const QString& out) {
@@ -56,20 +49,20 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
   PARKMAP_REQUIRE_DISPLAY();
   const QString dir = QString::fromStdString(test::temp_dir("main_window_localise"));
   const QString scans = QStringLiteral("1500");
-  parkmap_cli({"simulate", "--preset", "garage", "--seed", "1", "--scans", scans, "--out",
-               dir + "/v1.log", "--truth", dir + "/v1.truth.json"});
-  parkmap_cli({"run", dir + "/v1.log", "--out", dir + "/v1"});
+  run_parkmap_cli({"simulate", "--preset", "garage", "--seed", "1", "--scans", scans, "--out",
+                   dir + "/v1.log", "--truth", dir + "/v1.truth.json"});
+  run_parkmap_cli({"run", dir + "/v1.log", "--out", dir + "/v1"});
   {
     QFile f(dir + "/drift.json");
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write(R"({"odom_yaw_bias_rad_per_m": 0.004})");
   }
-  parkmap_cli({"simulate", "--preset", "garage", "--seed", "2", "--scans", scans, "--sim-options",
-               dir + "/drift.json", "--revisit-of", dir + "/v1.truth.json", "--churn", "0.3",
-               "--out", dir + "/v2.log", "--truth", dir + "/v2.truth.json"});
-  parkmap_cli({"run", dir + "/v2.log", "--map", dir + "/v1/map.json", "--out", dir + "/v2"});
+  run_parkmap_cli({"simulate", "--preset", "garage", "--seed", "2", "--scans", scans,
+                   "--sim-options", dir + "/drift.json", "--revisit-of", dir + "/v1.truth.json",
+                   "--churn", "0.3", "--out", dir + "/v2.log", "--truth", dir + "/v2.truth.json"});
+  run_parkmap_cli({"run", dir + "/v2.log", "--map", dir + "/v1/map.json", "--out", dir + "/v2"});
   const auto localised = diff_counts(
-      parkmap_cli({"diff", dir + "/v1/map.json", dir + "/v2/map.json", "--out", dir + "/d"}));
+      run_parkmap_cli({"diff", dir + "/v1/map.json", dir + "/v2/map.json", "--out", dir + "/d"}));
   const Truth truth = load_truth_file((dir + "/v2.truth.json").toStdString());
 
   MainWindow w(false);

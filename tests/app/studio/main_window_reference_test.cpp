@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <vtkPolyData.h>
-#include <QProcess>
 #include <QSignalSpy>
 
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
 #include "app/studio/reference_map.h"
 #include "app/studio/screenshot.h"
+#include "tests/app/studio/parkmap_cli.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
 #include "tests/widgets/gui_test_env.h"
@@ -22,13 +22,7 @@
 namespace parkmap::studio {
 namespace {
 
-void parkmap_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"), args);
-  ASSERT_TRUE(p.waitForFinished(120000));
-  ASSERT_EQ(p.exitCode(), 0) << args.join(' ').toStdString() << ": "
-                             << p.readAllStandardError().toStdString();
-}
+void parkmap_cli(const QStringList& args) { test::run_parkmap_cli(args, 120000); }
 
 using test::wait_until;
 

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
-#include <QProcess>
 #include <nlohmann/json.hpp>
 
 #include <vtkPolyData.h>
@@ -19,6 +18,7 @@
 #include "core/io/params_json.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulated_log.h"
+#include "tests/app/studio/parkmap_cli.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
 #include "tests/widgets/gui_test_env.h"
@@ -51,14 +51,12 @@ Params TruthInTheStudio::params_;
 
 // `parkmap eval-detect LOG TRUTH --params P --json`, the real executable.
 nlohmann::json eval_detect(const std::string& dir) {
-  QProcess p;
-  p.start(QString::fromStdString(test::binary_dir() + "/app/parkmap"),
-          {"eval-detect", QString::fromStdString(dir + "/garage.log"),
-           QString::fromStdString(dir + "/garage.truth.json"), "--params",
-           QString::fromStdString(dir + "/params.json"), "--json"});
-  EXPECT_TRUE(p.waitForFinished(120000));
-  EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
-  return nlohmann::json::parse(p.readAllStandardOutput().toStdString());
+  const QString out =
+      test::run_parkmap_cli({"eval-detect", QString::fromStdString(dir + "/garage.log"),
+                             QString::fromStdString(dir + "/garage.truth.json"), "--params",
+                             QString::fromStdString(dir + "/params.json"), "--json"},
+                            120000);
+  return nlohmann::json::parse(out.toStdString());
 }
 
 void expect_stage_equal(const StageStats& studio, const nlohmann::json& cli, const char* stage) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/geometry/angle.h"
+#include "core/mapping/refinement_step.h"
 #include "core/scanmatch/scan_points.h"
 #include "tests/core/scanmatch/scan_world_helpers.h"
 
@@ -43,6 +44,19 @@ inline std::vector<Pose2> drifted(const std::vector<Pose2>& truth, double drift_
   for (size_t i = 1; i < truth.size(); ++i)
     out.push_back(out.back() * truth[i - 1].between(truth[i]) * Pose2(0.0, 0.0, drift_rad));
   return out;
+}
+
+// One step per pose with `odometry` as its dead reckoning, each linked to the one before.
+inline RefinementSteps odometry_steps(const std::vector<Pose2>& odometry) {
+  RefinementSteps steps;
+  for (size_t i = 0; i < odometry.size(); ++i) {
+    RefinementStep s;
+    s.scan = static_cast<int64_t>(i);
+    s.odometry = odometry[i];
+    s.linked = i > 0;
+    steps.push_back(std::make_shared<const RefinementStep>(std::move(s)));
+  }
+  return steps;
 }
 
 }  // namespace parkmap::test

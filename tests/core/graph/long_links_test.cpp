@@ -32,18 +32,6 @@ test::World street() {
   return w;
 }
 
-RefinementSteps odometry_steps(const std::vector<Pose2>& odometry) {
-  RefinementSteps steps;
-  for (size_t i = 0; i < odometry.size(); ++i) {
-    RefinementStep s;
-    s.scan = static_cast<int64_t>(i);
-    s.odometry = odometry[i];
-    s.linked = i > 0;
-    steps.push_back(std::make_shared<const RefinementStep>(std::move(s)));
-  }
-  return steps;
-}
-
 struct DriftedStreet {
   std::vector<Pose2> truth = test::drive({{0, 0}, {100, 0}}, 1.0);
   std::vector<std::shared_ptr<const ScanPoints>> points = test::scans(street(), truth, {});
@@ -72,7 +60,7 @@ TEST(LongLinks, HoldTheHeadingTheDeadReckoningLoses) {
       find_long_links(s.points, s.estimate, ScanMatchOptions{}, LoopClosureOptions{});
   MappingOptions mo;
   mo.refine_odometry_calibration = false;  // a heading drift per metre would explain it too
-  const RefinementSteps steps = odometry_steps(s.estimate);
+  const RefinementSteps steps = test::odometry_steps(s.estimate);
   const std::vector<Pose2> open = motion_only_path(steps, s.estimate, SlamOptions{}, mo);
   const std::vector<Pose2> held =
       motion_only_path(steps, s.estimate, SlamOptions{}, mo, links.accepted);

@@ -50,14 +50,7 @@ TEST(LoopClosure, ClosesADriftedLapOfACarParkAtTheTrueRelativePoses) {
 
   // In the pose graph, with the drifting odometry as the motion links, the closures bring the
   // end of the lap back onto the truth.
-  RefinementSteps steps;
-  for (size_t i = 0; i < truth.size(); ++i) {
-    RefinementStep s;
-    s.scan = static_cast<int64_t>(i);
-    s.odometry = estimate[i];
-    s.linked = i > 0;
-    steps.push_back(std::make_shared<const RefinementStep>(std::move(s)));
-  }
+  const RefinementSteps steps = test::odometry_steps(estimate);
   MappingOptions mo;
   mo.refine_odometry_calibration = false;
   const std::vector<Pose2> open = motion_only_path(steps, estimate, SlamOptions{}, mo);
