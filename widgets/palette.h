@@ -14,6 +14,8 @@ inline QColor rejected_box() { return QColor(220, 40, 40); }
 inline QColor particles() { return QColor(150, 60, 200); }
 inline QColor mean_trajectory() { return QColor(0, 150, 200); }
 inline QColor best_trajectory() { return QColor(255, 100, 0); }
+// The pose graph's corrected trajectory (issue 18).
+inline QColor graph_trajectory() { return QColor(0, 110, 110); }
 inline QColor landmarks() { return QColor(200, 0, 150); }
 inline QColor map_vehicle() { return QColor(0, 120, 60); }
 // A map vehicle of class van (issue 19): drawn with a double outline too.

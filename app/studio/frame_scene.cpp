@@ -1,6 +1,7 @@
 #include "app/studio/frame_scene.h"
 
 #include "app/studio/gps_overlay.h"
+#include "app/studio/refined_frame.h"
 #include "widgets/palette.h"
 #include "widgets/scene/detection_layers.h"
 #include "widgets/scene/grid_layer.h"
@@ -93,6 +94,9 @@ void FrameScene::show_slam(SceneView& view, const StudioFrame& frame) {
   });
   set_layer(view, LayerId::kBestTrajectory, [&](PolyBuilder& b, double z) {
     add_path(b, f->best_trajectory, palette::best_trajectory(), z);
+  });
+  set_layer(view, LayerId::kGraphTrajectory, [&](PolyBuilder& b, double z) {
+    add_path(b, corrected_trajectory(frame), palette::graph_trajectory(), z);
   });
   set_layer(view, LayerId::kLandmarks, [&](PolyBuilder& b, double z) {
     add_landmarks(b, f->best_landmarks, frame.vehicle.length_m, frame.vehicle.width_m, z);

@@ -67,6 +67,17 @@ void FrameStats::show(StatsView& view, const StudioFrame& frame) {
     view.set_value(
         QObject::tr("map"),
         QObject::tr("%1 trees (merged at scan %2)").arg(f->map->trees.size()).arg(f->map_index));
+  } else if (frame.online) {
+    view.set_value(QObject::tr("map"),
+                   QObject::tr("%1 vehicles (pose graph of scans 0-%2: solve %3, %4 ms)")
+                       .arg(f->map->vehicles.size())
+                       .arg(frame.online->scans - 1)
+                       .arg(frame.online->number)
+                       .arg(frame.online->elapsed_ms, 0, 'f', 0));
+  } else if (frame.map_trajectory) {
+    view.set_value(
+        QObject::tr("map"),
+        QObject::tr("%1 vehicles (pose graph of the whole log)").arg(f->map->vehicles.size()));
   } else {
     view.set_value(QObject::tr("map"), QObject::tr("%1 vehicles (merged at scan %2)")
                                            .arg(f->map->vehicles.size())
@@ -215,7 +226,7 @@ void FrameStats::show_matching(StatsView& view, const Frame& f) {
                        .arg(static_cast<int>(loops->links.size()) - accepted)
                        .arg(loops->submap_origins.size()));
   } else {
-    view.set_value(QObject::tr("closures"), QObject::tr("at the last scan (refinement)"));
+    view.set_value(QObject::tr("closures"), QObject::tr("none yet (the pose graph's solves)"));
   }
 }
 

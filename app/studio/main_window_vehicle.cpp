@@ -5,6 +5,7 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/pipeline_worker.h"
+#include "app/studio/refined_frame.h"
 #include "app/studio/vehicle_inspector.h"
 #include "app/studio/vehicle_panel.h"
 #include "widgets/scene/slam_layers.h"
@@ -23,9 +24,8 @@ bool MainWindow::inspect_vehicle_at(const Eigen::Vector2d& world) {
   // The log belongs to the worker's thread: the inspection runs there, on the scans up to the
   // one on screen, along the trajectory the shown map was made on.
   worker_->post([this, w = worker_, frame = shown_, vehicle] {
-    const Trajectory trajectory = frame->map_trajectory
-                                      ? *frame->map_trajectory
-                                      : frame->pipeline->mean_trajectory.to_trajectory();
+    Trajectory trajectory = corrected_trajectory(*frame);
+    if (trajectory.empty()) trajectory = frame->pipeline->mean_trajectory.to_trajectory();
     auto result = std::make_shared<const VehicleInspection>(
         inspect_vehicle(w->log(), frame->index, trajectory, vehicle));
     // Back in the UI thread; dropped if the window is gone by then.

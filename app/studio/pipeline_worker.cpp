@@ -5,7 +5,7 @@
 #include <cstring>
 #include <exception>
 
-#include "core/grid/grid_builder.h"
+#include "app/studio/refined_frame.h"
 #include "core/io/gps.h"
 #include "core/io/log_open.h"
 
@@ -22,6 +22,8 @@ constexpr double kBudgetS = 0.015;
 constexpr double kInspectPeriodS = 0.05;
 // A catch-up longer than this many scans reports progress.
 constexpr int kProgressMin = 64;
+// While paused, how often a finished online solve is looked for.
+constexpr int kOnlinePollMs = 100;
 }  // namespace
 
 PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent)
@@ -35,6 +37,10 @@ PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* p
   rerun_timer_->setSingleShot(true);
   rerun_timer_->setInterval(kRerunDelayMs);
   connect(rerun_timer_, &QTimer::timeout, this, &PipelineWorker::flush_params);
+  online_timer_ = new QTimer(this);
+  online_timer_->setInterval(kOnlinePollMs);
+  connect(online_timer_, &QTimer::timeout, this, &PipelineWorker::poll_online);
+  online_timer_->start();
 }
 
 PipelineWorker::~PipelineWorker() = default;
@@ -71,6 +77,7 @@ void PipelineWorker::open_log(const QString& path) {
   truth_ = nullptr;
   truth_name_.clear();
   runner_.set_truth(nullptr);
+  restart_online();
   rerun_pending_ = false;
   QString summary =
       QStringLiteral("%1 scans, %2 s").arg(log_.size()).arg(log_.duration_s(), 0, 'f', 1);
@@ -96,6 +103,7 @@ void PipelineWorker::load_truth(const QString& path) {
   }
   truth_name_ = QFileInfo(path).fileName();
   runner_.set_truth(truth_);
+  restart_online();
   emit truth_loaded(QFileInfo(path).fileName(), static_cast<int>(truth_->vehicles.size()));
   if (!log_.records.empty()) advance_to(std::max(current_, 0));
 }
@@ -119,6 +127,7 @@ void PipelineWorker::open_live(const QString& name) {
   truth_name_.clear();
   runner_.set_truth(nullptr);
   runner_.reset(pipeline_params());
+  restart_online();
   emit log_opened(name, 0, 0.0, QStringLiteral("live"));
 }
 
@@ -181,12 +190,14 @@ void PipelineWorker::flush_params() {
   runner_.reset(pipeline_params());
   // The structure's distance field follows the scan-matching options.
   if (reference_points_) runner_.set_saved_map(reference_structure());
+  restart_online();
   if (current_ >= 0) advance_to(current_);
 }
 
 void PipelineWorker::set_reference(std::shared_ptr<const std::vector<Eigen::Vector2d>> structure) {
   reference_points_ = std::move(structure);
   runner_.set_saved_map(reference_structure());
+  restart_online();
   if (!log_.records.empty()) advance_to(std::max(current_, 0));
 }
 
@@ -256,29 +267,41 @@ bool PipelineWorker::advance_to(int index) {
   // run (Pipeline::build_map, the map File > Export writes), not the live merge, and the loop
   // closures the refinement searched. A live log has no last scan.
   if (!live_ && index == log_.size() - 1 && runner_.position() == log_.size()) {
-    auto last = std::make_shared<Frame>(*frame);
-    MapRefinement refinement;
-    VehicleMap map = runner_.build_map(log_.name, &refinement);
-    // The occupancy grid along the refined trajectory, from the steps' kept surfaces (the
-    // studio's log is in memory, not a source to read again as `parkmap run` does).
-    const GridOptions& grid = runner_.pipeline().params().grid;
-    if (grid.enabled) {
-      if (auto g = grid_from_steps(runner_.pipeline().refinement_steps(), map.trajectory,
-                                   map.vehicles, grid))
-        last->grid = std::make_shared<const GridMap>(std::move(*g));
-    }
-    // A Frame's map carries no trajectory (frame.h): the studio frame does (map_trajectory).
-    refined_trajectory_ = std::make_shared<const Trajectory>(std::move(map.trajectory));
-    map.trajectory.clear();
-    last->map = std::make_shared<const VehicleMap>(std::move(map));
-    if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);
-    last->map_index = index;
-    refined_frame_ = last;
-    frame = std::move(last);
+    FinalMap final_map = with_final_map(*frame, runner_, log_.name);
+    refined_trajectory_ = std::move(final_map.trajectory);
+    refined_frame_ = final_map.frame;
+    frame = std::move(final_map.frame);
+  } else {
+    offer_online(index, false);
+    // A seek or a step while paused shows the solve of this very scan when one is due, so the
+    // map on screen depends on the scan alone (screenshots, tests); playing, the solve runs in
+    // the background and shows when done.
+    if (!playing_) online_.wait();
   }
   current_ = index;
   publish(index, std::move(frame));
   return true;
+}
+
+void PipelineWorker::restart_online() {
+  // With a reference map the live map is drawn in the run's frame, moved by the tracking; the
+  // refinement's map would come out in the reference's.
+  online_.reset(reference_points_ ? 0 : pipeline_params().loop.online_every_steps);
+  shown_online_ = nullptr;
+}
+
+void PipelineWorker::offer_online(int index, bool now) {
+  // Only the pipeline's own state at this scan (not a kept frame after a step back).
+  if (runner_.position() == index + 1) online_.offer(runner_.pipeline(), now);
+}
+
+void PipelineWorker::poll_online() {
+  if (playing_ || current_ < 0 || log_.records.empty()) return;
+  if (online_.latest() != shown_online_) {
+    publish(current_, shown_frame_);
+  } else if (shown_frame_ != refined_frame_.lock()) {
+    offer_online(current_, true);
+  }
 }
 
 Params PipelineWorker::pipeline_params() const {
@@ -308,14 +331,27 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t0_s = log_.records.front()->scan.t_s;
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
-  if (frame && frame == refined_frame_.lock()) f->map_trajectory = refined_trajectory_;
+  if (frame && frame == refined_frame_.lock()) {
+    f->map_trajectory = refined_trajectory_;
+  } else if (frame) {
+    // The newest online solve, unless it is of later scans (a seek back since).
+    auto online = online_.latest();
+    if (online && online->scans <= index + 1) {
+      f->pipeline = with_online_map(*frame, *online);
+      f->online = std::move(online);
+    }
+  }
+  shown_online_ = online_.latest();
   f->vehicle = runner_.params().vehicle;
   f->landmarks =
       runner_.params().pipeline.landmarks == 1 ? LandmarkKind::kTrees : LandmarkKind::kVehicles;
   f->gps = log_.gps;
   f->history = runner_.history();
   f->robot_world = frame ? frame->mean_pose : log_.odometry_world[i];
-  f->sensor_world = frame ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
+  // Drawn with the online solve's map: the scan where the corrected path puts it.
+  if (f->online) f->robot_world = f->online->correction * f->robot_world;
+  f->sensor_world =
+      frame && !f->online ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
   f->detection = frame ? frame->detection : nullptr;
   f->detect_ms = frame ? frame->timings.detect_ms : 0.0;
   // The histogram for the views comes from a detection with the current options (the same

@@ -24,6 +24,7 @@
 #include "app/studio/playback_clock.h"
 #include "app/studio/state_export.h"
 #include "core/detection/vehicle_detector.h"
+#include "core/pipeline/online_refiner.h"
 #include "core/pipeline/params.h"
 #include "widgets/param_model.h"
 
@@ -81,6 +82,8 @@ class PipelineWorker : public QObject {
   // The merged map of the scans the pipeline has stepped (for File > Export): the log up to the
   // scan on screen, or a few scans past it after stepping back (those frames come from a cache).
   VehicleMap build_map();
+  // Blocks until the running online solve (if any) has finished (tests).
+  void wait_online() { online_.wait(); }
   // File > Export: writes build_map() (and the scans up to the one on screen when asked).
   StateExportResult export_state(const StateExportRequest& request);
 
@@ -118,6 +121,13 @@ class PipelineWorker : public QObject {
   // The reference's structure for the pipeline (null without one, or when it has no points).
   std::shared_ptr<const SavedMapStructure> reference_structure() const;
   double wall_s() const { return static_cast<double>(wall_.nsecsElapsed()) * 1e-9; }
+  // A new run from the first scan (new log, parameters, truth or reference): the online solves
+  // start again.
+  void restart_online();
+  // Offers the pipeline at scan `index` to the online solver (`now`: whatever is new).
+  void offer_online(int index, bool now);
+  // Paused: shows a solve that finished since the last publish, or starts one of what is new.
+  void poll_online();
 
   std::shared_ptr<FrameMailbox> mailbox_;
   LoadedLog log_;
@@ -140,6 +150,11 @@ class PipelineWorker : public QObject {
   // The trajectory the refined map of the last scan was made along, and that frame.
   std::weak_ptr<const Frame> refined_frame_;
   std::shared_ptr<const Trajectory> refined_trajectory_;
+  // The pose graph solved in the background while the log plays (issue 18; not with a reference
+  // map open: its live map is the filter's moved by the tracking, in the run's frame).
+  OnlineRefiner online_;
+  QTimer* online_timer_ = nullptr;  // shows a solve that finished while paused
+  std::shared_ptr<const OnlineMap> shown_online_;
   std::shared_ptr<const Truth> truth_;
   QString truth_name_;
   std::shared_ptr<const std::vector<Eigen::Vector2d>> reference_points_;

@@ -12,6 +12,7 @@
 #include "core/io/scan_record.h"
 #include "core/landmark/landmark_kind.h"
 #include "core/pipeline/frame.h"
+#include "core/pipeline/online_refiner.h"
 
 namespace parkmap::studio {
 
@@ -35,6 +36,10 @@ struct StudioFrame {
   // The trajectory pipeline->map was made along when it is the refined map of the log's last
   // scan (Pipeline::build_map); null otherwise: then it is pipeline->mean_trajectory.
   std::shared_ptr<const Trajectory> map_trajectory;
+  // The pose graph's newest online solve (core/pipeline/online_refiner.h) when pipeline->map is
+  // its map (a solve of the scans up to this one, loop.online_every_steps); null otherwise.
+  // The corrected path: corrected_trajectory (refined_frame.h).
+  std::shared_ptr<const OnlineMap> online;
   VehicleModelOptions vehicle;  // the vehicle size the pipeline assumed
   // What the pipeline maps on this log (pipeline.landmarks resolved for the log).
   LandmarkKind landmarks = LandmarkKind::kVehicles;

@@ -64,6 +64,10 @@ struct LoopClosureOptions {
   // by long_link_covariance_scale.
   double long_link_max_turn_rad = 0.35;
   double long_link_covariance_scale = 1.0;
+  // Online (OnlineRefiner, core/pipeline/online_refiner.h): the studio solves the whole graph
+  // again on a background thread every online_every_steps new update steps (0: only at the end
+  // of a log), so its live map, trajectory and closures show the corrected state.
+  int online_every_steps = 40;
 
   template <class V>
   void visit(V& v) {
@@ -114,6 +118,10 @@ struct LoopClosureOptions {
       FieldSpec{0.0, 3.1416, "rad", "long links: only where the path turned less than this"});
     v("long_link_covariance_scale", long_link_covariance_scale,
       FieldSpec{0.01, 1000.0, "", "long links: scale of the match covariance"});
+    v("online_every_steps", online_every_steps,
+      FieldSpec{0, 100000, "steps",
+                "studio: solve the graph in the background every this many update steps (0: at the "
+                "end)"});
   }
 };
 

@@ -22,6 +22,7 @@ const std::array<LayerInfo, kLayerCount>& layer_infos() {
       {LayerId::kLandmarks, "landmarks", "Landmarks (2 sigma)", 0.07},
       {LayerId::kMeanTrajectory, "trajectory", "Mean trajectory", 0.08},
       {LayerId::kBestTrajectory, "best-trajectory", "Best-particle trajectory", 0.09},
+      {LayerId::kGraphTrajectory, "graph-trajectory", "Corrected trajectory (pose graph)", 0.0905},
       {LayerId::kTruthPath, "truth-path", "Trajectory error vs truth (0-1 m)", 0.091},
       {LayerId::kLoopClosures, "loop-closures", "Loop closures", 0.092},
       {LayerId::kGps, "gps", "GPS fixes (aligned)", 0.095},
@@ -73,6 +74,8 @@ QColor layer_color(LayerId id) {
       return palette::mean_trajectory();
     case LayerId::kBestTrajectory:
       return palette::best_trajectory();
+    case LayerId::kGraphTrajectory:
+      return palette::graph_trajectory();
     case LayerId::kLandmarks:
       return palette::landmarks();
     case LayerId::kMap:

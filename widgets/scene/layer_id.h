@@ -10,30 +10,31 @@
 namespace parkmap {
 
 enum class LayerId {
-  kHistory,         // accumulated points of past scans (with decay)
-  kScan,            // current scan points coloured by cluster
-  kSegments,        // split-and-merge segments
-  kHypotheses,      // stage-1 hypotheses (histogram peaks)
-  kAccepted,        // inner/outer gating boxes of accepted hypotheses
-  kRejected,        // inner/outer gating boxes of rejected hypotheses
-  kParticles,       // particle poses, opacity by weight
-  kMeanTrajectory,  // weighted-mean trajectory
-  kBestTrajectory,  // best particle's trajectory
-  kLandmarks,       // best particle's landmarks with 2-sigma ellipses
-  kMap,             // merged map: vehicle rectangles with ids
-  kRobot,           // the robot (sensor pose)
-  kTrunks,          // tree trunks extracted from the current scan (point landmarks, issue 10)
-  kGps,             // GPS fixes aligned to the trajectory (Victoria Park)
-  kScanMatch,       // the last update step's scan link: submap (faint) and matched scan
-  kLoopClosures,    // the refinement's loop closures (accepted, refused) and submap origins
-  kGrid,            // the final map's occupancy grid: the static structure's occupied cells
-  kTruth,           // detection against a ground truth: matched, false, missed (dashed) boxes
-  kTruthPath,       // the mean trajectory coloured by its distance to the truth trajectory
-  kChanges,         // against a reference map: left, arrived, moved, unobserved, unchanged
-  kBays,            // against a reference map: the bays of both visits, free or occupied now
+  kHistory,          // accumulated points of past scans (with decay)
+  kScan,             // current scan points coloured by cluster
+  kSegments,         // split-and-merge segments
+  kHypotheses,       // stage-1 hypotheses (histogram peaks)
+  kAccepted,         // inner/outer gating boxes of accepted hypotheses
+  kRejected,         // inner/outer gating boxes of rejected hypotheses
+  kParticles,        // particle poses, opacity by weight
+  kMeanTrajectory,   // weighted-mean trajectory
+  kBestTrajectory,   // best particle's trajectory
+  kLandmarks,        // best particle's landmarks with 2-sigma ellipses
+  kMap,              // merged map: vehicle rectangles with ids
+  kRobot,            // the robot (sensor pose)
+  kTrunks,           // tree trunks extracted from the current scan (point landmarks, issue 10)
+  kGps,              // GPS fixes aligned to the trajectory (Victoria Park)
+  kScanMatch,        // the last update step's scan link: submap (faint) and matched scan
+  kLoopClosures,     // the refinement's loop closures (accepted, refused) and submap origins
+  kGrid,             // the final map's occupancy grid: the static structure's occupied cells
+  kTruth,            // detection against a ground truth: matched, false, missed (dashed) boxes
+  kTruthPath,        // the mean trajectory coloured by its distance to the truth trajectory
+  kChanges,          // against a reference map: left, arrived, moved, unobserved, unchanged
+  kBays,             // against a reference map: the bays of both visits, free or occupied now
+  kGraphTrajectory,  // the pose graph's corrected trajectory (online solves, the final map)
 };
 
-inline constexpr int kLayerCount = 21;
+inline constexpr int kLayerCount = 22;
 
 struct LayerInfo {
   LayerId id;

@@ -19,18 +19,40 @@ void add_particles(PolyBuilder& out, const std::vector<ParticleView>& particles,
   }
 }
 
-void add_path(PolyBuilder& out, const SharedPath& path, const QColor& color, double z,
-              size_t max_points) {
+namespace {
+template <class F>
+void each_pose(const SharedPath& path, F&& f) {
+  path.for_each(f);
+}
+template <class F>
+void each_pose(const Trajectory& path, F&& f) {
+  for (const TimedPose& p : path) f(p);
+}
+
+template <class Path>
+void add_thinned_path(PolyBuilder& out, const Path& path, const QColor& color, double z,
+                      size_t max_points) {
   if (path.size() < 2) return;
   const size_t stride = std::max<size_t>(1, (path.size() + max_points - 1) / max_points);
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(path.size() / stride + 2);
   size_t i = 0;
-  path.for_each([&](const TimedPose& p) {
+  each_pose(path, [&](const TimedPose& p) {
     if (i++ % stride == 0) pts.push_back(p.pose.translation());
   });
   pts.push_back(path.back().pose.translation());  // always end at the newest pose
   out.add_polyline(pts, color, false, z);
+}
+}  // namespace
+
+void add_path(PolyBuilder& out, const SharedPath& path, const QColor& color, double z,
+              size_t max_points) {
+  add_thinned_path(out, path, color, z, max_points);
+}
+
+void add_path(PolyBuilder& out, const Trajectory& path, const QColor& color, double z,
+              size_t max_points) {
+  add_thinned_path(out, path, color, z, max_points);
 }
 
 void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length_m, double width_m,

@@ -26,6 +26,8 @@ void add_particles(PolyBuilder& out, const std::vector<ParticleView>& particles,
 // The path as one polyline, thinned to at most `max_points` vertices (long logs).
 void add_path(PolyBuilder& out, const SharedPath& path, const QColor& color, double z,
               size_t max_points = 4000);
+void add_path(PolyBuilder& out, const Trajectory& path, const QColor& color, double z,
+              size_t max_points = 4000);
 // Each landmark: its 2-sigma position ellipse, a centre cross and, for vehicles (dim 3), the
 // vehicle outline of `length_m` x `width_m` at its mean pose.
 void add_landmarks(PolyBuilder& out, const LandmarkMap& landmarks, double length_m, double width_m,

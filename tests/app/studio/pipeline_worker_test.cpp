@@ -60,7 +60,7 @@ TEST_F(PipelineWorkerTest, SeekAndStepPublishThatScan) {
 }
 
 // The last scan of a log shows the final map, refined over the whole run (what File > Export
-// writes); every other scan the live merge.
+// writes); every other scan the live merge (with the online solves off).
 TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
   const std::string dir = test::temp_dir("final_map");
   SimOptions o;
@@ -68,6 +68,9 @@ TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
   write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
   auto mailbox = std::make_shared<FrameMailbox>();
   PipelineWorker w(mailbox);
+  Params p;
+  p.loop.online_every_steps = 0;
+  w.set_params(p, ParamEffect::kRerunLog);
   w.open_log(QString::fromStdString(dir + "/garage.log"));
   w.seek(298);
   const auto before = mailbox->latest().first;
@@ -91,6 +94,48 @@ TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
                              before->pipeline->map->vehicles[i].pose.translation())
                                 .norm());
   EXPECT_GT(moved, 1e-4);
+}
+
+// Before the last scan, a seek shows the pose graph solved up to that scan (issue 18's online
+// solves): the map, grid and closures of the pipeline's state there refined as at the end of a
+// run, and the scan drawn where the corrected path puts it.
+TEST(PipelineWorkerOnline, ASeekShowsThePoseGraphOfTheScansUpToIt) {
+  const std::string dir = test::temp_dir("online_map");
+  SimOptions o;
+  o.scans = 400;
+  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
+  auto mailbox = std::make_shared<FrameMailbox>();
+  PipelineWorker w(mailbox);
+  Params p;
+  p.loop.online_every_steps = 5;  // 400 scans of the garage are some 20 update steps
+  w.set_params(p, ParamEffect::kRerunLog);
+  w.open_log(QString::fromStdString(dir + "/garage.log"));
+  w.seek(250);
+  const auto shown = mailbox->latest().first;
+  ASSERT_TRUE(shown && shown->pipeline && shown->online);
+  EXPECT_EQ(shown->online->scans, 251);
+  EXPECT_EQ(shown->pipeline->map, shown->online->map);
+  EXPECT_TRUE(shown->pipeline->grid);
+  EXPECT_TRUE(shown->pipeline->loop_closures);
+  // The same log run to scan 250 by a pipeline of its own, refined at its end.
+  LoadedLog log = load_all(*open_log(dir + "/garage.log"));
+  Pipeline alone(p);
+  for (int i = 0; i <= 250; ++i)
+    alone.step(log.records[static_cast<size_t>(i)]->scan,
+               log.records[static_cast<size_t>(i)]->odometry);
+  const VehicleMap refined = alone.build_map();
+  ASSERT_EQ(shown->online->map->vehicles.size(), refined.vehicles.size());
+  for (size_t i = 0; i < refined.vehicles.size(); ++i)
+    EXPECT_EQ(shown->online->map->vehicles[i].pose.x, refined.vehicles[i].pose.x);
+  const Pose2 end = refined.trajectory.back().pose;
+  EXPECT_NEAR(shown->robot_world.x, end.x, 1e-9);
+  EXPECT_NEAR(shown->robot_world.y, end.y, 1e-9);
+  // Stepping back before the solve's scans: it no longer applies.
+  w.step(-200);
+  const auto back = mailbox->latest().first;
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->index, 50);
+  EXPECT_FALSE(back->online && back->online->scans > 51);
 }
 
 TEST_F(PipelineWorkerTest, NewParamsRedetectTheCurrentScan) {

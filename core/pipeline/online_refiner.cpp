@@ -1,0 +1,107 @@
+#include "core/pipeline/online_refiner.h"
+
+#include <chrono>
+
+#include "core/grid/grid_builder.h"
+#include "core/mapping/map_refinement.h"
+#include "core/pipeline/pipeline.h"
+
+namespace parkmap {
+namespace {
+
+// Builds the copy's map (Pipeline::build_map) and its grid, as the end of a run does.
+OnlineMap solve(const Pipeline& copy, int number) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OnlineMap out;
+  out.number = number;
+  out.scans = copy.scans();
+  out.steps = static_cast<int64_t>(copy.refinement_steps().size());
+  MapRefinement refinement;
+  VehicleMap map = copy.build_map("", &refinement);
+  if (!refinement.step_poses.empty()) out.loop_closures = make_loop_closure_view(refinement);
+  const GridOptions& grid = copy.params().grid;
+  if (grid.enabled) {
+    if (auto g = grid_from_steps(copy.refinement_steps(), map.trajectory, map.vehicles, grid))
+      out.grid = std::make_shared<const GridMap>(std::move(*g));
+  }
+  if (!map.trajectory.empty() && !copy.mean_trajectory().empty())
+    out.correction = map.trajectory.back().pose * copy.mean_trajectory().back().pose.inverse();
+  out.trajectory = std::make_shared<const Trajectory>(std::move(map.trajectory));
+  map.trajectory.clear();
+  out.map = std::make_shared<const VehicleMap>(std::move(map));
+  out.elapsed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace
+
+Trajectory online_trajectory(const OnlineMap& online, const SharedPath& mean) {
+  if (!online.trajectory || online.trajectory->empty()) return {};
+  const Trajectory& refined = *online.trajectory;
+  if (refined.size() > mean.size()) return {};
+  Trajectory out = refined;
+  out.reserve(mean.size());
+  size_t i = 0;
+  mean.for_each([&](const TimedPose& p) {
+    if (i++ >= refined.size()) out.push_back({p.t_s, online.correction * p.pose});
+  });
+  return out;
+}
+
+OnlineRefiner::~OnlineRefiner() {
+  wait();
+  for (auto& job : retired_) job.wait();
+}
+
+bool OnlineRefiner::offer(const Pipeline& pipeline, bool now) {
+  const Params& p = pipeline.params();
+  if (every_steps_ <= 0 || p.mapping.refine_passes <= 0 || p.pipeline.landmarks == 1) return false;
+  if (running()) return false;
+  const auto steps = static_cast<int64_t>(pipeline.refinement_steps().size());
+  if (steps - started_steps_ < (now ? 1 : every_steps_)) return false;
+  if (job_.valid()) job_.get();  // finished: rethrows what the solve threw
+  started_steps_ = steps;
+  const int number = ++solves_;
+  uint64_t generation = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    generation = generation_;
+  }
+  // The copy is made here, on the pipeline's thread: the background thread reads only it.
+  job_ = std::async(std::launch::async, [this, copy = pipeline, number, generation] {
+    auto result = std::make_shared<const OnlineMap>(solve(copy, number));
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (generation == generation_) latest_ = std::move(result);
+  });
+  return true;
+}
+
+std::shared_ptr<const OnlineMap> OnlineRefiner::latest() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return latest_;
+}
+
+bool OnlineRefiner::running() const {
+  return job_.valid() && job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+}
+
+void OnlineRefiner::wait() {
+  if (job_.valid()) job_.wait();
+}
+
+void OnlineRefiner::reset(int every_steps) {
+  std::erase_if(retired_, [](const std::future<void>& job) {
+    return job.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  });
+  if (job_.valid()) retired_.push_back(std::move(job_));
+  job_ = {};
+  every_steps_ = every_steps;
+  started_steps_ = 0;
+  solves_ = 0;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++generation_;
+  latest_ = nullptr;
+}
+
+}  // namespace parkmap
