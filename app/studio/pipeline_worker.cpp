@@ -1,5 +1,8 @@
 #include "app/studio/pipeline_worker.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <QFileInfo>
 #include <QTimer>
 #include <cstring>
@@ -22,12 +25,24 @@ constexpr double kBudgetS = 0.015;
 constexpr double kInspectPeriodS = 0.05;
 // A catch-up longer than this many scans reports progress.
 constexpr int kProgressMin = 64;
-// While paused, how often a finished online solve is looked for.
-constexpr int kOnlinePollMs = 100;
+// While playing, online solves start at most this often: each new solve redraws the map, the
+// grid and the closures on the UI thread, and a solve of a short log takes tens of ms.
+constexpr double kOnlinePeriodS = 1.0;
+
+// The online solves' threads run at the lowest priority (nice 19; Linux threads have their
+// own): on a 2-core machine a solve would otherwise take its share from the pipeline and the
+// UI threads, and playback and drawing must not wait for the corrected map.
+void lower_priority() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 19); }
 }  // namespace
 
 PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent)
-    : QObject(parent), mailbox_(std::move(mailbox)) {
+    : QObject(parent),
+      mailbox_(std::move(mailbox)),
+      // A finished solve is shown from the worker's thread (queued: the worker may be busy).
+      online_(0, lower_priority, [this] {
+        QMetaObject::invokeMethod(
+            this, [this] { poll_online(); }, Qt::QueuedConnection);
+      }) {
   wall_.start();
   timer_ = new QTimer(this);
   timer_->setInterval(kTickMs);
@@ -37,10 +52,6 @@ PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* p
   rerun_timer_->setSingleShot(true);
   rerun_timer_->setInterval(kRerunDelayMs);
   connect(rerun_timer_, &QTimer::timeout, this, &PipelineWorker::flush_params);
-  online_timer_ = new QTimer(this);
-  online_timer_->setInterval(kOnlinePollMs);
-  connect(online_timer_, &QTimer::timeout, this, &PipelineWorker::poll_online);
-  online_timer_->start();
 }
 
 PipelineWorker::~PipelineWorker() = default;
@@ -164,6 +175,7 @@ void PipelineWorker::pause() {
   timer_->stop();
   emit playing_changed(false);
   if (current_ >= 0) publish(current_, shown_frame_);  // with the histogram of the scan shown
+  if (current_ >= 0 && shown_frame_ != refined_frame_.lock()) offer_online(current_, true);
 }
 
 void PipelineWorker::set_speed(double speed) {
@@ -272,10 +284,12 @@ bool PipelineWorker::advance_to(int index) {
     refined_frame_ = final_map.frame;
     frame = std::move(final_map.frame);
   } else {
-    offer_online(index, false);
     // A seek or a step while paused shows the solve of this very scan when one is due, so the
-    // map on screen depends on the scan alone (screenshots, tests); playing, the solve runs in
-    // the background and shows when done.
+    // map on screen depends on the scan alone (screenshots, tests): a solve still running (of
+    // an earlier scan) is waited for first. Playing, the solve runs in the background and
+    // shows when done.
+    if (!playing_) online_.wait();
+    offer_online(index, false);
     if (!playing_) online_.wait();
   }
   current_ = index;
@@ -288,20 +302,20 @@ void PipelineWorker::restart_online() {
   // refinement's map would come out in the reference's.
   online_.reset(reference_points_ ? 0 : pipeline_params().loop.online_every_steps);
   shown_online_ = nullptr;
+  online_started_s_ = -1e9;
 }
 
 void PipelineWorker::offer_online(int index, bool now) {
   // Only the pipeline's own state at this scan (not a kept frame after a step back).
-  if (runner_.position() == index + 1) online_.offer(runner_.pipeline(), now);
+  if (runner_.position() != index + 1) return;
+  if (playing_ && wall_s() - online_started_s_ < kOnlinePeriodS) return;
+  if (online_.offer(runner_.pipeline(), now)) online_started_s_ = wall_s();
 }
 
 void PipelineWorker::poll_online() {
+  // Playing, the next frame shows it anyway.
   if (playing_ || current_ < 0 || log_.records.empty()) return;
-  if (online_.latest() != shown_online_) {
-    publish(current_, shown_frame_);
-  } else if (shown_frame_ != refined_frame_.lock()) {
-    offer_online(current_, true);
-  }
+  if (online_.latest() != shown_online_) publish(current_, shown_frame_);
 }
 
 Params PipelineWorker::pipeline_params() const {

@@ -126,7 +126,7 @@ class PipelineWorker : public QObject {
   void restart_online();
   // Offers the pipeline at scan `index` to the online solver (`now`: whatever is new).
   void offer_online(int index, bool now);
-  // Paused: shows a solve that finished since the last publish, or starts one of what is new.
+  // After a solve finished: shows it when paused (republishes the scan on screen).
   void poll_online();
 
   std::shared_ptr<FrameMailbox> mailbox_;
@@ -153,8 +153,8 @@ class PipelineWorker : public QObject {
   // The pose graph solved in the background while the log plays (issue 18; not with a reference
   // map open: its live map is the filter's moved by the tracking, in the run's frame).
   OnlineRefiner online_;
-  QTimer* online_timer_ = nullptr;  // shows a solve that finished while paused
   std::shared_ptr<const OnlineMap> shown_online_;
+  double online_started_s_ = -1e9;  // wall_s() when the last solve started
   std::shared_ptr<const Truth> truth_;
   QString truth_name_;
   std::shared_ptr<const std::vector<Eigen::Vector2d>> reference_points_;

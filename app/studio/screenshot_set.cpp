@@ -44,8 +44,9 @@ void hypothesis_bounds(const StudioFrame& f, Eigen::Vector2d& lo, Eigen::Vector2
 
 const std::vector<QString>& screenshot_set_names() {
   static const std::vector<QString> kNames = {
-      "overview.png",   "gating.png",    "histogram.png",     "histogram_3d.png", "particles.png",
-      "scan_match.png", "final_map.png", "loop_closures.png", "statistics.png",   "parameters.png"};
+      "overview.png",      "gating.png",     "histogram.png",  "histogram_3d.png",
+      "particles.png",     "scan_match.png", "online_map.png", "final_map.png",
+      "loop_closures.png", "statistics.png", "parameters.png"};
   return kNames;
 }
 
@@ -136,6 +137,16 @@ QWidget* ScreenshotSet::stage(const QString& name, QString* error) {
     }
     w_.scene_view()->fit_world_rect(lo, hi, 0.08);
     return w_.scene_view();
+  }
+  if (name == "online_map.png") {
+    // Two thirds into the log (the busy scan may come before the first solve): the pose graph
+    // solved up to there, its map and grid, the corrected path over the filter's mean path
+    // (the closures have their own picture: their submap origins would hide the path).
+    if (!show(std::max(best_, scans_ * 2 / 3), error)) return nullptr;
+    w_.apply_layers({LayerId::kGrid, LayerId::kMap, LayerId::kMeanTrajectory,
+                     LayerId::kGraphTrajectory, LayerId::kScan, LayerId::kRobot});
+    w_.fit_to_map();
+    return &w_;
   }
   if (name == "loop_closures.png") {
     // After final_map.png: the last scan, whose frame has the refinement's closures. A loop

@@ -7,6 +7,8 @@
 //   histogram_3d.png the (x, y, theta) volume in the 3D view
 //   particles.png    the scene around the robot: particles, trajectories, landmarks
 //   scan_match.png   the scene around the robot: the last scan link's submap and matched scan
+//   online_map.png   two thirds into the log: the pose graph solved online up to there (map,
+//                    grid, the corrected trajectory over the filter's mean path)
 //   final_map.png    the last scan: the merged map and the trajectories over the whole log
 //   loop_closures.png the last scan: the refinement's loop closures and submap origins over the
 //                    refined map

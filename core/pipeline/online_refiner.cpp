@@ -59,9 +59,13 @@ bool OnlineRefiner::offer(const Pipeline& pipeline, bool now) {
   if (every_steps_ <= 0 || p.mapping.refine_passes <= 0 || p.pipeline.landmarks == 1) return false;
   if (running()) return false;
   const auto steps = static_cast<int64_t>(pipeline.refinement_steps().size());
-  if (steps - started_steps_ < (now ? 1 : every_steps_)) return false;
+  // A pipeline gone back to before the last solve's scans (the studio restored an earlier
+  // state) needs one of its own: that solve does not apply to it.
+  const bool went_back = pipeline.scans() < started_scans_;
+  if (!went_back && steps - started_steps_ < (now ? 1 : every_steps_)) return false;
   if (job_.valid()) job_.get();  // finished: rethrows what the solve threw
   started_steps_ = steps;
+  started_scans_ = pipeline.scans();
   const int number = ++solves_;
   uint64_t generation = 0;
   {
@@ -70,9 +74,15 @@ bool OnlineRefiner::offer(const Pipeline& pipeline, bool now) {
   }
   // The copy is made here, on the pipeline's thread: the background thread reads only it.
   job_ = std::async(std::launch::async, [this, copy = pipeline, number, generation] {
+    if (on_solve_thread_) on_solve_thread_();
     auto result = std::make_shared<const OnlineMap>(solve(copy, number));
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (generation == generation_) latest_ = std::move(result);
+    bool kept = false;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      kept = generation == generation_;
+      if (kept) latest_ = std::move(result);
+    }
+    if (kept && on_solved_) on_solved_();
   });
   return true;
 }
@@ -98,6 +108,7 @@ void OnlineRefiner::reset(int every_steps) {
   job_ = {};
   every_steps_ = every_steps;
   started_steps_ = 0;
+  started_scans_ = 0;
   solves_ = 0;
   const std::lock_guard<std::mutex> lock(mutex_);
   ++generation_;

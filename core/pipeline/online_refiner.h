@@ -11,6 +11,7 @@
 // step, and the solve already runs in the 0.1-2 s of a lap or a garage; the end-of-run result
 // stays byte for byte what `parkmap run` writes.
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -53,15 +54,23 @@ Trajectory online_trajectory(const OnlineMap& online, const SharedPath& mean);
 // Not copyable. offer, running, wait and reset on one thread (the pipeline's); latest() on any.
 class OnlineRefiner {
  public:
-  // `every_steps`: new update steps between two solves (0: never solves).
-  explicit OnlineRefiner(int every_steps = 0) : every_steps_(every_steps) {}
+  // `every_steps`: new update steps between two solves (0: never solves). On each solve's
+  // thread, `on_solve_thread` (optional) runs first, e.g. to lower its priority (the studio: a
+  // solve must not take the CPU from the pipeline and the UI), and `on_solved` (optional) last,
+  // after latest() has the result (not for a solve dropped by a reset).
+  explicit OnlineRefiner(int every_steps = 0, std::function<void()> on_solve_thread = {},
+                         std::function<void()> on_solved = {})
+      : every_steps_(every_steps),
+        on_solve_thread_(std::move(on_solve_thread)),
+        on_solved_(std::move(on_solved)) {}
   ~OnlineRefiner();
   OnlineRefiner(const OnlineRefiner&) = delete;
   OnlineRefiner& operator=(const OnlineRefiner&) = delete;
 
   // After a step of `pipeline`: starts solving a copy of it when no solve is running and it has
   // at least every_steps update steps more than the last solve's (with `now`: at least one
-  // more, e.g. when playback pauses). Never with every_steps 0, the refinement off
+  // more, e.g. when playback pauses), or fewer scans than it (gone back to an earlier state).
+  // Never with every_steps 0, the refinement off
   // (mapping.refine_passes 0) or tree landmarks. True when a solve started.
   bool offer(const Pipeline& pipeline, bool now = false);
   // The newest finished solve (null before the first).
@@ -75,7 +84,10 @@ class OnlineRefiner {
 
  private:
   int every_steps_ = 0;
+  std::function<void()> on_solve_thread_;
+  std::function<void()> on_solved_;
   int64_t started_steps_ = 0;  // update steps of the copy last solved
+  int64_t started_scans_ = 0;  // and its scans
   int solves_ = 0;
   std::future<void> job_;
   std::vector<std::future<void>> retired_;  // solves of runs reset since, still running

@@ -130,12 +130,13 @@ TEST(PipelineWorkerOnline, ASeekShowsThePoseGraphOfTheScansUpToIt) {
   const Pose2 end = refined.trajectory.back().pose;
   EXPECT_NEAR(shown->robot_world.x, end.x, 1e-9);
   EXPECT_NEAR(shown->robot_world.y, end.y, 1e-9);
-  // Stepping back before the solve's scans: it no longer applies.
+  // Stepping back before the solve's scans: it no longer applies, and the state there is
+  // solved anew.
   w.step(-200);
   const auto back = mailbox->latest().first;
-  ASSERT_TRUE(back);
+  ASSERT_TRUE(back && back->online);
   EXPECT_EQ(back->index, 50);
-  EXPECT_FALSE(back->online && back->online->scans > 51);
+  EXPECT_EQ(back->online->scans, 51);
 }
 
 TEST_F(PipelineWorkerTest, NewParamsRedetectTheCurrentScan) {

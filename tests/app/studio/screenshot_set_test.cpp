@@ -9,6 +9,7 @@
 #include <QImage>
 
 #include "app/studio/main_window.h"
+#include "app/studio/refined_frame.h"
 #include "app/studio/screenshot.h"
 #include "tests/app/studio/studio_test_helpers.h"
 #include "tests/test_paths.h"
@@ -144,6 +145,16 @@ TEST(ScreenshotSet, EveryViewShowsItsContentAtKnownPixels) {
       EXPECT_FALSE(link.submap_world.empty());
       const QColor c = link.rejected() ? palette::rejected_match() : palette::matched_scan();
       EXPECT_GT(fraction_near(scene, img, link.scan_world, c, 2, 60.0), 0.7);
+    }
+    if (name == "online_map.png") {
+      ASSERT_TRUE(f->online) << "the busy scan shows no online solve";
+      EXPECT_LT(f->index, f->scan_count - 1);
+      const Trajectory path = corrected_trajectory(*f);
+      ASSERT_EQ(path.size(), static_cast<size_t>(f->index + 1));
+      std::vector<Eigen::Vector2d> points;
+      for (size_t i = 0; i < path.size(); i += 25) points.push_back(path[i].pose.translation());
+      const QImage s = grab_widget(scene).convertToFormat(QImage::Format_RGB32);
+      EXPECT_GT(fraction_near(scene, s, points, palette::graph_trajectory(), 2, 60.0), 0.5);
     }
     if (name == "loop_closures.png") {
       ASSERT_TRUE(f->pipeline && f->pipeline->loop_closures);
