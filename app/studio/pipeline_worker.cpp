@@ -1,13 +1,11 @@
 #include "app/studio/pipeline_worker.h"
 
-#include <QFileInfo>
-#include <QTimer>
-#include <cstring>
-#include <exception>
+#include <sys/resource.h>
+#include <unistd.h>
 
-#include "core/grid/grid_builder.h"
-#include "core/io/gps.h"
-#include "core/io/log_open.h"
+#include <QTimer>
+
+#include "app/studio/refined_frame.h"
 
 namespace parkmap::studio {
 
@@ -22,10 +20,24 @@ constexpr double kBudgetS = 0.015;
 constexpr double kInspectPeriodS = 0.05;
 // A catch-up longer than this many scans reports progress.
 constexpr int kProgressMin = 64;
+// While playing, online solves start at most this often: each new solve redraws the map, the
+// grid and the closures on the UI thread, and a solve of a short log takes tens of ms.
+constexpr double kOnlinePeriodS = 1.0;
+
+// The online solves' threads run at the lowest priority (nice 19; Linux threads have their
+// own): on a 2-core machine a solve would otherwise take its share from the pipeline and the
+// UI threads, and playback and drawing must not wait for the corrected map.
+void lower_priority() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 19); }
 }  // namespace
 
 PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* parent)
-    : QObject(parent), mailbox_(std::move(mailbox)) {
+    : QObject(parent),
+      mailbox_(std::move(mailbox)),
+      // A finished solve is shown from the worker's thread (queued: the worker may be busy).
+      online_(0, lower_priority, [this] {
+        QMetaObject::invokeMethod(
+            this, [this] { poll_online(); }, Qt::QueuedConnection);
+      }) {
   wall_.start();
   timer_ = new QTimer(this);
   timer_->setInterval(kTickMs);
@@ -38,95 +50,6 @@ PipelineWorker::PipelineWorker(std::shared_ptr<FrameMailbox> mailbox, QObject* p
 }
 
 PipelineWorker::~PipelineWorker() = default;
-
-void PipelineWorker::open_log(const QString& path) {
-  pause();
-  emit log_loading(QFileInfo(path).fileName());
-  const uint64_t gen = generation_;
-  try {
-    auto source = parkmap::open_log(path.toStdString());
-    LoadedLog log = load_all(*source, [&](int) { return generation_ == gen; });
-    log.path = path.toStdString();
-    if (log.records.empty()) {
-      emit failed(QStringLiteral("%1: no scans in this log").arg(path));
-      return;
-    }
-    // Victoria Park carries GPS fixes (GPS.txt beside LASER.txt): the scene overlays them. A
-    // missing or unreadable GPS file only means no overlay.
-    if (log.suggested_landmarks == LandmarkKind::kTrees) {
-      try {
-        log.gps = std::make_shared<const std::vector<GpsFix>>(read_victoria_gps(log.path));
-      } catch (const std::exception&) {
-        log.gps = nullptr;
-      }
-    }
-    log_ = std::move(log);
-  } catch (const std::exception& e) {
-    emit failed(QString::fromStdString(e.what()));
-    return;
-  }
-  live_ = false;
-  current_ = -1;
-  runner_.reset(pipeline_params());
-  truth_ = nullptr;
-  truth_name_.clear();
-  runner_.set_truth(nullptr);
-  rerun_pending_ = false;
-  QString summary =
-      QStringLiteral("%1 scans, %2 s").arg(log_.size()).arg(log_.duration_s(), 0, 'f', 1);
-  if (log_.stats.skipped > 0)
-    summary += QStringLiteral(", %1 malformed lines skipped").arg(log_.stats.skipped);
-  emit log_opened(QString::fromStdString(log_.name), log_.size(), log_.duration_s(), summary);
-  const QString truth = truth_beside(path);
-  if (!truth.isEmpty()) {
-    load_truth(truth);  // shows scan 0
-  } else {
-    advance_to(0);
-  }
-}
-
-void PipelineWorker::load_truth(const QString& path) {
-  try {
-    truth_ = std::make_shared<const Truth>(load_truth_file(path.toStdString()));
-  } catch (const std::exception& e) {
-    // Not `failed`: the log itself is fine and plays on without scores.
-    emit truth_failed(QString::fromStdString(e.what()));
-    if (current_ < 0 && !log_.records.empty()) advance_to(0);
-    return;
-  }
-  truth_name_ = QFileInfo(path).fileName();
-  runner_.set_truth(truth_);
-  emit truth_loaded(QFileInfo(path).fileName(), static_cast<int>(truth_->vehicles.size()));
-  if (!log_.records.empty()) advance_to(std::max(current_, 0));
-}
-
-QString truth_beside(const QString& log_path) {
-  QString stem = log_path;
-  for (const char* ext : {".gz", ".log"}) {
-    if (stem.endsWith(QLatin1String(ext), Qt::CaseInsensitive)) stem.chop(int(std::strlen(ext)));
-  }
-  const QString truth = stem + QStringLiteral(".truth.json");
-  return QFileInfo::exists(truth) ? truth : QString();
-}
-
-void PipelineWorker::open_live(const QString& name) {
-  pause();
-  log_ = LoadedLog{};
-  log_.name = name.toStdString();
-  live_ = true;
-  current_ = -1;
-  truth_ = nullptr;
-  truth_name_.clear();
-  runner_.set_truth(nullptr);
-  runner_.reset(pipeline_params());
-  emit log_opened(name, 0, 0.0, QStringLiteral("live"));
-}
-
-void PipelineWorker::push_record(ScanRecord record) {
-  append_record(log_, std::move(record));
-  // Live: keep up with the newest scan while playing; paused, just extend the log.
-  if (live_ && (playing_ || current_ < 0)) advance_to(log_.size() - 1);
-}
 
 void PipelineWorker::seek(int index) {
   if (log_.records.empty()) return;
@@ -155,6 +78,7 @@ void PipelineWorker::pause() {
   timer_->stop();
   emit playing_changed(false);
   if (current_ >= 0) publish(current_, shown_frame_);  // with the histogram of the scan shown
+  if (current_ >= 0 && shown_frame_ != refined_frame_.lock()) offer_online(current_, true);
 }
 
 void PipelineWorker::set_speed(double speed) {
@@ -181,19 +105,8 @@ void PipelineWorker::flush_params() {
   runner_.reset(pipeline_params());
   // The structure's distance field follows the scan-matching options.
   if (reference_points_) runner_.set_saved_map(reference_structure());
+  restart_online();
   if (current_ >= 0) advance_to(current_);
-}
-
-void PipelineWorker::set_reference(std::shared_ptr<const std::vector<Eigen::Vector2d>> structure) {
-  reference_points_ = std::move(structure);
-  runner_.set_saved_map(reference_structure());
-  if (!log_.records.empty()) advance_to(std::max(current_, 0));
-}
-
-std::shared_ptr<const SavedMapStructure> PipelineWorker::reference_structure() const {
-  if (!reference_points_ || reference_points_->empty()) return nullptr;
-  // The reference's origin is the start, as `parkmap run --map` without --initial-pose.
-  return saved_map_structure(*reference_points_, Pose2(), pipeline_params().scanmatch);
 }
 
 VehicleMap PipelineWorker::build_map() {
@@ -256,29 +169,43 @@ bool PipelineWorker::advance_to(int index) {
   // run (Pipeline::build_map, the map File > Export writes), not the live merge, and the loop
   // closures the refinement searched. A live log has no last scan.
   if (!live_ && index == log_.size() - 1 && runner_.position() == log_.size()) {
-    auto last = std::make_shared<Frame>(*frame);
-    MapRefinement refinement;
-    VehicleMap map = runner_.build_map(log_.name, &refinement);
-    // The occupancy grid along the refined trajectory, from the steps' kept surfaces (the
-    // studio's log is in memory, not a source to read again as `parkmap run` does).
-    const GridOptions& grid = runner_.pipeline().params().grid;
-    if (grid.enabled) {
-      if (auto g = grid_from_steps(runner_.pipeline().refinement_steps(), map.trajectory,
-                                   map.vehicles, grid))
-        last->grid = std::make_shared<const GridMap>(std::move(*g));
-    }
-    // A Frame's map carries no trajectory (frame.h): the studio frame does (map_trajectory).
-    refined_trajectory_ = std::make_shared<const Trajectory>(std::move(map.trajectory));
-    map.trajectory.clear();
-    last->map = std::make_shared<const VehicleMap>(std::move(map));
-    if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);
-    last->map_index = index;
-    refined_frame_ = last;
-    frame = std::move(last);
+    FinalMap final_map = with_final_map(*frame, runner_, log_.name);
+    refined_trajectory_ = std::move(final_map.trajectory);
+    refined_frame_ = final_map.frame;
+    frame = std::move(final_map.frame);
+  } else {
+    // A seek or a step while paused shows the solve of this very scan when one is due, so the
+    // map on screen depends on the scan alone (screenshots, tests): a solve still running (of
+    // an earlier scan) is waited for first. Playing, the solve runs in the background and
+    // shows when done.
+    if (!playing_) online_.wait();
+    offer_online(index, false);
+    if (!playing_) online_.wait();
   }
   current_ = index;
   publish(index, std::move(frame));
   return true;
+}
+
+void PipelineWorker::restart_online() {
+  // With a reference map the live map is drawn in the run's frame, moved by the tracking; the
+  // refinement's map would come out in the reference's.
+  online_.reset(reference_points_ ? 0 : pipeline_params().loop.online_every_steps);
+  shown_online_ = nullptr;
+  online_started_s_ = -1e9;
+}
+
+void PipelineWorker::offer_online(int index, bool now) {
+  // Only the pipeline's own state at this scan (not a kept frame after a step back).
+  if (runner_.position() != index + 1) return;
+  if (playing_ && wall_s() - online_started_s_ < kOnlinePeriodS) return;
+  if (online_.offer(runner_.pipeline(), now)) online_started_s_ = wall_s();
+}
+
+void PipelineWorker::poll_online() {
+  // Playing, the next frame shows it anyway.
+  if (playing_ || current_ < 0 || log_.records.empty()) return;
+  if (online_.latest() != shown_online_) publish(current_, shown_frame_);
 }
 
 Params PipelineWorker::pipeline_params() const {
@@ -308,14 +235,27 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t0_s = log_.records.front()->scan.t_s;
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
-  if (frame && frame == refined_frame_.lock()) f->map_trajectory = refined_trajectory_;
+  if (frame && frame == refined_frame_.lock()) {
+    f->map_trajectory = refined_trajectory_;
+  } else if (frame) {
+    // The newest online solve, unless it is of later scans (a seek back since).
+    auto online = online_.latest();
+    if (online && online->scans <= index + 1) {
+      f->pipeline = with_online_map(*frame, *online);
+      f->online = std::move(online);
+    }
+  }
+  shown_online_ = online_.latest();
   f->vehicle = runner_.params().vehicle;
   f->landmarks =
       runner_.params().pipeline.landmarks == 1 ? LandmarkKind::kTrees : LandmarkKind::kVehicles;
   f->gps = log_.gps;
   f->history = runner_.history();
   f->robot_world = frame ? frame->mean_pose : log_.odometry_world[i];
-  f->sensor_world = frame ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
+  // Drawn with the online solve's map: the scan where the corrected path puts it.
+  if (f->online) f->robot_world = f->online->correction * f->robot_world;
+  f->sensor_world =
+      frame && !f->online ? frame->sensor_pose : f->robot_world * f->record->scan.sensor_in_robot;
   f->detection = frame ? frame->detection : nullptr;
   f->detect_ms = frame ? frame->timings.detect_ms : 0.0;
   // The histogram for the views comes from a detection with the current options (the same
