@@ -9,6 +9,11 @@ namespace parkmap {
 
 int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& context,
                   const StructureOptions& options) {
+  return points_inside(box, ContextPoints(context), options);
+}
+
+int points_inside(const OrientedBox& box, const ContextPoints& context,
+                  const StructureOptions& options) {
   // Box frame: the sides facing the sensor are those whose outward normal points to it.
   const Eigen::Vector2d sensor = box.pose.inverse_transform(Eigen::Vector2d::Zero());
   const double hl = 0.5 * box.length_m, hw = 0.5 * box.width_m;
@@ -23,19 +28,27 @@ int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& co
   if (x_lo >= x_hi || y_lo >= y_hi) return 0;
   int n = 0;
   const PoseFrame frame(box.pose);
-  for (const auto& p : context) {
+  // Only points in the box's bounding rectangle can be in its inner part.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Eigen::Vector2d& c : box.corners()) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  context.for_each_in_rect(lo, hi, [&](const Eigen::Vector2d& p) {
     const Eigen::Vector2d l = frame.inverse_transform(p);
     n += l.x() > x_lo && l.x() < x_hi && l.y() > y_lo && l.y() < y_hi;
-  }
+  });
   return n;
 }
 
 void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
                        double outer_ratio, const StructureOptions& options) {
+  // Indexed once for every box and side of this scan's hypotheses.
+  const ContextPoints indexed(context);
   for (auto& h : d.hypotheses) {
     if (!h.accepted) continue;
     if (options.max_points_inside >= 0) {
-      h.points_inside = points_inside(h.box, context, options);
+      h.points_inside = points_inside(h.box, indexed, options);
       if (h.points_inside > options.max_points_inside) {
         h.accepted = false;
         h.reason = RejectReason::kInsideSeen;
@@ -44,7 +57,7 @@ void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context
     }
     const OrientedBox outer = h.box.scaled(outer_ratio);
     reject_continued_sides(h, d.segments, options, [&](const Segment& s) {
-      return context_continuation_m(s, context, outer, options);
+      return context_continuation_m(s, indexed, outer, options);
     });
   }
 }

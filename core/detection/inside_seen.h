@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "core/detection/context_points.h"
 #include "core/detection/detection.h"
 #include "core/detection/structure_options.h"
 
@@ -17,6 +18,9 @@ namespace parkmap {
 // before the far ones, so that a registration error, or a car shorter or narrower than the box,
 // puts no point of the car's own far sides in it. Pure.
 int points_inside(const OrientedBox& box, const std::vector<Eigen::Vector2d>& context,
+                  const StructureOptions& options);
+// The same on indexed points (the same count): for several boxes against one context.
+int points_inside(const OrientedBox& box, const ContextPoints& context,
                   const StructureOptions& options);
 
 // The structure checks on accumulated points: rejects accepted hypotheses of `d` with more than

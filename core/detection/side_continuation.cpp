@@ -70,19 +70,27 @@ double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& 
 
 double context_continuation_m(const Segment& side, const std::vector<Eigen::Vector2d>& context,
                               const OrientedBox& box, const StructureOptions& options) {
+  return context_continuation_m(side, ContextPoints(context), box, options);
+}
+
+double context_continuation_m(const Segment& side, const ContextPoints& context,
+                              const OrientedBox& box, const StructureOptions& options) {
   if (side.length() <= 0.0 || context.empty()) return 0.0;
   const Eigen::Vector2d dir = side.vector().normalized();
   const Eigen::Vector2d n(-dir.y(), dir.x());
   // Coordinates along the line (from a) of the points on it, beyond either end of the segment.
+  // The index visits the points near the line in another order than the list has them; sorted
+  // below, the distances give the same reach.
   const double len = side.length();
   std::vector<double> before, after;  // distances beyond a (towards -dir) and beyond b
-  for (const auto& p : context) {
-    const Eigen::Vector2d d = p - side.a;
-    if (std::abs(d.dot(n)) > options.context_line_tolerance_m) continue;
-    const double t = d.dot(dir);
-    if (t < 0.0) before.push_back(-t);
-    if (t > len) after.push_back(t - len);
-  }
+  context.for_each_near_line(side.a, dir, options.context_line_tolerance_m,
+                             [&](const Eigen::Vector2d& p) {
+                               const Eigen::Vector2d d = p - side.a;
+                               if (std::abs(d.dot(n)) > options.context_line_tolerance_m) return;
+                               const double t = d.dot(dir);
+                               if (t < 0.0) before.push_back(-t);
+                               if (t > len) after.push_back(t - len);
+                             });
   auto reach = [&](std::vector<double>& beyond) {
     std::sort(beyond.begin(), beyond.end());
     double r = 0.0;

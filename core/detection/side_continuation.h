@@ -10,6 +10,7 @@
 
 #include <algorithm>
 
+#include "core/detection/context_points.h"
 #include "core/detection/detection.h"
 #include "core/detection/structure_options.h"
 #include "core/geometry/oriented_box.h"
@@ -52,6 +53,9 @@ void reject_continued_sides(VehicleHypothesis& h, const std::vector<Segment>& se
 // the gaps between them stay below max_gap_m. Returns the larger reach beyond `box` of the two
 // ends (0 inside it). Pure.
 double context_continuation_m(const Segment& side, const std::vector<Eigen::Vector2d>& context,
+                              const OrientedBox& box, const StructureOptions& options);
+// The same on indexed points (the same result): for several sides against one context.
+double context_continuation_m(const Segment& side, const ContextPoints& context,
                               const OrientedBox& box, const StructureOptions& options);
 
 }  // namespace parkmap

@@ -78,10 +78,20 @@ ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>&
   ScanMatchOptions away = m;
   away.linear_search_window_m = o.ambiguity_window_m;
   away.search_floor_score = o.max_ambiguity * r.search_score;
-  const SearchResult alt =
-      correlative_search_away(submap.grid(), points[static_cast<size_t>(to)]->matched, r.pose, away,
-                              r.pose.translation(), o.ambiguity_distance_m);
-  const double ratio = r.search_score > 0.0 ? alt.score / r.search_score : 1.0;
+  const auto alternative = [&](bool first_above_floor) {
+    return correlative_search_away(submap.grid(), points[static_cast<size_t>(to)]->matched, r.pose,
+                                   away, r.pose.translation(), o.ambiguity_distance_m,
+                                   first_above_floor)
+               .score /
+           r.search_score;
+  };
+  // Whether any alternative scores above the floor decides; the best one is sought only where
+  // the first found is not above max_ambiguity after the division (a rounding case).
+  double ratio = 1.0;
+  if (r.search_score > 0.0) {
+    ratio = alternative(true);
+    if (ratio > 0.0 && ratio <= o.max_ambiguity) ratio = alternative(false);
+  }
   if (ratio > o.max_ambiguity) {
     out.reason = "ambiguous";
     return out;

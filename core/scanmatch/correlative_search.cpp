@@ -42,26 +42,47 @@ class Search {
     tie_linear_ = 1e-3 / std::max(1, w_ * w_);
     tie_angular_ = 1e-3 / std::max(1, na * na);
     const Eigen::Vector2d o0 = grid.origin_m();
+    const int levels = grid.levels();
+    // Every node of level l has offsets dx, dy congruent to -w_ modulo that level's factor f
+    // (the roots start at -w_ in steps of the top factor, children in steps of the next one,
+    // and each factor divides the one above). So with r the residue of -w_, a point's cell at a
+    // node, floor((c + dx) / f), is floor((c + r) / f) + (dx - r) / f: the division is done
+    // once per point here, not once per point and node.
+    for (int l = 0; l < levels; ++l) {
+      const int f = grid.level_factor(l);
+      residue_.push_back(((-w_ % f) + f) % f);
+    }
     for (int k = -na; k <= na; ++k) {
       const double th = guess.theta + k * o.angular_search_step_rad;
       angles_.push_back(k);
       thetas_.push_back(th);
       const double c = std::cos(th), s = std::sin(th);
-      std::vector<Eigen::Vector2i>& cells = cells_.emplace_back();
-      cells.reserve(points.size());
+      std::vector<Eigen::Vector2i> fine;
+      fine.reserve(points.size());
       for (const Eigen::Vector2d& p : points) {
         const double x = guess.x + c * p.x() - s * p.y() - o0.x();
         const double y = guess.y + s * p.x() + c * p.y() - o0.y();
-        cells.emplace_back(static_cast<int>(std::floor(x / res)),
-                           static_cast<int>(std::floor(y / res)));
+        fine.emplace_back(static_cast<int>(std::floor(x / res)),
+                          static_cast<int>(std::floor(y / res)));
+      }
+      std::vector<std::vector<Eigen::Vector2i>>& per_level = cells_.emplace_back();
+      for (int l = 0; l < levels; ++l) {
+        const int f = grid.level_factor(l), r = residue_[static_cast<size_t>(l)];
+        std::vector<Eigen::Vector2i>& cells = per_level.emplace_back();
+        cells.reserve(fine.size());
+        for (const Eigen::Vector2i& q : fine)
+          cells.emplace_back(floor_div(q.x() + r, f), floor_div(q.y() + r, f));
       }
     }
+    children_.resize(static_cast<size_t>(levels));
   }
 
   void exclude(const Eigen::Vector2d& center, double radius_m) {
     exclude_center_ = center;
     exclude_radius_m_ = radius_m;
   }
+  // The search ends at the first lattice pose found above the floor (not the best one).
+  void stop_at_first() { stop_at_first_ = true; }
 
   SearchResult run() {
     SearchResult out;
@@ -86,14 +107,17 @@ class Search {
  private:
   Node scored(int a, int dx, int dy, int level) {
     ++nodes_;
-    const std::vector<Eigen::Vector2i>& cells = cells_[static_cast<size_t>(a)];
+    const std::vector<Eigen::Vector2i>& cells =
+        cells_[static_cast<size_t>(a)][static_cast<size_t>(level)];
+    // The same sum in the same order as cell by cell with floor_div: bit-identical bounds.
     float sum = 0.0f;
     if (level == 0) {
       for (const Eigen::Vector2i& c : cells) sum += lut_[grid_.value(c.x() + dx, c.y() + dy)];
     } else {
-      const int f = grid_.level_factor(level);
+      const int f = grid_.level_factor(level), r = residue_[static_cast<size_t>(level)];
+      const int qx = (dx - r) / f, qy = (dy - r) / f;  // exact: dx, dy = r modulo f
       for (const Eigen::Vector2i& c : cells)
-        sum += lut_[grid_.level_value(level, floor_div(c.x() + dx, f), floor_div(c.y() + dy, f))];
+        sum += lut_[grid_.level_value(level, c.x() + qx, c.y() + qy)];
     }
     return {a, dx, dy, sum / static_cast<float>(n_)};
   }
@@ -115,7 +139,7 @@ class Search {
     std::sort(nodes.begin(), nodes.end(),
               [](const Node& a, const Node& b) { return a.bound > b.bound; });
     for (const Node& n : nodes) {
-      if (n.bound <= best_) return;
+      if (n.bound <= best_ || (stop_at_first_ && best_angle_ >= 0)) return;
       if (level == 0) {
         if (excluded(n)) continue;
         const double v = n.bound - penalty(n);
@@ -130,7 +154,9 @@ class Search {
       }
       const int f = grid_.level_factor(level - 1);
       const int span = grid_.level_factor(level);
-      std::vector<Node> children;
+      // One buffer per level, reused: the recursion below uses only the lower levels' ones.
+      std::vector<Node>& children = children_[static_cast<size_t>(level - 1)];
+      children.clear();
       for (int dy = n.dy; dy < n.dy + span && dy <= w_; dy += f)
         for (int dx = n.dx; dx < n.dx + span && dx <= w_; dx += f)
           children.push_back(scored(n.angle, dx, dy, level - 1));
@@ -146,12 +172,16 @@ class Search {
   double tie_linear_ = 0.0, tie_angular_ = 0.0;
   std::vector<int> angles_;
   std::vector<double> thetas_;
-  std::vector<std::vector<Eigen::Vector2i>> cells_;
+  std::vector<int> residue_;  // per level: -w_ modulo its factor, in [0, factor)
+  // Per heading, per level: the points' cells at offset (residue, residue) of that level.
+  std::vector<std::vector<std::vector<Eigen::Vector2i>>> cells_;
+  std::vector<std::vector<Node>> children_;  // per level: the buffer of descend's children
   double best_, best_raw_ = 0.0;  // best_ starts at the floor: only better poses are searched
   int best_angle_ = -1, best_dx_ = 0, best_dy_ = 0;
   int nodes_ = 0;
   Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();
   double exclude_radius_m_ = 0.0;
+  bool stop_at_first_ = false;
 };
 
 }  // namespace
@@ -165,9 +195,11 @@ SearchResult correlative_search(const DistanceGrid& grid,
 SearchResult correlative_search_away(const DistanceGrid& grid,
                                      const std::vector<Eigen::Vector2d>& points_robot,
                                      const Pose2& guess, const ScanMatchOptions& options,
-                                     const Eigen::Vector2d& away_from, double min_distance_m) {
+                                     const Eigen::Vector2d& away_from, double min_distance_m,
+                                     bool first_above_floor) {
   Search search(grid, points_robot, guess, options);
   search.exclude(away_from, min_distance_m);
+  if (first_above_floor) search.stop_at_first();
   return search.run();
 }
 

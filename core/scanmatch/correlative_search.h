@@ -31,10 +31,13 @@ SearchResult correlative_search(const DistanceGrid& grid,
 // The same search restricted to lattice poses whose translation is at least min_distance_m
 // from `away_from` (world frame): the best alternative to a match found there, to tell a unique
 // match from one of a repeating structure (a row of cars every 2.5 m). Score 0 at the guess
-// when the window holds no such pose.
+// when the window holds no such pose. first_above_floor: the first pose found that scores above
+// options.search_floor_score (tie penalty included), not the best one: enough to tell that an
+// alternative that good exists, and it ends the search early when one does.
 SearchResult correlative_search_away(const DistanceGrid& grid,
                                      const std::vector<Eigen::Vector2d>& points_robot,
                                      const Pose2& guess, const ScanMatchOptions& options,
-                                     const Eigen::Vector2d& away_from, double min_distance_m);
+                                     const Eigen::Vector2d& away_from, double min_distance_m,
+                                     bool first_above_floor = false);
 
 }  // namespace parkmap
