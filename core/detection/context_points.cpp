@@ -6,7 +6,7 @@
 namespace parkmap {
 
 ContextPoints::ContextPoints(const std::vector<Eigen::Vector2d>& points, double cell_m)
-    : cell_m_(cell_m) {
+    : cell_m_(cell_m), inv_cell_(1.0 / cell_m) {
   if (points.empty()) return;
   Eigen::Vector2d lo = points.front(), hi = points.front();
   for (const Eigen::Vector2d& p : points) {
@@ -14,8 +14,8 @@ ContextPoints::ContextPoints(const std::vector<Eigen::Vector2d>& points, double 
     hi = hi.cwiseMax(p);
   }
   origin_ = lo;
-  cols_ = static_cast<int>(std::floor((hi.x() - lo.x()) / cell_m_)) + 1;
-  rows_ = static_cast<int>(std::floor((hi.y() - lo.y()) / cell_m_)) + 1;
+  cols_ = col(hi.x()) + 1;
+  rows_ = row(hi.y()) + 1;
   // Counting sort by cell (row-major): two passes, no per-cell allocation.
   std::vector<int> of(points.size());
   start_.assign(static_cast<size_t>(cols_) * static_cast<size_t>(rows_) + 1, 0);
@@ -28,14 +28,6 @@ ContextPoints::ContextPoints(const std::vector<Eigen::Vector2d>& points, double 
   points_.resize(points.size());
   for (size_t k = 0; k < points.size(); ++k)
     points_[static_cast<size_t>(next[static_cast<size_t>(of[k])]++)] = points[k];
-}
-
-int ContextPoints::col(double x) const {
-  return static_cast<int>(std::floor((x - origin_.x()) / cell_m_));
-}
-
-int ContextPoints::row(double y) const {
-  return static_cast<int>(std::floor((y - origin_.y()) / cell_m_));
 }
 
 }  // namespace parkmap

@@ -45,15 +45,16 @@ class ContextPoints {
   template <class G>
   void for_each_cell_near_line(const Eigen::Vector2d& a, const Eigen::Vector2d& dir,
                                double tolerance_m, G g) const;
-  int col(double x) const;  // unclamped cell column of x
-  int row(double y) const;
+  // Unclamped cell column of x, row of y (|x|, |y| well within int range times cell_m).
+  int col(double x) const { return static_cast<int>(std::floor((x - origin_.x()) * inv_cell_)); }
+  int row(double y) const { return static_cast<int>(std::floor((y - origin_.y()) * inv_cell_)); }
   int clamp_x(int c) const { return c < 0 ? 0 : (c >= cols_ ? cols_ - 1 : c); }
   int clamp_y(int r) const { return r < 0 ? 0 : (r >= rows_ ? rows_ - 1 : r); }
   size_t cell(int x, int y) const {
     return static_cast<size_t>(y) * static_cast<size_t>(cols_) + static_cast<size_t>(x);
   }
 
-  double cell_m_;
+  double cell_m_, inv_cell_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // lower corner of cell (0, 0)
   int cols_ = 0, rows_ = 0;
   std::vector<int> start_;  // cell c's points are points_[start_[c], start_[c + 1]), row-major
@@ -86,8 +87,8 @@ void ContextPoints::for_each_cell_near_line(const Eigen::Vector2d& a, const Eige
         v_min = std::min(v_min, v);
         v_max = std::max(v_max, v);
       }
-    int j0 = static_cast<int>(std::floor((v_min - v0) / cell_m_));
-    int j1 = static_cast<int>(std::floor((v_max - v0) / cell_m_));
+    int j0 = static_cast<int>(std::floor((v_min - v0) * inv_cell_));
+    int j1 = static_cast<int>(std::floor((v_max - v0) * inv_cell_));
     if (j1 < 0 || j0 >= across) continue;
     j0 = std::max(j0, 0);
     j1 = std::min(j1, across - 1);

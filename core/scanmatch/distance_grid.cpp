@@ -204,6 +204,7 @@ void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
   const Eigen::Vector2d ab = b - a;
   const double len = ab.norm();
   const Eigen::Vector2d u = len > 1e-12 ? Eigen::Vector2d(ab / len) : Eigen::Vector2d(1.0, 0.0);
+  const double abx = ab.x(), aby = ab.y(), len2 = abx * abx + aby * aby;  // as squaredNorm
   const int y0 = static_cast<int>(std::ceil((std::min(a.y(), b.y()) - R) / res - 0.5) - oy_);
   const int y1 = static_cast<int>(std::floor((std::max(a.y(), b.y()) + R) / res - 0.5) - oy_);
   for (int iy = std::max(y0, 0); iy <= std::min(y1, height_ - 1); ++iy) {
@@ -243,14 +244,30 @@ void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
     if (x0 > x1) continue;
     uint8_t* row = &fine_[index(0, iy)];
     int32_t* ids = &nearest_[index(0, iy)];
-    for (int ix = x0; ix <= x1; ++ix) {
-      const Eigen::Vector2d c((static_cast<double>(ox_ + ix) + 0.5) * res, yc);
-      const double d = point_segment_distance(c, a, b);
-      if (d >= R) continue;
-      const uint8_t q = static_cast<uint8_t>(d * scale_ + 0.5);
-      if (q < row[ix]) {
-        row[ix] = q;
-        ids[ix] = id;
+    // The distances of a block of cells first, in a loop without branches or stores that the
+    // compiler vectorises (the square roots were most of the time), then the comparisons. The
+    // arithmetic is point_segment_distance's, operation for operation: the same bits.
+    constexpr int kBlock = 64;
+    Eigen::Array<double, kBlock, 1> d;
+    for (int bx = x0; bx <= x1; bx += kBlock) {
+      const int nb = std::min(kBlock, x1 - bx + 1);
+      for (int k = 0; k < nb; ++k) {
+        const double cx = (static_cast<double>(ox_ + bx + k) + 0.5) * res;
+        double t = len2 > 0.0 ? ((cx - a.x()) * abx + (yc - a.y()) * aby) / len2 : 0.0;
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+        const double ex = a.x() + t * abx - cx, ey = a.y() + t * aby - yc;
+        d[k] = ex * ex + ey * ey;
+      }
+      // Eigen's packet square root (correctly rounded, as std::sqrt), free of errno handling.
+      d.head(nb) = d.head(nb).sqrt();
+      for (int k = 0; k < nb; ++k) {
+        if (d[k] >= R) continue;
+        const uint8_t q = static_cast<uint8_t>(d[k] * scale_ + 0.5);
+        const int ix = bx + k;
+        if (q < row[ix]) {
+          row[ix] = q;
+          ids[ix] = id;
+        }
       }
     }
     lower_coarse_row(iy, x0, x1);
