@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace parkmap {
 
@@ -15,6 +18,43 @@ constexpr double kGrowSlackM = 4.0;
 
 // Longest segment stamped in one piece (see insert).
 constexpr double kPieceM = 1.0;
+
+// d[k] = the squared distance from the centre of cell column `base` + k (global index, row
+// centre y = yc) to the segment from a along (abx, aby), len2 = abx^2 + aby^2: the arithmetic of
+// point_segment_distance before its square root, operation for operation (the same bits), two
+// cells at a time where SSE2 is there (the compiler does not vectorise the clamp by itself).
+void squared_distances(double base, int n, double yc, const Eigen::Vector2d& a, double abx,
+                       double aby, double len2, double res, double* d) {
+  const double ay = yc - a.y();
+  const auto one = [&](double cx) {
+    double t = len2 > 0.0 ? ((cx - a.x()) * abx + ay * aby) / len2 : 0.0;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    const double ex = a.x() + t * abx - cx, ey = a.y() + t * aby - yc;
+    return ex * ex + ey * ey;
+  };
+  int k = 0;
+#ifdef __SSE2__
+  if (len2 > 0.0) {
+    const __m128d vres = _mm_set1_pd(res), half = _mm_set1_pd(0.5), ax = _mm_set1_pd(a.x());
+    const __m128d vay = _mm_set1_pd(ay), ayy = _mm_set1_pd(a.y()), vyc = _mm_set1_pd(yc);
+    const __m128d vabx = _mm_set1_pd(abx), vaby = _mm_set1_pd(aby), vlen2 = _mm_set1_pd(len2);
+    const __m128d zero = _mm_setzero_pd(), unit = _mm_set1_pd(1.0);
+    for (; k + 1 < n; k += 2) {
+      const __m128d col = _mm_add_pd(_mm_set1_pd(base), _mm_set_pd(k + 1.0, k));
+      const __m128d cx = _mm_mul_pd(_mm_add_pd(col, half), vres);
+      __m128d t = _mm_div_pd(
+          _mm_add_pd(_mm_mul_pd(_mm_sub_pd(cx, ax), vabx), _mm_mul_pd(vay, vaby)), vlen2);
+      // max(0, t) is "0 > t ? 0 : t" and min(1, t) "1 < t ? 1 : t": the scalar clamp, -0 and
+      // NaN included.
+      t = _mm_min_pd(unit, _mm_max_pd(zero, t));
+      const __m128d ex = _mm_sub_pd(_mm_add_pd(ax, _mm_mul_pd(t, vabx)), cx);
+      const __m128d ey = _mm_sub_pd(_mm_add_pd(ayy, _mm_mul_pd(t, vaby)), vyc);
+      _mm_storeu_pd(d + k, _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)));
+    }
+  }
+#endif
+  for (; k < n; ++k) d[k] = one((base + static_cast<double>(k) + 0.5) * res);
+}
 
 }  // namespace
 
@@ -248,18 +288,14 @@ void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
     // compiler vectorises (the square roots were most of the time), then the comparisons. The
     // arithmetic is point_segment_distance's, operation for operation: the same bits.
     constexpr int kBlock = 64;
-    Eigen::Array<double, kBlock, 1> d;
+    alignas(16) double d[kBlock];
+    int lowered0 = x1 + 1, lowered1 = x0 - 1;  // the cells of the row lowered, first to last
     for (int bx = x0; bx <= x1; bx += kBlock) {
       const int nb = std::min(kBlock, x1 - bx + 1);
-      for (int k = 0; k < nb; ++k) {
-        const double cx = (static_cast<double>(ox_ + bx + k) + 0.5) * res;
-        double t = len2 > 0.0 ? ((cx - a.x()) * abx + (yc - a.y()) * aby) / len2 : 0.0;
-        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-        const double ex = a.x() + t * abx - cx, ey = a.y() + t * aby - yc;
-        d[k] = ex * ex + ey * ey;
-      }
+      squared_distances(static_cast<double>(ox_ + bx), nb, yc, a, abx, aby, len2, res, d);
       // Eigen's packet square root (correctly rounded, as std::sqrt), free of errno handling.
-      d.head(nb) = d.head(nb).sqrt();
+      Eigen::Map<Eigen::ArrayXd> dist(d, nb);
+      dist = dist.sqrt();
       for (int k = 0; k < nb; ++k) {
         if (d[k] >= R) continue;
         const uint8_t q = static_cast<uint8_t>(d[k] * scale_ + 0.5);
@@ -267,10 +303,14 @@ void DistanceGrid::stamp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
         if (q < row[ix]) {
           row[ix] = q;
           ids[ix] = id;
+          lowered0 = std::min(lowered0, ix);
+          lowered1 = ix;
         }
       }
     }
-    lower_coarse_row(iy, x0, x1);
+    // Only the cells lowered can lower a bound: every other one is at least the bound of each
+    // coarse cell whose window holds it (each bound is the minimum over its window).
+    if (lowered0 <= lowered1) lower_coarse_row(iy, lowered0, lowered1);
   }
 }
 
