@@ -96,7 +96,7 @@ double chain_reach(std::vector<double>& values, double max_gap_m) {
   }
   double r = 0.0;
   for (size_t b = 0; b < bins; ++b) {
-    if (lo[b] > hi[b]) continue;                    // empty
+    if (lo[b] > hi[b]) continue;                           // empty
     if (hi[b] - lo[b] > max_gap_m) return sorted_reach();  // a gap inside it, by rounding
     if (lo[b] - r > max_gap_m) break;
     r = hi[b];
@@ -130,8 +130,7 @@ double context_continuation_m(const Segment& side, const ContextPoints& context,
                                if (t > len) after.push_back(t - len);
                              });
   const double worst_a = chain_reach(before, options.max_gap_m) - exit_along(side.a, -dir, box);
-  const double worst_b =
-      len + chain_reach(after, options.max_gap_m) - exit_along(side.a, dir, box);
+  const double worst_b = len + chain_reach(after, options.max_gap_m) - exit_along(side.a, dir, box);
   return std::max({0.0, worst_a, worst_b});
 }
 

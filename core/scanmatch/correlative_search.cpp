@@ -82,7 +82,11 @@ class Search {
     exclude_radius_m_ = radius_m;
   }
   // The search ends at the first lattice pose found above the floor (not the best one).
-  void stop_at_first() { stop_at_first_ = true; }
+  void stop_at_first() {
+    stop_at_first_ = true;
+    // The floor in points, less a margin far above the float sums' rounding (100 points: < 1e-3).
+    cutoff_ = static_cast<float>(best_ * n_ - 0.01);
+  }
 
   SearchResult run() {
     SearchResult out;
@@ -111,13 +115,22 @@ class Search {
         cells_[static_cast<size_t>(a)][static_cast<size_t>(level)];
     // The same sum in the same order as cell by cell with floor_div: bit-identical bounds.
     float sum = 0.0f;
-    if (level == 0) {
-      for (const Eigen::Vector2i& c : cells) sum += lut_[grid_.value(c.x() + dx, c.y() + dy)];
-    } else {
-      const int f = grid_.level_factor(level), r = residue_[static_cast<size_t>(level)];
-      const int qx = (dx - r) / f, qy = (dy - r) / f;  // exact: dx, dy = r modulo f
-      for (const Eigen::Vector2i& c : cells)
-        sum += lut_[grid_.level_value(level, c.x() + qx, c.y() + qy)];
+    const size_t n = cells.size();
+    const int f = grid_.level_factor(level), r = residue_[static_cast<size_t>(level)];
+    const int qx = level == 0 ? dx : (dx - r) / f;  // exact: dx, dy = r modulo f
+    const int qy = level == 0 ? dy : (dy - r) / f;
+    for (size_t k0 = 0; k0 < n; k0 += kChunk) {
+      const size_t end = std::min(n, k0 + kChunk);
+      if (level == 0) {
+        for (size_t k = k0; k < end; ++k)
+          sum += lut_[grid_.value(cells[k].x() + qx, cells[k].y() + qy)];
+      } else {
+        for (size_t k = k0; k < end; ++k)
+          sum += lut_[grid_.level_value(level, cells[k].x() + qx, cells[k].y() + qy)];
+      }
+      // Looking for any pose above the floor, a node that cannot reach it even if every point
+      // left scored 1 is pruned here (its order among the pruned does not matter then).
+      if (stop_at_first_ && sum + static_cast<float>(n - end) < cutoff_) return {a, dx, dy, -1.0f};
     }
     return {a, dx, dy, sum / static_cast<float>(n_)};
   }
@@ -182,6 +195,8 @@ class Search {
   Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();
   double exclude_radius_m_ = 0.0;
   bool stop_at_first_ = false;
+  float cutoff_ = 0.0f;  // stop_at_first: nodes whose sum cannot exceed this are pruned
+  static constexpr size_t kChunk = 16;  // points scored between two checks against cutoff_
 };
 
 }  // namespace
