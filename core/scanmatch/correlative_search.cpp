@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 namespace parkmap {
@@ -52,26 +53,36 @@ class Search {
       const int f = grid.level_factor(l);
       residue_.push_back(((-w_ % f) + f) % f);
     }
+    levels_ = levels;
+    const size_t n = points.size();
+    cells_.resize(static_cast<size_t>(2 * na + 1) * static_cast<size_t>(levels) * n);
     for (int k = -na; k <= na; ++k) {
       const double th = guess.theta + k * o.angular_search_step_rad;
       angles_.push_back(k);
       thetas_.push_back(th);
       const double c = std::cos(th), s = std::sin(th);
-      std::vector<Eigen::Vector2i> fine;
-      fine.reserve(points.size());
-      for (const Eigen::Vector2d& p : points) {
+      Eigen::Vector2i* fine = &cells_[cell_index(k + na, 0)];
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d& p = points[i];
         const double x = guess.x + c * p.x() - s * p.y() - o0.x();
         const double y = guess.y + s * p.x() + c * p.y() - o0.y();
-        fine.emplace_back(static_cast<int>(std::floor(x / res)),
-                          static_cast<int>(std::floor(y / res)));
+        fine[i] = Eigen::Vector2i(static_cast<int>(std::floor(x / res)),
+                                  static_cast<int>(std::floor(y / res)));
       }
-      std::vector<std::vector<Eigen::Vector2i>>& per_level = cells_.emplace_back();
-      for (int l = 0; l < levels; ++l) {
+      for (int l = 1; l < levels; ++l) {
         const int f = grid.level_factor(l), r = residue_[static_cast<size_t>(l)];
-        std::vector<Eigen::Vector2i>& cells = per_level.emplace_back();
-        cells.reserve(fine.size());
-        for (const Eigen::Vector2i& q : fine)
-          cells.emplace_back(floor_div(q.x() + r, f), floor_div(q.y() + r, f));
+        Eigen::Vector2i* cells = &cells_[cell_index(k + na, l)];
+        // A power of two (the default factors) divides by an arithmetic shift: floor division
+        // for negative values too (C++20), without an integer division per coordinate.
+        const int shift = std::countr_zero(static_cast<unsigned>(f));
+        if ((1 << shift) == f) {
+          for (size_t i = 0; i < n; ++i)
+            cells[i] = Eigen::Vector2i((fine[i].x() + r) >> shift, (fine[i].y() + r) >> shift);
+        } else {
+          for (size_t i = 0; i < n; ++i)
+            cells[i] =
+                Eigen::Vector2i(floor_div(fine[i].x() + r, f), floor_div(fine[i].y() + r, f));
+        }
       }
     }
     children_.resize(static_cast<size_t>(levels));
@@ -111,11 +122,10 @@ class Search {
  private:
   Node scored(int a, int dx, int dy, int level) {
     ++nodes_;
-    const std::vector<Eigen::Vector2i>& cells =
-        cells_[static_cast<size_t>(a)][static_cast<size_t>(level)];
+    const Eigen::Vector2i* cells = &cells_[cell_index(a, level)];
     // The same sum in the same order as cell by cell with floor_div: bit-identical bounds.
     float sum = 0.0f;
-    const size_t n = cells.size();
+    const size_t n = static_cast<size_t>(n_);
     const int f = grid_.level_factor(level), r = residue_[static_cast<size_t>(level)];
     const int qx = level == 0 ? dx : (dx - r) / f;  // exact: dx, dy = r modulo f
     const int qy = level == 0 ? dy : (dy - r) / f;
@@ -186,8 +196,15 @@ class Search {
   std::vector<int> angles_;
   std::vector<double> thetas_;
   std::vector<int> residue_;  // per level: -w_ modulo its factor, in [0, factor)
-  // Per heading, per level: the points' cells at offset (residue, residue) of that level.
-  std::vector<std::vector<std::vector<Eigen::Vector2i>>> cells_;
+  // Per heading, per level: the points' cells at offset (residue, residue) of that level, in
+  // one buffer (cell_index).
+  std::vector<Eigen::Vector2i> cells_;
+  int levels_ = 1;
+  size_t cell_index(int angle, int level) const {
+    return (static_cast<size_t>(angle) * static_cast<size_t>(levels_) +
+            static_cast<size_t>(level)) *
+           static_cast<size_t>(n_);
+  }
   std::vector<std::vector<Node>> children_;  // per level: the buffer of descend's children
   double best_, best_raw_ = 0.0;  // best_ starts at the floor: only better poses are searched
   int best_angle_ = -1, best_dx_ = 0, best_dy_ = 0;
