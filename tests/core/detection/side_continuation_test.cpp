@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/detection/vehicle_detector.h"
 #include "tests/core/scan/synthetic_scan_helpers.h"
 
@@ -121,6 +123,43 @@ TEST(SideContinuation, InAccumulatedPointsAWallSeenInPiecesIsLongAndARowOfCarsIs
   front.b = {1.8, 6.0};
   const OrientedBox car_outer = OrientedBox{Pose2(0.9, 8.25, kPi / 2), 4.5, 1.8}.scaled(1.2);
   EXPECT_EQ(context_continuation_m(front, fronts, car_outer, o), 0.0);
+}
+
+TEST(SideContinuation, InAccumulatedPointsTheChainStopsAtTheFirstGapOverMaxGap) {
+  // Thousands of points along y = 0 in mixed order (30 scans of one wall), every 5 cm from the
+  // side's end at x = 4 outward, with gaps after x = 9 (0.25 m) and x = 12 (0.4 m), and a stray
+  // point 0.2 m off the line inside the second gap; going -x from x = 0, a 0.45 m gap after
+  // x = -3.
+  std::vector<Eigen::Vector2d> pts;
+  for (int scan = 0; scan < 30; ++scan) {
+    for (int k = 80; k <= 400; ++k) {
+      const double x = 0.05 * k;
+      if (!(k > 180 && k < 185) && !(k > 240 && k < 248)) pts.emplace_back(x, 0.004 * scan);
+    }
+    for (int k = 0; k <= 160; ++k)
+      if (!(k > 60 && k < 69)) pts.emplace_back(-0.05 * k, -0.004 * scan);
+  }
+  pts.emplace_back(12.2, 0.2);
+  std::reverse(pts.begin() + 100, pts.end());
+  Segment side;
+  side.a = {0.0, 0.0};
+  side.b = {4.0, 0.0};
+  // A box beside the line (it never enters it): the result is the farther end of the chain,
+  // measured from a along the side.
+  const OrientedBox box{Pose2(2.0, -1.0, 0.0), 4.0, 1.8};
+  StructureOptions o;
+  o.max_gap_m = 0.3;  // crosses 0.25, ends at 12 (and at -3 the other way)
+  EXPECT_NEAR(context_continuation_m(side, pts, box, o), 12.0, 1e-9);
+  o.max_gap_m = 0.5;  // crosses every gap: to x = 20 (and -8)
+  EXPECT_NEAR(context_continuation_m(side, pts, box, o), 20.0, 1e-9);
+  o.max_gap_m = 0.2;  // ends at 9 (and -3)
+  EXPECT_NEAR(context_continuation_m(side, pts, box, o), 9.0, 1e-9);
+  o.max_gap_m = 0.2;
+  side.b = {0.5, 0.0};  // the -x end now decides: 3 beyond a
+  pts.erase(
+      std::remove_if(pts.begin(), pts.end(), [](const Eigen::Vector2d& p) { return p.x() > 0.0; }),
+      pts.end());
+  EXPECT_NEAR(context_continuation_m(side, pts, box, o), 3.0, 1e-9);
 }
 
 TEST(AttachedStructure, APorchOnAFacadeIsRejectedAndAFreeStandingBoxOfItsSizeIsNot) {

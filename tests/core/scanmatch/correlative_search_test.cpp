@@ -93,6 +93,44 @@ TEST(CorrelativeSearch, AFloorBelowTheOptimumFindsItWithLessWorkAndOneAboveFinds
   EXPECT_DOUBLE_EQ(none.pose.x, guess.x);
 }
 
+TEST(CorrelativeSearch, FirstAboveTheFloorAwayAgreesWithTheBestOnWhetherOneExists) {
+  // A row of cars every 2.5 m: an alternative a bay away scores nearly as well as the match.
+  ScanMatchOptions o;
+  o.linear_search_window_m = 4.0;
+  o.angular_search_window_rad = 0.1;
+  const test::World w = test::car_park();
+  const Pose2 a(2.0, 1.0, 0.0), b = a * Pose2(0.3, 0.0, 0.0);
+  LocalSubmap submap(o);
+  submap.insert(extract_scan_points(test::cast(w, a), o), a);
+  const std::vector<Eigen::Vector2d> pts = extract_scan_points(test::cast(w, b), o).matched;
+  const SearchResult match = correlative_search(submap.grid(), pts, b, o);
+  ASSERT_GT(match.score, 0.5);
+  const SearchResult best =
+      correlative_search_away(submap.grid(), pts, match.pose, o, match.pose.translation(), 1.0);
+  ASSERT_GT(best.score, 0.0);
+  int found = 0;
+  // Floors below and above the best alternative: the first pose found above a floor is above
+  // it and at least 1 m away, with less work than the best; above the best, none is found.
+  for (const double floor : {0.5 * best.score, 0.9 * best.score, best.score + 0.01}) {
+    o.search_floor_score = floor;
+    const SearchResult full =
+        correlative_search_away(submap.grid(), pts, match.pose, o, match.pose.translation(), 1.0);
+    const SearchResult first = correlative_search_away(submap.grid(), pts, match.pose, o,
+                                                       match.pose.translation(), 1.0, true);
+    EXPECT_EQ(first.score > 0.0, full.score > 0.0) << floor;
+    if (full.score > 0.0) {
+      ++found;
+      EXPECT_GT(first.score, floor);
+      EXPECT_LE(first.score, full.score);
+      EXPECT_GE((first.pose.translation() - match.pose.translation()).norm(), 1.0);
+      EXPECT_LE(first.nodes, full.nodes);
+    } else {
+      EXPECT_EQ(first.score, 0.0);
+    }
+  }
+  EXPECT_EQ(found, 2);
+}
+
 TEST(CorrelativeSearch, NothingToSearchGivesTheGuess) {
   const ScanMatchOptions o;
   const LocalSubmap submap(o);
