@@ -19,7 +19,7 @@ ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>&
                            const std::vector<Pose2>& poses, const std::vector<double>& travel,
                            int from, int to, double max_submap_travel_m,
                            const ScanMatchOptions& window, const ScanMatchOptions& scanmatch,
-                           const LoopClosureOptions& o) {
+                           const LoopClosureOptions& o, ClosureSubmapCache* cache) {
   ClosureMatch out;
   const int n = static_cast<int>(poses.size());
   ScanMatchOptions m = window;
@@ -27,28 +27,34 @@ ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>&
   // its second grid, which starts half way to take over from the first, is never used here:
   // with twice the scans it never starts (a third less stamping, the same matching grid).
   m.submap_scans = 2 * std::max(2, o.submap_steps + 1);
-  LocalSubmap submap(m);
   const int half = o.submap_steps / 2;
   const int k0 = std::max(0, from - half), k1 = std::min(n - 1, from + half);
-  const auto used = [&](int k) {
-    const size_t kk = static_cast<size_t>(k);
-    return points[kk] && travel[kk] <= max_submap_travel_m;
-  };
-  // The grid is sized once for all of them.
-  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  std::vector<int> steps;
   for (int k = k0; k <= k1; ++k) {
-    if (!used(k)) continue;
-    const PoseFrame frame(poses[static_cast<size_t>(k)]);
-    for (const SurfacePolyline& line : points[static_cast<size_t>(k)]->outline)
-      for (const Eigen::Vector2d& p : line) {
-        const Eigen::Vector2d w = frame.transform(p);
-        lo = lo.cwiseMin(w);
-        hi = hi.cwiseMax(w);
-      }
+    const size_t kk = static_cast<size_t>(k);
+    if (points[kk] && travel[kk] <= max_submap_travel_m) steps.push_back(k);
   }
-  if (lo.x() <= hi.x()) submap.reserve(lo, hi);
-  for (int k = k0; k <= k1; ++k)
-    if (used(k)) submap.insert(*points[static_cast<size_t>(k)], poses[static_cast<size_t>(k)]);
+  ClosureSubmapCache local;
+  ClosureSubmapCache& kept = cache ? *cache : local;
+  if (!kept.submap || kept.steps != steps) {
+    kept.steps = steps;
+    kept.submap = std::make_unique<LocalSubmap>(m);
+    // The grid is sized once for all of them.
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (int k : steps) {
+      const PoseFrame frame(poses[static_cast<size_t>(k)]);
+      for (const SurfacePolyline& line : points[static_cast<size_t>(k)]->outline)
+        for (const Eigen::Vector2d& p : line) {
+          const Eigen::Vector2d w = frame.transform(p);
+          lo = lo.cwiseMin(w);
+          hi = hi.cwiseMax(w);
+        }
+    }
+    if (lo.x() <= hi.x()) kept.submap->reserve(lo, hi);
+    for (int k : steps)
+      kept.submap->insert(*points[static_cast<size_t>(k)], poses[static_cast<size_t>(k)]);
+  }
+  const LocalSubmap& submap = *kept.submap;
   if (submap.empty()) return out;
   out.tried = true;
   const ScanMatchResult r = ScanMatcher(m).match(*points[static_cast<size_t>(to)],

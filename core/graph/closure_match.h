@@ -10,6 +10,7 @@
 #include "core/geometry/pose2.h"
 #include "core/graph/loop_closure.h"
 #include "core/graph/loop_closure_options.h"
+#include "core/scanmatch/local_submap.h"
 #include "core/scanmatch/scan_match_options.h"
 #include "core/scanmatch/scan_points.h"
 
@@ -22,15 +23,26 @@ struct ClosureMatch {
   double score = 0.0;                  // refined match score
 };
 
+// The submap of the last candidate matched, kept for the next one: neighbouring candidates
+// often share their older step (long links are tried every 0.5 m of travel, about a step), and
+// the same steps' scans at the same poses give the same submap, built again for nothing. Valid
+// for one set of points and poses: one per search.
+struct ClosureSubmapCache {
+  std::vector<int> steps;               // the steps whose scans `submap` holds, in order
+  std::unique_ptr<LocalSubmap> submap;  // null: nothing kept yet
+};
+
 // Step `to`'s scan against the steps within options.submap_steps / 2 of `from` whose travel is
 // at most `max_submap_travel_m` (the place come back to, not the way here). `window`: the
 // matcher's options with the search window of this kind of candidate; `scanmatch`: the
 // options the covariance is scaled by (match_motion_covariance). `travel`: each step's travel.
+// `cache` (optional): reused when it holds this candidate's submap, else rebuilt; the result is
+// the same either way.
 ClosureMatch match_closure(const std::vector<std::shared_ptr<const ScanPoints>>& points,
                            const std::vector<Pose2>& poses, const std::vector<double>& travel,
                            int from, int to, double max_submap_travel_m,
                            const ScanMatchOptions& window, const ScanMatchOptions& scanmatch,
-                           const LoopClosureOptions& options);
+                           const LoopClosureOptions& options, ClosureSubmapCache* cache = nullptr);
 
 // Each step's travel along `poses` from the first (m).
 std::vector<double> travel_along(const std::vector<Pose2>& poses);

@@ -22,7 +22,8 @@ LoopClosureSearch find_long_links(const std::vector<std::shared_ptr<const ScanPo
   window.angular_search_window_rad = o.long_link_window_rad;
   window.search_floor_score = o.search_floor_score;
   double next_try_m = o.long_link_travel_m;
-  size_t j = 0;  // the older step: the last one at least long_link_travel_m back
+  ClosureSubmapCache cache;  // neighbouring candidates often share their submap
+  size_t j = 0;              // the older step: the last one at least long_link_travel_m back
   for (size_t i = 1; i < n; ++i) {
     if (travel[i] < next_try_m || !points[i]) continue;
     next_try_m = travel[i] + o.long_link_every_m;
@@ -37,7 +38,7 @@ LoopClosureSearch find_long_links(const std::vector<std::shared_ptr<const ScanPo
     // are the scan links' part).
     const ClosureMatch c =
         match_closure(points, poses, travel, static_cast<int>(j), static_cast<int>(i),
-                      travel[i] - 0.5 * o.long_link_travel_m, window, scanmatch, o);
+                      travel[i] - 0.5 * o.long_link_travel_m, window, scanmatch, o, &cache);
     if (!c.tried) continue;
     ++out.candidates;
     if (c.closure) {

@@ -29,6 +29,7 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
   std::set<int> done;
   for (const LoopClosure& c : known) done.insert(c.to);
   double next_try_m = 0.0;
+  ClosureSubmapCache cache;  // neighbouring candidates often share their submap
   for (size_t i = 0; i < n; ++i) {
     if (travel[i] < next_try_m || !points[i] || done.count(static_cast<int>(i))) continue;
     next_try_m = travel[i] + o.every_m;
@@ -44,8 +45,9 @@ LoopClosureSearch find_loop_closures(const std::vector<std::shared_ptr<const Sca
     ScanMatchOptions window = m;
     window.linear_search_window_m =
         grown(o.search_window_m, travel[i] - travel[static_cast<size_t>(best)]);
-    const ClosureMatch c = match_closure(points, poses, travel, best, static_cast<int>(i),
-                                         travel[i] - 0.5 * o.min_travel_m, window, scanmatch, o);
+    const ClosureMatch c =
+        match_closure(points, poses, travel, best, static_cast<int>(i),
+                      travel[i] - 0.5 * o.min_travel_m, window, scanmatch, o, &cache);
     if (!c.tried) continue;
     ++out.candidates;
     if (!c.closure) {
