@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "core/graph/closure_match.h"
 #include "core/mapping/map_refinement.h"
 #include "tests/core/graph/drive_helpers.h"
 
@@ -52,6 +56,41 @@ TEST(LongLinks, MeasureTheTrueMotionOverSixMetresOfAStraightStreet) {
     EXPECT_NEAR(c.measured.y, t.y, 0.05) << c.from << " -> " << c.to;
     EXPECT_NEAR(angle_diff(c.measured.theta, t.theta), 0.0, 0.005) << c.from << " -> " << c.to;
   }
+}
+
+TEST(LongLinks, AKeptSubmapGivesTheSameMatchAsOneBuiltAgain) {
+  // Candidates in the order a search tries them, two for each older step, then one back: the
+  // kept submap serves the repeats and is rebuilt for the others; each result is the one a
+  // fresh submap gives, to the bit.
+  const DriftedStreet s;
+  const LoopClosureOptions o;
+  ScanMatchOptions window;
+  window.linear_search_window_m = o.long_link_window_m;
+  window.angular_search_window_rad = o.long_link_window_rad;
+  window.search_floor_score = o.search_floor_score;
+  const std::vector<double> travel = travel_along(s.estimate);
+  ClosureSubmapCache cache;
+  int accepted = 0;
+  for (const auto& [from, to] : std::vector<std::pair<int, int>>{
+           {20, 26}, {20, 27}, {21, 27}, {21, 28}, {20, 26}, {40, 46}}) {
+    const double max_travel = travel[static_cast<size_t>(to)] - 3.0;
+    const ClosureMatch fresh = match_closure(s.points, s.estimate, travel, from, to, max_travel,
+                                             window, ScanMatchOptions{}, o);
+    const ClosureMatch kept = match_closure(s.points, s.estimate, travel, from, to, max_travel,
+                                            window, ScanMatchOptions{}, o, &cache);
+    ASSERT_EQ(cache.steps.front(), from - o.submap_steps / 2);
+    EXPECT_EQ(kept.tried, fresh.tried);
+    EXPECT_EQ(kept.score, fresh.score) << from << " -> " << to;
+    EXPECT_EQ(std::string(kept.reason), std::string(fresh.reason));
+    ASSERT_EQ(kept.closure.has_value(), fresh.closure.has_value());
+    if (!fresh.closure) continue;
+    ++accepted;
+    EXPECT_EQ(kept.closure->measured.x, fresh.closure->measured.x);
+    EXPECT_EQ(kept.closure->measured.y, fresh.closure->measured.y);
+    EXPECT_EQ(kept.closure->measured.theta, fresh.closure->measured.theta);
+    EXPECT_EQ(kept.closure->covariance, fresh.closure->covariance);
+  }
+  EXPECT_GE(accepted, 4);
 }
 
 TEST(LongLinks, HoldTheHeadingTheDeadReckoningLoses) {
