@@ -154,6 +154,7 @@ size_t write_outputs(const fs::path& dir, const Pipeline& pipeline, const std::s
         {"odometry_scale_error", refinement.odometry_scale_error},
         {"odometry_rotation_scale_error", refinement.odometry_rotation_scale_error},
         {"odometry_heading_drift_rad_per_m", refinement.odometry_heading_drift_rad_per_m},
+        {"link_noise_scale", refinement.link_noise_scale},
         {"ms", refinement.elapsed_ms},
         {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
         {"duplicates_merged", refinement.duplicates_merged}};

@@ -61,6 +61,9 @@ struct MapRefinement {
   // The dead-reckoned start was the odometry fused with the scan links (refine_map's
   // fused_start).
   bool fused_start = false;
+  // The factor on the scan links' covariance measured in the run (link_noise_scale.h; 1: off or
+  // the links as good as they say).
+  double link_noise_scale = 1.0;
   // The map-level audit (map_audit.h; set by the caller that ran it): vehicles audited and
   // dropped as structure before the refinement ran again.
   int audited = 0;

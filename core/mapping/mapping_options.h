@@ -47,6 +47,13 @@ struct MappingOptions {
   // odometry's, or the odometry fused step by step with the scan links when the motion factors'
   // solution from the latter is cheaper by more than this share (map_refinement.cpp).
   double refine_fused_start_margin = 0.01;
+  // The scan links' noise measured in the run (link_noise_scale.h): after the motion factors'
+  // first solve, the links' covariance is widened by the factor that makes the odometry and the
+  // links agree as their covariances say, at most this much (1: the matcher's covariance as
+  // it is). With refine_link_noise_closures the loop closures' and long links' too.
+  double refine_link_noise_max_scale = 1.0;
+  double refine_link_noise_quantile = 0.5;  // the chi2 quantile matched (0.5: the median)
+  bool refine_link_noise_closures = false;
   // After the refinement, vehicles whose boxes overlap by more than this (f, eq. 2) are one
   // (duplicate_vehicles.h) and the refinement runs again with one of them (< 0: off).
   double refine_duplicate_overlap = 0.3;
@@ -101,6 +108,15 @@ struct MappingOptions {
     v("refine_fused_start_margin", refine_fused_start_margin,
       FieldSpec{0.0, 1.0, "",
                 "refinement: start from odometry fused with scan links if this much cheaper"});
+    v("refine_link_noise_max_scale", refine_link_noise_max_scale,
+      FieldSpec{1.0, 1000.0, "",
+                "refinement: widen the scan links' covariance by their measured noise, at most"});
+    v("refine_link_noise_quantile", refine_link_noise_quantile,
+      FieldSpec{0.05, 0.95, "",
+                "refinement: the links' chi2 quantile their measured noise matches"});
+    v("refine_link_noise_closures", refine_link_noise_closures,
+      FieldSpec{0, 1, "",
+                "refinement: widen the loop closures' covariance by the same measured factor"});
     v("refine_duplicate_overlap", refine_duplicate_overlap,
       FieldSpec{-1.0, 1.0, "",
                 "refinement: vehicles overlapping more than this afterwards are one (-1 = off)"});
