@@ -48,12 +48,17 @@ struct MappingOptions {
   // solution from the latter is cheaper by more than this share (map_refinement.cpp).
   double refine_fused_start_margin = 0.01;
   // The scan links' noise measured in the run (link_noise_scale.h): after the motion factors'
-  // first solve, the links' covariance is widened by the factor that makes the odometry and the
-  // links agree as their covariances say, at most this much (1: the matcher's covariance as
-  // it is). With refine_link_noise_closures the loop closures' and long links' too.
-  double refine_link_noise_max_scale = 1.0;
-  double refine_link_noise_quantile = 0.5;  // the chi2 quantile matched (0.5: the median)
-  bool refine_link_noise_closures = false;
+  // first solve, the links' covariance is widened by the factor k that makes the odometry and
+  // the links disagree as their covariances say at the chi2 quantile refine_link_noise_quantile
+  // (at most refine_link_noise_max_scale; 1: the matcher's covariance as it is); with
+  // refine_link_noise_closures the loop closures' and long links' too (the same matcher).
+  // k is 1 on all 16 simulated laps and the straight street (their outputs unchanged) and 2.5-10
+  // on the real CARMEN logs: scripts/study-laser-odometry meets 8 of its 12 bars (5 before), but
+  // freiburg-079's drifting run went 0.18 -> 0.70 m (docs/graph.md, "The scan links' noise
+  // measured in the run").
+  double refine_link_noise_max_scale = 100.0;
+  double refine_link_noise_quantile = 0.9;
+  bool refine_link_noise_closures = true;
   // After the refinement, vehicles whose boxes overlap by more than this (f, eq. 2) are one
   // (duplicate_vehicles.h) and the refinement runs again with one of them (< 0: off).
   double refine_duplicate_overlap = 0.3;

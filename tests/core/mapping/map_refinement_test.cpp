@@ -318,3 +318,43 @@ TEST(MapRefinement, StartingFromTheDeadReckonedPathKeepsTheLowerCost) {
 
 }  // namespace
 }  // namespace parkmap
+
+namespace parkmap {
+namespace {
+
+// Exact odometry (the loop's truth) and a scan link on every step whose errors are drawn with
+// `true_factor` times the std its covariance claims (5 mm, 1 mrad per step).
+RefinementSteps with_links(const World& w, double true_factor) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<RefinementStep> steps = w.steps;
+  for (size_t i = 1; i < steps.size(); ++i) {
+    const Pose2 d = w.truth[i - 1].between(w.truth[i]);
+    MotionEstimate link;
+    link.delta = Pose2(d.x + 0.005 * true_factor * n01(rng), d.y + 0.005 * true_factor * n01(rng),
+                       d.theta + 0.001 * true_factor * n01(rng));
+    link.cov = Eigen::Vector3d(0.005 * 0.005, 0.005 * 0.005, 0.001 * 0.001).asDiagonal();
+    steps[i].scan_link = link;
+  }
+  return shared(steps);
+}
+
+TEST(MapRefinement, ScanLinksNoisierThanTheySayAreWidenedAndBendAnExactOdometryLess) {
+  const World w = make_world(0.0);
+  MappingOptions on;  // the links' noise measured (the default)
+  MappingOptions off = on;
+  off.refine_link_noise_max_scale = 1.0;
+  // Honest links: left as they are.
+  EXPECT_EQ(refine_map(with_links(w, 1.0), w.truth, {}, slam_options(), on).link_noise_scale, 1.0);
+  // Links 8x noisier in std than their covariance (the real logs are 2-4x).
+  const RefinementSteps steps = with_links(w, 8.0);
+  const MapRefinement widened = refine_map(steps, w.truth, {}, slam_options(), on);
+  const MapRefinement as_said = refine_map(steps, w.truth, {}, slam_options(), off);
+  EXPECT_GT(widened.link_noise_scale, 10.0);
+  EXPECT_EQ(as_said.link_noise_scale, 1.0);
+  const double e_on = rmse(widened.step_poses, w.truth), e_off = rmse(as_said.step_poses, w.truth);
+  EXPECT_LT(e_on, 0.6 * e_off) << e_on << " m against " << e_off << " m";
+}
+
+}  // namespace
+}  // namespace parkmap
