@@ -63,7 +63,12 @@ std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<PosePrior>& priors) {
   if (fused_start) *fused_start = false;
   if (steps.size() < 2 || steps.size() != initial_poses.size()) return initial_poses;
-  return solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, fused_start)
+  // The closure search looks along this path: the links as the matcher says them keep it nearest
+  // the scans (on freiburg-079 with a drifting odometry the widened links' path found too few
+  // closures: 0.70 m ATE at the end, 0.16 m from the links as they are).
+  MappingOptions o = options;
+  if (!options.refine_link_noise_in_search) o.refine_link_noise_max_scale = 1.0;
+  return solve_motion_only(steps, initial_poses, slam, o, closures, loop, priors, fused_start)
       ->poses();
 }
 

@@ -105,7 +105,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
 // dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`
-// (optional) receives which dead-reckoned path it was solved from.
+// (optional) receives which dead-reckoned path it was solved from. The links' covariance is the
+// matcher's unless mapping.refine_link_noise_in_search (then widened as in refine_map).
 std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<Pose2>& initial_poses,
                                     const SlamOptions& slam, const MappingOptions& options,

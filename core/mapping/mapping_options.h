@@ -53,12 +53,15 @@ struct MappingOptions {
   // (at most refine_link_noise_max_scale; 1: the matcher's covariance as it is); with
   // refine_link_noise_closures the loop closures' and long links' too (the same matcher).
   // k is 1 on all 16 simulated laps and the straight street (their outputs unchanged) and 2.5-10
-  // on the real CARMEN logs: scripts/study-laser-odometry meets 8 of its 12 bars (5 before), but
-  // freiburg-079's drifting run went 0.18 -> 0.70 m (docs/graph.md, "The scan links' noise
-  // measured in the run").
+  // on the real CARMEN logs, where every indoor drifting run and every exact one but
+  // freiburg-079's ends nearer the reference (docs/graph.md, "The scan links' noise measured in the
+  // run").
   double refine_link_noise_max_scale = 100.0;
   double refine_link_noise_quantile = 0.9;
   bool refine_link_noise_closures = true;
+  // ... and also in the motion factors' path the loop closure search starts from
+  // (motion_only_path); false: that path keeps the links as the matcher says them.
+  bool refine_link_noise_in_search = false;
   // After the refinement, vehicles whose boxes overlap by more than this (f, eq. 2) are one
   // (duplicate_vehicles.h) and the refinement runs again with one of them (< 0: off).
   double refine_duplicate_overlap = 0.3;
@@ -122,6 +125,9 @@ struct MappingOptions {
     v("refine_link_noise_closures", refine_link_noise_closures,
       FieldSpec{0, 1, "",
                 "refinement: widen the loop closures' covariance by the same measured factor"});
+    v("refine_link_noise_in_search", refine_link_noise_in_search,
+      FieldSpec{0, 1, "",
+                "refinement: the closure search's path widens the links by the same factor too"});
     v("refine_duplicate_overlap", refine_duplicate_overlap,
       FieldSpec{-1.0, 1.0, "",
                 "refinement: vehicles overlapping more than this afterwards are one (-1 = off)"});
