@@ -61,6 +61,9 @@ struct MapRefinement {
   // The dead-reckoned start was the odometry fused with the scan links (refine_map's
   // fused_start).
   bool fused_start = false;
+  // The factor on the scan links' covariance measured in the run (link_noise_scale.h; 1: off or
+  // the links as good as they say).
+  double link_noise_scale = 1.0;
   // The map-level audit (map_audit.h; set by the caller that ran it): vehicles audited and
   // dropped as structure before the refinement ran again.
   int audited = 0;
@@ -102,7 +105,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
 // dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`
-// (optional) receives which dead-reckoned path it was solved from.
+// (optional) receives which dead-reckoned path it was solved from. The links' covariance is the
+// matcher's unless mapping.refine_link_noise_in_search (then widened as in refine_map).
 std::vector<Pose2> motion_only_path(const RefinementSteps& steps,
                                     const std::vector<Pose2>& initial_poses,
                                     const SlamOptions& slam, const MappingOptions& options,
