@@ -46,8 +46,11 @@ if(NOT "core" IN_LIST PARKMAP_TEST_GROUPS)
   parkmap_add_test_group(plain parkmap_plain_tests core parkmap_core)
 endif()
 # The threaded CLI tests alone (the TSan tree: scripts/test-sanitizers tsan).
-set(PARKMAP_TEST_ONLY_threads "/(record|serial_threads|online_refiner)_test\\.cpp$")
+set(PARKMAP_TEST_ONLY_threads "/(record|serial_threads)_test\\.cpp$")
 parkmap_add_test_group(threads parkmap_thread_tests app/cli parkmap_cli parkmap_lms_sim_lib)
+# ... and the core's: the pose graph solved on a background thread (OnlineRefiner).
+set(PARKMAP_TEST_ONLY_threads "/core/pipeline/online_refiner_test\\.cpp$")
+parkmap_add_test_group(threads parkmap_core_thread_tests core parkmap_core)
 # The record tests drive the parkmap-lms-sim executable on a pseudo-terminal.
 foreach(t parkmap_cli_tests parkmap_thread_tests)
   if(TARGET ${t} AND TARGET parkmap-lms-sim)
