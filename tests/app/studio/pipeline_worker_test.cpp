@@ -15,6 +15,21 @@
 namespace parkmap::studio {
 namespace {
 
+// A worker with loop.online_every_steps `online_every_steps` showing the first `scans` scans of
+// the simulated garage drive (written to a fresh folder named `name`); returns the log's path.
+std::string open_garage(PipelineWorker& w, const std::string& name, int scans,
+                        int online_every_steps) {
+  const std::string dir = test::temp_dir(name);
+  SimOptions o;
+  o.scans = scans;
+  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
+  Params p;
+  p.loop.online_every_steps = online_every_steps;
+  w.set_params(p, ParamEffect::kRerunLog);
+  w.open_log(QString::fromStdString(dir + "/garage.log"));
+  return dir + "/garage.log";
+}
+
 class PipelineWorkerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -62,16 +77,9 @@ TEST_F(PipelineWorkerTest, SeekAndStepPublishThatScan) {
 // The last scan of a log shows the final map, refined over the whole run (what File > Export
 // writes); every other scan the live merge (with the online solves off).
 TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
-  const std::string dir = test::temp_dir("final_map");
-  SimOptions o;
-  o.scans = 300;
-  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
   auto mailbox = std::make_shared<FrameMailbox>();
   PipelineWorker w(mailbox);
-  Params p;
-  p.loop.online_every_steps = 0;
-  w.set_params(p, ParamEffect::kRerunLog);
-  w.open_log(QString::fromStdString(dir + "/garage.log"));
+  open_garage(w, "final_map", 300, 0);
   w.seek(298);
   const auto before = mailbox->latest().first;
   ASSERT_TRUE(before && before->pipeline && before->pipeline->map);
@@ -100,16 +108,10 @@ TEST(PipelineWorkerFinalMap, TheLastScanShowsTheRefinedMap) {
 // solves): the map, grid and closures of the pipeline's state there refined as at the end of a
 // run, and the scan drawn where the corrected path puts it.
 TEST(PipelineWorkerOnline, ASeekShowsThePoseGraphOfTheScansUpToIt) {
-  const std::string dir = test::temp_dir("online_map");
-  SimOptions o;
-  o.scans = 400;
-  write_simulated_log(preset_layout("garage"), o, 1, dir + "/garage.log", dir + "/truth.json");
   auto mailbox = std::make_shared<FrameMailbox>();
   PipelineWorker w(mailbox);
-  Params p;
-  p.loop.online_every_steps = 5;  // 400 scans of the garage are some 20 update steps
-  w.set_params(p, ParamEffect::kRerunLog);
-  w.open_log(QString::fromStdString(dir + "/garage.log"));
+  // 400 scans of the garage are some 20 update steps.
+  const std::string path = open_garage(w, "online_map", 400, 5);
   w.seek(250);
   const auto shown = mailbox->latest().first;
   ASSERT_TRUE(shown && shown->pipeline && shown->online);
@@ -118,7 +120,9 @@ TEST(PipelineWorkerOnline, ASeekShowsThePoseGraphOfTheScansUpToIt) {
   EXPECT_TRUE(shown->pipeline->grid);
   EXPECT_TRUE(shown->pipeline->loop_closures);
   // The same log run to scan 250 by a pipeline of its own, refined at its end.
-  LoadedLog log = load_all(*open_log(dir + "/garage.log"));
+  LoadedLog log = load_all(*open_log(path));
+  Params p;
+  p.loop.online_every_steps = 5;
   Pipeline alone(p);
   for (int i = 0; i <= 250; ++i)
     alone.step(log.records[static_cast<size_t>(i)]->scan,

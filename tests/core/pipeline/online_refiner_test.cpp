@@ -12,15 +12,12 @@
 #include "core/pipeline/pipeline.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulator.h"
+#include "tests/core/pipeline/short_run.h"
 
 namespace parkmap {
 namespace {
 
-SimulatedRun garage(int scans) {
-  SimOptions o;
-  o.scans = scans;
-  return simulate(preset_layout("garage"), o, 1);
-}
+SimulatedRun garage(int scans) { return test::short_run("garage", 1, scans); }
 
 SharedPath line_path(int n) {
   SharedPath p;

@@ -10,15 +10,12 @@
 #include "core/mapping/map_eval.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulator.h"
+#include "tests/core/pipeline/short_run.h"
 
 namespace parkmap {
 namespace {
 
-SimulatedRun short_run(const std::string& preset, uint64_t seed, int scans) {
-  SimOptions o;
-  o.scans = scans;
-  return simulate(preset_layout(preset), o, seed);
-}
+using test::short_run;
 
 struct Result {
   VehicleMap map;

@@ -9,15 +9,12 @@
 #include "core/pipeline/pipeline.h"
 #include "core/sim/presets.h"
 #include "core/sim/simulator.h"
+#include "tests/core/pipeline/short_run.h"
 
 namespace parkmap {
 namespace {
 
-SimulatedRun street(int scans) {
-  SimOptions o;
-  o.scans = scans;
-  return simulate(preset_layout("street"), o, 1);
-}
+SimulatedRun street(int scans) { return test::short_run("street", 1, scans); }
 
 Params small_params() {
   Params p;
