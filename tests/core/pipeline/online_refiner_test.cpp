@@ -100,9 +100,10 @@ TEST(OnlineRefiner, AfterTheLoopTheLivePathBeatsTheFiltersMeanPath) {
   OnlineRefiner online(40);
   for (const ScanRecord& rec : run.records) {
     pipeline.step(rec.scan, rec.odometry);
-    online.offer(pipeline);
+    // Each solve waited for, so that they are taken every 40 steps whatever the machine's
+    // speed (the threaded use is the test above).
+    if (online.offer(pipeline)) online.wait();
   }
-  online.wait();
   const auto last = online.latest();
   ASSERT_TRUE(last);
   EXPECT_LT(last->scans, pipeline.scans()) << "the last solve should be one taken on the way";
