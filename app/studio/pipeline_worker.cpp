@@ -235,17 +235,16 @@ void PipelineWorker::publish(int index, std::shared_ptr<const Frame> frame) {
   f->t0_s = log_.records.front()->scan.t_s;
   f->t_end_s = log_.records.back()->scan.t_s;
   f->pipeline = frame;
+  shown_online_ = online_.latest();
   if (frame && frame == refined_frame_.lock()) {
     f->map_trajectory = refined_trajectory_;
   } else if (frame) {
     // The newest online solve, unless it is of later scans (a seek back since).
-    auto online = online_.latest();
-    if (online && online->scans <= index + 1) {
-      f->pipeline = with_online_map(*frame, *online);
-      f->online = std::move(online);
+    if (shown_online_ && shown_online_->scans <= index + 1) {
+      f->pipeline = with_online_map(*frame, *shown_online_);
+      f->online = shown_online_;
     }
   }
-  shown_online_ = online_.latest();
   f->vehicle = runner_.params().vehicle;
   f->landmarks =
       runner_.params().pipeline.landmarks == 1 ? LandmarkKind::kTrees : LandmarkKind::kVehicles;

@@ -1,8 +1,5 @@
 #include "app/studio/refined_frame.h"
 
-#include "core/grid/grid_builder.h"
-#include "core/mapping/map_refinement.h"
-
 namespace parkmap::studio {
 
 std::shared_ptr<const Frame> with_online_map(const Frame& frame, const OnlineMap& online) {
@@ -16,22 +13,9 @@ std::shared_ptr<const Frame> with_online_map(const Frame& frame, const OnlineMap
 
 FinalMap with_final_map(const Frame& frame, const PipelineRunner& runner,
                         const std::string& log_name) {
-  auto last = std::make_shared<Frame>(frame);
-  MapRefinement refinement;
-  VehicleMap map = runner.build_map(log_name, &refinement);
-  const GridOptions& grid = runner.pipeline().params().grid;
-  if (grid.enabled) {
-    if (auto g = grid_from_steps(runner.pipeline().refinement_steps(), map.trajectory, map.vehicles,
-                                 grid))
-      last->grid = std::make_shared<const GridMap>(std::move(*g));
-  }
+  const OnlineMap final_map = solve_map(runner.pipeline(), log_name);
   // A Frame's map carries no trajectory (frame.h): the studio frame does (map_trajectory).
-  auto trajectory = std::make_shared<const Trajectory>(std::move(map.trajectory));
-  map.trajectory.clear();
-  last->map = std::make_shared<const VehicleMap>(std::move(map));
-  if (!refinement.step_poses.empty()) last->loop_closures = make_loop_closure_view(refinement);
-  last->map_index = frame.index;
-  return {std::move(last), std::move(trajectory)};
+  return {with_online_map(frame, final_map), final_map.trajectory};
 }
 
 Trajectory corrected_trajectory(const StudioFrame& frame) {

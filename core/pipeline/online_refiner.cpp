@@ -7,17 +7,14 @@
 #include "core/pipeline/pipeline.h"
 
 namespace parkmap {
-namespace {
 
-// Builds the copy's map (Pipeline::build_map) and its grid, as the end of a run does.
-OnlineMap solve(const Pipeline& copy, int number) {
+OnlineMap solve_map(const Pipeline& copy, const std::string& source_log) {
   const auto t0 = std::chrono::steady_clock::now();
   OnlineMap out;
-  out.number = number;
   out.scans = copy.scans();
   out.steps = static_cast<int64_t>(copy.refinement_steps().size());
   MapRefinement refinement;
-  VehicleMap map = copy.build_map("", &refinement);
+  VehicleMap map = copy.build_map(source_log, &refinement);
   if (!refinement.step_poses.empty()) out.loop_closures = make_loop_closure_view(refinement);
   const GridOptions& grid = copy.params().grid;
   if (grid.enabled) {
@@ -33,8 +30,6 @@ OnlineMap solve(const Pipeline& copy, int number) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
-
-}  // namespace
 
 Trajectory online_trajectory(const OnlineMap& online, const SharedPath& mean) {
   if (!online.trajectory || online.trajectory->empty()) return {};
@@ -75,7 +70,9 @@ bool OnlineRefiner::offer(const Pipeline& pipeline, bool now) {
   // The copy is made here, on the pipeline's thread: the background thread reads only it.
   job_ = std::async(std::launch::async, [this, copy = pipeline, number, generation] {
     if (on_solve_thread_) on_solve_thread_();
-    auto result = std::make_shared<const OnlineMap>(solve(copy, number));
+    OnlineMap solved = solve_map(copy);
+    solved.number = number;
+    auto result = std::make_shared<const OnlineMap>(std::move(solved));
     bool kept = false;
     {
       const std::lock_guard<std::mutex> lock(mutex_);

@@ -45,6 +45,11 @@ struct OnlineMap {
   double elapsed_ms = 0.0;              // wall time of the solve and the grid
 };
 
+// `pipeline`'s map built as at the end of a run (Pipeline::build_map, `source_log` naming the log
+// in it) with its loop closures and occupancy grid: what an online solve computes, and the
+// studio's final map at a log's last scan. `number` is left 0.
+OnlineMap solve_map(const Pipeline& pipeline, const std::string& source_log = "");
+
 // The corrected path up to the newest scan of `mean` (the filter's weighted-mean path, one pose
 // per scan): the solve's refined poses for its scans, then the mean poses after them moved
 // rigidly by online.correction. Empty when the solve has no trajectory or covers more scans
