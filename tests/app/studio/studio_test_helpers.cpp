@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
+
+#include <unistd.h>
 
 #include "core/io/carmen_writer.h"
 
@@ -59,7 +62,10 @@ void write_room_log(const std::string& path, int scans, const std::vector<int>& 
 
 std::string temp_dir(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("parkmap_studio_test_" + name);
+  // The process id keeps apart the tests ctest runs at once (each test is its own process): a
+  // suite's tests that share a name would otherwise empty each other's folder.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("parkmap_studio_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -20,7 +20,7 @@ ScanRecord room_record(int i);
 // `blank` have no returns (every beam at max range).
 void write_room_log(const std::string& path, int scans, const std::vector<int>& blank = {});
 
-// A fresh temporary folder for one test.
+// A fresh temporary folder for one test process, named after `name` and the process id.
 std::string temp_dir(const std::string& name);
 
 }  // namespace parkmap::test
