@@ -74,7 +74,8 @@ OrientedBox box_of(const MergedLandmark& m, const LandmarkShape& shape) {
 
 std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle>& particles,
                                                       const LandmarkShape& shape,
-                                                      const MappingOptions& options) {
+                                                      const MappingOptions& options,
+                                                      const Confirmations* confirmed) {
   // Particles sharing a map version (copies from resampling not yet updated) count once, with
   // their summed weight; versions are kept in the order of their first particle, so that the
   // groups' member order (and hence every floating-point sum) is reproducible.
@@ -115,7 +116,11 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
       if (start[g + 1] == start[g]) continue;
       MergedLandmark m =
           combine(std::span<const Member>(members).subspan(start[g], start[g + 1] - start[g]));
-      if (m.weight >= options.min_group_weight && m.observations >= options.min_observations) {
+      const int seen =
+          m.observations + (confirmed && options.confirmations_per_observation > 0
+                                ? confirmed->of(m.id) / options.confirmations_per_observation
+                                : 0);
+      if (m.weight >= options.min_group_weight && seen >= options.min_observations) {
         candidates.push_back(m);
       }
     }

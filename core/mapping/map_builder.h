@@ -12,10 +12,13 @@
 //      the doubled angle), covariance = weighted mean of (P + spread);
 //   3. conflicting groups - different ids for one vehicle, i.e. boxes overlapping by more than
 //      conflict_overlap (eq. 2) - keep only the most likely one; groups lighter than
-//      min_group_weight or with fewer than min_observations are left out.
+//      min_group_weight or with fewer than min_observations are left out (observations of the
+//      group's most likely particle, plus one per confirmations_per_observation of the id's
+//      confirmations between update steps when given: confirmations.h).
 #include <vector>
 
 #include "core/detection/vehicle_model_options.h"
+#include "core/mapping/confirmations.h"
 #include "core/mapping/mapping_options.h"
 #include "core/mapping/vehicle_map.h"
 #include "core/mapping/vehicle_size_estimate.h"
@@ -43,7 +46,8 @@ struct MergedLandmark {
 // O(distinct maps * landmarks). Result sorted by id.
 std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle>& particles,
                                                       const LandmarkShape& shape,
-                                                      const MappingOptions& options);
+                                                      const MappingOptions& options,
+                                                      const Confirmations* confirmed = nullptr);
 
 // The merged landmarks as map vehicles (ids kept) of their measured size (measured_size) or
 // of the assumed one.

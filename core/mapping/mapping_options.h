@@ -11,6 +11,12 @@ struct MappingOptions {
   double min_group_weight = 0.3;      // a landmark's group (its particles) must weigh this much
   double conflict_overlap = 0.3;      // groups whose boxes overlap more (f, eq. 2) conflict
   int merge_every_scans = 25;         // the pipeline re-merges the map this often (and at the end)
+  // Scans between update steps whose accepted hypothesis matches a landmark of the best particle
+  // (min(f, g) > similarity_threshold) count towards min_observations (confirmations.h), this
+  // many of them as one observation; 0: only the update steps' observations count (the paper).
+  // 16 laps: recall 0.938 -> 0.964 (1, 3, 4, 6: 0.974, 0.969, 0.967, 0.964), precision 1.000 ->
+  // 0.997; straight street seeds 1-3 and campus: 3 facade pieces more in 9 runs (1: 9).
+  int confirmations_per_observation = 6;
   // Least-squares refinement of the final map and path (map_refinement.h); 0 passes: off (the
   // paper's method).
   int refine_passes = 3;           // data association passes (re-associating in between)
@@ -90,6 +96,9 @@ struct MappingOptions {
                 "overlap f (eq. 2) above which two merged landmarks are one vehicle"});
     v("merge_every_scans", merge_every_scans,
       FieldSpec{1, 100000, "scans", "how often the pipeline rebuilds the merged map"});
+    v("confirmations_per_observation", confirmations_per_observation,
+      FieldSpec{0, 1000, "scans",
+                "detections between update steps that count as one observation (0: none)"});
     v("refine_passes", refine_passes,
       FieldSpec{0, 20, "", "least-squares refinement of the final map and path: passes (0: off)"});
     v("refine_iterations", refine_iterations,

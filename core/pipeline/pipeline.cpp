@@ -76,14 +76,15 @@ std::vector<LandmarkObservation> Pipeline::observations(const Detection& d,
   return out;
 }
 
-std::vector<AcceptedVehicle> Pipeline::accepted_in_view(const Pose2& sensor_pose) const {
+std::vector<AcceptedVehicle> Pipeline::accepted_in_view(const Pose2& sensor_pose,
+                                                        int min_observations) const {
   // "Previously accepted hypotheses": the best particle's established landmarks near the
   // sensor, seen from its sensor pose (exact in that particle's frame, and always current).
   std::vector<AcceptedVehicle> out;
   const double reach = params_.histogram.range_m * std::sqrt(2.0) + params_.vehicle.length_m;
   for_each_landmark_near(slam_.best().landmarks, sensor_pose.translation(), reach,
                          params_.slam.index_cell_m, [&](const LandmarkKey&, const Landmark& lm) {
-                           if (lm.observations < params_.mapping.min_observations) return;
+                           if (lm.observations < min_observations) return;
                            const Pose2 local =
                                sensor_pose.between(Pose2(lm.mean.x(), lm.mean.y(), lm.mean.z()));
                            out.push_back({lm.id,
@@ -95,7 +96,9 @@ std::vector<AcceptedVehicle> Pipeline::accepted_in_view(const Pose2& sensor_pose
 
 std::shared_ptr<const VehicleMap> Pipeline::merge_map() const {
   auto map = std::make_shared<VehicleMap>();
-  const auto merged = merge_particle_hypotheses(slam_.particles(), slam_.shape(), params_.mapping);
+  const auto merged = merge_particle_hypotheses(
+      slam_.particles(), slam_.shape(), params_.mapping,
+      params_.mapping.confirmations_per_observation > 0 ? &confirmed_ : nullptr);
   if (trees_) {
     map->trees = to_map_trees(merged);
   } else {
@@ -186,8 +189,9 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
     detection = std::move(checked);
   }
   if (!points) {
-    frame->rescued = rescue_rejected(*detection, accepted_in_view(predicted_sensor),
-                                     params_.mapping.similarity_threshold);
+    frame->rescued = rescue_rejected(
+        *detection, accepted_in_view(predicted_sensor, params_.mapping.min_observations),
+        params_.mapping.similarity_threshold);
     std::erase_if(frame->rescued, [&](const Rescue& r) {
       return !rescuable(detection->hypotheses[static_cast<size_t>(r.hypothesis)].reason);
     });
@@ -199,6 +203,13 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
     frame->slam = slam_.update(obs, scan);
     if (laser_) laser_->updated();
   } else {
+    // Between updates the accepted hypotheses confirm the landmarks they fall on (the best
+    // particle's, seen from its predicted pose): evidence the map counts, not the filter.
+    if (!points && params_.mapping.confirmations_per_observation > 0 &&
+        detection->accepted_count() > 0) {
+      confirmed_.add(confirmed_vehicles(*detection, accepted_in_view(predicted_sensor, 1),
+                                        params_.mapping.similarity_threshold));
+    }
     slam_.coast(scan.t_s);
     frame->slam.neff = slam_.effective_sample_size();
     frame->slam.best_association.assign(obs.size(), -1);

@@ -20,6 +20,7 @@
 
 #include "core/detection/tree_extractor.h"
 #include "core/detection/vehicle_detector.h"
+#include "core/mapping/confirmations.h"
 #include "core/mapping/map_refinement.h"
 #include "core/pipeline/frame.h"
 #include "core/pipeline/laser_motion.h"
@@ -91,7 +92,9 @@ class Pipeline {
                                         std::shared_ptr<const LandmarkExtraction> points = nullptr);
   std::vector<LandmarkObservation> observations(const Detection& detection,
                                                 const std::vector<Rescue>& rescued) const;
-  std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose) const;
+  // The best particle's landmarks with at least `min_observations` near the sensor, in its frame.
+  std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose,
+                                                int min_observations) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
   // The pose that places this scan in the structure context (odometry frame, or the laser
   // odometry's); nullopt where neither is continuous with the previous scan's.
@@ -119,6 +122,8 @@ class Pipeline {
       std::make_shared<const std::vector<int64_t>>();
   bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
+  // Landmarks confirmed by scans between update steps (mapping.confirmations_per_observation).
+  Confirmations confirmed_;
   std::optional<Odometry> previous_odometry_;
   std::optional<Pose2> odometry_origin_;  // odometry pose at the first scan that had one
   Pose2 odometry_origin_world_;           // the world pose the robot had then

@@ -93,6 +93,25 @@ TEST(MapBuilder, LightOrYoungGroupsAreLeftOut) {
   EXPECT_EQ(merged[0].id, 1);
 }
 
+TEST(MapBuilder, ConfirmationsBetweenUpdatesCountTowardsMinObservations) {
+  Particle a = particle(1.0);
+  add(a, vehicle(3, 60.0, 10.0, 0.0, 0.01, 1));  // one update step saw it
+  add(a, vehicle(4, 90.0, 10.0, 0.0, 0.01, 1));
+  MappingOptions o = options();
+  o.min_observations = 2;
+  o.confirmations_per_observation = 2;
+  Confirmations c;
+  c.add(std::vector<int>{3, 4});
+  c.add(std::vector<int>{3});  // 3: two scans between updates (one observation), 4: one
+  const auto merged = merge_particle_hypotheses({a}, LandmarkShape{}, o, &c);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_EQ(merged[0].id, 3);
+  EXPECT_EQ(merged[0].observations, 1);  // the filter's count, as before
+  EXPECT_TRUE(merge_particle_hypotheses({a}, LandmarkShape{}, o).empty());
+  o.confirmations_per_observation = 0;  // off
+  EXPECT_TRUE(merge_particle_hypotheses({a}, LandmarkShape{}, o, &c).empty());
+}
+
 TEST(MapBuilder, SharedMapVersionsCountOnceWithTheirSummedWeight) {
   Particle a = particle(0.25);
   add(a, vehicle(1, 0.0, 0.0, 0.0, 0.01));
