@@ -22,7 +22,8 @@ using Vec3 = Eigen::Vector3d;
 std::unique_ptr<RefinementProblem> solve_motion_only(
     const RefinementSteps& steps, const std::vector<Pose2>& initial_poses, const SlamOptions& slam,
     const MappingOptions& options, const std::vector<LoopClosure>& closures,
-    const LoopClosureOptions& loop, const std::vector<PosePrior>& priors, bool* fused = nullptr) {
+    const LoopClosureOptions& loop, const std::vector<PosePrior>& priors, bool* fused = nullptr,
+    std::optional<double> link_scale = std::nullopt) {
   auto solve_from = [&](bool from_fused, double link_scale) {
     auto p = std::make_unique<RefinementProblem>(steps, slam, options, initial_poses,
                                                  std::vector<Pose2>{}, closures, loop, priors);
@@ -31,12 +32,15 @@ std::unique_ptr<RefinementProblem> solve_motion_only(
     p->solve();
     return p;
   };
-  std::unique_ptr<RefinementProblem> best = solve_from(false, 1.0);
+  // A scale measured before for the same steps is taken as it is: the measuring below ends in
+  // the solve from the odometry's path with its result, so this is the same solution.
+  std::unique_ptr<RefinementProblem> best =
+      solve_from(false, options.refine_scan_links ? link_scale.value_or(1.0) : 1.0);
   if (fused) *fused = false;
   if (!options.refine_scan_links) return best;  // without links the two paths are one
   // The links' noise measured against the calibrated odometry (link_noise_scale.h); measured
   // again once the calibration has been solved with the widened links.
-  if (options.refine_link_noise_max_scale > 1.0) {
+  if (!link_scale && options.refine_link_noise_max_scale > 1.0) {
     double k = 1.0;
     for (int round = 0; round < 2; ++round) {
       k = link_noise_scale(best->motion_pairs(), options.refine_link_noise_max_scale,
@@ -77,7 +81,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
                          const MappingOptions& options, const std::vector<LoopClosure>& closures,
                          const LoopClosureOptions& loop, std::optional<bool> fused_start,
                          const std::vector<PosePrior>& priors,
-                         const std::vector<double>& vehicle_lengths) {
+                         const std::vector<double>& vehicle_lengths,
+                         std::optional<double> link_noise_scale) {
   MapRefinement out;
   out.step_poses = initial_poses;
   out.vehicles = initial_vehicles;
@@ -88,13 +93,18 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   }
   if (steps.size() < 2 || steps.size() != initial_poses.size() || options.refine_passes <= 0)
     return out;
+  // The links' measured noise (mapping.refine_link_noise_max_scale) applies only where they are
+  // in the graph and may be widened; elsewhere a given scale is 1 as a measured one would be.
+  const bool measures_links =
+      options.refine_scan_links && options.refine_link_noise_max_scale > 1.0;
+  if (!measures_links) link_noise_scale.reset();
   if (initial_vehicles.empty()) {
     // Nothing but the motion factors: without scan links and closures their solution is the
     // dead-reckoned path.
     if (options.refine_from_odometry) {
       bool fused = false;
-      const auto p =
-          solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, &fused);
+      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
+                                       &fused, link_noise_scale);
       out.fused_start = fused;
       out.link_noise_scale = p->link_scale();
       out.step_poses = p->poses();
@@ -106,15 +116,14 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   }
   // The second start: the dead-reckoned path whose motion-only solution won
   // (solve_motion_only), from which the vehicles are placed.
-  // The links' measured noise (mapping.refine_link_noise_max_scale) comes from the same solve.
-  double link_scale = 1.0;
-  const bool measures_links =
-      options.refine_scan_links && options.refine_link_noise_max_scale > 1.0;
-  if ((options.refine_from_odometry && !fused_start) || measures_links) {
+  // The links' measured noise (mapping.refine_link_noise_max_scale) comes from the same solve,
+  // unless given: with both given, no motion-only solve is needed.
+  double link_scale = link_noise_scale.value_or(1.0);
+  if ((options.refine_from_odometry && !fused_start) || (measures_links && !link_noise_scale)) {
     bool fused = false;
-    link_scale =
-        solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors, &fused)
-            ->link_scale();
+    link_scale = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
+                                   &fused, link_noise_scale)
+                     ->link_scale();
     if (!fused_start) fused_start = fused;
   }
   out.fused_start = fused_start.value_or(false);

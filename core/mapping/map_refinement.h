@@ -94,6 +94,12 @@ struct MapRefinement {
 // `vehicle_lengths` (empty, or one per initial vehicle; <= 0: unknown): the vehicles' measured
 // lengths; an observation associated to one is re-centred with it (recentred(),
 // refinement_step.h) where the view assumed the model length.
+// `link_noise_scale`: the factor on the scan links' covariance (MapRefinement::link_noise_scale)
+// when already measured for the same steps, initial poses and closures (an earlier
+// MapRefinement's: the motion factors alone decide it, so a refinement again without some
+// vehicles, after the map audit or the duplicate merge, takes it as it is rather than
+// solving the motion factors again to measure it). nullopt: measured here. Only used where the
+// scale is measured at all (mapping.refine_scan_links, refine_link_noise_max_scale > 1).
 MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>& initial_poses,
                          const std::vector<Pose2>& initial_vehicles, const SlamOptions& slam,
                          const MappingOptions& options,
@@ -101,7 +107,8 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
                          const LoopClosureOptions& loop = {},
                          std::optional<bool> fused_start = std::nullopt,
                          const std::vector<PosePrior>& priors = {},
-                         const std::vector<double>& vehicle_lengths = {});
+                         const std::vector<double>& vehicle_lengths = {},
+                         std::optional<double> link_noise_scale = std::nullopt);
 
 // The path of the motion factors alone (odometry, scan links, `closures`), solved from the
 // dead-reckoned path: what loop detection searches from. One pose per step. `fused_start`

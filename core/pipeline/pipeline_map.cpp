@@ -76,7 +76,8 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   if (dropped > 0) {
     map.vehicles = std::move(kept);
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping));
+                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
+                   r.link_noise_scale);
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -97,8 +98,11 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     std::vector<Pose2> start;
     for (const MapVehicle& v : refined) start.push_back(v.pose);
     const MapRefinement before = r;
+    // The links' noise as measured the first time (from the filter's path, where this one
+    // starts from the refined path: the motion factors are the same).
     r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop, std::nullopt, priors, measured_lengths(refined, params.mapping));
+                   params.loop, std::nullopt, priors, measured_lengths(refined, params.mapping),
+                   before.link_noise_scale);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;
     map.vehicles = std::move(refined);

@@ -358,3 +358,47 @@ TEST(MapRefinement, ScanLinksNoisierThanTheySayAreWidenedAndBendAnExactOdometryL
 
 }  // namespace
 }  // namespace parkmap
+
+namespace parkmap {
+namespace {
+
+bool same_poses(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].theta != b[i].theta) return false;
+  return true;
+}
+
+TEST(MapRefinement, AGivenLinkNoiseScaleIsTakenAsItIsAndAMeasuredOneGivesTheSameResult) {
+  // Links 8x noisier than they say, with the cars: the scale is measured well above 1.
+  const World w = make_world(0.0);
+  const RefinementSteps steps = with_links(w, 8.0);
+  const MappingOptions on;
+  const MapRefinement measured = refine_map(steps, w.truth, w.cars, slam_options(), on);
+  ASSERT_GT(measured.link_noise_scale, 10.0);
+  // The measured scale handed back (what the refinements after the map audit and the
+  // duplicate merge do): the same solution, bit for bit, without measuring it again.
+  const MapRefinement reused = refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {},
+                                          measured.fused_start, {}, {}, measured.link_noise_scale);
+  EXPECT_EQ(reused.link_noise_scale, measured.link_noise_scale);
+  EXPECT_TRUE(same_poses(reused.step_poses, measured.step_poses));
+  EXPECT_TRUE(same_poses(reused.vehicles, measured.vehicles));
+  // A scale of 1 given: the links as they say, as with the measuring off, not what the data
+  // would have measured.
+  MappingOptions off = on;
+  off.refine_link_noise_max_scale = 1.0;
+  const MapRefinement as_said = refine_map(steps, w.truth, w.cars, slam_options(), off);
+  const MapRefinement given_one =
+      refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {}, std::nullopt, {}, {}, 1.0);
+  EXPECT_EQ(given_one.link_noise_scale, 1.0);
+  EXPECT_TRUE(same_poses(given_one.step_poses, as_said.step_poses));
+  EXPECT_FALSE(same_poses(given_one.step_poses, measured.step_poses));
+  // Where the scale is not measured (off), a given one is ignored: 1 as measured would be.
+  const MapRefinement ignored =
+      refine_map(steps, w.truth, w.cars, slam_options(), off, {}, {}, std::nullopt, {}, {}, 30.0);
+  EXPECT_EQ(ignored.link_noise_scale, 1.0);
+  EXPECT_TRUE(same_poses(ignored.step_poses, as_said.step_poses));
+}
+
+}  // namespace
+}  // namespace parkmap
