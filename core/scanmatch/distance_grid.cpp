@@ -85,6 +85,7 @@ DistanceGrid::DistanceGrid(const DistanceGrid& o)
   if (o.nearest_) {
     const size_t n = static_cast<size_t>(width_) * static_cast<size_t>(height_);
     nearest_.reset(new int32_t[n]);
+    nearest_cells_ = n;
     // Byte copy: the ids of far cells are uninitialised and never read (see nearest_).
     std::memcpy(nearest_.get(), o.nearest_.get(), n * sizeof(int32_t));
   }
@@ -95,10 +96,20 @@ DistanceGrid& DistanceGrid::operator=(const DistanceGrid& o) {
   return *this;
 }
 
+void DistanceGrid::keep_spare() {
+  if (fine_.capacity() > spare_fine_.capacity()) spare_fine_ = std::move(fine_);
+  fine_ = std::vector<uint8_t>();
+  if (nearest_cells_ > spare_nearest_cells_) {
+    spare_nearest_ = std::move(nearest_);
+    spare_nearest_cells_ = nearest_cells_;
+  }
+  nearest_.reset();
+  nearest_cells_ = 0;
+}
+
 void DistanceGrid::clear() {
   width_ = height_ = 0;
-  fine_.clear();
-  nearest_.reset();
+  keep_spare();
   for (Level& l : coarse_) l = Level{};
   segments_.clear();
 }
@@ -184,8 +195,20 @@ void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
   const int64_t nox = floor_div(gx0, top) * top, noy = floor_div(gy0, top) * top;
   const int nw = static_cast<int>((floor_div(gx1, top) + 1) * top - nox);
   const int nh = static_cast<int>((floor_div(gy1, top) + 1) * top - noy);
-  std::vector<uint8_t> fine(static_cast<size_t>(nw) * static_cast<size_t>(nh), kFar);
-  std::unique_ptr<int32_t[]> nearest(new int32_t[fine.size()]);
+  const size_t cells = static_cast<size_t>(nw) * static_cast<size_t>(nh);
+  std::vector<uint8_t> fine = std::move(spare_fine_);
+  spare_fine_ = std::vector<uint8_t>();
+  fine.assign(cells, kFar);
+  std::unique_ptr<int32_t[]> nearest;
+  size_t nearest_cells = cells;
+  if (spare_nearest_cells_ >= cells) {
+    nearest = std::move(spare_nearest_);
+    nearest_cells = spare_nearest_cells_;
+  } else {
+    nearest.reset(new int32_t[cells]);
+  }
+  spare_nearest_.reset();
+  spare_nearest_cells_ = 0;
   const int dx = static_cast<int>(ox_ - nox), dy = static_cast<int>(oy_ - noy);
   for (int y = 0; y < height_; ++y) {
     const size_t src = index(0, y);
@@ -208,8 +231,10 @@ void DistanceGrid::cover(int64_t gx0, int64_t gy0, int64_t gx1, int64_t gy1) {
                   static_cast<size_t>(old.width));
     coarse_[l] = std::move(next);
   }
+  keep_spare();
   fine_ = std::move(fine);
   nearest_ = std::move(nearest);
+  nearest_cells_ = nearest_cells;
   ox_ = nox;
   oy_ = noy;
   width_ = nw;

@@ -108,7 +108,16 @@ class DistanceGrid {
   std::vector<uint8_t> fine_;
   // Left uninitialised (no page-touching fill of 4 bytes a cell): read only where fine_ != kFar.
   std::unique_ptr<int32_t[]> nearest_;
+  size_t nearest_cells_ = 0;   // nearest_'s length (at least width_ x height_)
   std::vector<Level> coarse_;  // coarse_[l - 1] is level l
+  // The buffers a growth or clear() let go, kept for the next growth: a submap's grid grows
+  // and is started again every few scans, and fresh megabytes cost a page fault every 4 KiB
+  // (half of the growth's time in the laser odometry). They hold nothing that is read.
+  std::vector<uint8_t> spare_fine_;
+  std::unique_ptr<int32_t[]> spare_nearest_;
+  size_t spare_nearest_cells_ = 0;
+  // Keeps the larger of the spare buffers and fine_ / nearest_ (which are left empty).
+  void keep_spare();
   std::vector<Segment> segments_;
 };
 

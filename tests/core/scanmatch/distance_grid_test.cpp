@@ -102,6 +102,46 @@ TEST(DistanceGrid, ClearEmptiesIt) {
 
 // A copy (the studio's pipeline checkpoints copy the submap) holds the same cells and segments
 // and is independent of the original.
+TEST(DistanceGrid, ClearedAndGrownAgainOnItsOldBuffersItHoldsWhatAFreshGridHolds) {
+  // Growth and clear() keep the buffers they let go for the next growth (with the ids of the
+  // scans before in them): the cells must be those of a grid that never held anything.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  const auto line_at = [&](double x, double y) {
+    SurfacePolyline line;
+    for (int i = 0; i < 6; ++i) line.emplace_back(x + u(rng), y + u(rng));
+    return std::vector<SurfacePolyline>{line};
+  };
+  DistanceGrid used(0.05, 0.3, 4, 2);
+  for (int k = 0; k < 4; ++k) used.insert(line_at(12.0 * k, 5.0 * k), Pose2());  // grows 3 times
+  used.clear();
+  std::vector<std::vector<SurfacePolyline>> later;
+  for (int k = 0; k < 5; ++k) later.push_back(line_at(-3.0 - 9.0 * k, 2.0 * k));
+  DistanceGrid fresh(0.05, 0.3, 4, 2);
+  for (const auto& outline : later) {
+    used.insert(outline, Pose2(0.2, -0.1, 0.3));
+    fresh.insert(outline, Pose2(0.2, -0.1, 0.3));
+  }
+  ASSERT_EQ(used.width(), fresh.width());
+  ASSERT_EQ(used.height(), fresh.height());
+  ASSERT_EQ(used.origin_m(), fresh.origin_m());
+  ASSERT_EQ(used.segments().size(), fresh.segments().size());
+  int near = 0;
+  for (int iy = -2; iy < fresh.height() + 2; ++iy)
+    for (int ix = -2; ix < fresh.width() + 2; ++ix) {
+      ASSERT_EQ(used.value(ix, iy), fresh.value(ix, iy)) << ix << " " << iy;
+      ASSERT_EQ(used.nearest_segment(ix, iy), fresh.nearest_segment(ix, iy)) << ix << " " << iy;
+      near += fresh.value(ix, iy) != DistanceGrid::kFar;
+    }
+  EXPECT_GT(near, 1000);
+  for (int l = 1; l < fresh.levels(); ++l) {
+    const int f = fresh.level_factor(l);
+    for (int cy = -1; cy <= fresh.height() / f; ++cy)
+      for (int cx = -1; cx <= fresh.width() / f; ++cx)
+        ASSERT_EQ(used.level_value(l, cx, cy), fresh.level_value(l, cx, cy));
+  }
+}
+
 TEST(DistanceGrid, ACopyHoldsTheSameCellsAndIsIndependent) {
   DistanceGrid g(0.05, 0.3, 4, 2);
   g.insert({{{1.0, 1.0}, {3.0, 1.5}, {3.2, 3.0}}}, Pose2(0.3, -0.2, 0.4));
