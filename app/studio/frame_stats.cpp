@@ -1,5 +1,7 @@
 #include "app/studio/frame_stats.h"
 
+#include "app/studio/truth_score.h"
+
 #include "widgets/palette.h"
 #include "widgets/time_plot.h"
 
@@ -165,6 +167,14 @@ void FrameStats::plot_history(StatsView& view, const StudioFrame& frame) {
   plotted_to_ = frame.index;
 }
 
+double graph_path_error_m(const StudioFrame& frame) {
+  if (!frame.truth) return -1.0;
+  if (frame.online) return position_error_m(*frame.truth, {frame.t_s, frame.robot_world});
+  if (frame.map_trajectory && !frame.map_trajectory->empty())
+    return position_error_m(*frame.truth, frame.map_trajectory->back());
+  return -1.0;
+}
+
 void FrameStats::show_truth(StatsView& view, const StudioFrame& frame) {
   view.set_truth_plot_visible(frame.truth != nullptr);
   if (!frame.truth) {
@@ -190,11 +200,16 @@ void FrameStats::show_truth(StatsView& view, const StudioFrame& frame) {
     view.set_value(QObject::tr("this scan"), QObject::tr("not scored (no truth pose or no "
                                                          "vehicle detection)"));
   }
-  view.set_value(QObject::tr("trajectory"),
-                 path_count_ ? QObject::tr("%1 m from the truth now, rms %2 m so far")
+  QString path = path_count_ ? QObject::tr("%1 m from the truth now, rms %2 m so far")
                                    .arg(path_last_m_, 0, 'f', 3)
                                    .arg(path_rms_m(), 0, 'f', 3)
-                             : QObject::tr("no truth pose yet"));
+                             : QObject::tr("no truth pose yet");
+  // The line above scores the filter's mean path (the run's history); the robot is drawn where
+  // the pose graph puts it once a solve is shown, so that distance is the one on screen.
+  const double graph_m = graph_path_error_m(frame);
+  if (graph_m >= 0.0)
+    path += QObject::tr("; the pose graph's path %1 m now").arg(graph_m, 0, 'f', 3);
+  view.set_value(QObject::tr("trajectory"), path);
   view.set_value(QObject::tr("run so far"),
                  frame.detection_is_current
                      ? QObject::tr("%1 over %2 scans").arg(scores(run2_)).arg(run_scans_)

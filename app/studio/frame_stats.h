@@ -31,6 +31,11 @@ class RateMeter {
 // scores of stage 2 from the first scan to this one (summed from the history: what
 // `parkmap eval-detect` prints over the same scans and options), the mean trajectory's
 // distance to the truth trajectory (now and rms so far) and plots them.
+// The distance (m) of the robot pose the pose graph gives at `frame`'s scan (the online solve's
+// corrected pose, or the final map's path at the last scan) to the truth's, or -1 without a
+// truth pose or a solve shown.
+double graph_path_error_m(const StudioFrame& frame);
+
 class FrameStats {
  public:
   void show(StatsView& view, const StudioFrame& frame);
