@@ -7,8 +7,20 @@
 
 namespace parkmap {
 
+namespace {
+
+VelocityFilterNoise velocity_noise(const ScanMatchOptions& o) {
+  VelocityFilterNoise n;
+  n.accel_mps2 = o.velocity_accel_mps2;
+  n.yaw_accel_radps2 = o.velocity_yaw_accel_radps2;
+  n.gate_chi2 = o.velocity_gate_chi2;
+  return n;
+}
+
+}  // namespace
+
 LaserMotion::LaserMotion(const ScanMatchOptions& scanmatch, const SlamOptions& slam)
-    : options_(scanmatch), slam_(slam), laser_(scanmatch) {}
+    : options_(scanmatch), slam_(slam), laser_(scanmatch), filter_(velocity_noise(scanmatch)) {}
 
 MotionEstimate LaserMotion::odometry_step(const Pose2& delta) const {
   return {delta, odometry_motion_prior(Pose2(), delta, slam_).cov};
@@ -16,12 +28,14 @@ MotionEstimate LaserMotion::odometry_step(const Pose2& delta) const {
 
 void LaserMotion::add_odometry(const Pose2& delta) {
   odometry_since_ = compose_motion(odometry_since_, odometry_step(delta));
+  filtering_ = false;
 }
 
-LaserMotionStep LaserMotion::match(const LaserScan& scan, const Pose2& guess) {
+LaserMotionStep LaserMotion::match(const LaserScan& scan, const Pose2& guess,
+                                   const std::function<Pose2(const ScanMatchResult&)>& place) {
   const auto t0 = std::chrono::steady_clock::now();
   LaserMotionStep step;
-  step.match = laser_.add_scan(scan, guess);
+  step.match = laser_.add_points(extract_scan_points(scan, options_), guess, place);
   step.match_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return step;
@@ -29,21 +43,30 @@ LaserMotionStep LaserMotion::match(const LaserScan& scan, const Pose2& guess) {
 
 LaserMotionStep LaserMotion::laser_only(const LaserScan& scan) {
   const Pose2 after_odometry = pose_ * odometry_since_.delta;
-  LaserMotionStep step = match(scan, after_odometry * velocity_);
+  // After wheel odometry or a fused step (a gap in the odometry, slam.motion auto), the velocity
+  // is not known: the filter starts again where the odometry left the path.
+  const double dt = filtering_ ? scan.t_s - last_t_s_ : 0.0;
+  if (!filtering_) filter_.reset(after_odometry);
+  filtering_ = true;
+  last_t_s_ = scan.t_s;
+  const Pose2 guess = filter_.predict(dt);
+  bool used = false;
+  LaserMotionStep step = match(scan, guess, [&](const ScanMatchResult& r) {
+    used = filter_.update(r.pose, match_motion_covariance(r, Pose2(), options_));
+    return filter_.pose();
+  });
+  step.used = used;
   to_match_ = compose_motion(to_match_, odometry_since_);
   odometry_since_ = {};
-  const ScanMatchStatus s = step.match.status;
-  if (s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate) {
-    const MotionEstimate m = match_motion(step.match, after_odometry, options_);
-    to_match_ = compose_motion(to_match_, m);
-    pose_ = step.match.pose;
-    velocity_ = m.delta;
-    step.motion = m;
-  } else {
-    // Held still (the first scan, or nothing usable): no velocity to assume any more.
-    pose_ = after_odometry;
-    velocity_ = Pose2();
-  }
+  // A rejected match leaves the prediction: the path goes on at the last velocity, its
+  // uncertainty growing with the time since the last match used.
+  const double fm = options_.motion_sigma_floor_m * options_.motion_sigma_floor_m;
+  const double fr = options_.motion_sigma_floor_rad * options_.motion_sigma_floor_rad;
+  MotionEstimate m{after_odometry.between(filter_.pose()), filter_.pose_covariance()};
+  m.cov += Eigen::Vector3d(fm, fm, fr).asDiagonal();
+  to_match_ = compose_motion(to_match_, m);
+  pose_ = filter_.pose();
+  step.motion = m;
   return step;
 }
 
@@ -55,11 +78,12 @@ LaserMotionStep LaserMotion::fused(const LaserScan& scan) {
   if (s == ScanMatchStatus::kAccepted || s == ScanMatchStatus::kDegenerate) {
     since_match = fuse_motions(odometry_since_, match_motion(step.match, pose_, options_));
     step.motion = compose_motion(to_match_, since_match);
+    step.used = true;
   }
   pose_ = pose_ * since_match.delta;
   to_match_ = compose_motion(to_match_, since_match);
   odometry_since_ = {};
-  velocity_ = Pose2();
+  filtering_ = false;
   return step;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/scan/laser_scan.h"
 #include "core/scanmatch/laser_odometry.h"
+#include "core/scanmatch/velocity_filter.h"
 #include "core/slam/motion_estimate.h"
 #include "core/slam/slam_options.h"
 
@@ -17,8 +18,12 @@ namespace parkmap {
 struct LaserMotionStep {
   ScanMatchResult match;
   double match_ms = 0.0;  // time of the match and the submap insertion
-  // The motion to give FastSLAM; nullopt when the match was rejected (the caller falls back to
-  // the odometry, or holds still laser-only).
+  // The match moved the path (laser only: accepted or degenerate, and within the velocity
+  // filter's gate; fused: accepted or degenerate).
+  bool used = false;
+  // The motion to give FastSLAM. Fused: nullopt when the match was rejected (the caller keeps
+  // the odometry). Laser only: the velocity filter's motion, also when the match was rejected
+  // (the last velocity continues); nullopt only at the first scan.
   std::optional<MotionEstimate> motion;
 };
 
@@ -29,9 +34,11 @@ class LaserMotion {
   // A wheel-odometry step (previous robot frame) the filter was given since the last match.
   void add_odometry(const Pose2& delta);
 
-  // Laser only: matches `scan` from the last matched pose moved by the odometry added since
-  // (if any) and by the last laser-only step's motion (constant velocity). motion is this
-  // scan's motion beyond that odometry, for FastSlam::predict_measured.
+  // Laser only: matches `scan` from the velocity filter's prediction (the last pose, moved by
+  // the odometry added since if any, then at the filtered velocity for the time since the last
+  // scan), and corrects the filter by the match (core/scanmatch/velocity_filter.h). motion is
+  // this scan's motion beyond that odometry, for FastSlam::predict_measured, with the filter's
+  // pose covariance plus scanmatch.motion_sigma_floor_*.
   LaserMotionStep laser_only(const LaserScan& scan);
 
   // At an update step with odometry: matches from the last matched pose moved by the odometry
@@ -49,13 +56,16 @@ class LaserMotion {
 
  private:
   MotionEstimate odometry_step(const Pose2& delta) const;
-  LaserMotionStep match(const LaserScan& scan, const Pose2& guess);
+  LaserMotionStep match(const LaserScan& scan, const Pose2& guess,
+                        const std::function<Pose2(const ScanMatchResult&)>& place = nullptr);
 
   ScanMatchOptions options_;
   SlamOptions slam_;
   LaserOdometry laser_;
   Pose2 pose_;                     // laser odometry pose after the last match (world frame)
-  Pose2 velocity_;                 // the last laser-only step's motion
+  VelocityFilter filter_;          // laser only: the constant-velocity model of the path
+  bool filtering_ = false;         // the filter holds pose_ (no odometry or fused step since)
+  double last_t_s_ = 0.0;          // time of the last laser-only scan
   MotionEstimate to_match_;        // motion given to the filter since updated(), up to pose_
   MotionEstimate odometry_since_;  // odometry given to the filter since the last match
 };

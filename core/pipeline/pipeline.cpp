@@ -152,6 +152,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   // Laser only, the match is this step's motion, so it comes first: the rescue predicts with it.
   if (laser_only) {
     LaserMotionStep m = laser_->laser_only(scan);
+    laser_measured_ = m.motion.has_value();
     if (scans_ > 0) {
       if (m.motion) {
         slam_.predict_measured(*m.motion);
@@ -160,7 +161,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
       }
     }
     frame->scan_match = m.match;
-    frame->scan_match_used = m.motion.has_value();
+    frame->scan_match_used = m.used;
     frame->scan_match_ms = m.match_ms;
   }
   // The rescue compares with where the known vehicles will be seen from the predicted pose:
@@ -287,9 +288,10 @@ bool Pipeline::move(const LaserScan& scan, const std::optional<Odometry>& odomet
     }
   }
   // Update once the robot has moved enough since the last update; without a measured motion
-  // (no odometry and no scan matching, or a rejected match laser-only) at every scan.
+  // (no odometry and no scan matching) at every scan. Laser only, a rejected match still has
+  // the velocity filter's motion.
   const Pose2& moved = slam_.pending_motion();
-  const bool measured = odometry_linked || (laser_only && frame.scan_match_used);
+  const bool measured = odometry_linked || (laser_only && laser_measured_);
   const bool update = scans_ == 0 || !measured ||
                       std::hypot(moved.x, moved.y) >= params_.slam.update_distance_m ||
                       std::abs(moved.theta) >= params_.slam.update_angle_rad;

@@ -117,6 +117,7 @@ class Pipeline {
   std::shared_ptr<const ScanLinkView> scan_link_;
   std::shared_ptr<const std::vector<int64_t>> rejected_links_ =
       std::make_shared<const std::vector<int64_t>>();
+  bool laser_measured_ = false;      // laser only: this scan's motion came from LaserMotion
   bool last_step_by_laser_ = false;  // the last refinement step's motion came from scan matching
   int64_t scans_ = 0;
   std::optional<Odometry> previous_odometry_;

@@ -2,6 +2,8 @@
 // Laser odometry: each scan matched against a local submap of the previous ones and inserted at
 // its matched pose. The stateful piece a pipeline holds; matching and the submap are also usable
 // alone (scan_matcher.h, local_submap.h). Not thread-safe.
+#include <functional>
+
 #include "core/scan/laser_scan.h"
 #include "core/scanmatch/local_submap.h"
 #include "core/scanmatch/scan_match_result.h"
@@ -27,6 +29,11 @@ class LaserOdometry {
   ScanMatchResult add_scan(const LaserScan& scan, const Pose2& predicted_pose);
   // The same from the scan's points (extract_scan_points with options()).
   ScanMatchResult add_points(const ScanPoints& points, const Pose2& predicted_pose);
+  // The same, but an accepted or degenerate match goes into the submap at place(match) instead
+  // of the matched pose, and result.pose is that pose: for a caller that filters the matched
+  // pose (core/scanmatch/velocity_filter.h), so that the submap is built where the path is.
+  ScanMatchResult add_points(const ScanPoints& points, const Pose2& predicted_pose,
+                             const std::function<Pose2(const ScanMatchResult&)>& place);
 
   void reset();
   const LocalSubmap& submap() const { return submap_; }

@@ -44,6 +44,12 @@ struct ScanMatchOptions {
   double covariance_scale = 2.0;
   double motion_sigma_floor_m = 0.005;
   double motion_sigma_floor_rad = 0.002;
+  // Laser only, the matched poses are filtered by a constant-velocity model
+  // (core/scanmatch/velocity_filter.h) with these acceleration stds; a match farther from the
+  // prediction than velocity_gate_chi2 (Mahalanobis^2, 0: never) is not used.
+  double velocity_accel_mps2 = 2.0;
+  double velocity_yaw_accel_radps2 = 3.0;
+  double velocity_gate_chi2 = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -90,6 +96,12 @@ struct ScanMatchOptions {
       FieldSpec{0.0, 1.0, "m", "translation std added per match used as the motion"});
     v("motion_sigma_floor_rad", motion_sigma_floor_rad,
       FieldSpec{0.0, 1.0, "rad", "heading std added per match used as the motion"});
+    v("velocity_accel_mps2", velocity_accel_mps2,
+      FieldSpec{0.01, 100.0, "m/s^2", "laser only: acceleration std of the velocity filter"});
+    v("velocity_yaw_accel_radps2", velocity_yaw_accel_radps2,
+      FieldSpec{0.01, 100.0, "rad/s^2", "laser only: yaw acceleration std of the velocity filter"});
+    v("velocity_gate_chi2", velocity_gate_chi2,
+      FieldSpec{0.0, 1000.0, "", "laser only: matches beyond this from the prediction unused"});
   }
 };
 
