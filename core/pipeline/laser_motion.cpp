@@ -58,11 +58,14 @@ LaserMotionStep LaserMotion::laser_only(const LaserScan& scan) {
   step.used = used;
   to_match_ = compose_motion(to_match_, odometry_since_);
   odometry_since_ = {};
-  // A rejected match leaves the prediction: the path goes on at the last velocity, its
-  // uncertainty growing with the time since the last match used.
+  // A rejected match leaves the prediction: the path goes on at the last velocity. The step's
+  // uncertainty is the velocity's over the step (it grows with the time since the last match
+  // used), not the pose's: the pose's is an absolute one, summing it per step over the scans
+  // between two updates would spread the particles by far more than the path can move.
   const double fm = options_.motion_sigma_floor_m * options_.motion_sigma_floor_m;
   const double fr = options_.motion_sigma_floor_rad * options_.motion_sigma_floor_rad;
-  MotionEstimate m{after_odometry.between(filter_.pose()), filter_.pose_covariance()};
+  MotionEstimate m{after_odometry.between(filter_.pose()),
+                   dt * dt * filter_.velocity_covariance()};
   m.cov += Eigen::Vector3d(fm, fm, fr).asDiagonal();
   to_match_ = compose_motion(to_match_, m);
   pose_ = filter_.pose();

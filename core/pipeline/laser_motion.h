@@ -37,8 +37,8 @@ class LaserMotion {
   // Laser only: matches `scan` from the velocity filter's prediction (the last pose, moved by
   // the odometry added since if any, then at the filtered velocity for the time since the last
   // scan), and corrects the filter by the match (core/scanmatch/velocity_filter.h). motion is
-  // this scan's motion beyond that odometry, for FastSlam::predict_measured, with the filter's
-  // pose covariance plus scanmatch.motion_sigma_floor_*.
+  // this scan's motion beyond that odometry, for FastSlam::predict_measured, with the filtered
+  // velocity's covariance over the scan's time plus scanmatch.motion_sigma_floor_*.
   LaserMotionStep laser_only(const LaserScan& scan);
 
   // At an update step with odometry: matches from the last matched pose moved by the odometry

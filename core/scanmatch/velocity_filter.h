@@ -41,6 +41,8 @@ class VelocityFilter {
   const Eigen::Vector3d& velocity() const { return velocity_; }
   // Covariance of the pose, robot frame (x y theta): m^2, rad^2.
   Eigen::Matrix3d pose_covariance() const { return P_.topLeftCorner<3, 3>(); }
+  // Covariance of the velocity (forward, lateral, yaw rate), m^2/s^2 and rad^2/s^2.
+  Eigen::Matrix3d velocity_covariance() const { return P_.bottomRightCorner<3, 3>(); }
 
  private:
   VelocityFilterNoise noise_;
