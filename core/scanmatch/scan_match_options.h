@@ -48,7 +48,7 @@ struct ScanMatchOptions {
   // (core/scanmatch/velocity_filter.h) with these acceleration stds; a match farther from the
   // prediction than velocity_gate_chi2 (Mahalanobis^2, 0: never) is not used.
   double velocity_accel_mps2 = 2.0;
-  double velocity_yaw_accel_radps2 = 3.0;
+  double velocity_yaw_accel_radps2 = 1.0;
   double velocity_gate_chi2 = 0.0;
 
   template <class V>

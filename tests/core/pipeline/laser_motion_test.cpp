@@ -1,6 +1,7 @@
 // Scan matching as the pipeline's motion (slam.motion; issue 17) on ray-cast worlds with a known
 // path: laser only it tracks the path where the random walk stays behind, fused it removes most
-// of a drifting odometry's error, and a scan without returns is rejected, held still and counted.
+// of a drifting odometry's error, and a scan without returns is rejected, passed at the last
+// velocity and counted.
 #include "core/pipeline/laser_motion.h"
 
 #include <gtest/gtest.h>
@@ -82,20 +83,25 @@ TEST(LaserMotion, FusedRemovesMostOfADriftingOdometrysError) {
   EXPECT_LT(fused, 0.15);
 }
 
-TEST(LaserMotion, AScanWithoutReturnsIsRejectedHeldStillAndCounted) {
+TEST(LaserMotion, AScanWithoutReturnsIsRejectedContinuesAtTheLastVelocityAndIsCounted) {
   LaserMotion m(ScanMatchOptions{}, SlamOptions{});
   EXPECT_EQ(m.laser_only(scan_at(0)).match.status, ScanMatchStatus::kEmptySubmap);
-  EXPECT_TRUE(m.laser_only(scan_at(1)).motion.has_value());
-  LaserScan empty = scan_at(2);
+  for (int k = 1; k < 6; ++k) EXPECT_TRUE(m.laser_only(scan_at(k)).used);
+  LaserScan empty = scan_at(6);
   for (auto& r : empty.ranges_m) r = static_cast<float>(empty.max_range_m);
   empty.mark_valid_by_range();
   const LaserMotionStep step = m.laser_only(empty);
   EXPECT_EQ(step.match.status, ScanMatchStatus::kTooFewPoints);
-  EXPECT_FALSE(step.motion.has_value());
-  // Then matching resumes from where it held still.
-  const LaserMotionStep next = m.laser_only(scan_at(3));
-  ASSERT_TRUE(next.motion.has_value());
-  EXPECT_LT(position_error(m.pose(), truth_at(0).between(truth_at(3))), 0.03);
+  EXPECT_FALSE(step.used);
+  // The rejected scan moves on at the velocity of the scans before (0.04 m per scan), not held
+  // still (which would leave the pose 0.04 m behind).
+  ASSERT_TRUE(step.motion.has_value());
+  EXPECT_NEAR(step.motion->delta.x, 0.04, 0.005);
+  EXPECT_LT(position_error(m.pose(), truth_at(0).between(truth_at(6))), 0.01);
+  // Then matching resumes from there.
+  const LaserMotionStep next = m.laser_only(scan_at(7));
+  EXPECT_TRUE(next.used);
+  EXPECT_LT(position_error(m.pose(), truth_at(0).between(truth_at(7))), 0.02);
 
   Params p;
   p.slam.particles = 10;
