@@ -1,6 +1,7 @@
 #include "core/pipeline/laser_motion.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "core/pipeline/scan_links.h"
 #include "core/slam/motion_model.h"
@@ -32,7 +33,7 @@ void LaserMotion::add_odometry(const Pose2& delta) {
 }
 
 LaserMotionStep LaserMotion::match(const LaserScan& scan, const Pose2& guess,
-                                   const std::function<Pose2(const ScanMatchResult&)>& place) {
+                                   const std::function<bool(ScanMatchResult&)>& place) {
   const auto t0 = std::chrono::steady_clock::now();
   LaserMotionStep step;
   step.match = laser_.add_points(extract_scan_points(scan, options_), guess, place);
@@ -51,11 +52,25 @@ LaserMotionStep LaserMotion::laser_only(const LaserScan& scan) {
   last_t_s_ = scan.t_s;
   const Pose2 guess = filter_.predict(dt);
   bool used = false;
-  LaserMotionStep step = match(scan, guess, [&](const ScanMatchResult& r) {
+  LaserMotionStep step = match(scan, guess, [&](ScanMatchResult& r) {
     used = filter_.update(r.pose, match_motion_covariance(r, Pose2(), options_));
-    return filter_.pose();
+    r.pose = filter_.pose();
+    // Every scan is matched but, with laser_only_insert_m, only one every so far goes into the
+    // submap: its submap_scans then span metres of the drive, not a fraction of a second (at
+    // 75 scans/s, 20 scans are 0.7 m).
+    const Pose2 moved = last_inserted_.between(r.pose);
+    if (std::hypot(moved.x, moved.y) < options_.laser_only_insert_m &&
+        std::abs(moved.theta) < options_.laser_only_insert_rad)
+      return false;
+    last_inserted_ = r.pose;
+    return true;
   });
   step.used = used;
+  // The first scan of a submap (the first scan, or the rejection that restarted it) went in.
+  const ScanMatchStatus s = step.match.status;
+  if (s == ScanMatchStatus::kEmptySubmap ||
+      (s == ScanMatchStatus::kLowScore && laser_.consecutive_rejections() == 0))
+    last_inserted_ = guess;
   to_match_ = compose_motion(to_match_, odometry_since_);
   odometry_since_ = {};
   // A rejected match leaves the prediction: the path goes on at the last velocity. The step's
@@ -64,8 +79,7 @@ LaserMotionStep LaserMotion::laser_only(const LaserScan& scan) {
   // between two updates would spread the particles by far more than the path can move.
   const double fm = options_.motion_sigma_floor_m * options_.motion_sigma_floor_m;
   const double fr = options_.motion_sigma_floor_rad * options_.motion_sigma_floor_rad;
-  MotionEstimate m{after_odometry.between(filter_.pose()),
-                   dt * dt * filter_.velocity_covariance()};
+  MotionEstimate m{after_odometry.between(filter_.pose()), dt * dt * filter_.velocity_covariance()};
   m.cov += Eigen::Vector3d(fm, fm, fr).asDiagonal();
   to_match_ = compose_motion(to_match_, m);
   pose_ = filter_.pose();

@@ -57,7 +57,7 @@ class LaserMotion {
  private:
   MotionEstimate odometry_step(const Pose2& delta) const;
   LaserMotionStep match(const LaserScan& scan, const Pose2& guess,
-                        const std::function<Pose2(const ScanMatchResult&)>& place = nullptr);
+                        const std::function<bool(ScanMatchResult&)>& place = nullptr);
 
   ScanMatchOptions options_;
   SlamOptions slam_;
@@ -66,6 +66,7 @@ class LaserMotion {
   VelocityFilter filter_;          // laser only: the constant-velocity model of the path
   bool filtering_ = false;         // the filter holds pose_ (no odometry or fused step since)
   double last_t_s_ = 0.0;          // time of the last laser-only scan
+  Pose2 last_inserted_;            // laser only: pose of the last scan put into the submap
   MotionEstimate to_match_;        // motion given to the filter since updated(), up to pose_
   MotionEstimate odometry_since_;  // odometry given to the filter since the last match
 };

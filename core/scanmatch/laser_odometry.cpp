@@ -18,15 +18,13 @@ ScanMatchResult LaserOdometry::add_points(const ScanPoints& points, const Pose2&
   return add_points(points, predicted_pose, nullptr);
 }
 
-ScanMatchResult LaserOdometry::add_points(
-    const ScanPoints& points, const Pose2& predicted_pose,
-    const std::function<Pose2(const ScanMatchResult&)>& place) {
+ScanMatchResult LaserOdometry::add_points(const ScanPoints& points, const Pose2& predicted_pose,
+                                          const std::function<bool(ScanMatchResult&)>& place) {
   ScanMatchResult r = matcher_.match(points, predicted_pose, submap_);
   switch (r.status) {
     case ScanMatchStatus::kAccepted:
     case ScanMatchStatus::kDegenerate:
-      if (place) r.pose = place(r);
-      submap_.insert(points, r.pose);
+      if (!place || place(r)) submap_.insert(points, r.pose);
       rejections_ = 0;
       break;
     case ScanMatchStatus::kEmptySubmap:

@@ -29,11 +29,12 @@ class LaserOdometry {
   ScanMatchResult add_scan(const LaserScan& scan, const Pose2& predicted_pose);
   // The same from the scan's points (extract_scan_points with options()).
   ScanMatchResult add_points(const ScanPoints& points, const Pose2& predicted_pose);
-  // The same, but an accepted or degenerate match goes into the submap at place(match) instead
-  // of the matched pose, and result.pose is that pose: for a caller that filters the matched
-  // pose (core/scanmatch/velocity_filter.h), so that the submap is built where the path is.
+  // The same, but after an accepted or degenerate match place(result) may move result.pose
+  // (the pose the scan goes into the submap at) and returns whether the scan goes in at all:
+  // for a caller that filters the matched pose (core/scanmatch/velocity_filter.h), so that the
+  // submap is built where the path is, and inserts only every so far.
   ScanMatchResult add_points(const ScanPoints& points, const Pose2& predicted_pose,
-                             const std::function<Pose2(const ScanMatchResult&)>& place);
+                             const std::function<bool(ScanMatchResult&)>& place);
 
   void reset();
   const LocalSubmap& submap() const { return submap_; }

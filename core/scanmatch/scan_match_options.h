@@ -50,6 +50,12 @@ struct ScanMatchOptions {
   double velocity_accel_mps2 = 2.0;
   double velocity_yaw_accel_radps2 = 1.0;
   double velocity_gate_chi2 = 0.0;
+  // Laser only, a matched scan goes into the submap once the path has moved this far (or
+  // turned this much) since the last scan that went in; 0: every scan. 0.1 m / 0.05 rad halved
+  // the laser odometry's error on the garage and angled laps but not the final paths' mean
+  // over three filter seeds (docs/slam.md, "Laser only on the simulated laps"): off.
+  double laser_only_insert_m = 0.0;
+  double laser_only_insert_rad = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -102,6 +108,10 @@ struct ScanMatchOptions {
       FieldSpec{0.01, 100.0, "rad/s^2", "laser only: yaw acceleration std of the velocity filter"});
     v("velocity_gate_chi2", velocity_gate_chi2,
       FieldSpec{0.0, 1000.0, "", "laser only: matches beyond this from the prediction unused"});
+    v("laser_only_insert_m", laser_only_insert_m,
+      FieldSpec{0.0, 10.0, "m", "laser only: travel between scans put into the submap"});
+    v("laser_only_insert_rad", laser_only_insert_rad,
+      FieldSpec{0.0, 3.1416, "rad", "laser only: turn between scans put into the submap"});
   }
 };
 

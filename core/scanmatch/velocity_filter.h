@@ -13,11 +13,11 @@
 namespace parkmap {
 
 struct VelocityFilterNoise {
-  double accel_mps2 = 2.0;          // std of the linear acceleration (white noise), m/s^2
-  double yaw_accel_radps2 = 1.0;    // std of the yaw acceleration, rad/s^2
-  double initial_speed_mps = 5.0;   // std of the unknown velocity at the start, m/s
+  double accel_mps2 = 2.0;              // std of the linear acceleration (white noise), m/s^2
+  double yaw_accel_radps2 = 1.0;        // std of the yaw acceleration, rad/s^2
+  double initial_speed_mps = 5.0;       // std of the unknown velocity at the start, m/s
   double initial_yaw_rate_radps = 1.0;  // ... of the yaw rate, rad/s
-  double gate_chi2 = 0.0;           // a match farther than this (Mahalanobis^2) is refused; 0 off
+  double gate_chi2 = 0.0;  // a match farther than this (Mahalanobis^2) is refused; 0 off
 };
 
 class VelocityFilter {

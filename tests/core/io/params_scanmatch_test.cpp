@@ -49,7 +49,7 @@ TEST(ParamsScanMatch, EveryOptionIsDescribedWithARange) {
     EXPECT_LT(i.min, i.max) << i.name;
     EXPECT_FALSE(i.doc.empty()) << i.name;
   }
-  EXPECT_EQ(n, 29);
+  EXPECT_EQ(n, 31);
 }
 
 }  // namespace

@@ -83,6 +83,21 @@ TEST(LaserMotion, FusedRemovesMostOfADriftingOdometrysError) {
   EXPECT_LT(fused, 0.15);
 }
 
+TEST(LaserMotion, LaserOnlyInsertsIntoTheSubmapEverySoFarWhenAsked) {
+  ScanMatchOptions o;
+  LaserMotion every(o, SlamOptions{});
+  o.laser_only_insert_m = 0.1;  // 0.04 m per scan: scans 0, 3, 6 and 9 go in
+  o.laser_only_insert_rad = 0.05;
+  LaserMotion spaced(o, SlamOptions{});
+  for (int k = 0; k < 10; ++k) {
+    every.laser_only(scan_at(k));
+    EXPECT_TRUE(spaced.laser_only(scan_at(k)).used || k == 0);
+  }
+  EXPECT_EQ(every.odometry().submap().scan_count(), 10);
+  EXPECT_EQ(spaced.odometry().submap().scan_count(), 4);
+  EXPECT_LT(position_error(spaced.pose(), truth_at(0).between(truth_at(9))), 0.02);
+}
+
 TEST(LaserMotion, AScanWithoutReturnsIsRejectedContinuesAtTheLastVelocityAndIsCounted) {
   LaserMotion m(ScanMatchOptions{}, SlamOptions{});
   EXPECT_EQ(m.laser_only(scan_at(0)).match.status, ScanMatchStatus::kEmptySubmap);
