@@ -22,8 +22,8 @@ struct LaserMotionStep {
   // filter's gate; fused: accepted or degenerate).
   bool used = false;
   // The motion to give FastSLAM. Fused: nullopt when the match was rejected (the caller keeps
-  // the odometry). Laser only: the velocity filter's motion, also when the match was rejected
-  // (the last velocity continues); nullopt only at the first scan.
+  // the odometry). Laser only: always the velocity filter's motion, also when the match was
+  // rejected (the last velocity continues); at the first scan no motion.
   std::optional<MotionEstimate> motion;
 };
 
