@@ -23,7 +23,10 @@ std::unique_ptr<RefinementProblem> solve_motion_only(
     const RefinementSteps& steps, const std::vector<Pose2>& initial_poses, const SlamOptions& slam,
     const MappingOptions& options, const std::vector<LoopClosure>& closures,
     const LoopClosureOptions& loop, const std::vector<PosePrior>& priors, bool* fused = nullptr,
-    std::optional<double> link_scale = std::nullopt) {
+    double given_link_scale = 0.0) {
+  // > 0: a scale measured before, taken as it is; 0: measured here. (A double, not an optional:
+  // GCC 12 warns a copied std::optional<double> "may be used uninitialized".)
+  const bool given = given_link_scale > 0.0;
   auto solve_from = [&](bool from_fused, double link_scale) {
     auto p = std::make_unique<RefinementProblem>(steps, slam, options, initial_poses,
                                                  std::vector<Pose2>{}, closures, loop, priors);
@@ -35,12 +38,12 @@ std::unique_ptr<RefinementProblem> solve_motion_only(
   // A scale measured before for the same steps is taken as it is: the measuring below ends in
   // the solve from the odometry's path with its result, so this is the same solution.
   std::unique_ptr<RefinementProblem> best =
-      solve_from(false, options.refine_scan_links ? link_scale.value_or(1.0) : 1.0);
+      solve_from(false, options.refine_scan_links && given ? given_link_scale : 1.0);
   if (fused) *fused = false;
   if (!options.refine_scan_links) return best;  // without links the two paths are one
   // The links' noise measured against the calibrated odometry (link_noise_scale.h); measured
   // again once the calibration has been solved with the widened links.
-  if (!link_scale && options.refine_link_noise_max_scale > 1.0) {
+  if (!given && options.refine_link_noise_max_scale > 1.0) {
     double k = 1.0;
     for (int round = 0; round < 2; ++round) {
       k = link_noise_scale(best->motion_pairs(), options.refine_link_noise_max_scale,
@@ -97,14 +100,14 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   // in the graph and may be widened; elsewhere a given scale is 1 as a measured one would be.
   const bool measures_links =
       options.refine_scan_links && options.refine_link_noise_max_scale > 1.0;
-  if (!measures_links) link_noise_scale.reset();
+  const double given_scale = measures_links && link_noise_scale ? *link_noise_scale : 0.0;
   if (initial_vehicles.empty()) {
     // Nothing but the motion factors: without scan links and closures their solution is the
     // dead-reckoned path.
     if (options.refine_from_odometry) {
       bool fused = false;
       const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
-                                       &fused, link_noise_scale);
+                                       &fused, given_scale);
       out.fused_start = fused;
       out.link_noise_scale = p->link_scale();
       out.step_poses = p->poses();
@@ -118,11 +121,11 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   // (solve_motion_only), from which the vehicles are placed.
   // The links' measured noise (mapping.refine_link_noise_max_scale) comes from the same solve,
   // unless given: with both given, no motion-only solve is needed.
-  double link_scale = link_noise_scale.value_or(1.0);
-  if ((options.refine_from_odometry && !fused_start) || (measures_links && !link_noise_scale)) {
+  double link_scale = given_scale > 0.0 ? given_scale : 1.0;
+  if ((options.refine_from_odometry && !fused_start) || (measures_links && given_scale <= 0.0)) {
     bool fused = false;
     link_scale = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
-                                   &fused, link_noise_scale)
+                                   &fused, given_scale)
                      ->link_scale();
     if (!fused_start) fused_start = fused;
   }
