@@ -3,17 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/angle.h"
+#include "tests/core/mapping/hypothesis_helpers.h"
 
 namespace parkmap {
 namespace {
 
-VehicleHypothesis hypothesis(double x, double y, double theta, bool accepted) {
-  VehicleHypothesis h;
-  h.box = {Pose2(x, y, theta), 4.5, 1.8};
-  h.accepted = accepted;
-  h.reason = accepted ? RejectReason::kNone : RejectReason::kOneSideOnly;
-  return h;
-}
+using test::hypothesis;
 
 TEST(Rescue, RejectedHypothesesSimilarToAcceptedVehiclesAreRescued) {
   Detection d;
