@@ -24,6 +24,8 @@ const char* to_string(RejectReason r) {
       return "inside seen (structure)";
     case RejectReason::kAttached:
       return "attached to structure";
+    case RejectReason::kHiddenEnd:
+      return "end hidden by structure";
   }
   return "?";
 }

@@ -31,12 +31,13 @@ enum class RejectReason {
   kSideContinues,  // the scan continues a side's line well beyond the box: a wall or corner
   kInsideSeen,     // recent scans saw points inside the box: a thin object seen from both sides
   kAttached,       // a side runs on without a gap into a long surface: a porch, an annex
+  kHiddenEnd,      // a side's unseen rest is hidden by a surface touching it: a door recess
 };
 const char* to_string(RejectReason r);
 // Whether `r` is one of the structure rejections (issue 19).
 inline bool is_structure(RejectReason r) {
   return r == RejectReason::kSideContinues || r == RejectReason::kInsideSeen ||
-         r == RejectReason::kAttached;
+         r == RejectReason::kAttached || r == RejectReason::kHiddenEnd;
 }
 
 struct VehicleHypothesis {

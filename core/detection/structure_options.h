@@ -22,6 +22,14 @@ struct StructureOptions {
   double attach_min_length_m = 2.5;
   double attach_gap_m = 0.15;
 
+  // A seen side whose box edge goes on more than hidden_min_m past the side's end, where the
+  // scan turns onto a surface within hidden_gap_m of that end in front of the box, is hidden by
+  // structure touching it (hidden_end.h): a facade's door recess (0 disables). Between a car
+  // and what hides part of it (another car, a post) there is a gap, >= 0.5 m between parked
+  // cars; the beams there are up to 0.3 m apart at grazing incidence 10 m away.
+  double hidden_gap_m = 0.35;
+  double hidden_min_m = 0.4;  // shorter or narrower cars than the model's box end this early
+
   // Accumulated points (recent scans placed by the motion estimate, issue 19) in the box's
   // inside, from other viewpoints: a thin object (a bench, a planter, a fence) seen from both
   // sides, or a hedge. More than this many reject (-1 disables). The inside ends this far before
@@ -75,6 +83,12 @@ struct StructureOptions {
           "reject a box whose side runs on without a gap into a segment this long (0 = off)"});
     v("attach_gap_m", attach_gap_m,
       FieldSpec{0.0, 2.0, "m", "attached structure: largest gap between the two segments"});
+    v("hidden_gap_m", hidden_gap_m,
+      FieldSpec{0.0, 2.0, "m",
+                "reject a side whose unseen rest is hidden by a surface this close to its end "
+                "(0 = off)"});
+    v("hidden_min_m", hidden_min_m,
+      FieldSpec{0.0, 5.0, "m", "hidden end: the box edge goes on this far past the seen side"});
     v("max_points_inside", max_points_inside,
       FieldSpec{-1, 10000, "",
                 "accumulated points from recent scans allowed inside the shrunk box (-1 = off)"});

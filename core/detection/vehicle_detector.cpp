@@ -1,6 +1,7 @@
 #include "core/detection/vehicle_detector.h"
 
 #include "core/detection/attached_structure.h"
+#include "core/detection/hidden_end.h"
 #include "core/detection/overlap_resolution.h"
 #include "core/detection/side_continuation.h"
 #include "core/detection/vehicle_support.h"
@@ -12,7 +13,8 @@ namespace {
 
 // Rejects `h` (accepted by stage 2) when the scan continues one of its segments' lines beyond
 // the outer box by more than side_continuation_m (side_continuation.h), or when its segments run
-// on into a long surface (attached_structure.h); records both measures.
+// on into a long surface (attached_structure.h), or when a side's unseen rest is hidden by a
+// surface touching it (hidden_end.h); records the first two measures.
 void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const BeamEndpoints& beams,
                             const std::vector<Segment>& segments, const GatingOptions& gating,
                             const StructureOptions& structure) {
@@ -20,12 +22,16 @@ void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const B
   reject_continued_sides(h, segments, structure, [&](const Segment& s) {
     return side_continuation_m(s, scan, beams, outer, structure);
   });
-  if (!h.accepted || structure.attach_min_length_m <= 0.0) return;
-  h.attached_m = attached_length_m(h, segments, structure);
-  if (h.attached_m >= structure.attach_min_length_m) {
-    h.accepted = false;
-    h.reason = RejectReason::kAttached;
+  if (!h.accepted) return;
+  if (structure.attach_min_length_m > 0.0) {
+    h.attached_m = attached_length_m(h, segments, structure);
+    if (h.attached_m >= structure.attach_min_length_m) {
+      h.accepted = false;
+      h.reason = RejectReason::kAttached;
+      return;
+    }
   }
+  reject_hidden_ends(h, segments, scan, beams, structure);
 }
 
 }  // namespace
