@@ -15,12 +15,15 @@
 
 namespace parkmap {
 
-// Whether an end of `side` (one of the hypothesis' sides along an edge of `box`) is hidden by a
+// Whether an end of `side` (one of the hypothesis' sides; only a side along the box's width, a
+// vehicle's end, is tested: a pillar close beside a car's long side is common) is hidden by a
 // surface touching it: the box's edge goes on more than hidden_min_m past that end of the seen
 // side, and the first return beyond the end beam (skipping up to two beams without a return,
 // returns inside `box` and returns within line_tolerance_m of the side's line) lies outside the
-// box within hidden_gap_m of the side's end. Sensor frame, sensor at the origin; `beams` holds
-// `scan`'s endpoints (BeamEndpoints::of(scan) called). False when hidden_gap_m <= 0. Pure.
+// box within hidden_gap_m of the side's end, in front of the box: its beam goes on into the box
+// behind it (what lies behind a car's real end, a kerb or a wall, does not count). Sensor frame,
+// sensor at the origin; `beams` holds `scan`'s endpoints (BeamEndpoints::of(scan) called). False
+// when hidden_gap_m <= 0. Pure.
 bool end_hidden_by_structure(const Segment& side, const OrientedBox& box, const LaserScan& scan,
                              const BeamEndpoints& beams, const StructureOptions& options);
 
