@@ -56,12 +56,51 @@ TEST(HiddenEnd, TheBoxBehindAFacadeAtADoorRecessIsRejected) {
   EXPECT_EQ(near(detector(0.0).detect(scan), in_building, RejectReason::kNone).first, 1);
   // ... with it the end wall's hidden rest (1.2 m behind the recess's back wall, which touches
   // the end wall's corner) rejects it, naming why.
-  const auto [accepted, named] =
-      near(detector(StructureOptions{}.hidden_gap_m).detect(scan), in_building,
-           RejectReason::kHiddenEnd);
+  const auto [accepted, named] = near(detector(StructureOptions{}.hidden_gap_m).detect(scan),
+                                      in_building, RejectReason::kHiddenEnd);
   EXPECT_EQ(accepted, 0);
   EXPECT_TRUE(named);
   EXPECT_TRUE(is_structure(RejectReason::kHiddenEnd));
+}
+
+// The segment of `scan` on the line from `a` to `b` (within 5 cm): what split-and-merge gives.
+Segment seen_part(const LaserScan& scan, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  Segment s;
+  for (int i = 0; i < scan.size(); ++i) {
+    if (!scan.is_valid(i) || point_segment_distance(scan.point(i), a, b) > 0.05) continue;
+    if (s.first_beam < 0) {
+      s.first_beam = i;
+      s.a = scan.point(i);
+    }
+    s.last_beam = i;
+    s.b = scan.point(i);
+  }
+  return s;
+}
+
+TEST(HiddenEnd, TheRecessesEndWallIsHiddenByItsBackWallOnlyWhereTheBoxGoesOnBehindIt) {
+  test::SyntheticWorld w;
+  add_facade(w, 7.2);
+  const LaserScan scan = test::ray_cast(w, 361, -kPi / 2, kPi, 30.0, 0.0);
+  BeamEndpoints beams;
+  beams.of(scan);
+  // The recess's east wall, x = 8.8 from y = -7.5 to -8.1, as the end of a box behind it.
+  const Segment end_wall = seen_part(scan, {8.8, -7.5}, {8.8, -8.1});
+  ASSERT_GE(end_wall.last_beam - end_wall.first_beam, 2);
+  const OrientedBox box{Pose2(8.8 + 2.25, -7.5 - 0.9, 0.0), 4.5, 1.8};
+  const StructureOptions o;
+  EXPECT_TRUE(end_hidden_by_structure(end_wall, box, scan, beams, o));
+  // The beams are 0.1 m apart there (0.5 degrees at 11.5 m): a gap of 5 cm misses the back
+  // wall's first return.
+  StructureOptions tight = o;
+  tight.hidden_gap_m = 0.05;
+  EXPECT_FALSE(end_hidden_by_structure(end_wall, box, scan, beams, tight));
+  // A box 0.9 m wide ends 0.3 m past the end wall's last return: seen to its corner.
+  const OrientedBox narrow{Pose2(8.8 + 2.25, -7.5 - 0.45, 0.0), 4.5, 0.9};
+  EXPECT_FALSE(end_hidden_by_structure(end_wall, narrow, scan, beams, o));
+  // The facade after the recess along the box's length is a long side: not tested.
+  const Segment facade = seen_part(scan, {8.8, -7.5}, {13.3, -7.5});
+  EXPECT_FALSE(end_hidden_by_structure(facade, box, scan, beams, o));
 }
 
 TEST(HiddenEnd, ACarHalfAMetreInFrontOfAFacadeIsKept) {
@@ -74,9 +113,8 @@ TEST(HiddenEnd, ACarHalfAMetreInFrontOfAFacadeIsKept) {
     const OrientedBox car{Pose2(9.0, -6.1, 0.0), 4.5, 1.8};
     w.add_box(car);
     const LaserScan scan = test::ray_cast(w, 181, -kPi / 2, kPi, 30.0, 0.005);
-    const auto [accepted, named] =
-        near(detector(StructureOptions{}.hidden_gap_m).detect(scan), car.pose.translation(),
-             RejectReason::kHiddenEnd);
+    const auto [accepted, named] = near(detector(StructureOptions{}.hidden_gap_m).detect(scan),
+                                        car.pose.translation(), RejectReason::kHiddenEnd);
     EXPECT_EQ(accepted, 1) << recess_x;
     EXPECT_FALSE(named) << recess_x;
   }
