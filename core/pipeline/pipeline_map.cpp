@@ -5,10 +5,9 @@
 
 #include "core/graph/long_links.h"
 #include "core/graph/loop_closure.h"
-#include "core/mapping/duplicate_vehicles.h"
-#include "core/mapping/map_audit.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
+#include "core/pipeline/map_checks.h"
 #include "core/pipeline/motion_source.h"
 #include "core/pipeline/pipeline.h"
 #include "core/revisit/saved_map_start.h"
@@ -18,96 +17,6 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The map vehicles' lengths for the refinement's re-centring: the vans' (a measured length of
-// at least kVanMinMeasuredLength_m), 0 for the others and with mapping.refine_recentre off. A
-// van's 5.3-6.5 m puts a model-length view's centre 0.4-1 m off; a car's measured length errs
-// about as much as the model's 4.5 m (re-centring every measured vehicle took surface-lot's
-// centre RMSE from 0.14 to 0.18 m, and the lap study's from 0.158 to 0.160 m).
-std::vector<double> measured_lengths(const std::vector<MapVehicle>& vehicles,
-                                     const MappingOptions& options) {
-  std::vector<double> out;
-  out.reserve(vehicles.size());
-  for (const MapVehicle& v : vehicles)
-    out.push_back(options.refine_recentre && v.size_class == SizeClass::kVan ? v.length_m : 0.0);
-  return out;
-}
-
-// Whether the map-level audit (map_audit.h) runs at the end.
-bool audits(const Params& p) {
-  return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
-}
-
-// The audit's scans: every step's kept points at `step_poses`, with the step's time.
-std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
-                                   const std::vector<Pose2>& step_poses,
-                                   const Trajectory& trajectory) {
-  std::vector<AuditScan> scans;
-  scans.reserve(steps.size());
-  for (size_t i = 0; i < steps.size(); ++i)
-    scans.push_back({steps[i]->scan_points, steps[i]->sensor_in_robot.translation(), step_poses[i],
-                     trajectory[static_cast<size_t>(steps[i]->scan)].t_s});
-  return scans;
-}
-
-// The map-level audit (map_audit.h) with the refined path `r`: the vehicles it drops were
-// structure, whose observations bent the path, so the refinement runs again without them (from
-// the same start as `r`: the filter's `poses` and the vehicles' `initial` poses).
-void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
-               const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
-               const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
-  if (map.vehicles.empty()) return;
-  const std::vector<AuditScan> scans = audit_scans(steps, r.step_poses, map.trajectory);
-  std::vector<AuditedVehicle> boxes;
-  for (size_t j = 0; j < map.vehicles.size(); ++j) {
-    const MapVehicle& v = map.vehicles[j];
-    boxes.push_back({{r.vehicles[j], v.length_m, v.width_m}, v.first_seen_s, v.last_seen_s});
-  }
-  const std::vector<VehicleAudit> audit = audit_vehicles(boxes, scans, params.structure);
-  std::vector<MapVehicle> kept;
-  std::vector<Pose2> kept_initial;
-  for (size_t j = 0; j < audit.size(); ++j) {
-    if (!audit[j].keep) continue;
-    kept.push_back(map.vehicles[j]);
-    kept_initial.push_back(initial[j]);
-  }
-  const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
-  if (dropped > 0) {
-    map.vehicles = std::move(kept);
-    r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
-                   r.link_noise_scale);
-  }
-  r.audited = static_cast<int>(audit.size());
-  r.audit_dropped = dropped;
-}
-
-// Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses of `r`. The
-// refinement runs again from its own solution, so the duplicate's observations go to the
-// vehicle that stays.
-void merge_duplicates(const RefinementSteps& steps, const Params& params,
-                      const std::vector<LoopClosure>& closures,
-                      const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
-  if (map.vehicles.size() < 2) return;
-  std::vector<MapVehicle> refined = map.vehicles;
-  for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
-  merge_duplicate_vehicles(refined, params.mapping.refine_duplicate_overlap);
-  const int merged = static_cast<int>(map.vehicles.size() - refined.size());
-  if (merged > 0) {
-    std::vector<Pose2> start;
-    for (const MapVehicle& v : refined) start.push_back(v.pose);
-    const MapRefinement before = r;
-    // The links' noise as measured the first time (from the filter's path, where this one
-    // starts from the refined path: the motion factors are the same).
-    r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop, std::nullopt, priors, measured_lengths(refined, params.mapping),
-                   before.link_noise_scale);
-    r.audited = before.audited;
-    r.audit_dropped = before.audit_dropped;
-    map.vehicles = std::move(refined);
-  }
-  r.duplicates_merged = merged;
 }
 
 }  // namespace

@@ -1,0 +1,39 @@
+#pragma once
+// The end-of-run checks of the final map (Pipeline::build_map, pipeline_map.cpp): the map-level
+// audit (core/mapping/map_audit.h) and the merge of duplicates (duplicate_vehicles.h), each of
+// which runs the refinement again without what it drops, and the vans' lengths the refinement
+// re-centres with.
+#include <vector>
+
+#include "core/graph/loop_closure.h"
+#include "core/mapping/map_refinement.h"
+#include "core/mapping/pose_prior.h"
+#include "core/mapping/vehicle_map.h"
+#include "core/pipeline/params.h"
+
+namespace parkmap {
+
+// The map vehicles' lengths for the refinement's re-centring (mapping.refine_recentre): a van's
+// measured length, 0 for the others.
+std::vector<double> measured_lengths(const std::vector<MapVehicle>& vehicles,
+                                     const MappingOptions& options);
+
+// Whether the map-level audit runs at the end (either of its limits on).
+bool audits(const Params& p);
+
+// The map-level audit with the refined path `r`: the vehicles it drops from `map` were
+// structure, whose observations bent the path, so `r` is refined again without them (from the
+// same start: the filter's `poses` and the vehicles' `initial` poses). Fills r.audited and
+// r.audit_dropped.
+void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
+               const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
+               const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r);
+
+// Duplicates of one place, told apart at the refined poses of `r`, merged in `map`; `r` is
+// refined again from its own solution, so the duplicate's observations go to the vehicle that
+// stays. Fills r.duplicates_merged.
+void merge_duplicates(const RefinementSteps& steps, const Params& params,
+                      const std::vector<LoopClosure>& closures,
+                      const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r);
+
+}  // namespace parkmap
