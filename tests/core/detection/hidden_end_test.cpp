@@ -63,20 +63,7 @@ TEST(HiddenEnd, TheBoxBehindAFacadeAtADoorRecessIsRejected) {
   EXPECT_TRUE(is_structure(RejectReason::kHiddenEnd));
 }
 
-// The segment of `scan` on the line from `a` to `b` (within 5 cm): what split-and-merge gives.
-Segment seen_part(const LaserScan& scan, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  Segment s;
-  for (int i = 0; i < scan.size(); ++i) {
-    if (!scan.is_valid(i) || point_segment_distance(scan.point(i), a, b) > 0.05) continue;
-    if (s.first_beam < 0) {
-      s.first_beam = i;
-      s.a = scan.point(i);
-    }
-    s.last_beam = i;
-    s.b = scan.point(i);
-  }
-  return s;
-}
+using test::seen_part;
 
 TEST(HiddenEnd, TheRecessesEndWallIsHiddenByItsBackWallOnlyWhereTheBoxGoesOnBehindIt) {
   test::SyntheticWorld w;

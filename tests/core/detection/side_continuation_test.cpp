@@ -10,21 +10,7 @@
 namespace parkmap {
 namespace {
 
-// The segment of `scan` whose points lie on the line from `a` to `b` (within 5 cm), built from
-// the beams that hit it: what split-and-merge would give for that side.
-Segment seen_part(const LaserScan& scan, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  Segment s;
-  for (int i = 0; i < scan.size(); ++i) {
-    if (!scan.is_valid(i) || point_segment_distance(scan.point(i), a, b) > 0.05) continue;
-    if (s.first_beam < 0) {
-      s.first_beam = i;
-      s.a = scan.point(i);
-    }
-    s.last_beam = i;
-    s.b = scan.point(i);
-  }
-  return s;
-}
+using test::seen_part;
 
 TEST(SideContinuation, ACarsSideEndsAtItsCorner) {
   const OrientedBox car{Pose2(8.0, 4.0, -0.6), 4.5, 1.8};

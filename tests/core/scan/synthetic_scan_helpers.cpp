@@ -48,4 +48,18 @@ LaserScan ray_cast(const SyntheticWorld& world, int beams, double angle_min_rad,
   return scan;
 }
 
+Segment seen_part(const LaserScan& scan, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  Segment s;
+  for (int i = 0; i < scan.size(); ++i) {
+    if (!scan.is_valid(i) || point_segment_distance(scan.point(i), a, b) > 0.05) continue;
+    if (s.first_beam < 0) {
+      s.first_beam = i;
+      s.a = scan.point(i);
+    }
+    s.last_beam = i;
+    s.b = scan.point(i);
+  }
+  return s;
+}
+
 }  // namespace parkmap::test

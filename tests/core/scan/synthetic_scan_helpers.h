@@ -21,4 +21,8 @@ LaserScan ray_cast(const SyntheticWorld& world, int beams = 361, double angle_mi
                    double fov_rad = 3.14159265, double max_range_m = 30.0, double noise_m = 0.0,
                    unsigned seed = 1);
 
+// The segment of `scan` whose points lie on the line from `a` to `b` (within 5 cm), built from
+// the beams that hit it: what split-and-merge would give for that side.
+Segment seen_part(const LaserScan& scan, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
 }  // namespace parkmap::test
