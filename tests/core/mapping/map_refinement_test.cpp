@@ -5,121 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "core/geometry/angle.h"
+#include "tests/core/mapping/refinement_world.h"
 
 namespace parkmap {
 namespace {
 
-// A 40 m x 20 m rectangular loop driven twice around a block of cars, one step per metre.
-std::vector<Pose2> truth_path() {
-  std::vector<Pose2> path;
-  const double w = 40.0, h = 20.0;
-  for (int lap = 0; lap < 2; ++lap) {
-    for (int i = 0; i < 40; ++i) path.push_back({double(i), 0.0, 0.0});
-    for (int i = 0; i < 20; ++i) path.push_back({w, double(i), kPi / 2});
-    for (int i = 0; i < 40; ++i) path.push_back({w - i, h, kPi});
-    for (int i = 0; i < 20; ++i) path.push_back({0.0, h - i, -kPi / 2});
-  }
-  return path;
-}
-
-// Cars parked on both sides of the loop's edges, axes across the aisle or along it.
-std::vector<Pose2> truth_cars() {
-  std::vector<Pose2> cars;
-  for (int i = 0; i < 7; ++i) {
-    cars.push_back({3.0 + 5.0 * i, 4.0, kPi / 2});
-    cars.push_back({3.0 + 5.0 * i, -4.0, kPi / 2});
-    cars.push_back({3.0 + 5.0 * i, 16.0, kPi / 2});
-  }
-  for (int i = 0; i < 3; ++i) cars.push_back({44.0, 3.0 + 6.0 * i, kPi / 2 - 0.3});
-  return cars;
-}
-
-struct World {
-  std::vector<RefinementStep> steps;
-  std::vector<Pose2> truth, drifted, cars, drifted_cars;
-};
-
-// Odometry with a heading bias of `bias_rad` per metre (and no other error) and exact
-// observations of every car within 12 m. The initial guess is what FastSLAM hands over: a path
-// off the truth by a slowly varying error (up to 0.3 m and 0.6 deg, the opposite way on the
-// second lap than on the first, as after a loop closure that moved the current pose only) and
-// each car placed from the pose that first saw it.
-World make_world(double bias_rad, bool link_odometry = true, double scale_error = 0.0) {
-  World w;
-  w.truth = truth_path();
-  w.cars = truth_cars();
-  const Pose2 sensor_in_robot(0.5, 0.0, 0.0);
-  Pose2 dr = w.truth[0];
-  w.drifted_cars.assign(w.cars.size(), Pose2());
-  std::vector<bool> placed(w.cars.size(), false);
-  const double n = static_cast<double>(w.truth.size());
-  for (size_t i = 0; i < w.truth.size(); ++i) {
-    if (i > 0) {
-      Pose2 d = w.truth[i - 1].between(w.truth[i]);
-      d.theta += bias_rad * std::hypot(d.x, d.y);
-      d.x *= 1.0 + scale_error;
-      d.y *= 1.0 + scale_error;
-      dr = dr * d;
-    }
-    const double a = 4.0 * kPi * static_cast<double>(i) / n;
-    w.drifted.push_back(w.truth[i] * Pose2(0.15 * std::sin(a), 0.15 * (std::cos(a) - 1.0),
-                                           deg2rad(0.3) * std::sin(a)));
-    RefinementStep s;
-    s.scan = static_cast<int64_t>(3 * i);
-    s.odometry = dr;
-    s.linked = link_odometry && i > 0;
-    if (!link_odometry) s.odometry.reset();
-    s.sensor_in_robot = sensor_in_robot;
-    const Pose2 sensor = w.truth[i] * sensor_in_robot;
-    for (size_t j = 0; j < w.cars.size(); ++j) {
-      if ((w.cars[j].translation() - sensor.translation()).norm() > 12.0) continue;
-      const Pose2 local = sensor.between(w.cars[j]);
-      RefinementObservation ob;
-      ob.z = {local.x, local.y, normalize_axis(local.theta)};
-      ob.noise = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.01 * 0.01).asDiagonal();
-      s.observations.push_back(ob);
-      if (!placed[j]) {
-        w.drifted_cars[j] = (w.drifted[i] * sensor_in_robot) * local;
-        w.drifted_cars[j].theta = normalize_axis(w.drifted_cars[j].theta);
-        placed[j] = true;
-      }
-    }
-    w.steps.push_back(std::move(s));
-  }
-  return w;
-}
-
-// The refinement reads shared, immutable steps (what a Pipeline keeps).
-RefinementSteps shared(const std::vector<RefinementStep>& steps) {
-  RefinementSteps out;
-  for (const RefinementStep& s : steps) out.push_back(std::make_shared<const RefinementStep>(s));
-  return out;
-}
-
-double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
-  double s = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-    s += (a[i].translation() - b[i].translation()).squaredNorm();
-  return std::sqrt(s / static_cast<double>(a.size()));
-}
-
-double worst_axis_error(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
-  double e = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-    e = std::max(e, std::abs(axis_diff(a[i].theta, b[i].theta)));
-  return e;
-}
-
-SlamOptions slam_options() {
-  SlamOptions o;
-  o.odom_noise_trans_per_m = 0.02;
-  o.odom_noise_rot_per_rad = 0.03;
-  o.odom_noise_rot_per_m = 0.005;
-  return o;
-}
+using namespace parkmap::test;  // NOLINT: the shared synthetic world
 
 // Dead reckoning alone would be tens of metres off after two laps.
 constexpr double kBias = 0.003;  // rad per metre: 41 deg over the two laps
@@ -314,90 +207,6 @@ TEST(MapRefinement, StartingFromTheDeadReckonedPathKeepsTheLowerCost) {
       b.started_from_odometry,
       b.cost_from_odometry < b.cost_from_filter * (1.0 + MappingOptions{}.refine_start_margin));
   EXPECT_LE(rmse(b.step_poses, w.truth), rmse(a.step_poses, w.truth) + 0.01);
-}
-
-}  // namespace
-}  // namespace parkmap
-
-namespace parkmap {
-namespace {
-
-// Exact odometry (the loop's truth) and a scan link on every step whose errors are drawn with
-// `true_factor` times the std its covariance claims (5 mm, 1 mrad per step).
-RefinementSteps with_links(const World& w, double true_factor) {
-  std::mt19937 rng(3);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  std::vector<RefinementStep> steps = w.steps;
-  for (size_t i = 1; i < steps.size(); ++i) {
-    const Pose2 d = w.truth[i - 1].between(w.truth[i]);
-    MotionEstimate link;
-    link.delta = Pose2(d.x + 0.005 * true_factor * n01(rng), d.y + 0.005 * true_factor * n01(rng),
-                       d.theta + 0.001 * true_factor * n01(rng));
-    link.cov = Eigen::Vector3d(0.005 * 0.005, 0.005 * 0.005, 0.001 * 0.001).asDiagonal();
-    steps[i].scan_link = link;
-  }
-  return shared(steps);
-}
-
-TEST(MapRefinement, ScanLinksNoisierThanTheySayAreWidenedAndBendAnExactOdometryLess) {
-  const World w = make_world(0.0);
-  MappingOptions on;  // the links' noise measured (the default)
-  MappingOptions off = on;
-  off.refine_link_noise_max_scale = 1.0;
-  // Honest links: left as they are.
-  EXPECT_EQ(refine_map(with_links(w, 1.0), w.truth, {}, slam_options(), on).link_noise_scale, 1.0);
-  // Links 8x noisier in std than their covariance (the real logs are 2-4x).
-  const RefinementSteps steps = with_links(w, 8.0);
-  const MapRefinement widened = refine_map(steps, w.truth, {}, slam_options(), on);
-  const MapRefinement as_said = refine_map(steps, w.truth, {}, slam_options(), off);
-  EXPECT_GT(widened.link_noise_scale, 10.0);
-  EXPECT_EQ(as_said.link_noise_scale, 1.0);
-  const double e_on = rmse(widened.step_poses, w.truth), e_off = rmse(as_said.step_poses, w.truth);
-  EXPECT_LT(e_on, 0.6 * e_off) << e_on << " m against " << e_off << " m";
-}
-
-}  // namespace
-}  // namespace parkmap
-
-namespace parkmap {
-namespace {
-
-bool same_poses(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].theta != b[i].theta) return false;
-  return true;
-}
-
-TEST(MapRefinement, AGivenLinkNoiseScaleIsTakenAsItIsAndAMeasuredOneGivesTheSameResult) {
-  // Links 8x noisier than they say, with the cars: the scale is measured well above 1.
-  const World w = make_world(0.0);
-  const RefinementSteps steps = with_links(w, 8.0);
-  const MappingOptions on;
-  const MapRefinement measured = refine_map(steps, w.truth, w.cars, slam_options(), on);
-  ASSERT_GT(measured.link_noise_scale, 10.0);
-  // The measured scale handed back (what the refinements after the map audit and the
-  // duplicate merge do): the same solution, bit for bit, without measuring it again.
-  const MapRefinement reused = refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {},
-                                          measured.fused_start, {}, {}, measured.link_noise_scale);
-  EXPECT_EQ(reused.link_noise_scale, measured.link_noise_scale);
-  EXPECT_TRUE(same_poses(reused.step_poses, measured.step_poses));
-  EXPECT_TRUE(same_poses(reused.vehicles, measured.vehicles));
-  // A scale of 1 given: the links as they say, as with the measuring off, not what the data
-  // would have measured.
-  MappingOptions off = on;
-  off.refine_link_noise_max_scale = 1.0;
-  const MapRefinement as_said = refine_map(steps, w.truth, w.cars, slam_options(), off);
-  const MapRefinement given_one =
-      refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {}, std::nullopt, {}, {}, 1.0);
-  EXPECT_EQ(given_one.link_noise_scale, 1.0);
-  EXPECT_TRUE(same_poses(given_one.step_poses, as_said.step_poses));
-  EXPECT_FALSE(same_poses(given_one.step_poses, measured.step_poses));
-  // Where the scale is not measured (off), a given one is ignored: 1 as measured would be.
-  const MapRefinement ignored =
-      refine_map(steps, w.truth, w.cars, slam_options(), off, {}, {}, std::nullopt, {}, {}, 30.0);
-  EXPECT_EQ(ignored.link_noise_scale, 1.0);
-  EXPECT_TRUE(same_poses(ignored.step_poses, as_said.step_poses));
 }
 
 }  // namespace
