@@ -57,7 +57,11 @@ bool OnlineRefiner::offer(const Pipeline& pipeline, bool now) {
   // A pipeline gone back to before the last solve's scans (the studio restored an earlier
   // state) needs one of its own: that solve does not apply to it.
   const bool went_back = pipeline.scans() < started_scans_;
-  if (!went_back && steps - started_steps_ < (now ? 1 : every_steps_)) return false;
+  // Asked now (playback paused, the log's end), any scan since the last solve counts: the
+  // solve's trajectory then reaches the newest scan even when no update step came after it.
+  const bool enough = now ? steps > started_steps_ || pipeline.scans() > started_scans_
+                          : steps - started_steps_ >= every_steps_;
+  if (!went_back && !enough) return false;
   if (job_.valid()) job_.get();  // finished: rethrows what the solve threw
   started_steps_ = steps;
   started_scans_ = pipeline.scans();

@@ -74,7 +74,8 @@ class OnlineRefiner {
 
   // After a step of `pipeline`: starts solving a copy of it when no solve is running and it has
   // at least every_steps update steps more than the last solve's (with `now`: at least one
-  // more, e.g. when playback pauses), or fewer scans than it (gone back to an earlier state).
+  // more step or scan, e.g. when playback pauses), or fewer scans than it (gone back to an
+  // earlier state).
   // Never with every_steps 0, the refinement off
   // (mapping.refine_passes 0) or tree landmarks. True when a solve started.
   bool offer(const Pipeline& pipeline, bool now = false);

@@ -51,8 +51,8 @@ TEST(OnlineRefiner, SolvesWhileSteppingAndItsLastSolveIsTheEndOfRunMap) {
   OnlineRefiner online(20);
   int started = 0;
   int64_t last_scans = 0;
-  for (const ScanRecord& rec : run.records) {
-    pipeline.step(rec.scan, rec.odometry);
+  for (size_t i = 0; i + 1 < run.records.size(); ++i) {
+    pipeline.step(run.records[i].scan, run.records[i].odometry);
     if (online.offer(pipeline)) ++started;
     if (auto m = online.latest()) {
       // Each solve covers the scans stepped when it started: later ones more.
@@ -62,12 +62,18 @@ TEST(OnlineRefiner, SolvesWhileSteppingAndItsLastSolveIsTheEndOfRunMap) {
     }
   }
   online.wait();
-  online.offer(pipeline, true);
+  if (online.offer(pipeline, true)) ++started;
   online.wait();
-  EXPECT_GE(started, 3);
+  // Asked now, one more scan is reason enough for a solve, with or without an update step in it:
+  // the last solve must reach the log's last scan.
+  pipeline.step(run.records.back().scan, run.records.back().odometry);
+  ASSERT_TRUE(online.offer(pipeline, true));
+  ++started;
+  online.wait();
+  EXPECT_GE(started, 4);
   const auto last = online.latest();
   ASSERT_TRUE(last);
-  EXPECT_EQ(last->number, started + 1);
+  EXPECT_EQ(last->number, started);
   EXPECT_EQ(last->scans, pipeline.scans());
   ASSERT_TRUE(last->grid);
   ASSERT_TRUE(last->loop_closures);
