@@ -98,7 +98,7 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
   //    the extent is measured on the pieces of the other side kind, and believed when the far
   //    end of its segment is a true end.
   auto dimension = [&](bool x_axis, const SideFit& bounding, double model, double max_measured,
-                       double centre) {
+                       double centre, double unseen_upper) {
     if (bounding.weight <= 0.0) return std::tuple{centre, model, false};
     const double seen_at = bounding.offset;
     const double dir = seen_at > 0.0 ? -1.0 : 1.0;  // from the seen side into the vehicle
@@ -134,14 +134,26 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
     // A measured size is bounded by the fleet's (max_measured), an unmeasured lower bound by the
     // outer gating box: only a side whose far end is seen may make the box longer than that.
     const double outer = options.outer_ratio * model;
-    const double upper = terminated ? std::max(outer, max_measured) : outer;
+    const double upper = terminated ? std::max(outer, max_measured) : unseen_upper;
     size = std::clamp(size, options.inner_ratio * model, upper);
     return std::tuple{seen_at + dir * 0.5 * size, size, terminated};
   };
-  const auto [cx, length, length_to_end] =
-      dimension(true, along_y, vehicle.length_m, options.max_measured_length_m, 0.0);
   const auto [cy, width, width_to_end] =
-      dimension(false, along_x, vehicle.width_m, options.max_measured_width_m, 0.0);
+      dimension(false, along_x, vehicle.width_m, options.max_measured_width_m, 0.0,
+                options.outer_ratio * vehicle.width_m);
+  // 4. A van-wide vehicle whose far end is hidden is as long as a van, not as the model: its
+  //    centre lies half a van's length behind the seen short side (gating_options.h).
+  const bool van_wide =
+      options.van_min_width_m > 0.0 && width_to_end && width >= options.van_min_width_m - 1e-9;
+  const double outer_length = options.outer_ratio * vehicle.length_m;
+  auto [cx, length, length_to_end] =
+      dimension(true, along_y, vehicle.length_m, options.max_measured_length_m, 0.0, outer_length);
+  if (van_wide && !length_to_end && options.van_length_m > vehicle.length_m) {
+    // A lower bound still: at most what a measured length may be.
+    std::tie(cx, length, length_to_end) =
+        dimension(true, along_y, options.van_length_m, options.max_measured_length_m, 0.0,
+                  std::max(outer_length, options.max_measured_length_m));
+  }
   if (to_end) *to_end = {length_to_end, width_to_end};
   return OrientedBox{Pose2(frame.transform({cx, cy}).x(), frame.transform({cx, cy}).y(), theta),
                      length, width};

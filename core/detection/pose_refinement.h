@@ -28,6 +28,9 @@ namespace parkmap {
 //    extent when longer) clamped to [inner_ratio, outer_ratio] x L (the sizes the gating boxes
 //    allow: a side whose end is not seen, e.g. a wall going on, is never longer); the same
 //    across the axis from the seen long side (max_measured_width_m, no gap);
+//  - a width measured up to true ends of at least van_min_width_m with a length not measured so
+//    takes van_length_m as the model length (the extent when longer, at most
+//    max(outer_ratio x L, max_measured_length_m));
 //  - a dimension with no side seen on either end keeps the histogram's centre.
 // The box's size is the estimated one. All in the scan's sensor frame. Pure function.
 // `to_end` (optional) receives whether the length (first) and the width (second) were measured

@@ -153,7 +153,8 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
 }
 
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,
-                                        const VehicleModelOptions& vehicle, bool measured_size) {
+                                        const VehicleModelOptions& vehicle, bool measured_size,
+                                        const VanPrior& van) {
   std::vector<MapVehicle> out;
   out.reserve(merged.size());
   for (const MergedLandmark& m : merged) {
@@ -163,7 +164,7 @@ std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merge
     v.pose.theta = normalize_axis(m.mean.z());
     // Its own size where it was measured (issue 19 part 2), the model's otherwise.
     const VehicleSizeEstimate size = measured_size
-                                         ? estimate_vehicle_size(m.length, m.width, vehicle)
+                                         ? estimate_vehicle_size(m.length, m.width, vehicle, van)
                                          : estimate_vehicle_size({}, {}, vehicle);
     v.length_m = size.length_m;
     v.width_m = size.width_m;

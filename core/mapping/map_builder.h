@@ -49,10 +49,10 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
                                                       const MappingOptions& options,
                                                       const Confirmations* confirmed = nullptr);
 
-// The merged landmarks as map vehicles (ids kept) of their measured size (measured_size) or
-// of the assumed one.
+// The merged landmarks as map vehicles (ids kept) of their measured size (measured_size, with
+// `van` for a van-wide vehicle of unmeasured length) or of the assumed one.
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,
                                         const VehicleModelOptions& vehicle,
-                                        bool measured_size = true);
+                                        bool measured_size = true, const VanPrior& van = {});
 
 }  // namespace parkmap

@@ -35,7 +35,7 @@ std::optional<SizeClass> parse_size_class(const std::string& name) {
 }
 
 VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeSamples& width,
-                                          const VehicleModelOptions& model) {
+                                          const VehicleModelOptions& model, const VanPrior& van) {
   VehicleSizeEstimate e;
   std::tie(e.length_m, e.length_std_m) =
       dimension(length, model.length_m, kUnmeasuredLengthStd_m, kLengthFloorStd_m);
@@ -43,8 +43,12 @@ VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeS
       dimension(width, model.width_m, kUnmeasuredWidthStd_m, kWidthFloorStd_m);
   e.length_measured = length.n > 0;
   e.width_measured = width.n > 0;
-  if (e.length_measured)
+  if (e.length_measured) {
     e.size_class = e.length_m >= kVanMinMeasuredLength_m ? SizeClass::kVan : SizeClass::kCar;
+  } else if (van.min_width_m > 0.0 && e.width_measured && e.width_m >= van.min_width_m) {
+    e.size_class = SizeClass::kVan;
+    if (van.length_m > 0.0) e.length_m = van.length_m;
+  }
   return e;
 }
 

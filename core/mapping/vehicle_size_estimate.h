@@ -51,7 +51,17 @@ inline constexpr double kLengthFloorStd_m = 0.45;
 inline constexpr double kWidthFloorStd_m = 0.1;
 inline constexpr double kUnmeasuredLengthStd_m = 0.6;  // cars 3.5-5.2 m, vans to 6.5 m
 inline constexpr double kUnmeasuredWidthStd_m = 0.2;   // 1.6-2.3 m
+
+// Where no length was measured, a measured width of at least min_width_m still says van (the
+// detector's gating.van_min_width_m: no simulated car measured that wide), and its length is
+// then length_m (gating.van_length_m) with the unmeasured spread. 0: off.
+struct VanPrior {
+  double min_width_m = 0.0;
+  double length_m = 0.0;
+};
+
 VehicleSizeEstimate estimate_vehicle_size(const SizeSamples& length, const SizeSamples& width,
-                                          const VehicleModelOptions& model);
+                                          const VehicleModelOptions& model,
+                                          const VanPrior& van = {});
 
 }  // namespace parkmap

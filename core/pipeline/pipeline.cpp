@@ -102,7 +102,8 @@ std::shared_ptr<const VehicleMap> Pipeline::merge_map() const {
   if (trees_) {
     map->trees = to_map_trees(merged);
   } else {
-    map->vehicles = to_map_vehicles(merged, params_.vehicle, params_.mapping.measured_size);
+    map->vehicles = to_map_vehicles(merged, params_.vehicle, params_.mapping.measured_size,
+                                    {params_.gating.van_min_width_m, params_.gating.van_length_m});
   }
   map->params = params_;
   map->source_scans = scans_;

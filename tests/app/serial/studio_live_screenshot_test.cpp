@@ -48,16 +48,26 @@ TEST(StudioLive, WindowShowsTheLiveScanFromTheSimulatedScanner) {
   window.pause();
   test::wait_for([] { return false; }, 0.3);
   window.redraw_if_newer();
-  const auto frame = window.shown_frame();
-  ASSERT_TRUE(frame);
-  EXPECT_GE(test::find_in(log, frame->record->scan), 0);  // a scan the scanner sent
+  const auto sent = window.shown_frame();
+  ASSERT_TRUE(sent);
+  EXPECT_GE(test::find_in(log, sent->record->scan), 0);  // a scan the scanner sent
 
   QString error;
   const QString out = QString::fromStdString(test::binary_dir() + "/studio_live.png");
   EXPECT_TRUE(save_png(grab_widget(window), out, &error)) << error.toStdString();
 
   window.apply_layers({LayerId::kScan});
-  const QImage img = grab_widget(*window.scene_view()).convertToFormat(QImage::Format_RGB32);
+  // The frame grabbed must be the one measured: a frame still queued when the view paused may
+  // be drawn in between (seen under load), so grab until the shown frame stays the same.
+  std::shared_ptr<const StudioFrame> frame;
+  QImage img;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    frame = window.shown_frame();
+    img = grab_widget(*window.scene_view()).convertToFormat(QImage::Format_RGB32);
+    if (frame == window.shown_frame()) break;
+    test::wait_for([] { return false; }, 0.1);
+  }
+  ASSERT_TRUE(frame);
   ASSERT_FALSE(img.isNull());
   // Only the scan layer: something is drawn (not background) where the scan's points project,
   // whatever colour the layer uses, and not half-way between the scanner and them.

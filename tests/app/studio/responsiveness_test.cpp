@@ -79,7 +79,9 @@ TEST(Responsiveness, EventLoopStaysLiveWhilePlayingAsFastAsPossible) {
   ::testing::Test::RecordProperty("latency_p99_ms", std::to_string(p99));
   ::testing::Test::RecordProperty("latency_max_ms", std::to_string(worst));
   EXPECT_LT(worst, 1000.0) << "the UI thread was blocked";
-  EXPECT_GE(frames, 10) << "the window stopped drawing while the worker played";
+  // Liveness, not a frame rate (that is the studio bench's): a window that stopped drawing
+  // shows at most one frame in 2 s; on the 2 shared cores with the other tests running, 7-30.
+  EXPECT_GE(frames, 4) << "the window stopped drawing while the worker played";
   EXPECT_GT(scans_played, 100) << "the worker did not play";
   EXPECT_GE(index, 0);
 }

@@ -112,6 +112,46 @@ TEST(PoseRefinement, ASideAWallContinuesIsNotMeasuredLong) {
   EXPECT_LE(longer.length_m, 1.2 * 4.5 + 1e-9);
 }
 
+// A 5.8 m x 2.1 m van along x seen on its rear (x = 4.1, whole: both corners true ends, a wall
+// far behind) and its near long side (y = 1.95), whose far part a post between it and the
+// sensor hides: the length is not measured, the width is.
+Detection van_with_hidden_far_end(const OrientedBox& van, const GatingOptions& gating) {
+  test::SyntheticWorld w;
+  w.add_box(van);
+  // The rays to the long side beyond x = 7.6 pass y = 1.0 at x = 3.9-5.1.
+  w.add_box(OrientedBox{Pose2(4.5, 1.0, 0.0), 1.4, 0.3});
+  w.add_wall({20.0, -15.0}, {20.0, 25.0});
+  return detect(w, gating);
+}
+
+TEST(PoseRefinement, AVanWideVehicleWhoseFarEndIsHiddenIsCentredAsAVan) {
+  const OrientedBox van{Pose2(7.0, 3.0, 0.0), 5.8, 2.1};
+  const GatingOptions defaults;  // van_min_width_m 2.0, van_length_m 5.8
+  const Detection d = van_with_hidden_far_end(van, defaults);
+  const VehicleHypothesis* h = accepted_near(d, van);
+  ASSERT_NE(h, nullptr);
+  EXPECT_FALSE(h->length_to_end);
+  EXPECT_NEAR(h->box.width_m, 2.1, 0.2);
+  EXPECT_GE(h->box.width_m, defaults.van_min_width_m);
+  EXPECT_NEAR(h->box.length_m, 5.8, 1e-6);
+  EXPECT_NEAR((h->box.pose.translation() - van.pose.translation()).norm(), 0.0, 0.2);
+  // Off (the paper's one model size): half the 4.5 m model behind the rear, 0.65 m short.
+  GatingOptions off;
+  off.van_min_width_m = 0.0;
+  const Detection d_off = van_with_hidden_far_end(van, off);
+  const VehicleHypothesis* o = accepted_near(d_off, van);
+  ASSERT_NE(o, nullptr);
+  EXPECT_NEAR(o->box.length_m, 4.5, 1e-6);
+  EXPECT_NEAR(van.pose.x - o->box.pose.x, 0.65, 0.2);
+  // A car's width (1.8 m) in the same place keeps the model length.
+  const OrientedBox car{Pose2(6.35, 2.8, 0.0), 4.5, 1.7};
+  const Detection d_car = van_with_hidden_far_end(car, defaults);
+  const VehicleHypothesis* c = accepted_near(d_car, car);
+  ASSERT_NE(c, nullptr);
+  EXPECT_LT(c->box.width_m, defaults.van_min_width_m);
+  EXPECT_NEAR(c->box.length_m, 4.5, 1e-6);
+}
+
 TEST(PoseRefinement, HalfTheUnseenGapBeyondATrueEndIsAdded) {
   // A car far off and seen at a slant with coarse beams (1 deg): the last return on its long
   // side lies well before its corner, and the next beam passes beyond it.

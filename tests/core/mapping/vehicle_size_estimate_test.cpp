@@ -40,8 +40,25 @@ TEST(VehicleSizeEstimate, LongVehiclesAreVansAndUnmeasuredOnesUnknown) {
   EXPECT_DOUBLE_EQ(none.length_std_m, kUnmeasuredLengthStd_m);
   EXPECT_DOUBLE_EQ(none.width_std_m, kUnmeasuredWidthStd_m);
   EXPECT_EQ(none.size_class, SizeClass::kUnknown);
-  // A width alone does not tell a class.
+  // A width alone does not tell a class ...
   EXPECT_EQ(estimate_vehicle_size({}, of({2.2}), model).size_class, SizeClass::kUnknown);
+}
+
+TEST(VehicleSizeEstimate, AVanWideVehicleOfUnmeasuredLengthIsAVanOfTheVansLength) {
+  // ... unless the van prior says how wide only a van is (gating.van_min_width_m).
+  const VanPrior van{2.0, 5.8};
+  const VehicleSizeEstimate wide = estimate_vehicle_size({}, of({2.1, 2.05}), {}, van);
+  EXPECT_EQ(wide.size_class, SizeClass::kVan);
+  EXPECT_DOUBLE_EQ(wide.length_m, 5.8);
+  EXPECT_FALSE(wide.length_measured);
+  EXPECT_DOUBLE_EQ(wide.length_std_m, kUnmeasuredLengthStd_m);
+  EXPECT_NEAR(wide.width_m, 2.075, 1e-12);
+  // Narrower than that: still unknown, of the model's length.
+  const VehicleSizeEstimate narrow = estimate_vehicle_size({}, of({1.95}), {}, van);
+  EXPECT_EQ(narrow.size_class, SizeClass::kUnknown);
+  EXPECT_DOUBLE_EQ(narrow.length_m, VehicleModelOptions{}.length_m);
+  // A measured length decides over the width: a 4.4 m vehicle 2.1 m wide is a car.
+  EXPECT_EQ(estimate_vehicle_size(of({4.4}), of({2.1}), {}, van).size_class, SizeClass::kCar);
 }
 
 TEST(VehicleSizeEstimate, TheVanThresholdAllowsForTheMeasuredLengthsBias) {
