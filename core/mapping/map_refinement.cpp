@@ -109,6 +109,7 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
       const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
                                        &fused, given_scale);
       out.fused_start = fused;
+      out.motion_fused = fused;
       out.link_noise_scale = p->link_scale();
       out.step_poses = p->poses();
       out.closures = p->closures();
@@ -128,6 +129,10 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
                                    &fused, given_scale)
                      ->link_scale();
     if (!fused_start) fused_start = fused;
+    out.motion_fused = fused;
+  } else if (!measures_links) {
+    // A given start was decided at the links' own scale, as solve_motion_only would here.
+    out.motion_fused = fused_start;
   }
   out.fused_start = fused_start.value_or(false);
   out.link_noise_scale = link_scale;

@@ -64,6 +64,11 @@ struct MapRefinement {
   // The factor on the scan links' covariance measured in the run (link_noise_scale.h; 1: off or
   // the links as good as they say).
   double link_noise_scale = 1.0;
+  // Which dead-reckoned path the motion factors alone win from at link_noise_scale, for these
+  // steps, first pose and closures (what refine_map would decide for a nullopt fused_start; it
+  // differs from fused_start where the search decided that at the links' own scale). nullopt:
+  // not decided by this refinement (it was given both the start and the scale).
+  std::optional<bool> motion_fused;
   // The map-level audit (map_audit.h; set by the caller that ran it): vehicles audited and
   // dropped as structure before the refinement ran again.
   int audited = 0;

@@ -63,9 +63,12 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
   if (dropped > 0) {
     map.vehicles = std::move(kept);
+    const std::optional<bool> motion_fused = r.motion_fused;
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
                    r.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
                    r.link_noise_scale);
+    // The same steps, start, closures and scale: the motion factors' choice is unchanged.
+    if (!r.motion_fused) r.motion_fused = motion_fused;
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -87,9 +90,12 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     for (const MapVehicle& v : refined) start.push_back(v.pose);
     const MapRefinement before = r;
     // The links' noise as measured the first time (from the filter's path, where this one
-    // starts from the refined path: the motion factors are the same).
+    // starts from the refined path: the motion factors are the same), and so the motion
+    // factors' choice of start: the dead-reckoned paths are composed from the first pose,
+    // which the refinement held fixed unless priors let it move.
+    const std::optional<bool> fused = priors.empty() ? before.motion_fused : std::nullopt;
     r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop, std::nullopt, priors, measured_lengths(refined, params.mapping),
+                   params.loop, fused, priors, measured_lengths(refined, params.mapping),
                    before.link_noise_scale);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;

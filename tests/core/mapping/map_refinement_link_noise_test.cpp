@@ -84,5 +84,36 @@ TEST(MapRefinement, AGivenLinkNoiseScaleIsTakenAsItIsAndAMeasuredOneGivesTheSame
   EXPECT_TRUE(same_poses(ignored.step_poses, as_said.step_poses));
 }
 
+TEST(MapRefinement, TheMotionFactorsChoiceOfStartHandedBackGivesTheSameResult) {
+  const World w = make_world(0.0);
+  const RefinementSteps steps = with_links(w, 8.0);
+  const MappingOptions on;
+  const MapRefinement first = refine_map(steps, w.truth, w.cars, slam_options(), on);
+  ASSERT_TRUE(first.motion_fused.has_value());
+  EXPECT_EQ(*first.motion_fused, first.fused_start);
+  // A start decided elsewhere (the loop search decides it at the links' own scale) is kept, and
+  // the choice at the measured scale is still the motion factors' own.
+  const MapRefinement told =
+      refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {}, !first.fused_start);
+  EXPECT_EQ(told.fused_start, !first.fused_start);
+  ASSERT_TRUE(told.motion_fused.has_value());
+  EXPECT_EQ(*told.motion_fused, *first.motion_fused);
+  // Given both the start and the scale, nothing is decided here.
+  const MapRefinement given = refine_map(steps, w.truth, w.cars, slam_options(), on, {}, {},
+                                         first.fused_start, {}, {}, first.link_noise_scale);
+  EXPECT_FALSE(given.motion_fused.has_value());
+  // From the refined path (the duplicate merge's refinement): the choice handed back gives the
+  // solution of deciding it again, bit for bit (the dead-reckoned paths start at the first
+  // pose, held fixed).
+  const MapRefinement again = refine_map(steps, first.step_poses, first.vehicles, slam_options(),
+                                         on, {}, {}, std::nullopt, {}, {}, first.link_noise_scale);
+  const MapRefinement reused =
+      refine_map(steps, first.step_poses, first.vehicles, slam_options(), on, {}, {},
+                 first.motion_fused, {}, {}, first.link_noise_scale);
+  EXPECT_EQ(reused.fused_start, again.fused_start);
+  EXPECT_TRUE(same_poses(reused.step_poses, again.step_poses));
+  EXPECT_TRUE(same_poses(reused.vehicles, again.vehicles));
+}
+
 }  // namespace
 }  // namespace parkmap
