@@ -258,7 +258,27 @@ void PoseHistogramBuilder::skip_below_threshold() {
   }
 }
 
+void PoseHistogramBuilder::merge_spans() {
+  // The regions of a slice overlap (both signs of a side, neighbouring segments): a third of
+  // the cells of their rows were scanned twice or more. Cells outside every span are 0, so the
+  // union holds every cell that can be a peak; the peaks are ordered by value and cell in
+  // build(), whatever the order they were found in.
+  std::sort(spans_.begin(), spans_.end(), [](const Span& a, const Span& b) {
+    return a.iy != b.iy ? a.iy < b.iy : a.ix0 < b.ix0;
+  });
+  size_t n = 0;
+  for (const Span& sp : spans_) {
+    if (n > 0 && spans_[n - 1].iy == sp.iy && sp.ix0 <= spans_[n - 1].ix1 + 1) {
+      spans_[n - 1].ix1 = std::max(spans_[n - 1].ix1, sp.ix1);
+    } else {
+      spans_[n++] = sp;
+    }
+  }
+  spans_.resize(n);
+}
+
 void PoseHistogramBuilder::collect_peaks(int it) {
+  merge_spans();
   const float thr = static_cast<float>(std::max(0.0, options_.peak_threshold));
   const long st = static_cast<long>(stride_);
   // Neighbour offsets in the buffer of the sensor cells (ix -+ 1, iy) and (ix, iy -+ 1).
@@ -285,7 +305,8 @@ void PoseHistogramBuilder::collect_peaks(int it) {
       static_assert(sizeof(any) == sizeof(is_peak));
       std::memcpy(&any, is_peak, sizeof(any));
       if (!any) continue;
-      // (Overlapping spans may report a cell twice; build() drops the duplicates.)
+      // (A block reaching into the next span of the row may report a cell twice; build()
+      // drops the duplicates.)
       for (int j = 0; j < kBlock; ++j) {
         if (!is_peak[j]) continue;
         const int ix = ix0 + j;

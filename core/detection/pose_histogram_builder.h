@@ -65,6 +65,7 @@ class PoseHistogramBuilder {
   template <class RowFn>
   void rasterize(const Rect& r, RowFn&& row);
   void skip_below_threshold();
+  void merge_spans();  // spans_ sorted and merged into disjoint runs, row by row
   void collect_peaks(int it);
   void store_tiles(int it, PoseHistogram& keep);
   void clear_slice();
