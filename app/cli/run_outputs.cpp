@@ -104,7 +104,11 @@ size_t write_run_outputs(const fs::path& dir, const Pipeline& pipeline, const st
         {"link_noise_scale", refinement.link_noise_scale},
         {"ms", refinement.elapsed_ms},
         {"audit", {{"vehicles", refinement.audited}, {"dropped", refinement.audit_dropped}}},
-        {"duplicates_merged", refinement.duplicates_merged}};
+        {"duplicates_merged", refinement.duplicates_merged},
+        {"rebuild",
+         {{"dropped", refinement.rebuild_dropped},
+          {"added", refinement.rebuild_added},
+          {"unassociated", refinement.rebuild_unassociated}}}};
     if (const auto& saved = refinement.saved_map; saved && saved->transform) {
       const Pose2& t = *saved->transform;
       const MapLocalisation& l = saved->localisation;

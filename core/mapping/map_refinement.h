@@ -69,6 +69,11 @@ struct MapRefinement {
   int audited = 0;
   int audit_dropped = 0;
   int duplicates_merged = 0;  // vehicles merged into another afterwards (duplicate_vehicles.h)
+  // The map rebuilt along the refined path (map_rebuild.h; set by the caller that ran it): the
+  // filter's vehicles dropped, the new ones added, the observations that landed on none.
+  int rebuild_dropped = 0;
+  int rebuild_added = 0;
+  int rebuild_unassociated = 0;
   // A run localised in a saved map (issue 20; set by the caller): where the run was placed in
   // it (transform; nullopt when an unknown start was refused: relocalisation.refused says why)
   // and how its steps were tracked there.

@@ -80,6 +80,12 @@ struct MappingOptions {
   // a van; slam.use_landmark_size does it inside the filter, which made its path worse).
   // herringbone-vans seeds 1-3: centre RMSE 0.277 / 0.261 / 0.183 -> 0.219 / 0.201 / 0.132 m.
   bool refine_recentre = true;
+  // After the refinement, the vehicle map rebuilt from the observations along the refined path
+  // (map_rebuild.h, issue 18): vehicles no observation lands on any more are dropped, the
+  // observations that land on none clustered into new vehicles, and the refinement and the map
+  // audit run again (core/pipeline/map_checks.h). Where the filter closed a loop a bay off, its
+  // map kept copies of cars one bay along and lacked the cars it saw while off.
+  bool rebuild_from_path = false;
 
   template <class V>
   void visit(V& v) {
@@ -145,6 +151,9 @@ struct MappingOptions {
     v("refine_recentre", refine_recentre,
       FieldSpec{0, 1, "",
                 "refinement: re-centre model-length views of a van with its measured length"});
+    v("rebuild_from_path", rebuild_from_path,
+      FieldSpec{0, 1, "",
+                "refinement: rebuild the vehicles from the observations along the refined path"});
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/mapping/duplicate_vehicles.h"
 #include "core/mapping/map_audit.h"
+#include "core/mapping/map_rebuild.h"
 
 namespace parkmap {
 namespace {
@@ -69,6 +70,39 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
+}
+
+// The map rebuilt along the refined path (map_rebuild.h). The refinement runs again from its
+// own path with the rebuilt vehicles: the filter's path was where its map went wrong (a loop
+// closed a bay off), so neither the filter's path nor its vehicles' poses start it.
+void rebuild_from_path(const RefinementSteps& steps, const Params& params,
+                       const std::vector<LoopClosure>& closures,
+                       const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r,
+                       std::vector<Pose2>& start, std::vector<Pose2>& initial) {
+  if (r.step_poses.size() != steps.size()) return;
+  std::vector<MapVehicle> refined = map.vehicles;
+  for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
+  std::vector<double> times;
+  times.reserve(steps.size());
+  for (const auto& s : steps) times.push_back(map.trajectory[static_cast<size_t>(s->scan)].t_s);
+  const MapRebuild rebuilt =
+      rebuild_map(steps, r.step_poses, times, refined, measured_lengths(refined, params.mapping),
+                  params.mapping, params.vehicle);
+  if (rebuilt.dropped > 0 || rebuilt.added > 0) {
+    std::vector<Pose2> poses;
+    for (const MapVehicle& v : rebuilt.vehicles) poses.push_back(v.pose);
+    const MapRefinement before = r;
+    r = refine_map(steps, before.step_poses, poses, params.slam, params.mapping, closures,
+                   params.loop, std::nullopt, priors,
+                   measured_lengths(rebuilt.vehicles, params.mapping), before.link_noise_scale);
+    start = before.step_poses;
+    initial = std::move(poses);
+    // The filter's vehicles keep their own record (ids, sizes, sightings), at the poses refined.
+    map.vehicles = rebuilt.vehicles;
+  }
+  r.rebuild_dropped = rebuilt.dropped;
+  r.rebuild_added = rebuilt.added;
+  r.rebuild_unassociated = rebuilt.unassociated;
 }
 
 // Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses of `r`. The

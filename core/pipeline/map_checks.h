@@ -29,6 +29,16 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
                const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
                const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r);
 
+// The map rebuilt from the observations along the refined path of `r` (map_rebuild.h): `map`'s
+// vehicles no observation lands on are dropped, the new ones added, and `r` refined again from
+// its own path with them. `start` and `initial` (the audit's start: the filter's path and the
+// vehicles' initial poses) become that refinement's start, `r`'s path and the rebuilt vehicles'
+// poses, where the vehicles changed. Fills r.rebuild_*.
+void rebuild_from_path(const RefinementSteps& steps, const Params& params,
+                       const std::vector<LoopClosure>& closures,
+                       const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r,
+                       std::vector<Pose2>& start, std::vector<Pose2>& initial);
+
 // Duplicates of one place, told apart at the refined poses of `r`, merged in `map`; `r` is
 // refined again from its own solution, so the duplicate's observations go to the vehicle that
 // stays. Fills r.duplicates_merged.

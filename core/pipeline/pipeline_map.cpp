@@ -184,6 +184,8 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   MapRefinement r =
       refine_map(steps_, start, vehicles, params_.slam, params_.mapping, closures, params_.loop,
                  fused_start, priors, measured_lengths(map.vehicles, params_.mapping));
+  if (params_.mapping.rebuild_from_path)
+    rebuild_from_path(steps_, params_, closures, priors, map, r, start, vehicles);
   if (audits(params_)) audit_map(steps_, params_, start, vehicles, closures, priors, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
     merge_duplicates(steps_, params_, closures, priors, map, r);
