@@ -19,6 +19,13 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
   return scans;
 }
 
+// The counts of the rebuild (rebuild_from_path) across a refinement run again afterwards.
+void keep_rebuild_counts(const MapRefinement& from, MapRefinement& to) {
+  to.rebuild_dropped = from.rebuild_dropped;
+  to.rebuild_added = from.rebuild_added;
+  to.rebuild_unassociated = from.rebuild_unassociated;
+}
+
 }  // namespace
 
 // The map vehicles' lengths for the refinement's re-centring: the vans' (a measured length of
@@ -64,9 +71,11 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
   if (dropped > 0) {
     map.vehicles = std::move(kept);
+    const MapRefinement before = r;
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
-                   r.link_noise_scale);
+                   before.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
+                   before.link_noise_scale);
+    keep_rebuild_counts(before, r);
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
@@ -127,6 +136,7 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
                    before.link_noise_scale);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;
+    keep_rebuild_counts(before, r);
     map.vehicles = std::move(refined);
   }
   r.duplicates_merged = merged;
