@@ -2,6 +2,7 @@
 
 #include "core/mapping/duplicate_vehicles.h"
 #include "core/mapping/map_audit.h"
+#include "core/mapping/map_rebuild.h"
 
 namespace parkmap {
 namespace {
@@ -16,6 +17,13 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
     scans.push_back({steps[i]->scan_points, steps[i]->sensor_in_robot.translation(), step_poses[i],
                      trajectory[static_cast<size_t>(steps[i]->scan)].t_s});
   return scans;
+}
+
+// The counts of the rebuild (rebuild_from_path) across a refinement run again afterwards.
+void keep_rebuild_counts(const MapRefinement& from, MapRefinement& to) {
+  to.rebuild_dropped = from.rebuild_dropped;
+  to.rebuild_added = from.rebuild_added;
+  to.rebuild_unassociated = from.rebuild_unassociated;
 }
 
 }  // namespace
@@ -63,15 +71,49 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
   if (dropped > 0) {
     map.vehicles = std::move(kept);
-    const std::optional<bool> motion_fused = r.motion_fused;
+    const MapRefinement before = r;
     r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   r.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
-                   r.link_noise_scale);
+                   before.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
+                   before.link_noise_scale);
     // The same steps, start, closures and scale: the motion factors' choice is unchanged.
-    if (!r.motion_fused) r.motion_fused = motion_fused;
+    if (!r.motion_fused) r.motion_fused = before.motion_fused;
+    keep_rebuild_counts(before, r);
   }
   r.audited = static_cast<int>(audit.size());
   r.audit_dropped = dropped;
+}
+
+// The map rebuilt along the refined path (map_rebuild.h). The refinement runs again from its
+// own path with the rebuilt vehicles: the filter's path was where its map went wrong (a loop
+// closed a bay off), so neither the filter's path nor its vehicles' poses start it.
+void rebuild_from_path(const RefinementSteps& steps, const Params& params,
+                       const std::vector<LoopClosure>& closures,
+                       const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r,
+                       std::vector<Pose2>& start, std::vector<Pose2>& initial) {
+  if (r.step_poses.size() != steps.size()) return;
+  std::vector<MapVehicle> refined = map.vehicles;
+  for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
+  std::vector<double> times;
+  times.reserve(steps.size());
+  for (const auto& s : steps) times.push_back(map.trajectory[static_cast<size_t>(s->scan)].t_s);
+  const MapRebuild rebuilt =
+      rebuild_map(steps, r.step_poses, times, refined, measured_lengths(refined, params.mapping),
+                  params.mapping, params.vehicle);
+  if (rebuilt.dropped > 0 || rebuilt.added > 0) {
+    std::vector<Pose2> poses;
+    for (const MapVehicle& v : rebuilt.vehicles) poses.push_back(v.pose);
+    const MapRefinement before = r;
+    r = refine_map(steps, before.step_poses, poses, params.slam, params.mapping, closures,
+                   params.loop, std::nullopt, priors,
+                   measured_lengths(rebuilt.vehicles, params.mapping), before.link_noise_scale);
+    start = before.step_poses;
+    initial = std::move(poses);
+    // The filter's vehicles keep their own record (ids, sizes, sightings), at the poses refined.
+    map.vehicles = rebuilt.vehicles;
+  }
+  r.rebuild_dropped = rebuilt.dropped;
+  r.rebuild_added = rebuilt.added;
+  r.rebuild_unassociated = rebuilt.unassociated;
 }
 
 // Duplicates of one place (duplicate_vehicles.h), told apart at the refined poses of `r`. The
@@ -99,6 +141,7 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
                    before.link_noise_scale);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;
+    keep_rebuild_counts(before, r);
     map.vehicles = std::move(refined);
   }
   r.duplicates_merged = merged;
