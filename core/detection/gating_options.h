@@ -24,6 +24,13 @@ struct GatingOptions {
                                          // of view beats one centred outside it (whose interior
                                          // the free-space check cannot see)
   bool refine_pose = true;               // measure the vehicle's size and centre from its segments
+  // The refined axis is the length-weighted mean direction of the pieces within this of the
+  // histogram's axis or its normal. The histogram's theta cells are 5-10 deg wide and its peak
+  // may sit farther off where a neighbour's side shares the cell: on angled (60 deg bays) 62 of
+  // seed 1's 82 false stage-2 views were 16-24 deg off the car's axis. 15 -> 20 deg: angled
+  // seeds 1-3 stage-2 precision 0.969 / 0.979 / 0.967 -> 0.979 / 0.982 / 0.973, garage-2 0.973
+  // -> 0.978, herringbone-vans -0.002 to -0.005, the other presets within +-0.004.
+  double axis_tolerance_deg = 20.0;
   double end_jump_m = 0.3;  // a segment ends truly when the next beam is this much farther
   double end_line_tolerance_m = 0.15;  // ... and off the segment's line by more than this
   double corner_allowance_m = 0.15;    // added to a measured side for its rounded corner
@@ -84,6 +91,8 @@ struct GatingOptions {
     v("refine_pose", refine_pose,
       FieldSpec{0, 1, "",
                 "refine accepted poses from the segments (sizes where the sides' ends are seen)"});
+    v("axis_tolerance_deg", axis_tolerance_deg,
+      FieldSpec{1.0, 45.0, "deg", "pieces this close to the axis or its normal refine the axis"});
     v("end_jump_m", end_jump_m,
       FieldSpec{0.0, 5.0, "m",
                 "range jump beyond a segment's end that marks the end of the surface"});

@@ -67,15 +67,15 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
                                 const LaserScan& scan, const VehicleModelOptions& vehicle,
                                 const GatingOptions& options, std::pair<bool, bool>* to_end) {
   const Pose2& pose = h.box.pose;
-  // 1. Axis: pieces within kAxisTolerance of the long axis or its normal vote with their length
-  //    (pieces cut across a rounded corner are not evidence of the axis).
-  constexpr double kAxisTolerance = 0.26;  // 15 degrees
+  // 1. Axis: pieces within axis_tolerance_deg of the long axis or its normal vote with their
+  //    length (pieces cut across a rounded corner are not evidence of the axis).
+  const double axis_tolerance = options.axis_tolerance_deg * kPi / 180.0;
   double turn = 0.0, total = 0.0;
   for (const auto& p : h.filtered_pieces) {
     const double d = axis_diff(p.angle(), pose.theta);
     const double to_axis =
         std::abs(d) < 0.25 * kPi ? d : axis_diff(p.angle(), pose.theta + 0.5 * kPi);
-    if (std::abs(to_axis) > kAxisTolerance) continue;
+    if (std::abs(to_axis) > axis_tolerance) continue;
     turn += p.length() * to_axis;
     total += p.length();
   }

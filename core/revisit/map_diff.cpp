@@ -61,8 +61,9 @@ void require_common_ground(const MapDiff& diff, const VehicleMap& a, const Vehic
   if (!diff.grid_a && !diff.grid_b) return;  // no left or arrived possible
   const int cells = std::max(diff.a_in_b.compared, diff.b_in_a.compared);
   if (cells >= o.structure.min_cells) return;
-  const double need = std::min<double>(
-      o.min_unchanged, 0.5 * static_cast<double>(std::min(a.vehicles.size(), b.vehicles.size())));
+  const double smaller = static_cast<double>(std::min(a.vehicles.size(), b.vehicles.size()));
+  const double need =
+      std::max(std::min<double>(o.min_unchanged, 0.5 * smaller), o.min_unchanged_share * smaller);
   const int unchanged = diff.count(Change::kUnchanged);
   if (unchanged >= need) return;
   std::ostringstream msg;

@@ -47,6 +47,11 @@ struct MapDiffOptions {
   // Without min_cells of structure compared, at least this many vehicles (or half the smaller
   // map's) must be unchanged before anything is called left or arrived.
   int min_unchanged = 3;
+  // ... and at least this share of the smaller map's vehicles: two different car parks laid out
+  // on the same pitch put a few cars on each other by chance (a garage and a surface lot of
+  // 28 and 16 vehicles: 3 unchanged, 2 moved; two visits of the garage with half the cars
+  // changed: 12 of 16 unchanged).
+  double min_unchanged_share = 0.25;
 };
 
 struct MapChange {
