@@ -84,8 +84,10 @@ struct MappingOptions {
   // (map_rebuild.h, issue 18): vehicles no observation lands on any more are dropped, the
   // observations that land on none clustered into new vehicles, and the refinement and the map
   // audit run again (core/pipeline/map_checks.h). Where the filter closed a loop a bay off, its
-  // map kept copies of cars one bay along and lacked the cars it saw while off.
-  bool rebuild_from_path = false;
+  // map kept copies of cars one bay along and lacked the cars it saw while off. Big garage, 10
+  // filter seeds: 8/10 -> 10/10 runs meet issue 18's bars (seed 5 precision 0.618 -> 0.991,
+  // recall 0.458 -> 0.941); docs/graph.md.
+  bool rebuild_from_path = true;
 
   template <class V>
   void visit(V& v) {
