@@ -152,6 +152,16 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
   return kept;
 }
 
+void set_size(MapVehicle& v, const VehicleSizeEstimate& size) {
+  v.length_m = size.length_m;
+  v.width_m = size.width_m;
+  v.length_std_m = size.length_std_m;
+  v.width_std_m = size.width_std_m;
+  v.length_measured = size.length_measured;
+  v.width_measured = size.width_measured;
+  v.size_class = size.size_class;
+}
+
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,
                                         const VehicleModelOptions& vehicle, bool measured_size,
                                         const VanPrior& van) {
@@ -166,13 +176,7 @@ std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merge
     const VehicleSizeEstimate size = measured_size
                                          ? estimate_vehicle_size(m.length, m.width, vehicle, van)
                                          : estimate_vehicle_size({}, {}, vehicle);
-    v.length_m = size.length_m;
-    v.width_m = size.width_m;
-    v.length_std_m = size.length_std_m;
-    v.width_std_m = size.width_std_m;
-    v.length_measured = size.length_measured;
-    v.width_measured = size.width_measured;
-    v.size_class = size.size_class;
+    set_size(v, size);
     v.cov = m.cov;
     v.support = m.support;
     v.observations = m.observations;

@@ -49,6 +49,9 @@ std::vector<MergedLandmark> merge_particle_hypotheses(const std::vector<Particle
                                                       const MappingOptions& options,
                                                       const Confirmations* confirmed = nullptr);
 
+// Sets v's size, its std, what was measured and its class from `size`.
+void set_size(MapVehicle& v, const VehicleSizeEstimate& size);
+
 // The merged landmarks as map vehicles (ids kept) of their measured size (measured_size, with
 // `van` for a van-wide vehicle of unmeasured length) or of the assumed one.
 std::vector<MapVehicle> to_map_vehicles(const std::vector<MergedLandmark>& merged,

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/angle.h"
+#include "core/mapping/map_builder.h"
 #include "core/mapping/similarity.h"
 #include "core/mapping/vehicle_size_estimate.h"
 
@@ -17,7 +18,7 @@ using Mat3 = Eigen::Matrix3d;
 
 // Observations of one place that matched no map vehicle: their running mean (axes as doubled
 // angles), sizes and sightings.
-struct Cluster {
+struct ObservationCluster {
   double x = 0.0, y = 0.0, c = 0.0, s = 0.0;
   int n = 0;
   int steps = 0;              // distinct steps among them
@@ -68,7 +69,7 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
     return j < vehicle_lengths.size() ? vehicle_lengths[j] : 0.0;
   };
   std::vector<int> support(vehicles.size(), 0);
-  std::vector<Cluster> clusters;
+  std::vector<ObservationCluster> clusters;
   const double diag = std::hypot(model.length_m, model.width_m);
   for (size_t i = 0; i < steps.size(); ++i) {
     const Pose2 sensor = step_poses[i] * steps[i]->sensor_in_robot;
@@ -97,8 +98,8 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
       const Pose2 w = sensor * Pose2(ob.z.x(), ob.z.y(), ob.z.z());
       const OrientedBox box = model_box(w, model);
       double best_sim = options.similarity_threshold;
-      Cluster* into = nullptr;
-      for (Cluster& cl : clusters) {
+      ObservationCluster* into = nullptr;
+      for (ObservationCluster& cl : clusters) {
         const OrientedBox other = model_box(cl.mean(), model);
         if (!may_overlap(box, diag, other, diag)) continue;
         const double sim = similarity(box, other);
@@ -121,12 +122,13 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
     boxes.push_back(model_box(vehicles[j].pose, model));
   }
   // The best seen first: of two conflicting clusters the one more steps saw stays.
-  std::vector<const Cluster*> order;
-  for (const Cluster& cl : clusters)
+  std::vector<const ObservationCluster*> order;
+  for (const ObservationCluster& cl : clusters)
     if (cl.steps >= options.min_observations) order.push_back(&cl);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const Cluster* a, const Cluster* b) { return a->steps > b->steps; });
-  for (const Cluster* cl : order) {
+  std::stable_sort(
+      order.begin(), order.end(),
+      [](const ObservationCluster* a, const ObservationCluster* b) { return a->steps > b->steps; });
+  for (const ObservationCluster* cl : order) {
     const Pose2 pose = cl->mean();
     const OrientedBox box = model_box(pose, model);
     const bool conflict = std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) {
@@ -141,13 +143,7 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
     const VehicleSizeEstimate size = options.measured_size
                                          ? estimate_vehicle_size(cl->length, {}, model)
                                          : estimate_vehicle_size({}, {}, model);
-    v.length_m = size.length_m;
-    v.width_m = size.width_m;
-    v.length_std_m = size.length_std_m;
-    v.width_std_m = size.width_std_m;
-    v.length_measured = size.length_measured;
-    v.width_measured = size.width_measured;
-    v.size_class = size.size_class;
+    set_size(v, size);
     // The mean's covariance if the views were independent.
     v.cov = cl->noise / (static_cast<double>(cl->n) * static_cast<double>(cl->n));
     v.observations = cl->steps;

@@ -55,7 +55,7 @@ TEST(MainWindowLocalise, ADriftingRevisitIsComparedInTheReferenceFrame) {
   {
     QFile f(dir + "/drift.json");
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(R"({"odom_yaw_bias_rad_per_m": 0.004})");
+    f.write(R"({"odom_yaw_bias_rad_per_m": 0.008})");
   }
   run_parkmap_cli({"simulate", "--preset", "garage", "--seed", "2", "--scans", scans,
                    "--sim-options", dir + "/drift.json", "--revisit-of", dir + "/v1.truth.json",
