@@ -7,6 +7,7 @@
 
 #include "core/geometry/angle.h"
 #include "core/mapping/map_builder.h"
+#include "core/mapping/refinement_association.h"
 #include "core/mapping/similarity.h"
 #include "core/mapping/vehicle_size_estimate.h"
 
@@ -65,9 +66,9 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
     for (size_t j = 0; j < vehicles.size(); ++j) out.from.push_back(static_cast<int>(j));
     return out;
   }
-  const auto length_of = [&](size_t j) {
-    return j < vehicle_lengths.size() ? vehicle_lengths[j] : 0.0;
-  };
+  std::vector<Pose2> places;
+  places.reserve(vehicles.size());
+  for (const MapVehicle& v : vehicles) places.push_back(v.pose);
   std::vector<int> support(vehicles.size(), 0);
   std::vector<ObservationCluster> clusters;
   const double diag = std::hypot(model.length_m, model.width_m);
@@ -76,20 +77,9 @@ MapRebuild rebuild_map(const RefinementSteps& steps, const std::vector<Pose2>& s
     Mat3 rot = Mat3::Identity();
     rot.topLeftCorner<2, 2>() = sensor.rotation();
     for (const RefinementObservation& ob : steps[i]->observations) {
-      const Mat3 info = ob.noise.inverse();
-      const Eigen::Vector2d at = sensor.transform(ob.z.head<2>());
-      // The association of the refinement (refinement_problem.cpp): the nearest vehicle in the
-      // Mahalanobis sense within the gate; 3 m bounds the search (a car's half-length and more).
-      double best = options.refine_gate_chi2;
-      int best_j = -1;
-      for (size_t j = 0; j < vehicles.size(); ++j) {
-        if ((vehicles[j].pose.translation() - at).squaredNorm() > 9.0) continue;
-        const Vec3 z = recentred(ob, length_of(j));
-        const Pose2 local = sensor.between(vehicles[j].pose);
-        const Vec3 r(local.x - z.x(), local.y - z.y(), axis_diff(local.theta, z.z()));
-        const double d2 = r.dot(info * r);
-        if (d2 < best) best = d2, best_j = static_cast<int>(j);
-      }
+      // The association of the refinement (refinement_association.h).
+      const int best_j =
+          nearest_vehicle(sensor, ob, places, vehicle_lengths, options.refine_gate_chi2);
       if (best_j >= 0) {
         ++support[static_cast<size_t>(best_j)];
         continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/angle.h"
+#include "core/mapping/refinement_association.h"
 #include "core/slam/motion_model.h"
 
 namespace parkmap {
@@ -15,14 +16,6 @@ using Mat3 = Eigen::Matrix3d;
 
 // Huber's cost of a whitened residual norm (chi = sqrt(r' W r)), as the pose graph's.
 double huber_cost(double chi, double k) { return chi <= k ? chi * chi : 2.0 * k * chi - k * k; }
-
-// Observation factor: where the vehicle appears from the step's sensor against the detection.
-// The axis is compared modulo pi (a vehicle's axis has no direction).
-Vec3 observation_residual(const Pose2& robot, const Pose2& sensor_in_robot, const Pose2& vehicle,
-                          const Vec3& z) {
-  const Pose2 local = (robot * sensor_in_robot).between(vehicle);
-  return {local.x - z.x(), local.y - z.y(), axis_diff(local.theta, z.z())};
-}
 
 }  // namespace
 
@@ -76,18 +69,8 @@ void RefinementProblem::associate() {
   for (size_t i = 0; i < steps_.size(); ++i) {
     const Pose2 sensor = poses_[i] * steps_[i]->sensor_in_robot;
     for (size_t k = 0; k < steps_[i]->observations.size(); ++k) {
-      const RefinementObservation& ob = steps_[i]->observations[k];
-      const Mat3 info = ob.noise.inverse();
-      const Eigen::Vector2d w = sensor.transform(ob.z.head<2>());
-      double best = o_.refine_gate_chi2;
-      int best_j = -1;
-      for (size_t j = 0; j < vehicles_.size(); ++j) {
-        if ((vehicles_[j].translation() - w).squaredNorm() > 9.0) continue;  // 3 m
-        const Vec3 r =
-            observation_residual(poses_[i], steps_[i]->sensor_in_robot, vehicles_[j], z_for(ob, j));
-        const double d2 = r.dot(info * r);
-        if (d2 < best) best = d2, best_j = static_cast<int>(j);
-      }
+      const int best_j = nearest_vehicle(sensor, steps_[i]->observations[k], vehicles_, lengths_,
+                                         o_.refine_gate_chi2);
       if (best_j >= 0) associations_.push_back({static_cast<int>(i), static_cast<int>(k), best_j});
     }
   }
