@@ -17,7 +17,7 @@ TEST(NearestVehicle, TheNearestWithinTheGateIsChosenAndNoneBeyondIt) {
   const Pose2 sensor(10.0, 0.0, 0.0);
   const std::vector<Pose2> vehicles = {Pose2(17.5, 0.0, 0.0), Pose2(15.1, 0.0, 0.0),
                                        Pose2(14.6, 0.0, 0.0)};
-  EXPECT_EQ(nearest_vehicle(sensor, ahead(5.0), vehicles, {}, 16.0), 1);  // 0.1 m beats 0.4 m
+  EXPECT_EQ(nearest_vehicle(sensor, ahead(5.0), vehicles, {}, 16.0), 1);   // 0.1 m beats 0.4 m
   EXPECT_EQ(nearest_vehicle(sensor, ahead(6.5), vehicles, {}, 16.0), -1);  // 1 m: d2 = 25
   // The axis is compared modulo pi: a vehicle heading the other way is the same place.
   EXPECT_EQ(nearest_vehicle(sensor, ahead(7.5), {Pose2(17.5, 0.0, 3.14159265)}, {}, 16.0), 0);
