@@ -1,5 +1,5 @@
 // parkmap eval-detect LOG TRUTH [--every N] [--params FILE] [--json] [--errors]
-//                   [--max-hit-spacing M]
+//                   [--max-hit-spacing M] [--context]
 // Runs vehicle detection (paper section 3) on every N-th scan of LOG and scores it against the
 // simulator's truth.json (core/detection/detection_eval.h, issue 3's definitions): per stage,
 // the precision of the hypotheses (stage 1: every histogram peak; stage 2: the accepted ones),
@@ -8,6 +8,9 @@
 // --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
 // --max-hit-spacing changes what "hit" means for a side (default 0.3 m: neighbouring hits
 // farther apart leave the stretch between them unobserved; a large value counts the extent).
+// --context scores stage 2 after the structure checks on recent scans (inside_seen.h: points
+// inside, side continuation and attached surfaces in the accumulated points), placed by the
+// log's odometry as `parkmap run` places them: the detections the pipeline passes on.
 // It also checks the SLAM observation model (core/pipeline/observation_noise.h): the rms errors
 // of the matched stage-2 observations by kind of view, next to the stds the filter gives them
 // with the --params in force, to calibrate slam.obs_sigma_* on a log with truth.
@@ -19,11 +22,13 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/detection/detection_eval.h"
+#include "core/detection/inside_seen.h"
 #include "core/detection/vehicle_detector.h"
 #include "core/io/log_open.h"
 #include "core/io/params_json.h"
 #include "core/io/scan_points_export.h"
 #include "core/pipeline/observation_noise.h"
+#include "core/pipeline/structure_context.h"
 #include "core/sim/truth.h"
 
 namespace parkmap::cli {
@@ -138,7 +143,7 @@ void print_stage(const char* name, const StageStats& s, std::ostream& out) {
 }  // namespace
 
 int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
-  const Args args(argv, {"every", "params", "max-hit-spacing"}, {"json", "errors"});
+  const Args args(argv, {"every", "params", "max-hit-spacing"}, {"json", "errors", "context"});
   if (args.positionals().size() != 2) throw UsageError("expected LOG and TRUTH");
   const long every = args.integer("every", 1);
   if (every < 1) throw UsageError("--every: expected a positive integer");
@@ -158,6 +163,11 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (!(match.max_hit_spacing_m > 0.0)) throw UsageError("--max-hit-spacing: expected metres > 0");
   DetectionEval eval;
   ObservationNoise noise;
+  // --context: the recent scans as the pipeline keeps them (Pipeline::run_step), in the
+  // odometry's frame, cleared where the odometry breaks.
+  const bool context = args.flag("context");
+  StructureContext recent(params.structure);
+  std::optional<Pose2> previous_odometry;
   int64_t index = 0;
   for (; auto r = source->next(); ++index) {
     if (index % every != 0) continue;
@@ -166,7 +176,18 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
       throw InputError(truth_file + ": no truth pose near t_s=" + num(r->scan.t_s, 3) + " (scan " +
                        std::to_string(index) + " of " + source->name() + ")");
     }
-    const Detection d = detector.detect(r->scan);
+    Detection d = detector.detect(r->scan);
+    if (context) {
+      const std::optional<Pose2> at =
+          r->odometry && previous_odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
+      if (!at) recent.clear();
+      if (at && !recent.empty() && d.accepted_count() > 0) {
+        reject_by_context(d, recent.points_around(*at * r->scan.sensor_in_robot),
+                          params.gating.outer_ratio, params.structure);
+      }
+      if (at) recent.add(r->scan, *at * r->scan.sensor_in_robot);
+      previous_odometry = r->odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
+    }
     const auto vehicles = vehicles_in_sensor_frame(truth.vehicles, *robot, r->scan.sensor_in_robot);
     DetectionErrors errors;
     accumulate_detection(r->scan, d, vehicles, match, eval, &errors);
@@ -188,6 +209,7 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
                               {"scans", eval.scans},
                               {"every", every},
                               {"max_hit_spacing_m", match.max_hit_spacing_m},
+                              {"context", context},
                               {"truth_vehicles", truth.vehicles.size()},
                               {"stage1", stage_json(eval.stage1)},
                               {"stage2", stage_json(eval.stage2)},

@@ -43,7 +43,7 @@ const std::vector<Command>& commands() {
        cmd_detect},
       {"eval-detect",
        "eval-detect LOG TRUTH [--every N] [--params F] [--json] [--errors] "
-       "[--max-hit-spacing M]  detection precision/recall per stage",
+       "[--max-hit-spacing M] [--context]  detection precision/recall per stage",
        cmd_eval_detect},
       {"run",
        "run LOG|--port P [--params F] [--particles N] [--seed S] [--landmarks vehicles|trees] "

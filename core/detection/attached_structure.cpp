@@ -2,12 +2,22 @@
 
 #include <algorithm>
 
-namespace parkmap {
+#include "core/detection/side_continuation.h"
 
-double attached_length_m(const VehicleHypothesis& h, const std::vector<Segment>& segments,
-                         const StructureOptions& options) {
+namespace parkmap {
+namespace {
+
+// The mean distance (m) between the returns of `s`, one beam to the next.
+double beam_spacing_m(const Segment& s) {
+  return s.length() / std::max(1, s.last_beam - s.first_beam);
+}
+
+}  // namespace
+
+Attachment attachment(const VehicleHypothesis& h, const std::vector<Segment>& segments,
+                      const StructureOptions& options) {
   constexpr int kMaxBeams = 2;  // a dropout or two at the junction
-  double longest = 0.0;
+  Attachment longest;
   for (int idx : h.filtered_segments) {
     const Segment& s = segments[static_cast<size_t>(idx)];
     for (size_t k = 0; k < segments.size(); ++k) {
@@ -20,10 +30,21 @@ double attached_length_m(const VehicleHypothesis& h, const std::vector<Segment>&
       const bool before = t.last_beam <= s.first_beam && t.last_beam >= s.first_beam - kMaxBeams;
       if (!after && !before) continue;
       const double gap = after ? (t.a - s.b).norm() : (t.b - s.a).norm();
-      if (gap <= options.attach_gap_m) longest = std::max(longest, t.length());
+      const double tolerance =
+          options.attach_gap_m +
+          options.attach_spacing_ratio * std::max(beam_spacing_m(s), beam_spacing_m(t));
+      if (gap <= tolerance && t.length() > longest.length_m)
+        longest = {static_cast<int>(k), t.length()};
     }
   }
   return longest;
+}
+
+double attached_in_context_m(const Segment& s, const ContextPoints& context, const OrientedBox& box,
+                             const StructureOptions& options) {
+  // The attached surface starts at the box's edge and leads away from it: its reach beyond the
+  // box is its length and what the recent scans add to it.
+  return std::max(s.length(), context_continuation_m(s, context, box, options));
 }
 
 }  // namespace parkmap

@@ -5,15 +5,29 @@
 // into the gap around it before they reach anything else.
 #include <vector>
 
+#include "core/detection/context_points.h"
 #include "core/detection/detection.h"
 #include "core/detection/structure_options.h"
 
 namespace parkmap {
 
-// The length (m) of the longest segment of `segments` that is not one of `h`'s filtered segments
-// and continues one of them without a gap: its end within attach_gap_m of theirs, its end beam
-// within 2 beams. 0 when there is none. Sensor frame. Pure.
-double attached_length_m(const VehicleHypothesis& h, const std::vector<Segment>& segments,
-                         const StructureOptions& options);
+struct Attachment {
+  int segment = -1;       // index into the segments; -1: none
+  double length_m = 0.0;  // its length
+};
+
+// The longest segment of `segments` that is not one of `h`'s filtered segments and continues one
+// of them without a gap: its end within attach_gap_m (plus attach_spacing_ratio times the wider
+// beam spacing of the two) of theirs, its end beam within 2 beams. Sensor frame. Pure.
+Attachment attachment(const VehicleHypothesis& h, const std::vector<Segment>& segments,
+                      const StructureOptions& options);
+
+// The length (m) of the surface the attached segment `s` is part of, as the accumulated points
+// of recent scans (this scan's sensor frame) show it: how far its line, continued through them
+// (side_continuation.h: context_line_tolerance_m, max_gap_m), reaches beyond `box`. One scan may
+// show a car-sized piece of a facade (the field of view ends, a nearer object hides the rest);
+// the scans before saw more of it. Pure.
+double attached_in_context_m(const Segment& s, const ContextPoints& context, const OrientedBox& box,
+                             const StructureOptions& options);
 
 }  // namespace parkmap

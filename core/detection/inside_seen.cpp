@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/detection/attached_structure.h"
 #include "core/detection/side_continuation.h"
 
 namespace parkmap {
@@ -59,6 +60,14 @@ void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context
     reject_continued_sides(h, d.segments, options, [&](const Segment& s) {
       return context_continuation_m(s, indexed, outer, options);
     });
+    if (!h.accepted || h.attached_segment < 0 || options.attach_min_length_m <= 0.0) continue;
+    h.attached_m = std::max(
+        h.attached_m, attached_in_context_m(d.segments[static_cast<size_t>(h.attached_segment)],
+                                            indexed, h.box, options));
+    if (h.attached_m >= options.attach_min_length_m) {
+      h.accepted = false;
+      h.reason = RejectReason::kAttached;
+    }
   }
 }
 

@@ -26,8 +26,10 @@ int points_inside(const OrientedBox& box, const ContextPoints& context,
 // The structure checks on accumulated points: rejects accepted hypotheses of `d` with more than
 // max_points_inside such points (RejectReason::kInsideSeen; off when max_points_inside < 0), or
 // a segment whose line the points continue more than side_continuation_m beyond the box scaled
-// by `outer_ratio` (kSideContinues, side_continuation.h; off when side_continuation_m is 0).
-// Records points_inside and side_continuation_m in the accepted ones.
+// by `outer_ratio` (kSideContinues, side_continuation.h; off when side_continuation_m is 0), or
+// whose attached surface (attached_segment) the points make at least attach_min_length_m long
+// (kAttached, attached_structure.h). Records points_inside, side_continuation_m and attached_m
+// in the accepted ones.
 void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
                        double outer_ratio, const StructureOptions& options);
 

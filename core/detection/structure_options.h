@@ -19,8 +19,15 @@ struct StructureOptions {
   // A hypothesis whose segments run on, without a gap (attach_gap_m, within 2 beams), into a
   // segment at least attach_min_length_m long that is not its own is built onto structure: a
   // porch, an annex (0 disables). The gap between two parked cars, or a car and a wall, is wider.
-  double attach_min_length_m = 2.5;
+  // 2.0 m: the campus preset's annex, seen round a corner, shows 2.2 m of the facade before the
+  // field of view ends (2.5 m kept it in the map on seeds 2 and 3; stage-2 recall elsewhere
+  // within 0.003 of 2.5 m's).
+  double attach_min_length_m = 2.0;
   double attach_gap_m = 0.15;
+  // ... plus this many times the beams' spacing on the wider-spaced of the two segments: at a
+  // concave corner the last return before it and the first after it are each up to one spacing
+  // from the corner (campus: the annex's 0.22 m and the porch's 0.16 m at 11 m range, 1 deg).
+  double attach_spacing_ratio = 1.0;
 
   // A seen side whose box edge goes on more than hidden_min_m past the side's end, where the
   // scan turns onto a surface within hidden_gap_m of that end in front of the box, is hidden by
@@ -83,6 +90,9 @@ struct StructureOptions {
           "reject a box whose side runs on without a gap into a segment this long (0 = off)"});
     v("attach_gap_m", attach_gap_m,
       FieldSpec{0.0, 2.0, "m", "attached structure: largest gap between the two segments"});
+    v("attach_spacing_ratio", attach_spacing_ratio,
+      FieldSpec{0.0, 5.0, "",
+                "attached structure: the gap may exceed attach_gap_m by this x the beam spacing"});
     v("hidden_gap_m", hidden_gap_m,
       FieldSpec{0.0, 2.0, "m",
                 "reject a side whose unseen rest is hidden by a surface this close to its end "

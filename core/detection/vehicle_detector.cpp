@@ -24,7 +24,9 @@ void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const B
   });
   if (!h.accepted) return;
   if (structure.attach_min_length_m > 0.0) {
-    h.attached_m = attached_length_m(h, segments, structure);
+    const Attachment a = attachment(h, segments, structure);
+    h.attached_m = a.length_m;
+    h.attached_segment = a.segment;
     if (h.attached_m >= structure.attach_min_length_m) {
       h.accepted = false;
       h.reason = RejectReason::kAttached;

@@ -180,8 +180,9 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   // from scan to scan by the particles' spread.
   const std::optional<Pose2> context_robot = context_pose(odometry);
   if (!context_robot) structure_context_.clear();
-  const bool context_checks =
-      params_.structure.max_points_inside >= 0 || params_.structure.side_continuation_m > 0.0;
+  const bool context_checks = params_.structure.max_points_inside >= 0 ||
+                              params_.structure.side_continuation_m > 0.0 ||
+                              params_.structure.attach_min_length_m > 0.0;
   if (!points && context_robot && !structure_context_.empty() && context_checks &&
       detection->accepted_count() > 0) {
     auto checked = std::make_shared<Detection>(*detection);

@@ -218,6 +218,35 @@ TEST_F(DetectCli, CsvOfTheWholeLogHasTheSeenVehiclesAndMatchesEvalDetect) {
   }
 }
 
+TEST_F(DetectCli, EvalDetectContextScoresTheDetectionsAfterTheChecksOnRecentScans) {
+  // --context runs the structure checks on recent scans (placed by the log's odometry) as
+  // `parkmap run` does; without it, those options change nothing.
+  std::ofstream(path("strict.json"))
+      << R"({"structure": {"max_points_inside": 0, "inside_margin_length_m": 0.0,
+                           "inside_margin_width_m": 0.0}})";
+  auto eval = [&](std::vector<std::string> extra) {
+    Argv argv = {"eval-detect", log(), truth(), "--every", "2", "--json"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    std::string out;
+    EXPECT_EQ(run(argv, &out), kExitOk);
+    return nlohmann::json::parse(out);
+  };
+  const auto bare = eval({});
+  const auto bare_strict = eval({"--params", path("strict.json")});
+  const auto context = eval({"--context"});
+  const auto strict = eval({"--context", "--params", path("strict.json")});
+  EXPECT_FALSE(bare["context"].get<bool>());
+  EXPECT_TRUE(context["context"].get<bool>());
+  EXPECT_EQ(bare_strict["stage2"], bare["stage2"]);
+  for (const auto* j : {&context, &strict}) EXPECT_EQ((*j)["stage1"], bare["stage1"]);
+  const long n = bare["stage2"]["hypotheses"].get<long>();
+  EXPECT_LE(context["stage2"]["hypotheses"].get<long>(), n);
+  // Any point of a recent scan inside a box rejects it: the cars' own far sides, seen before
+  // from the other side, are now inside theirs.
+  EXPECT_LT(strict["stage2"]["hypotheses"].get<long>(),
+            context["stage2"]["hypotheses"].get<long>());
+}
+
 TEST_F(DetectCli, EvalDetectNoiseModelFollowsTheParams) {
   std::string out, doubled;
   ASSERT_EQ(run({"eval-detect", log(), truth(), "--every", "50"}, &out), kExitOk);
