@@ -20,8 +20,8 @@ struct StructureOptions {
   // segment at least attach_min_length_m long that is not its own is built onto structure: a
   // porch, an annex (0 disables). The gap between two parked cars, or a car and a wall, is wider.
   // 2.0 m: the campus preset's annex, seen round a corner, shows 2.2 m of the facade before the
-  // field of view ends (2.5 m kept it in the map on seeds 2 and 3; stage-2 recall elsewhere
-  // within 0.003 of 2.5 m's).
+  // field of view ends (2.5 m kept it in the map on seeds 2 and 3). Stage-2 recall of the other
+  // presets within 0.009 of 2.5 m's (0.003 after the checks on recent scans).
   double attach_min_length_m = 2.0;
   double attach_gap_m = 0.15;
   // ... plus this many times the beams' spacing on the wider-spaced of the two segments: at a

@@ -76,6 +76,8 @@ struct MapRefinement {
   int duplicates_merged = 0;  // vehicles merged into another afterwards (duplicate_vehicles.h)
   // The map rebuilt along the refined path (map_rebuild.h; set by the caller that ran it): the
   // filter's vehicles dropped, the new ones added, the observations that landed on none.
+  // The refinements after the rebuild start from the refined path alone (map_checks.h).
+  bool rebuilt = false;
   int rebuild_dropped = 0;
   int rebuild_added = 0;
   int rebuild_unassociated = 0;

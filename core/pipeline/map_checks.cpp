@@ -21,9 +21,23 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
 
 // The counts of the rebuild (rebuild_from_path) across a refinement run again afterwards.
 void keep_rebuild_counts(const MapRefinement& from, MapRefinement& to) {
+  to.rebuilt = from.rebuilt;
   to.rebuild_dropped = from.rebuild_dropped;
   to.rebuild_added = from.rebuild_added;
   to.rebuild_unassociated = from.rebuild_unassociated;
+}
+
+// The mapping options of a refinement run again on `r`'s result. After the rebuild the path is
+// the refined one and every vehicle was landed from it: the dead-reckoned start is not tried
+// again. From the dead-reckoned path a vehicle starts at the mean of its sightings along it,
+// between the places a drifted path gives it on each lap; the solve kept such vehicles a car
+// length off (the campus preset's seed 1, two cars) or a bay off (the big garage, filter seed 6:
+// precision 0.66, recall 0.42, the path right at 0.08 m), and its cost, within
+// refine_start_margin of the other's, still won.
+MappingOptions rerun_options(const Params& params, const MapRefinement& r) {
+  MappingOptions o = params.mapping;
+  if (r.rebuilt) o.refine_from_odometry = false;
+  return o;
 }
 
 }  // namespace
@@ -72,9 +86,9 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   if (dropped > 0) {
     map.vehicles = std::move(kept);
     const MapRefinement before = r;
-    r = refine_map(steps, poses, kept_initial, params.slam, params.mapping, closures, params.loop,
-                   before.fused_start, priors, measured_lengths(map.vehicles, params.mapping),
-                   before.link_noise_scale);
+    r = refine_map(steps, poses, kept_initial, params.slam, rerun_options(params, before), closures,
+                   params.loop, before.fused_start, priors,
+                   measured_lengths(map.vehicles, params.mapping), before.link_noise_scale);
     // The same steps, start, closures and scale: the motion factors' choice is unchanged.
     if (!r.motion_fused) r.motion_fused = before.motion_fused;
     keep_rebuild_counts(before, r);
@@ -103,9 +117,12 @@ void rebuild_from_path(const RefinementSteps& steps, const Params& params,
     std::vector<Pose2> poses;
     for (const MapVehicle& v : rebuilt.vehicles) poses.push_back(v.pose);
     const MapRefinement before = r;
-    r = refine_map(steps, before.step_poses, poses, params.slam, params.mapping, closures,
-                   params.loop, std::nullopt, priors,
-                   measured_lengths(rebuilt.vehicles, params.mapping), before.link_noise_scale);
+    MappingOptions o = params.mapping;
+    o.refine_from_odometry = false;
+    r = refine_map(steps, before.step_poses, poses, params.slam, o, closures, params.loop,
+                   std::nullopt, priors, measured_lengths(rebuilt.vehicles, params.mapping),
+                   before.link_noise_scale);
+    r.rebuilt = true;
     start = before.step_poses;
     initial = std::move(poses);
     // The filter's vehicles keep their own record (ids, sizes, sightings), at the poses refined.
@@ -136,8 +153,8 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     // factors' choice of start: the dead-reckoned paths are composed from the first pose,
     // which the refinement held fixed unless priors let it move.
     const std::optional<bool> fused = priors.empty() ? before.motion_fused : std::nullopt;
-    r = refine_map(steps, before.step_poses, start, params.slam, params.mapping, closures,
-                   params.loop, fused, priors, measured_lengths(refined, params.mapping),
+    r = refine_map(steps, before.step_poses, start, params.slam, rerun_options(params, before),
+                   closures, params.loop, fused, priors, measured_lengths(refined, params.mapping),
                    before.link_noise_scale);
     r.audited = before.audited;
     r.audit_dropped = before.audit_dropped;

@@ -47,16 +47,18 @@ std::pair<int, bool> near(const Detection& d, const Eigen::Vector2d& at) {
 }
 
 TEST(AttachedStructure, AnAnnexAgainstAFacadeIsAttachedAcrossTheBeamSpacingAtItsCorner) {
-  // A 4.5 m x 2.5 m annex (the campus preset's, against building C) seen from 8-12 m: its west face meets the facade in a concave corner, and the two returns either
-  // side of it are each up to a beam spacing (0.2-0.5 m here, 1 deg) from it, by where the beams
-  // happen to fall: ten beam phases 0.1 deg apart.
+  // A 4.5 m x 2.5 m annex (the campus preset's, against building C) seen from 8-12 m: its west face
+  // meets the facade in a concave corner, and the two returns either side of it are each up to a
+  // beam spacing (0.2-0.5 m here, 1 deg) from it, by where the beams happen to fall: ten beam
+  // phases 0.1 deg apart.
   const Eigen::Vector2d car = on_face(6.24 + 2.25, 2.5 - 0.9);  // a car's box on its near faces
   int accepted_gap_only = 0, accepted = 0, attached = 0;
   for (int phase = 0; phase < 10; ++phase) {
     const double start = -kPi / 2 + phase * 0.1 * kPi / 180.0;
     const LaserScan scan = test::ray_cast(face_with_box(0.0, 2.5), 181, start, kPi, 30.0, 0.005);
     accepted_gap_only += near(detector(0.0).detect(scan), car).first;
-    const auto [a, named] = near(detector(StructureOptions{}.attach_spacing_ratio).detect(scan), car);
+    const auto [a, named] =
+        near(detector(StructureOptions{}.attach_spacing_ratio).detect(scan), car);
     accepted += a;
     attached += named;
   }
@@ -112,7 +114,8 @@ TEST(AttachedStructure, TheRecentScansShowHowLongTheAttachedSurfaceIs) {
   const StructureOptions o;
   EXPECT_NEAR(attached_in_context_m(seen, ContextPoints(points), box, o), 6.0, 0.15);
   // Without them, or with a gap in them wider than max_gap_m, it is as long as this scan shows.
-  EXPECT_NEAR(attached_in_context_m(seen, ContextPoints(std::vector<Eigen::Vector2d>{}), box, o), 1.5, 1e-9);
+  EXPECT_NEAR(attached_in_context_m(seen, ContextPoints(std::vector<Eigen::Vector2d>{}), box, o),
+              1.5, 1e-9);
   std::erase_if(points, [](const Eigen::Vector2d& p) { return p.x() < 0.0 && p.x() > -0.5; });
   EXPECT_NEAR(attached_in_context_m(seen, ContextPoints(points), box, o), 2.0, 0.15);
 }
