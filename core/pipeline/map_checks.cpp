@@ -27,9 +27,9 @@ void keep_rebuild_counts(const MapRefinement& from, MapRefinement& to) {
   to.rebuild_unassociated = from.rebuild_unassociated;
 }
 
-// The mapping options of a refinement run again on `r`'s result. After the rebuild the path is
-// the refined one and every vehicle was landed from it: the dead-reckoned start is not tried
-// again. From the dead-reckoned path a vehicle starts at the mean of its sightings along it,
+}  // namespace
+
+// From the dead-reckoned path a vehicle starts at the mean of its sightings along it,
 // between the places a drifted path gives it on each lap; the solve kept such vehicles a car
 // length off (the campus preset's seed 1, two cars) or a bay off (the big garage, filter seed 6:
 // precision 0.66, recall 0.42, the path right at 0.08 m), and its cost, within
@@ -39,8 +39,6 @@ MappingOptions rerun_options(const Params& params, const MapRefinement& r) {
   if (r.rebuilt) o.refine_from_odometry = false;
   return o;
 }
-
-}  // namespace
 
 // The map vehicles' lengths for the refinement's re-centring: the vans' (a measured length of
 // at least kVanMinMeasuredLength_m), 0 for the others and with mapping.refine_recentre off. A

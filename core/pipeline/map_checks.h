@@ -29,11 +29,18 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
                const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
                const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r);
 
+// The mapping options of a refinement run again on `r`'s result (the audit, the duplicate
+// merge): params.mapping, but after the rebuild (r.rebuilt) the path is the refined one and every
+// vehicle was landed from it, so the dead-reckoned start (refine_from_odometry) is not tried
+// again.
+MappingOptions rerun_options(const Params& params, const MapRefinement& r);
+
 // The map rebuilt from the observations along the refined path of `r` (map_rebuild.h): `map`'s
 // vehicles no observation lands on are dropped, the new ones added, and `r` refined again from
 // its own path with them. `start` and `initial` (the audit's start: the filter's path and the
 // vehicles' initial poses) become that refinement's start, `r`'s path and the rebuilt vehicles'
-// poses, where the vehicles changed. Fills r.rebuild_*.
+// poses, where the vehicles changed; that refinement starts from `r`'s path alone (not from the
+// dead-reckoned one) and sets r.rebuilt. Fills r.rebuild_*.
 void rebuild_from_path(const RefinementSteps& steps, const Params& params,
                        const std::vector<LoopClosure>& closures,
                        const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r,
