@@ -22,7 +22,6 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/detection/detection_eval.h"
-#include "core/detection/inside_seen.h"
 #include "core/detection/vehicle_detector.h"
 #include "core/io/log_open.h"
 #include "core/io/params_json.h"
@@ -181,10 +180,8 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
       const std::optional<Pose2> at =
           r->odometry && previous_odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
       if (!at) recent.clear();
-      if (at && !recent.empty() && d.accepted_count() > 0) {
-        reject_by_context(d, recent.points_around(*at * r->scan.sensor_in_robot),
-                          params.gating.outer_ratio, params.structure);
-      }
+      if (at && recent.applies_to(d))
+        recent.check(d, *at * r->scan.sensor_in_robot, params.gating.outer_ratio);
       if (at) recent.add(r->scan, *at * r->scan.sensor_in_robot);
       previous_odometry = r->odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
     }

@@ -40,6 +40,12 @@ Attachment attachment(const VehicleHypothesis& h, const std::vector<Segment>& se
   return longest;
 }
 
+void reject_attached(VehicleHypothesis& h, const StructureOptions& options) {
+  if (options.attach_min_length_m <= 0.0 || h.attached_m < options.attach_min_length_m) return;
+  h.accepted = false;
+  h.reason = RejectReason::kAttached;
+}
+
 double attached_in_context_m(const Segment& s, const ContextPoints& context, const OrientedBox& box,
                              const StructureOptions& options) {
   // The attached surface starts at the box's edge and leads away from it: its reach beyond the

@@ -22,6 +22,10 @@ struct Attachment {
 Attachment attachment(const VehicleHypothesis& h, const std::vector<Segment>& segments,
                       const StructureOptions& options);
 
+// Rejects `h` as attached to structure (RejectReason::kAttached) when h.attached_m is at least
+// attach_min_length_m (> 0).
+void reject_attached(VehicleHypothesis& h, const StructureOptions& options);
+
 // The length (m) of the surface the attached segment `s` is part of, as the accumulated points
 // of recent scans (this scan's sensor frame) show it: how far its line, continued through them
 // (side_continuation.h: context_line_tolerance_m, max_gap_m), reaches beyond `box`. One scan may

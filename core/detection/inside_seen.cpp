@@ -64,10 +64,7 @@ void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context
     h.attached_m = std::max(
         h.attached_m, attached_in_context_m(d.segments[static_cast<size_t>(h.attached_segment)],
                                             indexed, h.box, options));
-    if (h.attached_m >= options.attach_min_length_m) {
-      h.accepted = false;
-      h.reason = RejectReason::kAttached;
-    }
+    reject_attached(h, options);
   }
 }
 

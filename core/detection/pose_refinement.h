@@ -16,8 +16,7 @@ namespace parkmap {
 
 // Returns the refined box of `h` (whose box and filtered pieces/segments are set):
 //  - axis: the length-weighted mean direction of the pieces within axis_tolerance_deg of the
-//    axis or its
-//    normal (short-side pieces turned by 90 deg);
+//    axis or its normal (short-side pieces turned by 90 deg);
 //  - along the axis, from the seen short side: the extent of the long-side pieces when the long
 //    side's far end is a true end (the first valid beam beyond it, within 2 beams, returns from at
 //    least end_jump_m farther and off the segment's line by more than end_line_tolerance_m: a

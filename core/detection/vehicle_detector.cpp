@@ -27,11 +27,8 @@ void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const B
     const Attachment a = attachment(h, segments, structure);
     h.attached_m = a.length_m;
     h.attached_segment = a.segment;
-    if (h.attached_m >= structure.attach_min_length_m) {
-      h.accepted = false;
-      h.reason = RejectReason::kAttached;
-      return;
-    }
+    reject_attached(h, structure);
+    if (!h.accepted) return;
   }
   reject_hidden_ends(h, segments, scan, beams, structure);
 }

@@ -114,12 +114,11 @@ void rebuild_from_path(const RefinementSteps& steps, const Params& params,
   if (rebuilt.dropped > 0 || rebuilt.added > 0) {
     std::vector<Pose2> poses;
     for (const MapVehicle& v : rebuilt.vehicles) poses.push_back(v.pose);
-    const MapRefinement before = r;
-    MappingOptions o = params.mapping;
-    o.refine_from_odometry = false;
-    r = refine_map(steps, before.step_poses, poses, params.slam, o, closures, params.loop,
-                   std::nullopt, priors, measured_lengths(rebuilt.vehicles, params.mapping),
-                   before.link_noise_scale);
+    MapRefinement before = r;
+    before.rebuilt = true;
+    r = refine_map(steps, before.step_poses, poses, params.slam, rerun_options(params, before),
+                   closures, params.loop, std::nullopt, priors,
+                   measured_lengths(rebuilt.vehicles, params.mapping), before.link_noise_scale);
     r.rebuilt = true;
     start = before.step_poses;
     initial = std::move(poses);

@@ -29,10 +29,10 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
                const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
                const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r);
 
-// The mapping options of a refinement run again on `r`'s result (the audit, the duplicate
-// merge): params.mapping, but after the rebuild (r.rebuilt) the path is the refined one and every
-// vehicle was landed from it, so the dead-reckoned start (refine_from_odometry) is not tried
-// again.
+// The mapping options of a refinement run again on `r`'s result (the rebuild, the audit, the
+// duplicate merge): params.mapping, but after the rebuild (r.rebuilt) the path is the refined one
+// and every vehicle was landed from it, so the dead-reckoned start (refine_from_odometry) is not
+// tried again.
 MappingOptions rerun_options(const Params& params, const MapRefinement& r);
 
 // The map rebuilt from the observations along the refined path of `r` (map_rebuild.h): `map`'s

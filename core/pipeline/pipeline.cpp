@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/detection/inside_seen.h"
 #include "core/mapping/map_builder.h"
 #include "core/mapping/map_refinement.h"
 #include "core/mapping/tree_map.h"
@@ -180,15 +179,10 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   // from scan to scan by the particles' spread.
   const std::optional<Pose2> context_robot = context_pose(odometry);
   if (!context_robot) structure_context_.clear();
-  const bool context_checks = params_.structure.max_points_inside >= 0 ||
-                              params_.structure.side_continuation_m > 0.0 ||
-                              params_.structure.attach_min_length_m > 0.0;
-  if (!points && context_robot && !structure_context_.empty() && context_checks &&
-      detection->accepted_count() > 0) {
+  if (!points && context_robot && structure_context_.applies_to(*detection)) {
     auto checked = std::make_shared<Detection>(*detection);
-    reject_by_context(*checked,
-                      structure_context_.points_around(*context_robot * scan.sensor_in_robot),
-                      params_.gating.outer_ratio, params_.structure);
+    structure_context_.check(*checked, *context_robot * scan.sensor_in_robot,
+                             params_.gating.outer_ratio);
     detection = std::move(checked);
   }
   if (!points) {

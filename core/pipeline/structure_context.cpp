@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/detection/inside_seen.h"
 #include "core/geometry/angle.h"
 
 namespace parkmap {
@@ -40,6 +41,16 @@ std::vector<Eigen::Vector2d> StructureContext::points_around(const Pose2& sensor
     }
   }
   return out;
+}
+
+bool StructureContext::applies_to(const Detection& d) const {
+  const bool checks = options_.max_points_inside >= 0 || options_.side_continuation_m > 0.0 ||
+                      options_.attach_min_length_m > 0.0;
+  return checks && !scans_.empty() && d.accepted_count() > 0;
+}
+
+void StructureContext::check(Detection& d, const Pose2& sensor_pose, double outer_ratio) const {
+  reject_by_context(d, points_around(sensor_pose), outer_ratio, options_);
 }
 
 }  // namespace parkmap

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "core/detection/detection.h"
 #include "core/detection/structure_options.h"
 #include "core/geometry/pose2.h"
 #include "core/scan/laser_scan.h"
@@ -27,6 +28,14 @@ class StructureContext {
   // The kept returns in the frame of a sensor at `sensor_pose` (world), those within
   // context_radius_m of it.
   std::vector<Eigen::Vector2d> points_around(const Pose2& sensor_pose) const;
+
+  // Whether check() would test any of `d`'s hypotheses: some are accepted, scans are kept and
+  // one of the accumulated checks is on (structure.max_points_inside, side_continuation_m,
+  // attach_min_length_m).
+  bool applies_to(const Detection& d) const;
+  // The structure checks on the kept returns (reject_by_context, inside_seen.h) for `d`, a scan
+  // whose sensor is at `sensor_pose` (world); `outer_ratio`: gating.outer_ratio.
+  void check(Detection& d, const Pose2& sensor_pose, double outer_ratio) const;
 
   bool empty() const { return scans_.empty(); }
   void clear() { scans_.clear(); }
