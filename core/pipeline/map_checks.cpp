@@ -19,8 +19,10 @@ std::vector<AuditScan> audit_scans(const RefinementSteps& steps,
   return scans;
 }
 
-// The counts of the rebuild (rebuild_from_path) across a refinement run again afterwards.
-void keep_rebuild_counts(const MapRefinement& from, MapRefinement& to) {
+// The counts of the audit and the rebuild across a refinement run again afterwards.
+void keep_counts(const MapRefinement& from, MapRefinement& to) {
+  to.audited = from.audited;
+  to.audit_dropped = from.audit_dropped;
   to.rebuilt = from.rebuilt;
   to.rebuild_dropped = from.rebuild_dropped;
   to.rebuild_added = from.rebuild_added;
@@ -59,13 +61,11 @@ bool audits(const Params& p) {
   return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
 }
 
-// The map-level audit (map_audit.h) with the refined path `r`: the vehicles it drops were
-// structure, whose observations bent the path, so the refinement runs again without them (from
-// the same start as `r`: the filter's `poses` and the vehicles' `initial` poses).
-void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
-               const std::vector<Pose2>& initial, const std::vector<LoopClosure>& closures,
-               const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
-  if (map.vehicles.empty()) return;
+// The map-level audit's verdicts (map_audit.h) at the refined path and poses of `r`: the
+// vehicles it drops go from `map`, `r`'s vehicles and `initial` alike.
+int drop_audited(const RefinementSteps& steps, const Params& params, std::vector<Pose2>& initial,
+                 VehicleMap& map, MapRefinement& r) {
+  if (map.vehicles.empty()) return 0;
   const std::vector<AuditScan> scans = audit_scans(steps, r.step_poses, map.trajectory);
   std::vector<AuditedVehicle> boxes;
   for (size_t j = 0; j < map.vehicles.size(); ++j) {
@@ -74,25 +74,36 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
   }
   const std::vector<VehicleAudit> audit = audit_vehicles(boxes, scans, params.structure);
   std::vector<MapVehicle> kept;
-  std::vector<Pose2> kept_initial;
+  std::vector<Pose2> kept_poses, kept_initial;
   for (size_t j = 0; j < audit.size(); ++j) {
     if (!audit[j].keep) continue;
     kept.push_back(map.vehicles[j]);
+    kept_poses.push_back(r.vehicles[j]);
     kept_initial.push_back(initial[j]);
   }
   const int dropped = static_cast<int>(map.vehicles.size() - kept.size());
-  if (dropped > 0) {
-    map.vehicles = std::move(kept);
-    const MapRefinement before = r;
-    r = refine_map(steps, poses, kept_initial, params.slam, rerun_options(params, before), closures,
-                   params.loop, before.fused_start, priors,
-                   measured_lengths(map.vehicles, params.mapping), before.link_noise_scale);
-    // The same steps, start, closures and scale: the motion factors' choice is unchanged.
-    if (!r.motion_fused) r.motion_fused = before.motion_fused;
-    keep_rebuild_counts(before, r);
-  }
-  r.audited = static_cast<int>(audit.size());
-  r.audit_dropped = dropped;
+  if (r.audited == 0) r.audited = static_cast<int>(audit.size());
+  r.audit_dropped += dropped;
+  map.vehicles = std::move(kept);
+  r.vehicles = std::move(kept_poses);
+  initial = std::move(kept_initial);
+  return dropped;
+}
+
+// The map-level audit (map_audit.h) with the refined path `r`: the vehicles it drops were
+// structure, whose observations bent the path, so the refinement runs again without them (from
+// the same start as `r`: the filter's `poses` and the vehicles' `initial` poses).
+void audit_map(const RefinementSteps& steps, const Params& params, const std::vector<Pose2>& poses,
+               std::vector<Pose2> initial, const std::vector<LoopClosure>& closures,
+               const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r) {
+  if (drop_audited(steps, params, initial, map, r) == 0) return;
+  const MapRefinement before = r;
+  r = refine_map(steps, poses, initial, params.slam, rerun_options(params, before), closures,
+                 params.loop, before.fused_start, priors,
+                 measured_lengths(map.vehicles, params.mapping), before.link_noise_scale);
+  // The same steps, start, closures and scale: the motion factors' choice is unchanged.
+  if (!r.motion_fused) r.motion_fused = before.motion_fused;
+  keep_counts(before, r);
 }
 
 // The map rebuilt along the refined path (map_rebuild.h). The refinement runs again from its
@@ -101,7 +112,7 @@ void audit_map(const RefinementSteps& steps, const Params& params, const std::ve
 void rebuild_from_path(const RefinementSteps& steps, const Params& params,
                        const std::vector<LoopClosure>& closures,
                        const std::vector<PosePrior>& priors, VehicleMap& map, MapRefinement& r,
-                       std::vector<Pose2>& start, std::vector<Pose2>& initial) {
+                       std::vector<Pose2>& start, std::vector<Pose2>& initial, bool changed) {
   if (r.step_poses.size() != steps.size()) return;
   std::vector<MapVehicle> refined = map.vehicles;
   for (size_t j = 0; j < refined.size(); ++j) refined[j].pose = r.vehicles[j];
@@ -111,7 +122,7 @@ void rebuild_from_path(const RefinementSteps& steps, const Params& params,
   const MapRebuild rebuilt =
       rebuild_map(steps, r.step_poses, times, refined, measured_lengths(refined, params.mapping),
                   params.mapping, params.vehicle);
-  if (rebuilt.dropped > 0 || rebuilt.added > 0) {
+  if (changed || rebuilt.dropped > 0 || rebuilt.added > 0) {
     std::vector<Pose2> poses;
     for (const MapVehicle& v : rebuilt.vehicles) poses.push_back(v.pose);
     MapRefinement before = r;
@@ -119,7 +130,7 @@ void rebuild_from_path(const RefinementSteps& steps, const Params& params,
     r = refine_map(steps, before.step_poses, poses, params.slam, rerun_options(params, before),
                    closures, params.loop, std::nullopt, priors,
                    measured_lengths(rebuilt.vehicles, params.mapping), before.link_noise_scale);
-    r.rebuilt = true;
+    keep_counts(before, r);
     start = before.step_poses;
     initial = std::move(poses);
     // The filter's vehicles keep their own record (ids, sizes, sightings), at the poses refined.
@@ -153,9 +164,7 @@ void merge_duplicates(const RefinementSteps& steps, const Params& params,
     r = refine_map(steps, before.step_poses, start, params.slam, rerun_options(params, before),
                    closures, params.loop, fused, priors, measured_lengths(refined, params.mapping),
                    before.link_noise_scale);
-    r.audited = before.audited;
-    r.audit_dropped = before.audit_dropped;
-    keep_rebuild_counts(before, r);
+    keep_counts(before, r);
     map.vehicles = std::move(refined);
   }
   r.duplicates_merged = merged;

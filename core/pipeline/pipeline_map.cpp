@@ -184,8 +184,16 @@ MapRefinement Pipeline::refine(VehicleMap& map) const {
   MapRefinement r =
       refine_map(steps_, start, vehicles, params_.slam, params_.mapping, closures, params_.loop,
                  fused_start, priors, measured_lengths(map.vehicles, params_.mapping));
-  if (params_.mapping.rebuild_from_path)
-    rebuild_from_path(steps_, params_, closures, priors, map, r, start, vehicles);
+  if (params_.mapping.rebuild_from_path) {
+    // The audit first drops what the refined path shows the filter's map got wrong (copies of
+    // cars a bay along, a box off along its axis from a car's place), so that the rebuild lands
+    // their observations on new vehicles where the cars are; the audit below checks those.
+    // Audited only after the rebuild, such a box kept its car's observations and was dropped
+    // afterwards, the car with it (the big garage, filter seed 6: a box 1.5 m from a car's place
+    // along its axis; recall 0.83). The refinement runs once, in the rebuild, for both.
+    const bool dropped = audits(params_) && drop_audited(steps_, params_, vehicles, map, r) > 0;
+    rebuild_from_path(steps_, params_, closures, priors, map, r, start, vehicles, dropped);
+  }
   if (audits(params_)) audit_map(steps_, params_, start, vehicles, closures, priors, map, r);
   if (params_.mapping.refine_duplicate_overlap >= 0.0)
     merge_duplicates(steps_, params_, closures, priors, map, r);
