@@ -31,6 +31,14 @@ struct GatingOptions {
   // seeds 1-3 stage-2 precision 0.969 / 0.979 / 0.967 -> 0.979 / 0.982 / 0.973, garage-2 0.973
   // -> 0.978, herringbone-vans -0.002 to -0.005, the other presets within +-0.004.
   double axis_tolerance_deg = 20.0;
+  // A kept piece is a long side within this of the axis and an end within this of the normal;
+  // a piece between the two is neither, so a box needs a piece of each (one_side_only,
+  // vehicle_support.h). 45 deg: every piece is one or the other (the paper). A building's
+  // chamfered corner (45 deg) and the facade beyond it passed as a car's L at 45 deg (campus
+  // seed 1); at 30 deg: campus stage-2 precision 0.967 / 0.939 / 0.961 -> 0.974 / 0.942 /
+  // 0.969, recall within 0.001, the other presets within +-0.001; campus/1 map precision
+  // 0.923 -> 1.000; lap study recall 0.967 -> 0.969.
+  double side_tolerance_deg = 30.0;
   double end_jump_m = 0.3;  // a segment ends truly when the next beam is this much farther
   double end_line_tolerance_m = 0.15;  // ... and off the segment's line by more than this
   double corner_allowance_m = 0.15;    // added to a measured side for its rounded corner
@@ -93,6 +101,10 @@ struct GatingOptions {
                 "refine accepted poses from the segments (sizes where the sides' ends are seen)"});
     v("axis_tolerance_deg", axis_tolerance_deg,
       FieldSpec{1.0, 45.0, "deg", "pieces this close to the axis or its normal refine the axis"});
+    v("side_tolerance_deg", side_tolerance_deg,
+      FieldSpec{
+          1.0, 45.0, "deg",
+          "a piece this close to the axis is a long side, to its normal an end (else neither)"});
     v("end_jump_m", end_jump_m,
       FieldSpec{0.0, 5.0, "m",
                 "range jump beyond a segment's end that marks the end of the surface"});

@@ -19,12 +19,15 @@ double vehicle_support(const std::vector<Segment>& pieces, const VehicleModelOpt
   return sum / (vehicle.length_m * vehicle.width_m);
 }
 
-bool one_side_only(const std::vector<Segment>& pieces, double axis_rad) {
+bool one_side_only(const std::vector<Segment>& pieces, double axis_rad, double tolerance_rad) {
   bool along = false, across = false;
   for (const auto& p : pieces) {
-    const bool is_along = std::abs(axis_diff(p.angle(), axis_rad)) < 0.25 * kPi;
+    const double d = std::abs(axis_diff(p.angle(), axis_rad));
+    const bool is_along = d < tolerance_rad;
+    // From pi/4 on every piece is one side or the other: the paper's split, tie included.
+    const bool is_across = tolerance_rad >= 0.25 * kPi ? !is_along : d > 0.5 * kPi - tolerance_rad;
     along = along || is_along;
-    across = across || !is_along;
+    across = across || is_across;
   }
   return !(along && across);
 }
@@ -41,7 +44,8 @@ void gate_hypothesis(VehicleHypothesis& h, const LaserScan& scan,
   h.support = vehicle_support(h.filtered_pieces, vehicle);
   if (h.filtered_pieces.empty()) {
     h.reason = RejectReason::kNoSegmentsBetweenBoxes;
-  } else if (one_side_only(h.filtered_pieces, h.box.pose.theta)) {
+  } else if (one_side_only(h.filtered_pieces, h.box.pose.theta,
+                           deg2rad(options.side_tolerance_deg))) {
     h.reason = RejectReason::kOneSideOnly;
   } else if (!(h.support > options.support_threshold)) {
     h.reason = RejectReason::kSupportBelowThreshold;

@@ -5,6 +5,7 @@
 #include "core/detection/detection.h"
 #include "core/detection/gating_options.h"
 #include "core/detection/vehicle_model_options.h"
+#include "core/geometry/angle.h"
 #include "core/geometry/segment.h"
 #include "core/scan/laser_scan.h"
 
@@ -16,9 +17,11 @@ namespace parkmap {
 // the ideal L-shaped view scores 1. Pure function.
 double vehicle_support(const std::vector<Segment>& pieces, const VehicleModelOptions& vehicle);
 
-// Whether the pieces cover one side kind only: every piece is within 45 degrees of the same axis
-// (the vehicle's long axis `axis_rad`, or its normal). True for no pieces.
-bool one_side_only(const std::vector<Segment>& pieces, double axis_rad);
+// Whether the pieces cover one side kind only: no piece within `tolerance_rad` of the vehicle's
+// long axis `axis_rad`, or none within it of the normal (pieces between the two are neither
+// side). At pi/4 every piece is one or the other, as the paper's two sides. True for no pieces.
+bool one_side_only(const std::vector<Segment>& pieces, double axis_rad,
+                   double tolerance_rad = 0.25 * kPi);
 
 // Stage 2 on one hypothesis whose `box` and `score` are set: fills the inner and outer boxes
 // (3.2), the filtered segments and pieces, the support, the accepted flag and the reason. The

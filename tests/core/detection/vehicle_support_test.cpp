@@ -33,6 +33,17 @@ TEST(OneSideOnly, ByNearestAxis) {
   EXPECT_TRUE(one_side_only({}, 0.0));
 }
 
+TEST(OneSideOnly, APieceHalfwayBetweenTheSidesIsNeither) {
+  // A 4.1 m chamfer along the axis and a 0.5 m facade stub at 45 deg to it (campus seed 1's
+  // building corner): the paper's split makes the stub an end, the default tolerance neither.
+  const std::vector<Segment> corner{seg(0, 0, 4.1, 0), seg(0, 0, -0.35, 0.35)};
+  EXPECT_FALSE(one_side_only(corner, 0.0, 0.25 * kPi));
+  EXPECT_TRUE(one_side_only(corner, 0.0, deg2rad(GatingOptions{}.side_tolerance_deg)));
+  // A car's end 20 deg off the normal (a histogram cell off) is still an end.
+  const std::vector<Segment> car{seg(0, 0, 4.1, 0), seg(0, 0, -0.6, 1.65)};
+  EXPECT_FALSE(one_side_only(car, 0.0, deg2rad(GatingOptions{}.side_tolerance_deg)));
+}
+
 VehicleHypothesis hypothesis_at(const Pose2& pose) {
   VehicleHypothesis h;
   h.box = OrientedBox{pose, 4.5, 1.8};
