@@ -68,6 +68,22 @@ struct StructureOptions {
   // odometry a 120 s window kept 6 such walls (ATE 0.35 m against 0.20 m with the whole run),
   // and dropped 1 car fewer.
   double map_audit_window_s = -1.0;
+  // ... and a vehicle is a compact object with free space beside it (core/mapping/map_audit.h):
+  // of the four flanks just outside its box (beyond each end, beside each long side:
+  // map_flank_gap_m out from the box, map_flank_depth_m deep), fewer than map_min_free_flanks
+  // free drop it. A flank is free when at least map_flank_min_rays rays cross it over at least
+  // map_flank_min_ray_m each, and at least map_flank_min_fraction as many as cross its most
+  // crossed flank: the rays through a window or an open door behind a wall are a few percent
+  // of those before it. A wall's face taken for a car's side puts the box behind the wall, where
+  // only the flank facing the robot was ever seen (freiburg-079 with its own poses as odometry:
+  // all 6 map vehicles, each behind the outer wall, the second flank crossed by 0.6-46 % of the
+  // first's rays; 630 cars of the simulated presets: 7.1 % and more). 0 = off.
+  int map_min_free_flanks = 2;
+  double map_flank_gap_m = 0.15;
+  double map_flank_depth_m = 0.6;
+  int map_flank_min_rays = 3;
+  double map_flank_min_ray_m = 0.25;
+  double map_flank_min_fraction = 0.04;
 
   template <class V>
   void visit(V& v) {
@@ -128,6 +144,21 @@ struct StructureOptions {
     v("map_audit_window_s", map_audit_window_s,
       FieldSpec{-1.0, 1e6, "s",
                 "map audit: scans this long before or after the vehicle was seen (-1 = all)"});
+    v("map_min_free_flanks", map_min_free_flanks,
+      FieldSpec{
+          0, 4, "",
+          "map audit: flanks of a vehicle (ends, long sides) that rays must cross (0 = off)"});
+    v("map_flank_gap_m", map_flank_gap_m,
+      FieldSpec{0.0, 2.0, "m", "map audit: a flank starts this far outside the vehicle's box"});
+    v("map_flank_depth_m", map_flank_depth_m,
+      FieldSpec{0.05, 5.0, "m", "map audit: a flank reaches this far beyond its start"});
+    v("map_flank_min_rays", map_flank_min_rays,
+      FieldSpec{1, 10000, "", "map audit: rays across a flank for it to be free"});
+    v("map_flank_min_ray_m", map_flank_min_ray_m,
+      FieldSpec{0.0, 5.0, "m", "map audit: a ray crosses a flank over at least this length"});
+    v("map_flank_min_fraction", map_flank_min_fraction,
+      FieldSpec{0.0, 1.0, "",
+                "map audit: a free flank has this fraction of the most crossed flank's rays"});
   }
 };
 

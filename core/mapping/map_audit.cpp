@@ -28,7 +28,43 @@ bool segment_crosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
   return true;
 }
 
+// The length of the segment a-b (box frame) within the axis-aligned rectangle |x| <= hl,
+// |y| <= hw (Liang-Barsky clipping); 0 when it misses.
+double clipped_length(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hl, double hw) {
+  double t0 = 0.0, t1 = 1.0;
+  const Eigen::Vector2d d = b - a;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() + hl, hl - a.x(), a.y() + hw, hw - a.y()};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return 0.0;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return 0.0;
+  }
+  return (t1 - t0) * d.norm();
+}
+
 }  // namespace
+
+OrientedBox audit_flank(const OrientedBox& box, Flank flank, const StructureOptions& s) {
+  const double hl = 0.5 * box.length_m, hw = 0.5 * box.width_m;
+  const double g = s.map_flank_gap_m, d = s.map_flank_depth_m;
+  const bool end = flank == Flank::kFront || flank == Flank::kRear;
+  const double sign = (flank == Flank::kFront || flank == Flank::kLeft) ? 1.0 : -1.0;
+  // Offset of the flank's centre from the box's, and its extent, in the box frame.
+  const Eigen::Vector2d offset = end ? Eigen::Vector2d(sign * (hl + g + 0.5 * d), 0.0)
+                                     : Eigen::Vector2d(0.0, sign * (hw + g + 0.5 * d));
+  const double along = end ? d : std::max(0.1, 2.0 * (hl - g));
+  const double across = end ? std::max(0.1, 2.0 * (hw - g)) : d;
+  const Eigen::Vector2d centre = box.pose.transform(offset);
+  return {Pose2(centre.x(), centre.y(), box.pose.theta), along, across};
+}
 
 OrientedBox audit_core(const OrientedBox& box, const StructureOptions& s) {
   return {box.pose, box.length_m * s.map_core_length_ratio, box.width_m * s.map_core_width_ratio};
@@ -38,10 +74,17 @@ std::vector<VehicleAudit> audit_vehicles(const std::vector<AuditedVehicle>& vehi
                                          const std::vector<AuditScan>& scans,
                                          const StructureOptions& s) {
   std::vector<VehicleAudit> out(vehicles.size());
-  if (s.map_max_rays_through < 0 && s.map_max_points_inside < 0) return out;
+  if (s.map_max_rays_through < 0 && s.map_max_points_inside < 0 && s.map_min_free_flanks <= 0)
+    return out;
+  const bool flanks = s.map_min_free_flanks > 0;
   std::vector<OrientedBox> cores;
+  std::vector<std::array<OrientedBox, 4>> sides;
   cores.reserve(vehicles.size());
-  for (const AuditedVehicle& v : vehicles) cores.push_back(audit_core(v.box, s));
+  for (const AuditedVehicle& v : vehicles) {
+    cores.push_back(audit_core(v.box, s));
+    sides.push_back({audit_flank(v.box, Flank::kFront, s), audit_flank(v.box, Flank::kRear, s),
+                     audit_flank(v.box, Flank::kLeft, s), audit_flank(v.box, Flank::kRight, s)});
+  }
   const double window = s.map_audit_window_s;
   auto in_window = [&](const AuditedVehicle& v, double t) {
     return window < 0.0 || (t >= v.first_seen_s - window && t <= v.last_seen_s + window);
@@ -72,12 +115,26 @@ std::vector<VehicleAudit> audit_vehicles(const std::vector<AuditedVehicle>& vehi
           ++out[j].points_inside;
         else if (segment_crosses(a, b, hl, hw))
           ++out[j].rays_through;
+        if (!flanks) continue;
+        for (size_t f = 0; f < 4; ++f) {
+          const OrientedBox& fl = sides[j][f];
+          if (clipped_length(fl.pose.inverse_transform(sensor), fl.pose.inverse_transform(w),
+                             0.5 * fl.length_m, 0.5 * fl.width_m) >= s.map_flank_min_ray_m)
+            ++out[j].flank_rays[f];
+        }
       }
     }
   }
   for (VehicleAudit& a : out) {
+    const int most = *std::max_element(a.flank_rays.begin(), a.flank_rays.end());
+    const double need =
+        std::max(static_cast<double>(s.map_flank_min_rays), s.map_flank_min_fraction * most);
+    for (int n : a.flank_rays) a.free_flanks += n >= need ? 1 : 0;
+    // No flank free at all is no evidence (a vehicle seen only from beyond the audit's range).
+    const bool walled_in = flanks && a.free_flanks > 0 && a.free_flanks < s.map_min_free_flanks;
     a.keep = !(s.map_max_rays_through >= 0 && a.rays_through > s.map_max_rays_through) &&
-             !(s.map_max_points_inside >= 0 && a.points_inside > s.map_max_points_inside);
+             !(s.map_max_points_inside >= 0 && a.points_inside > s.map_max_points_inside) &&
+             !walled_in;
   }
   return out;
 }

@@ -103,19 +103,31 @@ MapRefinement refine_map(const RefinementSteps& steps, const std::vector<Pose2>&
   const double given_scale = measures_links && link_noise_scale ? *link_noise_scale : 0.0;
   if (initial_vehicles.empty()) {
     // Nothing but the motion factors: without scan links and closures their solution is the
-    // dead-reckoned path.
-    if (options.refine_from_odometry) {
-      bool fused = false;
-      const auto p = solve_motion_only(steps, initial_poses, slam, options, closures, loop, priors,
-                                       &fused, given_scale);
-      out.fused_start = fused;
-      out.motion_fused = fused;
-      out.link_noise_scale = p->link_scale();
-      out.step_poses = p->poses();
-      out.closures = p->closures();
-      out.closures_dropped = p->closures_dropped();
-      out.started_from_odometry = true;
+    // dead-reckoned path. Solved whether or not refine_from_odometry asks for the dead-reckoned
+    // start: a map whose vehicles the audit dropped (a rerun, which starts from the path they
+    // bent) gets the path of a map that never had them. On freiburg-079 with its own poses as
+    // odometry, all its vehicles walls: the bent path kept, 0.156 m ATE; solved, 0.099 m.
+    bool fused = false;
+    std::unique_ptr<RefinementProblem> p = solve_motion_only(
+        steps, initial_poses, slam, options, closures, loop, priors, &fused, given_scale);
+    out.started_from_odometry = true;
+    if (!options.refine_from_odometry) {
+      // The given path as a third start, kept where it ends cheaper.
+      auto q = std::make_unique<RefinementProblem>(steps, slam, options, initial_poses,
+                                                   std::vector<Pose2>{}, closures, loop, priors);
+      q->set_link_scale(p->link_scale());
+      q->solve();
+      if (q->current_cost() < p->current_cost()) {
+        p = std::move(q);
+        out.started_from_odometry = false;
+      }
     }
+    out.fused_start = fused;
+    out.motion_fused = fused;
+    out.link_noise_scale = p->link_scale();
+    out.step_poses = p->poses();
+    out.closures = p->closures();
+    out.closures_dropped = p->closures_dropped();
     return out;
   }
   // The second start: the dead-reckoned path whose motion-only solution won

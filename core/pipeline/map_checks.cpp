@@ -56,9 +56,10 @@ std::vector<double> measured_lengths(const std::vector<MapVehicle>& vehicles,
   return out;
 }
 
-// Whether the map-level audit (map_audit.h) runs at the end.
+// Whether the map-level audit (map_audit.h) runs at the end: any of its tests on.
 bool audits(const Params& p) {
-  return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0;
+  return p.structure.map_max_rays_through >= 0 || p.structure.map_max_points_inside >= 0 ||
+         p.structure.map_min_free_flanks > 0;
 }
 
 // The map-level audit's verdicts (map_audit.h) at the refined path and poses of `r`: the

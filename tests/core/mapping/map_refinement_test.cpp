@@ -157,7 +157,7 @@ TEST(MapRefinement, KeyframesCarryTheStepsBetweenThemAndGiveTheSameMap) {
   EXPECT_LT(rmse(r.vehicles, w.cars), 0.05);
 }
 
-TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
+TEST(MapRefinement, ZeroPassesLeaveTheInputAsItIs) {
   const World w = make_world(kBias);
   MappingOptions off;
   off.refine_passes = 0;
@@ -165,12 +165,23 @@ TEST(MapRefinement, ZeroPassesOrNoMapLeaveTheInputAsItIs) {
       refine_map(shared(w.steps), w.drifted, w.drifted_cars, slam_options(), off);
   EXPECT_EQ(rmse(r.step_poses, w.drifted), 0.0);
   EXPECT_EQ(rmse(r.vehicles, w.drifted_cars), 0.0);
-  MappingOptions filter_only;
-  filter_only.refine_from_odometry = false;
-  const MapRefinement empty =
-      refine_map(shared(w.steps), w.drifted, {}, slam_options(), filter_only);
-  EXPECT_EQ(rmse(empty.step_poses, w.drifted), 0.0);
-  EXPECT_TRUE(empty.vehicles.empty());
+}
+
+TEST(MapRefinement, WithoutVehiclesThePathIsTheMotionFactorsOwnFromAnyStart) {
+  // A rerun after the audit dropped every vehicle starts from the path they bent, without the
+  // dead-reckoned start (mapping.refine_from_odometry off): the motion factors are all that is
+  // left, and their solution is the one a map that never had vehicles gets.
+  const World w = make_world(kBias);
+  MappingOptions given_start;
+  given_start.refine_from_odometry = false;
+  const MapRefinement rerun =
+      refine_map(shared(w.steps), w.drifted, {}, slam_options(), given_start);
+  const MapRefinement fresh = refine_map(shared(w.steps), w.drifted, {}, slam_options(), {});
+  EXPECT_TRUE(rerun.vehicles.empty());
+  ASSERT_EQ(rerun.step_poses.size(), fresh.step_poses.size());
+  EXPECT_LT(rmse(rerun.step_poses, fresh.step_poses), 1e-6);
+  // The filter's drifted path is not it: the odometry has no bias.
+  EXPECT_GT(rmse(rerun.step_poses, w.drifted), 0.1);
 }
 
 TEST(MapRefinement, WithoutVehiclesThePathIsTheDeadReckonedOne) {

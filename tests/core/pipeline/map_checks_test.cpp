@@ -73,6 +73,9 @@ TEST(MapChecks, WhatTheAuditDropsBeforeTheRebuildTheRebuildLandsWhereTheCarIs) {
   const RefinementSteps steps = with_front_face(w);
   Params params;
   params.slam = test::slam_options();
+  // That face is all the world returns: nothing beside the car, which the flanks test would
+  // take for a car walled in (map_audit_test.cpp has that test).
+  params.structure.map_min_free_flanks = 0;
   std::vector<Pose2> vehicles = w.cars;
   vehicles[0] = Pose2(3.0, 2.5, w.cars[0].theta);
   VehicleMap map = map_of(vehicles, steps.back()->scan);
