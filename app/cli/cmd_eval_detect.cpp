@@ -5,6 +5,8 @@
 // the precision of the hypotheses (stage 1: every histogram peak; stage 2: the accepted ones),
 // the recall of the truth vehicles seen in each scan (0.5 m of two adjacent sides hit) and the
 // mean centre and axis errors of the matches (centre within 0.4 m, axis within 8 deg mod 180).
+// on_vehicle counts the unmatched hypotheses lying on a truth vehicle (half their box in it: a
+// vehicle placed or sized off), precision_not_structure counts them as right.
 // --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
 // --max-hit-spacing changes what "hit" means for a side (default 0.3 m: neighbouring hits
 // farther apart leave the stretch between them unobserved; a large value counts the extent).
@@ -100,7 +102,9 @@ nlohmann::json stage_json(const StageStats& s) {
           {"hypotheses", s.hypotheses},
           {"matched", s.matched},
           {"seen", s.seen},
-          {"seen_matched", s.seen_matched}};
+          {"seen_matched", s.seen_matched},
+          {"on_vehicle", s.on_vehicle},
+          {"precision_not_structure", s.precision_not_structure()}};
 }
 
 nlohmann::json noise_json(const ObservationNoise& noise) {
@@ -136,7 +140,8 @@ void print_stage(const char* name, const StageStats& s, std::ostream& out) {
       << " centre_err_m=" << num(s.mean_centre_err_m(), 3)
       << " axis_err_deg=" << num(rad2deg(s.mean_axis_err_rad()), 2)
       << " hypotheses=" << s.hypotheses << " matched=" << s.matched << " seen=" << s.seen
-      << " seen_matched=" << s.seen_matched << "\n";
+      << " seen_matched=" << s.seen_matched << " on_vehicle=" << s.on_vehicle
+      << " precision_not_structure=" << num(s.precision_not_structure(), 3) << "\n";
 }
 
 }  // namespace

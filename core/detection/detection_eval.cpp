@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/geometry/box_intersection.h"
+
 namespace parkmap {
 namespace {
 
@@ -45,10 +47,24 @@ std::vector<Pair> add_stage(const std::vector<const OrientedBox*>& boxes,
   s.hypotheses += static_cast<long>(boxes.size());
   s.matched += static_cast<long>(pairs.size());
   for (bool b : seen) s.seen += b ? 1 : 0;
+  std::vector<bool> hyp_matched(boxes.size(), false);
   for (const Pair& p : pairs) {
+    hyp_matched[static_cast<size_t>(p.hyp)] = true;
     s.seen_matched += seen[static_cast<size_t>(p.veh)] ? 1 : 0;
     s.sum_centre_err_m += p.centre_err;
     s.sum_axis_err_rad += p.axis_err;
+  }
+  for (size_t h = 0; h < boxes.size(); ++h) {
+    if (hyp_matched[h]) continue;
+    const OrientedBox& b = *boxes[h];
+    const double diag = std::hypot(b.length_m, b.width_m);
+    for (const OrientedBox& v : vehicles) {
+      if (!may_overlap(b, diag, v, std::hypot(v.length_m, v.width_m))) continue;
+      if (box_intersection_area(b, v) >= 0.5 * b.length_m * b.width_m) {
+        ++s.on_vehicle;
+        break;
+      }
+    }
   }
   return pairs;
 }

@@ -8,6 +8,10 @@
 //     incidence with two or three scattered hits metres apart is not seen, by any detector.
 //   - A hypothesis matches a truth vehicle when its centre is within centre_tolerance_m and its
 //     axis within axis_tolerance_rad (modulo pi); matching is one-to-one, nearest first.
+//   - A hypothesis that matches none is on a vehicle when at least half its box's area lies in
+//     a truth vehicle's box: a vehicle placed or sized off (a van's car-length box from its seen
+//     end, 0.5-0.7 m off along it), not structure taken for one. precision_not_structure()
+//     counts those as right; precision() does not (issue 19 reports both).
 //   - Stage 1 = every histogram peak (its cell pose); stage 2 = the accepted hypotheses (their
 //     refined boxes).
 // Everything here is plain computation on values: reusable by the CLI, the tests, the studio.
@@ -34,6 +38,7 @@ struct StageStats {
   long matched = 0;               // of them, matching some truth vehicle (seen or not)
   long seen = 0;                  // seen truth vehicles, summed over scans
   long seen_matched = 0;          // of them, matched by a hypothesis
+  long on_vehicle = 0;            // hypotheses matching none, on a truth vehicle (above)
   double sum_centre_err_m = 0.0;  // over matched hypotheses
   double sum_axis_err_rad = 0.0;
 
@@ -43,6 +48,7 @@ struct StageStats {
     matched += o.matched;
     seen += o.seen;
     seen_matched += o.seen_matched;
+    on_vehicle += o.on_vehicle;
     sum_centre_err_m += o.sum_centre_err_m;
     sum_axis_err_rad += o.sum_axis_err_rad;
     return *this;
@@ -50,6 +56,10 @@ struct StageStats {
   // Precision is 1 and recall 1 when there is nothing to count (no hypothesis / nothing seen).
   double precision() const { return hypotheses ? double(matched) / double(hypotheses) : 1.0; }
   double recall() const { return seen ? double(seen_matched) / double(seen) : 1.0; }
+  // The share of hypotheses that are on a vehicle, matched or not: 1 - structure's share.
+  double precision_not_structure() const {
+    return hypotheses ? double(matched + on_vehicle) / double(hypotheses) : 1.0;
+  }
   double mean_centre_err_m() const { return matched ? sum_centre_err_m / double(matched) : 0.0; }
   double mean_axis_err_rad() const { return matched ? sum_axis_err_rad / double(matched) : 0.0; }
 };

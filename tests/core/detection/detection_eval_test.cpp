@@ -81,6 +81,9 @@ TEST(AccumulateDetection, CountsPerStageOneToOneWithinTolerances) {
   EXPECT_NEAR(e.stage2.mean_axis_err_rad(), 0.0, 1e-9);
   EXPECT_TRUE(errors.missed.empty());
   EXPECT_EQ(errors.false_accepted, (std::vector<int>{0, 2}));
+  // Of the two, the duplicate lies on the car; the box across it has 40 % of its area in it.
+  EXPECT_EQ(e.stage2.on_vehicle, 1);
+  EXPECT_NEAR(e.stage2.precision_not_structure(), 2.0 / 3.0, 1e-12);
   // The one match, by the hypothesis' index in the Detection and the vehicle's.
   EXPECT_EQ(errors.matched, (std::vector<std::pair<int, int>>{{1, 0}}));
   // Without hypotheses the seen car is a miss.
@@ -90,6 +93,36 @@ TEST(AccumulateDetection, CountsPerStageOneToOneWithinTolerances) {
   EXPECT_EQ(none.stage2.recall(), 0.0);
   EXPECT_EQ(none.stage2.precision(), 1.0);  // nothing claimed
   EXPECT_EQ(missed.missed, (std::vector<int>{0}));
+}
+
+TEST(AccumulateDetection, AVanPlacedOffAlongItIsOnAVehicleAWallBoxIsNot) {
+  // A 5.8 m van seen from its end: a car-length box from that end lies 0.65 m off its centre
+  // along it (no match within 0.4 m) but wholly on it; a box on a wall 10 m away is structure.
+  const OrientedBox van{Pose2(8.0, 0.0, 0.0), 5.8, 2.1};
+  test::SyntheticWorld w;
+  w.add_box(van);
+  const LaserScan scan = test::ray_cast(w, 361, -kPi / 2, kPi, 30.0, 0.01);
+  auto accepted = [](const OrientedBox& box) {
+    VehicleHypothesis h;
+    h.box = box;
+    h.peak_pose = box.pose;
+    h.accepted = true;
+    return h;
+  };
+  Detection d;
+  d.hypotheses = {accepted({Pose2(8.0 - 0.65, 0.0, 0.0), 4.5, 1.8}),
+                  accepted({Pose2(3.0, 10.0, 0.0), 4.5, 1.8})};
+  DetectionEval e;
+  accumulate_detection(scan, d, {van}, DetectionMatchOptions{}, e);
+  EXPECT_EQ(e.stage2.hypotheses, 2);
+  EXPECT_EQ(e.stage2.matched, 0);
+  EXPECT_EQ(e.stage2.on_vehicle, 1);
+  EXPECT_EQ(e.stage2.precision(), 0.0);
+  EXPECT_EQ(e.stage2.precision_not_structure(), 0.5);
+  // Pooled counts add up.
+  StageStats sum = e.stage2;
+  sum += e.stage2;
+  EXPECT_EQ(sum.on_vehicle, 2);
 }
 
 }  // namespace
