@@ -6,10 +6,12 @@
 namespace parkmap {
 namespace {
 
-// Whether the segment a-b (box frame) crosses the axis-aligned rectangle |x| <= hl, |y| <= hw
-// (Liang-Barsky clipping). A segment that ends inside counts too: the return lies in the core.
-bool segment_crosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hl, double hw) {
-  double t0 = 0.0, t1 = 1.0;
+// The part [t0, t1] of the segment a + t (b - a), t in [0, 1] (box frame), within the
+// axis-aligned rectangle |x| <= hl, |y| <= hw (Liang-Barsky clipping); false when it misses.
+bool clip(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hl, double hw, double& t0,
+          double& t1) {
+  t0 = 0.0;
+  t1 = 1.0;
   const Eigen::Vector2d d = b - a;
   const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
   const double q[4] = {a.x() + hl, hl - a.x(), a.y() + hw, hw - a.y()};
@@ -28,26 +30,17 @@ bool segment_crosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
   return true;
 }
 
-// The length of the segment a-b (box frame) within the axis-aligned rectangle |x| <= hl,
-// |y| <= hw (Liang-Barsky clipping); 0 when it misses.
+// Whether the segment a-b crosses the rectangle. A segment that ends inside counts too: the
+// return lies in the core.
+bool segment_crosses(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hl, double hw) {
+  double t0 = 0.0, t1 = 0.0;
+  return clip(a, b, hl, hw, t0, t1);
+}
+
+// The length of the segment a-b within the rectangle; 0 when it misses.
 double clipped_length(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double hl, double hw) {
-  double t0 = 0.0, t1 = 1.0;
-  const Eigen::Vector2d d = b - a;
-  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const double q[4] = {a.x() + hl, hl - a.x(), a.y() + hw, hw - a.y()};
-  for (int k = 0; k < 4; ++k) {
-    if (p[k] == 0.0) {
-      if (q[k] < 0.0) return 0.0;
-      continue;
-    }
-    const double t = q[k] / p[k];
-    if (p[k] < 0.0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return 0.0;
-  }
-  return (t1 - t0) * d.norm();
+  double t0 = 0.0, t1 = 0.0;
+  return clip(a, b, hl, hw, t0, t1) ? (t1 - t0) * (b - a).norm() : 0.0;
 }
 
 }  // namespace
