@@ -71,12 +71,23 @@ std::vector<VehicleAudit> audit_vehicles(const std::vector<AuditedVehicle>& vehi
     return out;
   const bool flanks = s.map_min_free_flanks > 0;
   std::vector<OrientedBox> cores;
-  std::vector<std::array<OrientedBox, 4>> sides;
+  // The flanks in their vehicle's box frame (the core's: the same pose), where they are
+  // axis-aligned: a ray already there is clipped to each without a transform of its own.
+  struct Rect {
+    Eigen::Vector2d centre;
+    double half_length, half_width;
+  };
+  std::vector<std::array<Rect, 4>> sides;
   cores.reserve(vehicles.size());
+  sides.reserve(vehicles.size());
   for (const AuditedVehicle& v : vehicles) {
     cores.push_back(audit_core(v.box, s));
-    sides.push_back({audit_flank(v.box, Flank::kFront, s), audit_flank(v.box, Flank::kRear, s),
-                     audit_flank(v.box, Flank::kLeft, s), audit_flank(v.box, Flank::kRight, s)});
+    std::array<Rect, 4>& rects = sides.emplace_back();
+    for (Flank f : {Flank::kFront, Flank::kRear, Flank::kLeft, Flank::kRight}) {
+      const OrientedBox fl = audit_flank(v.box, f, s);
+      rects[static_cast<size_t>(f)] = {v.box.pose.inverse_transform(fl.pose.translation()),
+                                       0.5 * fl.length_m, 0.5 * fl.width_m};
+    }
   }
   const double window = s.map_audit_window_s;
   auto in_window = [&](const AuditedVehicle& v, double t) {
@@ -110,9 +121,9 @@ std::vector<VehicleAudit> audit_vehicles(const std::vector<AuditedVehicle>& vehi
           ++out[j].rays_through;
         if (!flanks) continue;
         for (size_t f = 0; f < 4; ++f) {
-          const OrientedBox& fl = sides[j][f];
-          if (clipped_length(fl.pose.inverse_transform(sensor), fl.pose.inverse_transform(w),
-                             0.5 * fl.length_m, 0.5 * fl.width_m) >= s.map_flank_min_ray_m)
+          const Rect& r = sides[j][f];
+          if (clipped_length(a - r.centre, b - r.centre, r.half_length, r.half_width) >=
+              s.map_flank_min_ray_m)
             ++out[j].flank_rays[f];
         }
       }
