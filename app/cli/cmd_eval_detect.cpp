@@ -7,7 +7,8 @@
 // mean centre and axis errors of the matches (centre within 0.4 m, axis within 8 deg mod 180).
 // on_vehicle counts the unmatched hypotheses lying on a truth vehicle (half their box in it: a
 // vehicle placed or sized off), precision_not_structure counts them as right.
-// --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances.
+// --errors also lists, per scan, the seen vehicles stage 2 missed and its false acceptances
+// (their size, whether it was measured, and the offset from the nearest truth vehicle).
 // --max-hit-spacing changes what "hit" means for a side (default 0.3 m: neighbouring hits
 // farther apart leave the stretch between them unobserved; a large value counts the extent).
 // --context scores stage 2 after the structure checks on recent scans (inside_seen.h: points
@@ -84,11 +85,19 @@ void print_errors(int64_t index, const Detection& d, const std::vector<OrientedB
   }
   for (int h : e.false_accepted) {
     const VehicleHypothesis& n = d.hypotheses[static_cast<size_t>(h)];
-    out << head << "false vehicle " << pose_text(n.box.pose) << " support=" << num(n.support, 3);
+    out << head << "false vehicle " << pose_text(n.box.pose) << " " << num(n.box.length_m, 2) << "x"
+        << num(n.box.width_m, 2) << " m support=" << num(n.support, 3)
+        << " length_to_end=" << n.length_to_end << " width_to_end=" << n.width_to_end
+        << " recent_length=" << n.recent_length;
     const int v = nearest_vehicle(vehicles, n.box.pose);
     if (v >= 0) {
-      out << "; nearest truth vehicle " << v << " "
-          << pose_text(vehicles[static_cast<size_t>(v)].pose);
+      // The offset in the truth vehicle's frame tells a box placed off along it (a length not
+      // seen) from one beside it.
+      const OrientedBox& t = vehicles[static_cast<size_t>(v)];
+      const Eigen::Vector2d off = t.pose.inverse_transform(n.box.pose.translation());
+      out << "; nearest truth vehicle " << v << " " << pose_text(t.pose) << " "
+          << num(t.length_m, 2) << "x" << num(t.width_m, 2) << " m, off along " << num(off.x(), 2)
+          << " across " << num(off.y(), 2) << " m";
     }
     out << "\n";
   }
@@ -185,9 +194,12 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
       const std::optional<Pose2> at =
           r->odometry && previous_odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
       if (!at) recent.clear();
-      if (at && recent.applies_to(d))
-        recent.check(d, *at * r->scan.sensor_in_robot, params.gating.outer_ratio);
-      if (at) recent.add(r->scan, *at * r->scan.sensor_in_robot);
+      if (at && recent.applies_to(d)) recent.check(d, *at * r->scan.sensor_in_robot, params.gating);
+      if (at) {
+        recent.remember(d, *at * r->scan.sensor_in_robot,
+                        params.gating.inner_ratio * params.vehicle.length_m);
+        recent.add(r->scan, *at * r->scan.sensor_in_robot);
+      }
       previous_odometry = r->odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
     }
     const auto vehicles = vehicles_in_sensor_frame(truth.vehicles, *robot, r->scan.sensor_in_robot);

@@ -10,6 +10,11 @@
 
 namespace parkmap {
 
+// The reach of a chain from 0 through `values` (>= 0, any order; reordered) in increasing
+// order, each step at most max_gap_m: the largest value reached before the first larger gap, 0
+// for none. The same as walking them sorted, in linear time for many values.
+double chain_reach(std::vector<double>& values, double max_gap_m);
+
 class ContextPoints {
  public:
   // `points`: any frame, metres. cell_m > 0: the bucket size (queries visit whole cells).

@@ -55,6 +55,8 @@ struct VehicleHypothesis {
   int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
   double side_continuation_m = 0.0;  // structure: longest continuation of a side beyond the
                                      // outer box (side_continuation.h; 0 when not run)
+  double context_length_m = 0.0;     // recent scans: the seen long side's length along it from the
+                                     // seen end (context_length.h; 0 when not run or not anchored)
   int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
   double attached_m = 0.0;     // structure: length of a surface a side runs on into (0: none)
   int attached_segment = -1;   // ... the segment of that surface (-1: none)
@@ -63,7 +65,8 @@ struct VehicleHypothesis {
   // a size that differs from the model without it is a lower bound (a far end not seen).
   bool length_to_end = false;
   bool width_to_end = false;
-  bool accepted = false;  // passed stage 2
+  bool recent_length = false;  // the length is one recent scans measured (recent_sizes.h)
+  bool accepted = false;       // passed stage 2
   RejectReason reason = RejectReason::kNone;
 };
 

@@ -45,7 +45,11 @@ int points_inside(const OrientedBox& box, const ContextPoints& context,
 void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
                        double outer_ratio, const StructureOptions& options) {
   // Indexed once for every box and side of this scan's hypotheses.
-  const ContextPoints indexed(context);
+  reject_by_context(d, ContextPoints(context), outer_ratio, options);
+}
+
+void reject_by_context(Detection& d, const ContextPoints& indexed, double outer_ratio,
+                       const StructureOptions& options) {
   for (auto& h : d.hypotheses) {
     if (!h.accepted) continue;
     if (options.max_points_inside >= 0) {
@@ -60,11 +64,12 @@ void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context
     reject_continued_sides(h, d.segments, options, [&](const Segment& s) {
       return context_continuation_m(s, indexed, outer, options);
     });
-    if (!h.accepted || h.attached_segment < 0 || options.attach_min_length_m <= 0.0) continue;
-    h.attached_m = std::max(
-        h.attached_m, attached_in_context_m(d.segments[static_cast<size_t>(h.attached_segment)],
-                                            indexed, h.box, options));
-    reject_attached(h, options);
+    if (h.accepted && h.attached_segment >= 0 && options.attach_min_length_m > 0.0) {
+      h.attached_m = std::max(
+          h.attached_m, attached_in_context_m(d.segments[static_cast<size_t>(h.attached_segment)],
+                                              indexed, h.box, options));
+      reject_attached(h, options);
+    }
   }
 }
 

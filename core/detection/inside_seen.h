@@ -29,8 +29,11 @@ int points_inside(const OrientedBox& box, const ContextPoints& context,
 // by `outer_ratio` (kSideContinues, side_continuation.h; off when side_continuation_m is 0), or
 // whose attached surface (attached_segment) the points make at least attach_min_length_m long
 // (kAttached, attached_structure.h). Records points_inside, side_continuation_m and attached_m
-// in the accepted ones.
+// in the accepted ones. `outer_ratio`: gating.outer_ratio.
 void reject_by_context(Detection& d, const std::vector<Eigen::Vector2d>& context,
                        double outer_ratio, const StructureOptions& options);
+// The same on indexed points.
+void reject_by_context(Detection& d, const ContextPoints& context, double outer_ratio,
+                       const StructureOptions& options);
 
 }  // namespace parkmap

@@ -66,44 +66,6 @@ double walk(int end, int step, const Eigen::Vector2d& a, const Eigen::Vector2d& 
   return reach;
 }
 
-// The reach of a chain from 0 through `values` (>= 0) in increasing order, each step at most
-// max_gap_m: the largest value reached before the first larger gap, 0 for none. The values of a
-// wall's line are thousands (30 scans of it), so instead of sorting them they are binned by
-// max_gap_m: within a bin no gap exceeds it, so the chain needs only each bin's smallest and
-// largest value, in bin order. The same value as walking them sorted; where rounding puts two
-// values of a bin more than max_gap_m apart, or the bins would be many, they are sorted.
-double chain_reach(std::vector<double>& values, double max_gap_m) {
-  const auto sorted_reach = [&] {
-    std::sort(values.begin(), values.end());
-    double r = 0.0;
-    for (double t : values) {
-      if (t - r > max_gap_m) break;
-      r = t;
-    }
-    return r;
-  };
-  if (values.size() < 32 || max_gap_m <= 0.0) return sorted_reach();
-  const double top = *std::max_element(values.begin(), values.end());
-  const double bins_d = std::floor(top / max_gap_m) + 1.0;
-  if (!(bins_d <= 4.0 * static_cast<double>(values.size()))) return sorted_reach();
-  const size_t bins = static_cast<size_t>(bins_d);
-  std::vector<double> lo(bins, std::numeric_limits<double>::infinity());
-  std::vector<double> hi(bins, -std::numeric_limits<double>::infinity());
-  for (double t : values) {
-    const size_t b = std::min(bins - 1, static_cast<size_t>(t / max_gap_m));
-    lo[b] = std::min(lo[b], t);
-    hi[b] = std::max(hi[b], t);
-  }
-  double r = 0.0;
-  for (size_t b = 0; b < bins; ++b) {
-    if (lo[b] > hi[b]) continue;                           // empty
-    if (hi[b] - lo[b] > max_gap_m) return sorted_reach();  // a gap inside it, by rounding
-    if (lo[b] - r > max_gap_m) break;
-    r = hi[b];
-  }
-  return r;
-}
-
 }  // namespace
 
 double context_continuation_m(const Segment& side, const std::vector<Eigen::Vector2d>& context,

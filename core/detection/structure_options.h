@@ -49,6 +49,15 @@ struct StructureOptions {
   int max_points_inside = 8;
   double inside_margin_length_m = 1.3;
   double inside_margin_width_m = 0.6;
+  // A length not measured up to a true far end is taken from the accumulated points along the
+  // seen long side (context_length.h), chained across gaps up to this (0 = off): between two
+  // vehicles parked in line the gap is wider.
+  double context_length_gap_m = 0.3;
+  // A length not measured up to a true far end takes the median of those measured in recent
+  // scans (recent_sizes.h) for a box with the seen end within recent_size_end_m and the seen long
+  // side within recent_size_side_m of this one's (0 = off); before the accumulated points.
+  double recent_size_end_m = 0.4;
+  double recent_size_side_m = 0.3;
   int context_scans = 30;          // recent scans kept for the accumulated checks
   double context_spacing_m = 0.3;  // ... one kept per this much travel (or 10 degrees of turn)
   double context_radius_m = 30.0;  // ... their points within this of the scanner
@@ -123,6 +132,16 @@ struct StructureOptions {
     v("inside_margin_width_m", inside_margin_width_m,
       FieldSpec{0.0, 2.0, "m",
                 "accumulated check: the inside ends this far before the far long side"});
+    v("context_length_gap_m", context_length_gap_m,
+      FieldSpec{0.0, 2.0, "m",
+                "an unmeasured length from the recent scans along the seen side, across gaps up "
+                "to this (0 = off)"});
+    v("recent_size_end_m", recent_size_end_m,
+      FieldSpec{0.0, 5.0, "m",
+                "an unmeasured length from recent scans' measured ones with the seen end this "
+                "close (0 = off)"});
+    v("recent_size_side_m", recent_size_side_m,
+      FieldSpec{0.0, 2.0, "m", "recent lengths: the seen long side this close"});
     v("context_scans", context_scans,
       FieldSpec{0, 1000, "", "recent scans kept as accumulated context (0 = none)"});
     v("context_spacing_m", context_spacing_m,

@@ -181,8 +181,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   if (!context_robot) structure_context_.clear();
   if (!points && context_robot && structure_context_.applies_to(*detection)) {
     auto checked = std::make_shared<Detection>(*detection);
-    structure_context_.check(*checked, *context_robot * scan.sensor_in_robot,
-                             params_.gating.outer_ratio);
+    structure_context_.check(*checked, *context_robot * scan.sensor_in_robot, params_.gating);
     detection = std::move(checked);
   }
   if (!points) {
@@ -254,7 +253,11 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   frame->best_particle = slam_.best_index();
   frame->mean_pose = mean;
   frame->best_pose = slam_.best().pose * slam_.pending_motion();
-  if (!points && context_robot) structure_context_.add(scan, *context_robot * scan.sensor_in_robot);
+  if (!points && context_robot) {
+    structure_context_.remember(*frame->detection, *context_robot * scan.sensor_in_robot,
+                                params_.gating.inner_ratio * params_.vehicle.length_m);
+    structure_context_.add(scan, *context_robot * scan.sensor_in_robot);
+  }
   frame->sensor_pose = mean * scan.sensor_in_robot;
   frame->neff = frame->slam.neff;
   frame->resampled = frame->slam.resampled;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/detection/context_length.h"
 #include "core/detection/inside_seen.h"
 #include "core/geometry/angle.h"
 
@@ -45,12 +46,31 @@ std::vector<Eigen::Vector2d> StructureContext::points_around(const Pose2& sensor
 
 bool StructureContext::applies_to(const Detection& d) const {
   const bool checks = options_.max_points_inside >= 0 || options_.side_continuation_m > 0.0 ||
-                      options_.attach_min_length_m > 0.0;
+                      options_.attach_min_length_m > 0.0 || options_.context_length_gap_m > 0.0 ||
+                      options_.recent_size_end_m > 0.0;
   return checks && !scans_.empty() && d.accepted_count() > 0;
 }
 
-void StructureContext::check(Detection& d, const Pose2& sensor_pose, double outer_ratio) const {
-  reject_by_context(d, points_around(sensor_pose), outer_ratio, options_);
+void StructureContext::check(Detection& d, const Pose2& sensor_pose,
+                             const GatingOptions& gating) const {
+  const ContextPoints indexed(points_around(sensor_pose));
+  reject_by_context(d, indexed, gating.outer_ratio, options_);
+  for (auto& h : d.hypotheses) {
+    if (!h.accepted || h.length_to_end) continue;
+    const RecentSizes::Sizes recent = sizes_.sizes_of(h.box, sensor_pose);
+    if (recent.length_m) {
+      h.box = with_length_from_seen_end(h.box, *recent.length_m);
+      h.recent_length = true;
+      continue;
+    }
+    // A van's width measured a moment ago makes it a van here too (pose_refinement.h).
+    if (recent.width_m && gating.van_min_width_m > 0.0 &&
+        *recent.width_m >= gating.van_min_width_m - 1e-9 && h.box.length_m < gating.van_length_m) {
+      h.box = with_length_from_seen_end(h.box, gating.van_length_m);
+      h.recent_length = true;
+    }
+    lengthen_from_context(h, indexed, gating, options_);
+  }
 }
 
 }  // namespace parkmap

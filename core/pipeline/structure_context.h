@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 
 #include "core/detection/detection.h"
+#include "core/detection/gating_options.h"
+#include "core/detection/recent_sizes.h"
 #include "core/detection/structure_options.h"
 #include "core/geometry/pose2.h"
 #include "core/scan/laser_scan.h"
@@ -18,7 +20,7 @@ namespace parkmap {
 
 class StructureContext {
  public:
-  explicit StructureContext(const StructureOptions& options) : options_(options) {}
+  explicit StructureContext(const StructureOptions& options) : options_(options), sizes_(options) {}
 
   // Keeps `scan`'s returns (within context_radius_m) when the sensor, at `sensor_pose` (world),
   // moved context_spacing_m or turned 10 degrees since the last kept scan; drops the oldest
@@ -31,18 +33,30 @@ class StructureContext {
 
   // Whether check() would test any of `d`'s hypotheses: some are accepted, scans are kept and
   // one of the accumulated checks is on (structure.max_points_inside, side_continuation_m,
-  // attach_min_length_m).
+  // attach_min_length_m, context_length_gap_m, recent_size_end_m).
   bool applies_to(const Detection& d) const;
   // The structure checks on the kept returns (reject_by_context, inside_seen.h) for `d`, a scan
-  // whose sensor is at `sensor_pose` (world); `outer_ratio`: gating.outer_ratio.
-  void check(Detection& d, const Pose2& sensor_pose, double outer_ratio) const;
+  // whose sensor is at `sensor_pose` (world); then the lengths of the accepted hypotheses whose
+  // far end this scan did not show: the recent scans' measured one (recent_sizes.h), or else a
+  // lower bound from the kept returns along the seen side (context_length.h). `gating`: the
+  // outer ratio, corner allowance and largest measured length.
+  void check(Detection& d, const Pose2& sensor_pose, const GatingOptions& gating) const;
+  // Remembers the sizes `d` (checked, the same scan and pose) measured up to a true end
+  // (RecentSizes::add; min_length_m: gating.inner_ratio x vehicle.length_m).
+  void remember(const Detection& d, const Pose2& sensor_pose, double min_length_m) {
+    sizes_.add(d, sensor_pose, min_length_m);
+  }
 
   bool empty() const { return scans_.empty(); }
-  void clear() { scans_.clear(); }
+  void clear() {
+    scans_.clear();
+    sizes_.clear();
+  }
 
  private:
   StructureOptions options_;
   std::deque<std::vector<Eigen::Vector2d>> scans_;  // world frame
+  RecentSizes sizes_;
   Pose2 last_kept_;
 };
 
