@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/detection/accepted_hypothesis_helpers.h"
+
 namespace parkmap {
 namespace {
 
@@ -9,17 +11,6 @@ namespace {
 // from the origin; the sensor then drives 1 m along x and sees only its near end.
 const OrientedBox kVan{Pose2(5.9, 2.05, 0.0), 5.8, 2.1};
 constexpr double kMinLength_m = 3.6;
-
-Detection seen(const OrientedBox& box, bool length_to_end, bool width_to_end) {
-  Detection d;
-  VehicleHypothesis h;
-  h.box = box;
-  h.accepted = true;
-  h.length_to_end = length_to_end;
-  h.width_to_end = width_to_end;
-  d.hypotheses.push_back(h);
-  return d;
-}
 
 // The car-length box a later scan from `sensor` gives the van: the model's 4.5 x 1.8 m from its
 // seen end and side, in that sensor's frame.
@@ -30,7 +21,7 @@ OrientedBox model_box_from(const Pose2& sensor) {
 
 TEST(RecentSizes, AVanMeasuredAMomentAgoKeepsItsLength) {
   RecentSizes r{StructureOptions{}};
-  r.add(seen(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
+  r.add(test::one_accepted(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
   const Pose2 later(1.0, 0.0, 0.1);
   const RecentSizes::Sizes s = r.sizes_of(model_box_from(later), later);
   ASSERT_TRUE(s.length_m);
@@ -47,7 +38,8 @@ TEST(RecentSizes, AVehicleMeasuredScanAfterScanIsOneBoxWithTheMedianOfItsViews) 
     const double l = lengths[i];
     const Pose2 sensor(0.2 * i, 0.0, 0.0);
     const Pose2 world(3.0 + 0.5 * l + 0.01 * i, 2.05, 0.0);
-    r.add(seen({sensor.inverse() * world, l, 2.1}, true, false), sensor, kMinLength_m);
+    r.add(test::one_accepted({sensor.inverse() * world, l, 2.1}, true, false), sensor,
+          kMinLength_m);
   }
   EXPECT_EQ(r.size(), 1);
   const Pose2 later(1.0, 0.0, 0.0);
@@ -59,15 +51,15 @@ TEST(RecentSizes, AVehicleMeasuredScanAfterScanIsOneBoxWithTheMedianOfItsViews) 
 
 TEST(RecentSizes, OnlyWhatWasMeasuredUpToATrueEndIsRemembered) {
   RecentSizes r{StructureOptions{}};
-  r.add(seen(kVan, false, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
+  r.add(test::one_accepted(kVan, false, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
   const Pose2 later(1.0, 0.0, 0.0);
   RecentSizes::Sizes s = r.sizes_of(model_box_from(later), later);
   EXPECT_FALSE(s.length_m);
   EXPECT_TRUE(s.width_m);
   // A length at the refinement's lower clamp is no measurement.
   RecentSizes clamped{StructureOptions{}};
-  clamped.add(seen(OrientedBox{Pose2(4.8, 2.05, 0.0), 3.6, 2.1}, true, false), Pose2(0.0, 0.0, 0.0),
-              kMinLength_m);
+  clamped.add(test::one_accepted(OrientedBox{Pose2(4.8, 2.05, 0.0), 3.6, 2.1}, true, false),
+              Pose2(0.0, 0.0, 0.0), kMinLength_m);
   EXPECT_TRUE(clamped.empty());
 }
 
@@ -76,8 +68,8 @@ TEST(RecentSizes, ANeighbourOrAnotherAxisIsNotThisVehicle) {
   // The van's neighbour 2.6 m further across, and a box across the axis at the same end.
   const OrientedBox neighbour{Pose2(5.9, 4.65, 0.0), 5.8, 2.1};
   const OrientedBox turned{Pose2(4.05, 3.9, 0.5 * kPi), 5.8, 2.1};
-  Detection d = seen(neighbour, true, true);
-  d.hypotheses.push_back(seen(turned, true, true).hypotheses[0]);
+  Detection d = test::one_accepted(neighbour, true, true);
+  d.hypotheses.push_back(test::one_accepted(turned, true, true).hypotheses[0]);
   r.add(d, Pose2(0.0, 0.0, 0.0), kMinLength_m);
   const Pose2 later(1.0, 0.0, 0.0);
   const RecentSizes::Sizes s = r.sizes_of(model_box_from(later), later);
@@ -89,12 +81,12 @@ TEST(RecentSizes, ForgetsWhatIsOutOfRangeAndIsOffAtZero) {
   StructureOptions o;
   o.context_radius_m = 10.0;
   RecentSizes r(o);
-  r.add(seen(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
+  r.add(test::one_accepted(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
   r.add(Detection{}, Pose2(30.0, 0.0, 0.0), kMinLength_m);
   EXPECT_TRUE(r.empty());
   o.recent_size_end_m = 0.0;
   RecentSizes off(o);
-  off.add(seen(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
+  off.add(test::one_accepted(kVan, true, true), Pose2(0.0, 0.0, 0.0), kMinLength_m);
   EXPECT_TRUE(off.empty());
 }
 

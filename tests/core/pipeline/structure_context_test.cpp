@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/detection/accepted_hypothesis_helpers.h"
 #include "tests/core/scan/synthetic_scan_helpers.h"
 
 namespace parkmap {
@@ -49,17 +50,6 @@ TEST(StructureContext, DropsTheOldestBeyondContextScans) {
 
 // A van along world x, its near end at x = 3 and near side at y = 1, measured from the origin;
 // a scan from 1 m further sees only its near end and gives it the model's 4.5 x 1.8 m box.
-Detection one_accepted(const OrientedBox& box, bool length_to_end, bool width_to_end) {
-  Detection d;
-  VehicleHypothesis h;
-  h.box = box;
-  h.accepted = true;
-  h.length_to_end = length_to_end;
-  h.width_to_end = width_to_end;
-  d.hypotheses.push_back(h);
-  return d;
-}
-
 TEST(StructureContext, AnEndSeenAloneTakesTheLengthOrClassMeasuredAMomentAgo) {
   const GatingOptions gating;
   const Pose2 first(0.0, 0.0, 0.0), later(1.0, 0.0, 0.0);
@@ -68,8 +58,8 @@ TEST(StructureContext, AnEndSeenAloneTakesTheLengthOrClassMeasuredAMomentAgo) {
   o.max_points_inside = -1;  // no accumulated points needed here
   {
     StructureContext c(o);
-    c.remember(one_accepted({Pose2(5.75, 2.05, 0.0), 5.5, 2.1}, true, true), first, 3.6);
-    Detection d = one_accepted(model, false, false);
+    c.remember(test::one_accepted({Pose2(5.75, 2.05, 0.0), 5.5, 2.1}, true, true), first, 3.6);
+    Detection d = test::one_accepted(model, false, false);
     c.check(d, later, gating);
     const VehicleHypothesis& h = d.hypotheses[0];
     EXPECT_TRUE(h.recent_length);
@@ -79,8 +69,8 @@ TEST(StructureContext, AnEndSeenAloneTakesTheLengthOrClassMeasuredAMomentAgo) {
   {
     // Only the width was measured, a van's: the van length from the seen end.
     StructureContext c(o);
-    c.remember(one_accepted({Pose2(5.25, 2.05, 0.0), 4.5, 2.1}, false, true), first, 3.6);
-    Detection d = one_accepted(model, false, false);
+    c.remember(test::one_accepted({Pose2(5.25, 2.05, 0.0), 4.5, 2.1}, false, true), first, 3.6);
+    Detection d = test::one_accepted(model, false, false);
     c.check(d, later, gating);
     EXPECT_DOUBLE_EQ(d.hypotheses[0].box.length_m, gating.van_length_m);
     EXPECT_NEAR(d.hypotheses[0].box.pose.x - 0.5 * gating.van_length_m, 2.0, 1e-9);
@@ -88,14 +78,14 @@ TEST(StructureContext, AnEndSeenAloneTakesTheLengthOrClassMeasuredAMomentAgo) {
   {
     // A car's width measured: the model length stays; after clear() nothing is remembered.
     StructureContext c(o);
-    c.remember(one_accepted({Pose2(5.25, 1.9, 0.0), 4.5, 1.8}, false, true), first, 3.6);
-    Detection d = one_accepted(model, false, false);
+    c.remember(test::one_accepted({Pose2(5.25, 1.9, 0.0), 4.5, 1.8}, false, true), first, 3.6);
+    Detection d = test::one_accepted(model, false, false);
     c.check(d, later, gating);
     EXPECT_DOUBLE_EQ(d.hypotheses[0].box.length_m, 4.5);
     EXPECT_FALSE(d.hypotheses[0].recent_length);
-    c.remember(one_accepted({Pose2(5.75, 2.05, 0.0), 5.5, 2.1}, true, true), first, 3.6);
+    c.remember(test::one_accepted({Pose2(5.75, 2.05, 0.0), 5.5, 2.1}, true, true), first, 3.6);
     c.clear();
-    Detection e = one_accepted(model, false, false);
+    Detection e = test::one_accepted(model, false, false);
     c.check(e, later, gating);
     EXPECT_DOUBLE_EQ(e.hypotheses[0].box.length_m, 4.5);
   }
