@@ -43,7 +43,6 @@ bool lengthen_from_context(VehicleHypothesis& h, const ContextPoints& context,
                            const GatingOptions& gating, const StructureOptions& options) {
   if (options.context_length_gap_m <= 0.0 || !h.accepted || h.length_to_end) return false;
   const double seen = context_side_length_m(h.box, context, options);
-  h.context_length_m = seen;
   const double length =
       std::min(seen + gating.corner_allowance_m, std::max(gating.max_measured_length_m, 0.0));
   if (length <= h.box.length_m) return false;

@@ -55,8 +55,6 @@ struct VehicleHypothesis {
   int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
   double side_continuation_m = 0.0;  // structure: longest continuation of a side beyond the
                                      // outer box (side_continuation.h; 0 when not run)
-  double context_length_m = 0.0;     // recent scans: the seen long side's length along it from the
-                                     // seen end (context_length.h; 0 when not run or not anchored)
   int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
   double attached_m = 0.0;     // structure: length of a surface a side runs on into (0: none)
   int attached_segment = -1;   // ... the segment of that surface (-1: none)

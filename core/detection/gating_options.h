@@ -62,6 +62,10 @@ struct GatingOptions {
   // Calibrated on the runs it is scored on. 0 = off (the paper's one model size).
   double van_min_width_m = 2.0;
   double van_length_m = 5.8;  // the midpoint of the vans and SUVs, 5.2-6.5 m
+  // Whether a width measured up to true ends makes a vehicle a van (off at van_min_width_m 0).
+  bool van_width(double width_m) const {
+    return van_min_width_m > 0.0 && width_m >= van_min_width_m - 1e-9;
+  }
 
   template <class V>
   void visit(V& v) {

@@ -143,8 +143,7 @@ OrientedBox refine_vehicle_pose(const VehicleHypothesis& h, const std::vector<Se
                 options.outer_ratio * vehicle.width_m);
   // 4. A van-wide vehicle whose far end is hidden is as long as a van, not as the model: its
   //    centre lies half a van's length behind the seen short side (gating_options.h).
-  const bool van_wide =
-      options.van_min_width_m > 0.0 && width_to_end && width >= options.van_min_width_m - 1e-9;
+  const bool van_wide = width_to_end && options.van_width(width);
   const double outer_length = options.outer_ratio * vehicle.length_m;
   auto [cx, length, length_to_end] =
       dimension(true, along_y, vehicle.length_m, options.max_measured_length_m, 0.0, outer_length);

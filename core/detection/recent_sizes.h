@@ -24,7 +24,7 @@ class RecentSizes {
   // Remembers the accepted hypotheses of `d` (a scan whose sensor is at `sensor_pose`, world)
   // whose length (longer than min_length_m) or width was measured up to a true end (a box
   // within recent_size_end_m and 10 degrees of one remembered is that one measured again: its
-  // values join the last 9 of it), and forgets those now farther than context_radius_m from the
+  // values join the last 100 of it), and forgets those now farther than context_radius_m from the
   // sensor (and the oldest beyond a bound).
   // min_length_m: the refinement's lower clamp, gating.inner_ratio x the model length; a length
   // "measured" there is none: in a herringbone row a van's side seen between its neighbours

@@ -64,8 +64,8 @@ void StructureContext::check(Detection& d, const Pose2& sensor_pose,
       continue;
     }
     // A van's width measured a moment ago makes it a van here too (pose_refinement.h).
-    if (recent.width_m && gating.van_min_width_m > 0.0 &&
-        *recent.width_m >= gating.van_min_width_m - 1e-9 && h.box.length_m < gating.van_length_m) {
+    if (recent.width_m && gating.van_width(*recent.width_m) &&
+        h.box.length_m < gating.van_length_m) {
       h.box = with_length_from_seen_end(h.box, gating.van_length_m);
       h.recent_length = true;
     }
