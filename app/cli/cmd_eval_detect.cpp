@@ -176,10 +176,10 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (!(match.max_hit_spacing_m > 0.0)) throw UsageError("--max-hit-spacing: expected metres > 0");
   DetectionEval eval;
   ObservationNoise noise;
-  // --context: the recent scans as the pipeline keeps them (Pipeline::run_step), in the
-  // odometry's frame, cleared where the odometry breaks.
+  // --context: the recent scans as the pipeline keeps them (Pipeline::run_step): placed by the
+  // odometry corrected by their own scan matching, cleared where the odometry breaks.
   const bool context = args.flag("context");
-  StructureContext recent(params.structure);
+  StructureContext recent(params.structure, params.scanmatch);
   std::optional<Pose2> previous_odometry;
   int64_t index = 0;
   for (; auto r = source->next(); ++index) {
@@ -191,14 +191,14 @@ int cmd_eval_detect(const Argv& argv, std::ostream& out, std::ostream& err) {
     }
     Detection d = detector.detect(r->scan);
     if (context) {
-      const std::optional<Pose2> at =
+      const std::optional<Pose2> motion =
           r->odometry && previous_odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
-      if (!at) recent.clear();
-      if (at && recent.applies_to(d)) recent.check(d, *at * r->scan.sensor_in_robot, params.gating);
-      if (at) {
-        recent.remember(d, *at * r->scan.sensor_in_robot,
-                        params.gating.inner_ratio * params.vehicle.length_m);
-        recent.add(r->scan, *at * r->scan.sensor_in_robot);
+      if (!motion) recent.clear();
+      if (motion) {
+        const Pose2 sensor = recent.placed(*motion) * r->scan.sensor_in_robot;
+        if (recent.applies_to(d)) recent.check(d, sensor, params.gating);
+        recent.remember(d, sensor, params.gating.inner_ratio * params.vehicle.length_m);
+        recent.add(r->scan, *motion);
       }
       previous_odometry = r->odometry ? std::optional<Pose2>(r->odometry->pose) : std::nullopt;
     }

@@ -58,7 +58,10 @@ struct StructureOptions {
   // side within recent_size_side_m of this one's (0 = off); before the accumulated points.
   double recent_size_end_m = 0.4;
   double recent_size_side_m = 0.3;
-  int context_scans = 30;          // recent scans kept for the accumulated checks
+  int context_scans = 30;  // recent scans kept for the accumulated checks
+  // ... placed by a laser odometry of their own (1), each kept scan matched against the kept
+  // ones before it and the motion between them from the odometry; 0: by the odometry alone.
+  int context_scan_match = 1;
   double context_spacing_m = 0.3;  // ... one kept per this much travel (or 10 degrees of turn)
   double context_radius_m = 30.0;  // ... their points within this of the scanner
 
@@ -144,6 +147,10 @@ struct StructureOptions {
       FieldSpec{0.0, 2.0, "m", "recent lengths: the seen long side this close"});
     v("context_scans", context_scans,
       FieldSpec{0, 1000, "", "recent scans kept as accumulated context (0 = none)"});
+    v("context_scan_match", context_scan_match,
+      FieldSpec{0, 1, "",
+                "accumulated context: 1 = the kept scans placed by scan matching, 0 = by the "
+                "odometry"});
     v("context_spacing_m", context_spacing_m,
       FieldSpec{0.0, 10.0, "m", "accumulated context: one scan kept per this much travel"});
     v("context_radius_m", context_radius_m,

@@ -49,7 +49,7 @@ Pipeline::Pipeline(const Params& params)
       detector_(params.vehicle, params.segmentation, params.histogram, params.gating,
                 params.structure),
       slam_(slam_options(params), landmark_shape(params)),
-      structure_context_(params.structure) {
+      structure_context_(params.structure, params.scanmatch) {
   if (params.pipeline.landmarks == 1) trees_.emplace(params.tree);
   if (params.slam.motion != static_cast<int>(MotionSource::kOdometry))
     laser_.emplace(params.scanmatch, params.slam);
@@ -174,11 +174,15 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
     predicted_robot = predicted_robot * odometry->delta_from(*previous_odometry_);
   const Pose2 predicted_sensor = predicted_robot * scan.sensor_in_robot;
   // Structure (issue 19): what recent scans saw inside an accepted box rules it out. The
-  // recent scans are placed by the odometry (or the laser odometry) where the scan has it: over
-  // a few metres it is far more precise relative to now than the best particle, which changes
-  // from scan to scan by the particles' spread.
-  const std::optional<Pose2> context_robot = context_pose(odometry);
-  if (!context_robot) structure_context_.clear();
+  // recent scans are placed by the odometry (or the laser odometry) where the scan has it,
+  // corrected by their own scan matching (StructureContext::placed): over a few metres that is
+  // far more precise relative to now than the best particle, which changes from scan to scan by
+  // the particles' spread.
+  const std::optional<Pose2> context_motion = context_pose(odometry);
+  if (!context_motion) structure_context_.clear();
+  const std::optional<Pose2> context_robot =
+      context_motion ? std::optional<Pose2>(structure_context_.placed(*context_motion))
+                     : std::nullopt;
   if (!points && context_robot && structure_context_.applies_to(*detection)) {
     auto checked = std::make_shared<Detection>(*detection);
     structure_context_.check(*checked, *context_robot * scan.sensor_in_robot, params_.gating);
@@ -256,7 +260,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   if (!points && context_robot) {
     structure_context_.remember(*frame->detection, *context_robot * scan.sensor_in_robot,
                                 params_.gating.inner_ratio * params_.vehicle.length_m);
-    structure_context_.add(scan, *context_robot * scan.sensor_in_robot);
+    structure_context_.add(scan, *context_motion);
   }
   frame->sensor_pose = mean * scan.sensor_in_robot;
   frame->neff = frame->slam.neff;

@@ -8,19 +8,40 @@
 
 namespace parkmap {
 
-void StructureContext::add(const LaserScan& scan, const Pose2& sensor_pose) {
+StructureContext::StructureContext(const StructureOptions& options,
+                                   const ScanMatchOptions& scanmatch)
+    : options_(options), sizes_(options) {
+  if (options.context_scan_match != 0) laser_.emplace(scanmatch);
+}
+
+Pose2 StructureContext::placed(const Pose2& motion_pose) const {
+  if (!laser_ || scans_.empty()) return motion_pose;
+  return last_kept_ * last_motion_.between(motion_pose);
+}
+
+void StructureContext::clear() {
+  scans_.clear();
+  sizes_.clear();
+  if (laser_) laser_->reset();
+}
+
+void StructureContext::add(const LaserScan& scan, const Pose2& motion_pose) {
   if (options_.context_scans <= 0) return;
+  Pose2 robot = placed(motion_pose);
   if (!scans_.empty()) {
-    const Pose2 moved = last_kept_.between(sensor_pose);
+    const Pose2 moved = last_kept_.between(robot);
     constexpr double kTurn_rad = 0.1745;  // 10 degrees: a turn shows new faces too
     if (moved.translation().norm() < options_.context_spacing_m &&
         std::abs(moved.theta) < kTurn_rad)
       return;
   }
+  // The match corrects the motion since the last kept scan (the predicted pose when it finds
+  // nothing: a rejected match, too few points).
+  if (laser_) robot = laser_->add_scan(scan, robot).pose;
   std::vector<Eigen::Vector2d> points;
   points.reserve(static_cast<size_t>(scan.size()));
   const double r2 = options_.context_radius_m * options_.context_radius_m;
-  const PoseFrame frame(sensor_pose);
+  const PoseFrame frame(robot * scan.sensor_in_robot);
   for (int i = 0; i < scan.size(); ++i) {
     if (!scan.is_valid(i)) continue;
     const Eigen::Vector2d p = scan.point(i);
@@ -28,7 +49,8 @@ void StructureContext::add(const LaserScan& scan, const Pose2& sensor_pose) {
   }
   scans_.push_back(std::move(points));
   while (static_cast<int>(scans_.size()) > options_.context_scans) scans_.pop_front();
-  last_kept_ = sensor_pose;
+  last_kept_ = robot;
+  last_motion_ = motion_pose;
 }
 
 std::vector<Eigen::Vector2d> StructureContext::points_around(const Pose2& sensor_pose) const {

@@ -5,6 +5,7 @@
 // structure seen from several places shows more of itself than one scan does (inside_seen.h). Not
 // thread-safe.
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,17 +16,29 @@
 #include "core/detection/structure_options.h"
 #include "core/geometry/pose2.h"
 #include "core/scan/laser_scan.h"
+#include "core/scanmatch/laser_odometry.h"
+#include "core/scanmatch/scan_match_options.h"
 
 namespace parkmap {
 
 class StructureContext {
  public:
-  explicit StructureContext(const StructureOptions& options) : options_(options), sizes_(options) {}
+  // `scanmatch`: the laser odometry that places the kept scans (structure.context_scan_match).
+  explicit StructureContext(const StructureOptions& options,
+                            const ScanMatchOptions& scanmatch = ScanMatchOptions{});
 
-  // Keeps `scan`'s returns (within context_radius_m) when the sensor, at `sensor_pose` (world),
-  // moved context_spacing_m or turned 10 degrees since the last kept scan; drops the oldest
-  // beyond context_scans.
-  void add(const LaserScan& scan, const Pose2& sensor_pose);
+  // Where the recent scans have the robot now (world): `motion_pose`, the odometry's (or the
+  // laser odometry's) robot pose in any fixed frame, continuous since the last clear(), moved
+  // from the last kept scan's matched pose (structure.context_scan_match: each kept scan is
+  // matched against the kept ones before it; off: `motion_pose` itself). Over the context's
+  // 9 m a wheel odometry's heading drift puts cars' own far sides into their boxes (surface-lot
+  // seed 3, per-scan recall with the recent scans 0.743 placed by the odometry, 0.909 matched).
+  Pose2 placed(const Pose2& motion_pose) const;
+
+  // Keeps `scan`'s returns (within context_radius_m) when the robot, at placed(motion_pose),
+  // moved context_spacing_m or turned 10 degrees since the last kept scan, at its matched pose;
+  // drops the oldest beyond context_scans.
+  void add(const LaserScan& scan, const Pose2& motion_pose);
 
   // The kept returns in the frame of a sensor at `sensor_pose` (world), those within
   // context_radius_m of it.
@@ -48,16 +61,15 @@ class StructureContext {
   }
 
   bool empty() const { return scans_.empty(); }
-  void clear() {
-    scans_.clear();
-    sizes_.clear();
-  }
+  void clear();
 
  private:
   StructureOptions options_;
   std::deque<std::vector<Eigen::Vector2d>> scans_;  // world frame
   RecentSizes sizes_;
-  Pose2 last_kept_;
+  std::optional<LaserOdometry> laser_;  // context_scan_match: its submap of the kept scans
+  Pose2 last_kept_;                     // robot pose of the last kept scan (world, matched)
+  Pose2 last_motion_;                   // motion_pose at the last kept scan
 };
 
 }  // namespace parkmap

@@ -15,6 +15,7 @@ TEST(StructureContext, KeepsScansFromOtherViewpointsInTheWorldFrame) {
   const LaserScan scan = test::ray_cast(w, 181, -kPi / 2, kPi, 30.0, 0.0);
   StructureOptions o;
   o.context_spacing_m = 0.5;
+  o.context_scan_match = 0;  // placed by the poses given: the same scan from three places
   StructureContext c(o);
   EXPECT_TRUE(c.empty());
   c.add(scan, Pose2(0.0, 0.0, 0.0));
@@ -42,10 +43,48 @@ TEST(StructureContext, DropsTheOldestBeyondContextScans) {
   StructureOptions o;
   o.context_scans = 2;
   o.context_radius_m = 100.0;
+  o.context_scan_match = 0;
   StructureContext c(o);
   for (int i = 0; i < 5; ++i) c.add(scan, Pose2(0.0, 10.0 * i, 0.0));
   // Only the scans from y = 30 and y = 40 remain: no point below world y = 30 - 30.
   for (const auto& p : c.points_around(Pose2(0.0, 0.0, 0.0))) EXPECT_GT(p.y(), -0.1);
+}
+
+// A scan of world walls (world frame) from a sensor at `pose`.
+LaserScan scan_from(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& walls,
+                    const Pose2& pose) {
+  test::SyntheticWorld w;
+  for (const auto& [a, b] : walls) w.add_wall(pose.inverse_transform(a), pose.inverse_transform(b));
+  return test::ray_cast(w, 361, -kPi / 2, kPi, 30.0, 0.0);
+}
+
+TEST(StructureContext, TheKeptScansAreMatchedSoAnOdometryErrorDoesNotPlaceThem) {
+  // A room corner, a pillar and a car-sized box; the robot truly moves 0.6 m forward, 0.12 m to
+  // the left and turns 0.05 rad, its odometry says 0.6 m straight on.
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls = {
+      {{8.0, -6.0}, {8.0, 6.0}},  {{-4.0, 6.0}, {8.0, 6.0}},  {{3.0, -2.0}, {3.6, -2.0}},
+      {{3.6, -2.0}, {3.6, -1.4}}, {{3.0, -1.4}, {3.6, -1.4}}, {{3.0, -2.0}, {3.0, -1.4}},
+      {{4.0, 2.0}, {8.0, 2.0}},   {{4.0, 2.0}, {4.0, 3.8}},   {{4.0, 3.8}, {8.0, 3.8}}};
+  const Pose2 truth_a(0.0, 0.0, 0.0), truth_b(0.6, 0.12, 0.05);
+  const Pose2 odometry_a(0.0, 0.0, 0.0), odometry_b(0.6, 0.0, 0.0);
+  StructureContext c{StructureOptions{}};
+  c.add(scan_from(walls, truth_a), odometry_a);
+  c.add(scan_from(walls, truth_b), odometry_b);
+  const Pose2 placed = c.placed(odometry_b);
+  EXPECT_NEAR(placed.x, truth_b.x, 0.03);
+  EXPECT_NEAR(placed.y, truth_b.y, 0.03);
+  EXPECT_NEAR(placed.theta, truth_b.theta, 0.01);
+  // Between kept scans the odometry moves it on from there.
+  const Pose2 later = c.placed(Pose2(0.7, 0.0, 0.0));
+  EXPECT_NEAR((later.translation() - (placed * Pose2(0.1, 0.0, 0.0)).translation()).norm(), 0.0,
+              1e-9);
+  // Off, the odometry places them.
+  StructureOptions off;
+  off.context_scan_match = 0;
+  StructureContext o(off);
+  o.add(scan_from(walls, truth_a), odometry_a);
+  o.add(scan_from(walls, truth_b), odometry_b);
+  EXPECT_NEAR(o.placed(odometry_b).y, 0.0, 1e-12);
 }
 
 // A van along world x, its near end at x = 3 and near side at y = 1, measured from the origin;
