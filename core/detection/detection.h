@@ -55,10 +55,11 @@ struct VehicleHypothesis {
   int no_return_beams = -1;    // ... and no-echo beams within its bearings (-1: not run)
   double side_continuation_m = 0.0;  // structure: longest continuation of a side beyond the
                                      // outer box (side_continuation.h; 0 when not run)
-  int points_inside = -1;      // structure: accumulated points inside the shrunk box (-1: not run)
-  double attached_m = 0.0;     // structure: length of a surface a side runs on into (0: none)
-  int attached_segment = -1;   // ... the segment of that surface (-1: none)
-  bool centre_in_view = true;  // the box centre's bearing lies within the scan's field of view
+  int points_inside = -1;     // structure: accumulated points inside the shrunk box (-1: not run)
+  double attached_m = 0.0;    // structure: length of a surface a side runs on into (0: none)
+  int attached_segment = -1;  // ... the segment of that surface (-1: none)
+  bool attached_behind = false;  // ... it runs along the box's far long side
+  bool centre_in_view = true;    // the box centre's bearing lies within the scan's field of view
   // The refinement measured the box's length (width) up to a true far end (pose_refinement.h);
   // a size that differs from the model without it is a lower bound (a far end not seen).
   bool length_to_end = false;

@@ -23,6 +23,15 @@ struct StructureOptions {
   // field of view ends (2.5 m kept it in the map on seeds 2 and 3). Stage-2 recall of the other
   // presets within 0.009 of 2.5 m's (0.003 after the checks on recent scans).
   double attach_min_length_m = 2.0;
+  // ... or this long when it runs along the box's far long side from the seen short end's far
+  // corner (0: attach_min_length_m): a vehicle's far side is never seen, so a surface there
+  // backs the box. Campus seed 2: the annex, seen round the corner, shows 1.6 m of the facade
+  // before the field of view ends, in 17 scans. A kerb 0.1-0.2 m behind a parallel-parked car
+  // looks the same where the segmentation joins its first return to the car's end: between
+  // parked cars it shows up to a metre. Per-scan with the recent scans, 0.5 m -> 1.2 m: campus
+  // precision 0.994 / 0.979 / 0.991 -> 0.993 / 0.977 / 0.990 (0.986 / 0.969 / 0.983 without),
+  // street recall 0.934 / 0.939 / 0.924 -> 0.960 / 0.957 / 0.950 (0.967 / 0.963 / 0.953).
+  double attach_behind_min_length_m = 1.2;
   double attach_gap_m = 0.15;
   // ... plus this many times the beams' spacing on the wider-spaced of the two segments: at a
   // concave corner the last return before it and the first after it are each up to one spacing
@@ -116,6 +125,10 @@ struct StructureOptions {
       FieldSpec{
           0.0, 50.0, "m",
           "reject a box whose side runs on without a gap into a segment this long (0 = off)"});
+    v("attach_behind_min_length_m", attach_behind_min_length_m,
+      FieldSpec{0.0, 50.0, "m",
+                "attached structure: the length for a surface along the box's far long side (0 = "
+                "attach_min_length_m)"});
     v("attach_gap_m", attach_gap_m,
       FieldSpec{0.0, 2.0, "m", "attached structure: largest gap between the two segments"});
     v("attach_spacing_ratio", attach_spacing_ratio,

@@ -27,6 +27,7 @@ void reject_structure_sides(VehicleHypothesis& h, const LaserScan& scan, const B
     const Attachment a = attachment(h, segments, structure);
     h.attached_m = a.length_m;
     h.attached_segment = a.segment;
+    h.attached_behind = a.behind;
     reject_attached(h, structure);
     if (!h.accepted) return;
   }

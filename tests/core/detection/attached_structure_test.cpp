@@ -18,9 +18,9 @@ constexpr double kTurn = 13.4 * kPi / 180.0;
 Eigen::Vector2d on_face(double along_m, double out_m) {
   return Eigen::Rotation2Dd(kTurn) * Eigen::Vector2d(along_m, 9.84 - out_m);
 }
-test::SyntheticWorld face_with_box(double standoff_m, double depth_m) {
+test::SyntheticWorld face_with_box(double standoff_m, double depth_m, double face_from_m = -6.0) {
   test::SyntheticWorld w;
-  w.add_wall(on_face(-6.0, 0.0), on_face(14.0, 0.0));
+  w.add_wall(on_face(face_from_m, 0.0), on_face(14.0, 0.0));
   const Eigen::Vector2d c = on_face(6.24 + 2.25, standoff_m + 0.5 * depth_m);
   w.add_box(OrientedBox{Pose2(c.x(), c.y(), kTurn), 4.5, depth_m});
   return w;
@@ -68,6 +68,85 @@ TEST(AttachedStructure, AnAnnexAgainstAFacadeIsAttachedAcrossTheBeamSpacingAtIts
   // ... with the beam spacing allowed for, the facade continues the west face at every phase.
   EXPECT_EQ(accepted, 0);
   EXPECT_EQ(attached, 10);
+}
+
+TEST(AttachedStructure, AnAnnexWithLittleOfTheFacadeSeenIsBackedByIt) {
+  // The same annex where the scan shows only 1.6 m of the facade beside it (the campus preset's
+  // seed 2 round building C's corner, where the field of view ends): below attach_min_length_m,
+  // but along the box's far long side, where a car's side is never seen.
+  const Eigen::Vector2d car = on_face(6.24 + 2.25, 2.5 - 0.9);
+  StructureOptions no_behind;
+  no_behind.attach_behind_min_length_m = 0.0;
+  VehicleDetector old_rule(VehicleModelOptions{}, SegmentationOptions{}, HistogramOptions{},
+                           GatingOptions{}, no_behind);
+  int accepted_old_rule = 0, accepted = 0, attached = 0;
+  for (int phase = 0; phase < 10; ++phase) {
+    const double start = -kPi / 2 + phase * 0.1 * kPi / 180.0;
+    const LaserScan scan =
+        test::ray_cast(face_with_box(0.0, 2.5, 6.24 - 1.6), 181, start, kPi, 30.0, 0.005);
+    accepted_old_rule += near(old_rule.detect(scan), car).first;
+    const auto [a, named] =
+        near(detector(StructureOptions{}.attach_spacing_ratio).detect(scan), car);
+    accepted += a;
+    attached += named;
+  }
+  EXPECT_GE(accepted_old_rule, 5);
+  EXPECT_EQ(accepted, 0);
+  EXPECT_EQ(attached, 10);
+}
+
+// A box 4.5 m x 1.8 m at (4.25, 9.1) along x, seen from the origin: its near long side at
+// y = 8.2 (beams 141-166), its seen short end at x = 2 (beams 166-169).
+VehicleHypothesis seen_from_the_south(std::vector<Segment>& segments) {
+  segments = {{{6.5, 8.2}, {2.0, 8.2}, 141, 166, 0}, {{2.0, 8.2}, {2.0, 10.0}, 166, 169, 0}};
+  VehicleHypothesis h;
+  h.box = OrientedBox{Pose2(4.25, 9.1, 0.0), 4.5, 1.8};
+  h.filtered_segments = {0, 1};
+  return h;
+}
+
+TEST(AttachedStructure, AShortSurfaceAlongTheFarSideBacksTheBox) {
+  std::vector<Segment> segments;
+  VehicleHypothesis h = seen_from_the_south(segments);
+  segments.push_back({{2.05, 10.0}, {0.45, 10.0}, 170, 178, 0});  // from the short end's far corner
+  const StructureOptions o;
+  const Attachment a = attachment(h, segments, o);
+  EXPECT_EQ(a.segment, 2);
+  EXPECT_NEAR(a.length_m, 1.6, 1e-9);
+  EXPECT_TRUE(a.behind);
+  h.attached_m = a.length_m;
+  h.attached_behind = a.behind;
+  h.accepted = true;
+  StructureOptions off = o;
+  off.attach_behind_min_length_m = 0.0;  // held to attach_min_length_m: 1.6 < 2
+  reject_attached(h, off);
+  EXPECT_TRUE(h.accepted);
+  reject_attached(h, o);
+  EXPECT_FALSE(h.accepted);
+  EXPECT_EQ(h.reason, RejectReason::kAttached);
+}
+
+TEST(AttachedStructure, ASurfaceElsewhereIsHeldToTheLongThreshold) {
+  std::vector<Segment> segments;
+  const StructureOptions o;
+  // Across the axis from the long side's end (a wall beyond a car's nose) ...
+  VehicleHypothesis h = seen_from_the_south(segments);
+  segments.push_back({{6.55, 6.6}, {6.55, 8.15}, 130, 140, 0});
+  Attachment a = attachment(h, segments, o);
+  EXPECT_EQ(a.segment, 2);
+  EXPECT_FALSE(a.behind);
+  // ... or along the axis on the seen side (the side's own line, side_continuation.h).
+  h = seen_from_the_south(segments);
+  segments.push_back({{8.1, 8.2}, {6.55, 8.2}, 130, 140, 0});
+  a = attachment(h, segments, o);
+  EXPECT_EQ(a.segment, 2);
+  EXPECT_FALSE(a.behind);
+  h.attached_m = a.length_m;
+  h.accepted = true;
+  reject_attached(h, o);
+  EXPECT_TRUE(h.accepted);
+  EXPECT_DOUBLE_EQ(attach_length_threshold_m(false, o), o.attach_min_length_m);
+  EXPECT_DOUBLE_EQ(attach_length_threshold_m(true, o), o.attach_behind_min_length_m);
 }
 
 TEST(AttachedStructure, ACarParkedInFrontOfAFacadeIsNotAttached) {
