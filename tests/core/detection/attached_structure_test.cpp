@@ -46,53 +46,54 @@ std::pair<int, bool> near(const Detection& d, const Eigen::Vector2d& at) {
   return {accepted, attached};
 }
 
-TEST(AttachedStructure, AnAnnexAgainstAFacadeIsAttachedAcrossTheBeamSpacingAtItsCorner) {
-  // A 4.5 m x 2.5 m annex (the campus preset's, against building C) seen from 8-12 m: its west face
-  // meets the facade in a concave corner, and the two returns either side of it are each up to a
-  // beam spacing (0.2-0.5 m here, 1 deg) from it, by where the beams happen to fall: ten beam
-  // phases 0.1 deg apart.
+// The annex (4.5 m x 2.5 m, face_with_box(0, 2.5, face_from_m)) scanned at ten beam phases
+// 0.1 deg apart: how often `baseline` accepts it, and how often the default detector does and
+// names it attached.
+struct OverPhases {
+  int baseline_accepted = 0, accepted = 0, attached = 0;
+};
+OverPhases annex_over_phases(double face_from_m, VehicleDetector& baseline) {
   const Eigen::Vector2d car = on_face(6.24 + 2.25, 2.5 - 0.9);  // a car's box on its near faces
-  int accepted_gap_only = 0, accepted = 0, attached = 0;
+  VehicleDetector defaults = detector(StructureOptions{}.attach_spacing_ratio);
+  OverPhases n;
   for (int phase = 0; phase < 10; ++phase) {
     const double start = -kPi / 2 + phase * 0.1 * kPi / 180.0;
-    const LaserScan scan = test::ray_cast(face_with_box(0.0, 2.5), 181, start, kPi, 30.0, 0.005);
-    accepted_gap_only += near(detector(0.0).detect(scan), car).first;
-    const auto [a, named] =
-        near(detector(StructureOptions{}.attach_spacing_ratio).detect(scan), car);
-    accepted += a;
-    attached += named;
+    const LaserScan scan =
+        test::ray_cast(face_with_box(0.0, 2.5, face_from_m), 181, start, kPi, 30.0, 0.005);
+    n.baseline_accepted += near(baseline.detect(scan), car).first;
+    const auto [a, named] = near(defaults.detect(scan), car);
+    n.accepted += a;
+    n.attached += named;
   }
+  return n;
+}
+
+TEST(AttachedStructure, AnAnnexAgainstAFacadeIsAttachedAcrossTheBeamSpacingAtItsCorner) {
+  // The campus preset's annex against building C seen from 8-12 m: its west face meets the
+  // facade in a concave corner, and the two returns either side of it are each up to a beam
+  // spacing (0.2-0.5 m here, 1 deg) from it, by where the beams happen to fall.
+  VehicleDetector gap_only = detector(0.0);
+  const OverPhases n = annex_over_phases(-6.0, gap_only);
   // With the gap at attach_gap_m alone (0.15 m) the corner's gap is too wide at some phases, and
   // the paper's gating and the other structure checks accept the annex as a vehicle there...
-  EXPECT_GE(accepted_gap_only, 1);
+  EXPECT_GE(n.baseline_accepted, 1);
   // ... with the beam spacing allowed for, the facade continues the west face at every phase.
-  EXPECT_EQ(accepted, 0);
-  EXPECT_EQ(attached, 10);
+  EXPECT_EQ(n.accepted, 0);
+  EXPECT_EQ(n.attached, 10);
 }
 
 TEST(AttachedStructure, AnAnnexWithLittleOfTheFacadeSeenIsBackedByIt) {
   // The same annex where the scan shows only 1.6 m of the facade beside it (the campus preset's
   // seed 2 round building C's corner, where the field of view ends): below attach_min_length_m,
   // but along the box's far long side, where a car's side is never seen.
-  const Eigen::Vector2d car = on_face(6.24 + 2.25, 2.5 - 0.9);
   StructureOptions no_behind;
   no_behind.attach_behind_min_length_m = 0.0;
   VehicleDetector old_rule(VehicleModelOptions{}, SegmentationOptions{}, HistogramOptions{},
                            GatingOptions{}, no_behind);
-  int accepted_old_rule = 0, accepted = 0, attached = 0;
-  for (int phase = 0; phase < 10; ++phase) {
-    const double start = -kPi / 2 + phase * 0.1 * kPi / 180.0;
-    const LaserScan scan =
-        test::ray_cast(face_with_box(0.0, 2.5, 6.24 - 1.6), 181, start, kPi, 30.0, 0.005);
-    accepted_old_rule += near(old_rule.detect(scan), car).first;
-    const auto [a, named] =
-        near(detector(StructureOptions{}.attach_spacing_ratio).detect(scan), car);
-    accepted += a;
-    attached += named;
-  }
-  EXPECT_GE(accepted_old_rule, 5);
-  EXPECT_EQ(accepted, 0);
-  EXPECT_EQ(attached, 10);
+  const OverPhases n = annex_over_phases(6.24 - 1.6, old_rule);
+  EXPECT_GE(n.baseline_accepted, 5);
+  EXPECT_EQ(n.accepted, 0);
+  EXPECT_EQ(n.attached, 10);
 }
 
 // A box 4.5 m x 1.8 m at (4.25, 9.1) along x, seen from the origin: its near long side at
