@@ -14,7 +14,12 @@ struct StructureOptions {
   double max_gap_m = 0.3;         // free gaps in the line up to this length are crossed: a door is
                                   // wider, but the gap between two parked cars is >= 0.5 m
   int look_beams = 180;           // the walk along a side's line stops after this many beams
-  double context_line_tolerance_m = 0.15;  // ... in the accumulated points (registration error)
+  // ... in the accumulated points (registration error). 0.08 m since the recent scans are
+  // placed by their own scan matching (context_scan_match): 0.15 m, for the odometry's
+  // placement, joined neighbouring cars' aligned ends and sides into one line (surface-lot
+  // per-scan recall with the recent scans 0.953 / 0.921 / 0.859 -> 0.965 / 0.948 / 0.908, every
+  // preset's precision within -0.003 / +0.001).
+  double context_line_tolerance_m = 0.08;
 
   // A hypothesis whose segments run on, without a gap (attach_gap_m, within 2 beams), into a
   // segment at least attach_min_length_m long that is not its own is built onto structure: a
