@@ -178,10 +178,14 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   // corrected by their own scan matching (StructureContext::placed): over a few metres that is
   // far more precise relative to now than the best particle, which changes from scan to scan by
   // the particles' spread.
-  const std::optional<Pose2> context_motion = context_pose(odometry);
-  if (!context_motion) structure_context_.clear();
+  // The odometry's and the laser odometry's poses are in different frames: a change from one to
+  // the other starts the context afresh.
+  const std::optional<ContextMotion> context_motion = context_pose(odometry);
+  if (!context_motion || context_motion->scan_matched != context_scan_matched_)
+    structure_context_.clear();
+  if (context_motion) context_scan_matched_ = context_motion->scan_matched;
   const std::optional<Pose2> context_robot =
-      context_motion ? std::optional<Pose2>(structure_context_.placed(*context_motion))
+      context_motion ? std::optional<Pose2>(structure_context_.placed(context_motion->pose))
                      : std::nullopt;
   if (!points && context_robot && structure_context_.applies_to(*detection)) {
     auto checked = std::make_shared<Detection>(*detection);
@@ -260,7 +264,7 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   if (!points && context_robot) {
     structure_context_.remember(*frame->detection, *context_robot * scan.sensor_in_robot,
                                 params_.gating.inner_ratio * params_.vehicle.length_m);
-    structure_context_.add(scan, *context_motion);
+    structure_context_.add(scan, context_motion->pose, context_motion->scan_matched);
   }
   frame->sensor_pose = mean * scan.sensor_in_robot;
   frame->neff = frame->slam.neff;
@@ -281,11 +285,12 @@ std::shared_ptr<const Frame> Pipeline::run_step(const LaserScan& scan,
   return last_;
 }
 
-std::optional<Pose2> Pipeline::context_pose(const std::optional<Odometry>& odometry) const {
+std::optional<Pipeline::ContextMotion> Pipeline::context_pose(
+    const std::optional<Odometry>& odometry) const {
   // The odometry's pose in its own frame is continuous while the odometry is; the frame of the
   // poses does not matter to the context, only their relative motion.
-  if (odometry && previous_odometry_) return odometry->pose;
-  if (laser_ && !odometry) return laser_->pose();
+  if (odometry && previous_odometry_) return ContextMotion{odometry->pose, false};
+  if (laser_ && !odometry) return ContextMotion{laser_->pose(), true};
   return std::nullopt;
 }
 

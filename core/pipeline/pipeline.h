@@ -96,9 +96,14 @@ class Pipeline {
   std::vector<AcceptedVehicle> accepted_in_view(const Pose2& sensor_pose,
                                                 int min_observations) const;
   std::shared_ptr<const VehicleMap> merge_map() const;
-  // The pose that places this scan in the structure context (odometry frame, or the laser
-  // odometry's); nullopt where neither is continuous with the previous scan's.
-  std::optional<Pose2> context_pose(const std::optional<Odometry>& odometry) const;
+  // The pose that places this scan in the structure context: the odometry's (in its frame), or
+  // without odometry the laser odometry's (`scan_matched`); nullopt where neither is continuous
+  // with the previous scan's.
+  struct ContextMotion {
+    Pose2 pose;
+    bool scan_matched = false;
+  };
+  std::optional<ContextMotion> context_pose(const std::optional<Odometry>& odometry) const;
   // Moves the filter by this scan's motion and decides whether it updates (slam.motion).
   bool move(const LaserScan& scan, const std::optional<Odometry>& odometry, bool odometry_linked,
             Frame& frame);
@@ -114,6 +119,7 @@ class Pipeline {
   // Scan matching as the motion (slam.motion other than odometry); absent otherwise.
   std::optional<LaserMotion> laser_;
   StructureContext structure_context_;  // recent scans for the structure checks (issue 19)
+  bool context_scan_matched_ = false;   // ... placed by the laser odometry's poses (context_pose)
   // The refinement's scan-matching links (mapping.refine_scan_links); absent when off.
   std::optional<ScanLinker> scan_links_;
   // The last scan link, and the scans whose link was rejected (frame.h).

@@ -25,11 +25,10 @@ void StructureContext::clear() {
   if (laser_) laser_->reset();
 }
 
-void StructureContext::add(const LaserScan& scan, const Pose2& motion_pose) {
+void StructureContext::add(const LaserScan& scan, const Pose2& motion_pose, bool motion_matched) {
   if (options_.context_scans <= 0) return;
-  Pose2 robot = placed(motion_pose);
   if (!scans_.empty()) {
-    const Pose2 moved = last_kept_.between(robot);
+    const Pose2 moved = last_motion_.between(motion_pose);  // = last_kept_.between(placed(...))
     constexpr double kTurn_rad = 0.1745;  // 10 degrees: a turn shows new faces too
     if (moved.translation().norm() < options_.context_spacing_m &&
         std::abs(moved.theta) < kTurn_rad)
@@ -37,7 +36,8 @@ void StructureContext::add(const LaserScan& scan, const Pose2& motion_pose) {
   }
   // The match corrects the motion since the last kept scan (the predicted pose when it finds
   // nothing: a rejected match, too few points).
-  if (laser_) robot = laser_->add_scan(scan, robot).pose;
+  Pose2 robot = placed(motion_pose);
+  if (laser_ && !motion_matched) robot = laser_->add_scan(scan, robot).pose;
   std::vector<Eigen::Vector2d> points;
   points.reserve(static_cast<size_t>(scan.size()));
   const double r2 = options_.context_radius_m * options_.context_radius_m;

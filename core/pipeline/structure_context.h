@@ -37,8 +37,9 @@ class StructureContext {
 
   // Keeps `scan`'s returns (within context_radius_m) when the robot, at placed(motion_pose),
   // moved context_spacing_m or turned 10 degrees since the last kept scan, at its matched pose;
-  // drops the oldest beyond context_scans.
-  void add(const LaserScan& scan, const Pose2& motion_pose);
+  // drops the oldest beyond context_scans. `motion_matched`: `motion_pose` is a laser odometry's
+  // already (every scan matched, no wheel odometry): the kept scan is not matched again.
+  void add(const LaserScan& scan, const Pose2& motion_pose, bool motion_matched = false);
 
   // The kept returns in the frame of a sensor at `sensor_pose` (world), those within
   // context_radius_m of it.

@@ -85,6 +85,11 @@ TEST(StructureContext, TheKeptScansAreMatchedSoAnOdometryErrorDoesNotPlaceThem) 
   o.add(scan_from(walls, truth_a), odometry_a);
   o.add(scan_from(walls, truth_b), odometry_b);
   EXPECT_NEAR(o.placed(odometry_b).y, 0.0, 1e-12);
+  // A motion that is a laser odometry's already is not matched again: its poses place them.
+  StructureContext m{StructureOptions{}};
+  m.add(scan_from(walls, truth_a), odometry_a, true);
+  m.add(scan_from(walls, truth_b), odometry_b, true);
+  EXPECT_NEAR(m.placed(odometry_b).y, 0.0, 1e-12);
 }
 
 // A van along world x, its near end at x = 3 and near side at y = 1, measured from the origin;
